@@ -1,0 +1,2 @@
+//! Implementations of the `whirl` subcommands. Each submodule owns one subcommand: its
+//! argument struct (clap derive) and its `run` function.

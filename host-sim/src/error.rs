@@ -1,0 +1,54 @@
+//! Error type of the host simulator.
+
+use thiserror::Error;
+
+/// Errors of the host simulator. Each names the input key or the context (bearing, time,
+/// speed) so the CLI can print one clear line.
+#[derive(Debug, Error)]
+#[non_exhaustive]
+pub enum SimError {
+    /// A configuration value is invalid. `key` is the dotted key path, `reason` says what is
+    /// wrong and gives the unit.
+    #[error("invalid input `{key}`: {reason}")]
+    Config {
+        /// Dotted key path in the case file, e.g. `geometry.clearance`.
+        key: String,
+        /// What is wrong, with the expected unit.
+        reason: String,
+    },
+    /// The case file could not be read or parsed.
+    #[error("cannot read case file {path}: {reason}")]
+    Parse {
+        /// Path of the file.
+        path: String,
+        /// Parser message (names the offending key and line).
+        reason: String,
+    },
+    /// A film solve failed.
+    #[error("film solve failed ({context}): {source}")]
+    Film {
+        /// Which film and at which state.
+        context: String,
+        /// Kernel error.
+        #[source]
+        source: whirl_kernel::SolveError,
+    },
+    /// A numerical procedure of the host failed (eigen-solution, integration, equilibrium).
+    #[error("{0}")]
+    Numerics(String),
+    /// Writing an output file failed.
+    #[error("cannot write {path}: {reason}")]
+    Output {
+        /// Path of the file.
+        path: String,
+        /// OS message.
+        reason: String,
+    },
+}
+
+impl SimError {
+    /// Shorthand for a [`SimError::Config`].
+    pub fn config(key: impl Into<String>, reason: impl Into<String>) -> Self {
+        Self::Config { key: key.into(), reason: reason.into() }
+    }
+}

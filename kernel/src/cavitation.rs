@@ -1,0 +1,237 @@
+//! Cavitation models: how a film handles pressures below the gas saturation or cavitation
+//! pressure. One trait, three models, static dispatch: the film solver is generic over it.
+//!
+//! Pressures are **absolute** (Pa) and temperatures absolute (K) throughout.
+
+use crate::Real;
+use crate::error::{ParamError, positive};
+
+/// Lubricant (volume) fraction F and its pressure derivative.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Fraction<T> {
+    /// Lubricant fraction F in (0, 1], dimensionless.
+    pub f: T,
+    /// ∂F/∂p, 1/Pa (one-sided from below at the saturation kink).
+    pub df_dp: T,
+}
+
+/// How the film solver must treat a cavitation model.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
+pub enum Treatment {
+    /// F ≡ 1 and no constraint: the Reynolds equation is linear, one linear solve.
+    Linear,
+    /// F = F(p) smooth below saturation: Newton with projection onto p ≥ `floor`.
+    Fraction,
+    /// F ≡ 1 with the complementarity condition p ≥ `floor` (semi-smooth Newton /
+    /// primal-dual active set).
+    Complementarity,
+}
+
+/// A cavitation model.
+pub trait Cavitation<T: Real>: Copy {
+    /// How the solver treats this model.
+    const TREATMENT: Treatment;
+    /// Whether cavitated bearing edges drain freely (dp/dy = 0, S 21-23) instead of being
+    /// held at ambient pressure.
+    const FREE_DRAINING_EDGES: bool;
+    /// Lubricant fraction F and ∂F/∂p at absolute pressure `p` (Pa) and temperature `t` (K).
+    fn fraction(&self, p: T, t: T) -> Fraction<T>;
+    /// Lowest admissible absolute pressure, Pa (`None`: unbounded).
+    fn floor(&self) -> Option<T>;
+    /// Gauge pressure that loads the surfaces, Pa, from the solved gauge pressure.
+    /// Identity except for half-Sommerfeld.
+    #[inline]
+    fn load_pressure(&self, p_gauge: T) -> T {
+        p_gauge
+    }
+    /// Whether shear in the cavitated zone scales with F (two-phase) or is taken over the full
+    /// film (the convention of the classic design tables).
+    const SHEAR_SCALES_WITH_FRACTION: bool;
+}
+
+/// Mass-conserving two-phase model with Henry/Bunsen gas solubility (S 8-18, as corrected in
+/// the physics notes: dissolved gas mass proportional to p).
+///
+/// `F(p, T) = p / ((r_B0 + α_B) p0 T/T0 + (1 − α_B) p)`, clipped at 1 above the saturation
+/// pressure `p_sat = (1 + r_B0/α_B) p0 T/T0`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
+pub struct TwoPhase<T> {
+    /// Reference pressure p0 of the bubble content, Pa (absolute).
+    pub p0: T,
+    /// Reference temperature T0 of the bubble content, K.
+    pub t0: T,
+    /// Bubble content r_B0 at the reference state: undissolved gas volume / liquid volume.
+    pub r_b0: T,
+    /// Bunsen solubility coefficient α_B, dimensionless (0.08-0.09 for mineral oils).
+    pub alpha_b: T,
+}
+
+impl<T: Real> TwoPhase<T> {
+    /// Builds a validated model.
+    pub fn new(p0: T, t0: T, r_b0: T, alpha_b: T) -> Result<Self, ParamError> {
+        positive(p0, "two-phase reference pressure p0 (Pa)")?;
+        positive(t0, "two-phase reference temperature T0 (K)")?;
+        positive(r_b0, "bubble content r_B0 (-)")?;
+        crate::error::in_range(alpha_b, T::EPSILON, T::ONE - T::EPSILON, "Bunsen coefficient alpha_B (-)")?;
+        Ok(Self { p0, t0, r_b0, alpha_b })
+    }
+
+    /// Saturation pressure p_sat at temperature `t` (K), Pa: F = 1 at and above it.
+    #[inline]
+    pub fn saturation_pressure(&self, t: T) -> T {
+        (T::ONE + self.r_b0 / self.alpha_b) * self.p0 * t / self.t0
+    }
+
+    /// Pressure-related fraction F_D = F/p (S 18), 1/Pa. Finite at p → 0.
+    #[inline]
+    pub fn pressure_related(&self, p: T, t: T) -> T {
+        let a = (self.r_b0 + self.alpha_b) * self.p0 * t / self.t0;
+        let p = p.max(T::ZERO);
+        let d = a + (T::ONE - self.alpha_b) * p;
+        // F = p/d below saturation, F = 1 above: F_D = min(1/d, 1/p).
+        let fd = T::ONE / d;
+        if p * fd > T::ONE { T::ONE / p } else { fd }
+    }
+}
+
+impl<T: Real> Cavitation<T> for TwoPhase<T> {
+    const TREATMENT: Treatment = Treatment::Fraction;
+    const FREE_DRAINING_EDGES: bool = true;
+    const SHEAR_SCALES_WITH_FRACTION: bool = true;
+
+    /// (S 17) with the clip F ≤ 1; ∂F/∂p = a/(a + (1−α)p)² below saturation.
+    #[inline]
+    fn fraction(&self, p: T, t: T) -> Fraction<T> {
+        let a = (self.r_b0 + self.alpha_b) * self.p0 * t / self.t0;
+        let p = p.max(T::ZERO);
+        let d = a + (T::ONE - self.alpha_b) * p;
+        let f = p / d;
+        if f >= T::ONE {
+            Fraction { f: T::ONE, df_dp: T::ZERO }
+        } else {
+            Fraction { f, df_dp: a / (d * d) }
+        }
+    }
+
+    fn floor(&self) -> Option<T> {
+        Some(T::ZERO)
+    }
+}
+
+/// Gümbel / half-Sommerfeld: the film is solved full (F = 1, linear), and negative gauge
+/// pressure is dropped when forces are integrated. Not mass conserving; the seed's
+/// comparison case.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
+pub struct HalfSommerfeld;
+
+impl<T: Real> Cavitation<T> for HalfSommerfeld {
+    const TREATMENT: Treatment = Treatment::Linear;
+    const FREE_DRAINING_EDGES: bool = false;
+    const SHEAR_SCALES_WITH_FRACTION: bool = false;
+    #[inline]
+    fn fraction(&self, _p: T, _t: T) -> Fraction<T> {
+        Fraction { f: T::ONE, df_dp: T::ZERO }
+    }
+    fn floor(&self) -> Option<T> {
+        None
+    }
+    #[inline]
+    fn load_pressure(&self, p_gauge: T) -> T {
+        p_gauge.max(T::ZERO)
+    }
+}
+
+/// Reynolds / Swift-Stieber: p ≥ p_cav as a complementarity condition (film rupture where
+/// p = p_cav and the full-film balance would demand lower pressure). Matches the classic
+/// design tables (Raimondi & Boyd).
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
+pub struct SwiftStieber<T> {
+    /// Cavitation pressure p_cav, Pa (absolute).
+    pub p_cav: T,
+}
+
+impl<T: Real> Cavitation<T> for SwiftStieber<T> {
+    const TREATMENT: Treatment = Treatment::Complementarity;
+    const FREE_DRAINING_EDGES: bool = false;
+    const SHEAR_SCALES_WITH_FRACTION: bool = false;
+    #[inline]
+    fn fraction(&self, _p: T, _t: T) -> Fraction<T> {
+        Fraction { f: T::ONE, df_dp: T::ZERO }
+    }
+    fn floor(&self) -> Option<T> {
+        Some(self.p_cav)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn oil() -> TwoPhase<f64> {
+        TwoPhase::new(1e5, 293.15, 0.01, 0.085).unwrap()
+    }
+
+    #[test]
+    fn fraction_is_one_at_and_above_saturation() {
+        let m = oil();
+        let t = 350.0;
+        let ps = m.saturation_pressure(t);
+        // Independent: p_sat = (1 + r_B0/alpha_B) p0 T/T0.
+        assert!((ps - (1.0 + 0.01 / 0.085) * 1e5 * 350.0 / 293.15).abs() < 1e-6);
+        assert!((m.fraction(ps * (1.0 - 1e-12), t).f - 1.0).abs() < 1e-9);
+        assert_eq!(m.fraction(2.0 * ps, t).f, 1.0);
+        assert_eq!(m.fraction(2.0 * ps, t).df_dp, 0.0);
+    }
+
+    #[test]
+    fn fraction_bounds_and_monotonic() {
+        let m = oil();
+        let mut last = -1.0;
+        for k in 0..=400 {
+            let p = 2e5 * k as f64 / 400.0;
+            let fr = m.fraction(p, 320.0);
+            assert!(fr.f >= 0.0 && fr.f <= 1.0);
+            assert!(fr.f >= last);
+            last = fr.f;
+            if k > 0 {
+                assert!(fr.f > 0.0);
+            }
+        }
+        assert_eq!(m.fraction(0.0, 320.0).f, 0.0);
+        // F_D finite at p = 0 and equal to 1/a.
+        let a = (0.01 + 0.085) * 1e5 * 320.0 / 293.15;
+        assert!((m.pressure_related(0.0, 320.0) - 1.0 / a).abs() < 1e-18);
+    }
+
+    #[test]
+    fn derivative_matches_central_difference() {
+        let m = oil();
+        for &p in &[1e3, 2e4, 6e4, 1e5] {
+            let h = p * 1e-6;
+            let fd = (m.fraction(p + h, 300.0).f - m.fraction(p - h, 300.0).f) / (2.0 * h);
+            let an = m.fraction(p, 300.0).df_dp;
+            assert!((fd - an).abs() <= 1e-6 * an.abs(), "p={p}: {fd} vs {an}");
+        }
+    }
+
+    #[test]
+    fn higher_temperature_releases_more_gas() {
+        // S §5: heating shifts the phase transition to higher pressure.
+        let m = oil();
+        assert!(m.saturation_pressure(380.0) > m.saturation_pressure(300.0));
+        assert!(m.fraction(1e5, 380.0).f < m.fraction(1e5, 300.0).f);
+    }
+
+    #[test]
+    fn validation() {
+        assert_eq!(
+            TwoPhase::new(1e5, 293.15, 0.01, 1.5).unwrap_err(),
+            ParamError::OutOfRange("Bunsen coefficient alpha_B (-)")
+        );
+        assert!(TwoPhase::new(-1.0, 293.15, 0.01, 0.08).is_err());
+    }
+}
