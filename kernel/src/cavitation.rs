@@ -32,9 +32,6 @@ pub enum Treatment {
 pub trait Cavitation<T: Real>: Copy {
     /// How the solver treats this model.
     const TREATMENT: Treatment;
-    /// Whether cavitated bearing edges drain freely (dp/dy = 0, S 21-23) instead of being
-    /// held at ambient pressure.
-    const FREE_DRAINING_EDGES: bool;
     /// Lubricant fraction F and ∂F/∂p at absolute pressure `p` (Pa) and temperature `t` (K).
     fn fraction(&self, p: T, t: T) -> Fraction<T>;
     /// Lowest admissible absolute pressure, Pa (`None`: unbounded).
@@ -74,8 +71,18 @@ impl<T: Real> TwoPhase<T> {
         positive(p0, "two-phase reference pressure p0 (Pa)")?;
         positive(t0, "two-phase reference temperature T0 (K)")?;
         positive(r_b0, "bubble content r_B0 (-)")?;
-        crate::error::in_range(alpha_b, T::EPSILON, T::ONE - T::EPSILON, "Bunsen coefficient alpha_B (-)")?;
-        Ok(Self { p0, t0, r_b0, alpha_b })
+        crate::error::in_range(
+            alpha_b,
+            T::EPSILON,
+            T::ONE - T::EPSILON,
+            "Bunsen coefficient alpha_B (-)",
+        )?;
+        Ok(Self {
+            p0,
+            t0,
+            r_b0,
+            alpha_b,
+        })
     }
 
     /// Saturation pressure p_sat at temperature `t` (K), Pa: F = 1 at and above it.
@@ -98,7 +105,6 @@ impl<T: Real> TwoPhase<T> {
 
 impl<T: Real> Cavitation<T> for TwoPhase<T> {
     const TREATMENT: Treatment = Treatment::Fraction;
-    const FREE_DRAINING_EDGES: bool = true;
     const SHEAR_SCALES_WITH_FRACTION: bool = true;
 
     /// (S 17) with the clip F ≤ 1; ∂F/∂p = a/(a + (1−α)p)² below saturation.
@@ -109,9 +115,15 @@ impl<T: Real> Cavitation<T> for TwoPhase<T> {
         let d = a + (T::ONE - self.alpha_b) * p;
         let f = p / d;
         if f >= T::ONE {
-            Fraction { f: T::ONE, df_dp: T::ZERO }
+            Fraction {
+                f: T::ONE,
+                df_dp: T::ZERO,
+            }
         } else {
-            Fraction { f, df_dp: a / (d * d) }
+            Fraction {
+                f,
+                df_dp: a / (d * d),
+            }
         }
     }
 
@@ -129,11 +141,13 @@ pub struct HalfSommerfeld;
 
 impl<T: Real> Cavitation<T> for HalfSommerfeld {
     const TREATMENT: Treatment = Treatment::Linear;
-    const FREE_DRAINING_EDGES: bool = false;
     const SHEAR_SCALES_WITH_FRACTION: bool = false;
     #[inline]
     fn fraction(&self, _p: T, _t: T) -> Fraction<T> {
-        Fraction { f: T::ONE, df_dp: T::ZERO }
+        Fraction {
+            f: T::ONE,
+            df_dp: T::ZERO,
+        }
     }
     fn floor(&self) -> Option<T> {
         None
@@ -156,11 +170,13 @@ pub struct SwiftStieber<T> {
 
 impl<T: Real> Cavitation<T> for SwiftStieber<T> {
     const TREATMENT: Treatment = Treatment::Complementarity;
-    const FREE_DRAINING_EDGES: bool = false;
     const SHEAR_SCALES_WITH_FRACTION: bool = false;
     #[inline]
     fn fraction(&self, _p: T, _t: T) -> Fraction<T> {
-        Fraction { f: T::ONE, df_dp: T::ZERO }
+        Fraction {
+            f: T::ONE,
+            df_dp: T::ZERO,
+        }
     }
     fn floor(&self) -> Option<T> {
         Some(self.p_cav)

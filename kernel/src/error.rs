@@ -64,7 +64,10 @@ pub enum SolveError {
 impl fmt::Display for SolveError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
-            Self::NotConverged { iterations, residual } => write!(
+            Self::NotConverged {
+                iterations,
+                residual,
+            } => write!(
                 f,
                 "film solve did not converge in {iterations} iterations (residual {residual:e})"
             ),
@@ -106,5 +109,9 @@ pub(crate) fn in_range<T: crate::Real>(
 
 /// Checks finiteness only.
 pub(crate) fn finite<T: crate::Real>(x: T, name: &'static str) -> Result<T, ParamError> {
-    if x.is_finite() { Ok(x) } else { Err(ParamError::NonFinite(name)) }
+    if x.is_finite() {
+        Ok(x)
+    } else {
+        Err(ParamError::NonFinite(name))
+    }
 }

@@ -44,7 +44,10 @@ impl<T: Real> Viscosity<T> {
                 finite(c, "Vogel coefficient c (K)")?;
                 positive(temperature, "temperature (K)")?;
                 positive(temperature + c, "temperature + Vogel c (K)")?;
-                positive(self.at(temperature), "Vogel viscosity at temperature (Pa s)")?;
+                positive(
+                    self.at(temperature),
+                    "Vogel viscosity at temperature (Pa s)",
+                )?;
                 Ok(())
             }
         }
@@ -80,7 +83,11 @@ mod tests {
     /// gives 5e-5 * exp(900 / 213.15) = 3.40978e-3 Pa s (computed independently with Python).
     #[test]
     fn vogel_matches_closed_form() {
-        let v = Viscosity::Vogel { a: 5e-5, b: 900.0, c: -160.0 };
+        let v = Viscosity::Vogel {
+            a: 5e-5,
+            b: 900.0,
+            c: -160.0,
+        };
         let eta: f64 = v.at(373.15);
         let expected = 5e-5 * (900.0f64 / 213.15).exp();
         assert!((eta - expected).abs() / expected < 1e-14);
@@ -91,8 +98,15 @@ mod tests {
 
     #[test]
     fn validation_names_the_field() {
-        let v = Viscosity::Vogel { a: 5e-5, b: 900.0, c: -400.0 };
-        assert_eq!(v.validate_at(373.15), Err(ParamError::NonPositive("temperature + Vogel c (K)")));
+        let v = Viscosity::Vogel {
+            a: 5e-5,
+            b: 900.0,
+            c: -400.0,
+        };
+        assert_eq!(
+            v.validate_at(373.15),
+            Err(ParamError::NonPositive("temperature + Vogel c (K)"))
+        );
         assert_eq!(
             Viscosity::Constant(f64::NAN).validate_at(300.0),
             Err(ParamError::NonFinite("viscosity eta (Pa s)"))

@@ -3,12 +3,25 @@
 
 pub mod cavitation;
 pub mod error;
+pub mod film;
+#[cfg(any(test, feature = "fixtures"))]
+pub mod fixtures;
 pub mod fluid;
+pub mod gap;
+pub mod grid;
 pub mod real;
 pub mod thermal;
 
 pub use cavitation::{Cavitation, Fraction, HalfSommerfeld, SwiftStieber, Treatment, TwoPhase};
 pub use error::{ParamError, SolveError};
+pub use film::{
+    Boundary, Coefficients, Edges, FilmOutput, FilmState, Journal, Kinematics, SolveInfo,
+    SolveOptions, Transient, Workspace,
+};
 pub use fluid::{Fluid, Viscosity};
+pub use gap::{
+    AxialGroove, CircumferentialGroove, Gap, Grooved, Multilobe, PlainBore, Pose, PoseRate,
+};
+pub use grid::{Field, Grid};
 pub use real::Real;
 pub use thermal::ThermalClearance;

@@ -69,11 +69,19 @@ pub trait Real:
     fn is_finite(self) -> bool;
     /// Larger of two values (NaN-ignoring as `libm::fmax`).
     fn max(self, other: Self) -> Self {
-        if self >= other || other != other { self } else { other }
+        if self >= other || other != other {
+            self
+        } else {
+            other
+        }
     }
     /// Smaller of two values.
     fn min(self, other: Self) -> Self {
-        if self <= other || other != other { self } else { other }
+        if self <= other || other != other {
+            self
+        } else {
+            other
+        }
     }
     /// `self * self`.
     fn sq(self) -> Self {
@@ -228,7 +236,9 @@ mod tests {
             let q = 1e-6 + 1e6 * k as f32 / 2000.0;
             e_sqrt = e_sqrt.max(((Real::sqrt(q) - libm::sqrtf(q)) / libm::sqrtf(q)).abs());
         }
-        std::println!("micromath max errors: exp rel {e_exp:e}, trig abs {e_trig:e}, sqrt rel {e_sqrt:e}");
+        std::println!(
+            "micromath max errors: exp rel {e_exp:e}, trig abs {e_trig:e}, sqrt rel {e_sqrt:e}"
+        );
         assert!(e_exp < MICROMATH_EXP_RTOL, "exp rel error {e_exp}");
         assert!(e_trig < MICROMATH_TRIG_ATOL, "trig abs error {e_trig}");
         assert!(e_sqrt < MICROMATH_SQRT_RTOL, "sqrt rel error {e_sqrt}");

@@ -57,7 +57,10 @@ mod tests {
         assert!((psi - (2e-3 + 3.5e-4)).abs() < 1e-15);
         assert!((m.clearance(343.15, 0.01) - 2.35e-5).abs() < 1e-15);
         // An aluminium housing around a steel ring shrinks the outer gap only if alpha_H < alpha_S.
-        let shrink = ThermalClearance { expansion_bore: 10e-6, ..m };
+        let shrink = ThermalClearance {
+            expansion_bore: 10e-6,
+            ..m
+        };
         assert!(shrink.relative_clearance(343.15) < 2e-3);
     }
 }

@@ -1,0 +1,337 @@
+//! Heap-free solver for periodic block-tridiagonal systems with diagonal off-diagonal blocks.
+//!
+//! The film Jacobian, ordered width-first (one θ-column of `NY` unknowns per block), is
+//!
+//! ```text
+//! L_i x_{i-1} + A_i x_i + U_i x_{i+1} = b_i,   i = 0..NX-1 (indices mod NX)
+//! ```
+//!
+//! with dense `A_i` (`NY × NY`) and diagonal `L_i`, `U_i` (a node couples to the same axial
+//! index of the neighbouring columns only). The periodic corners are handled by expressing
+//! `x_0..x_{NX-2}` in terms of the last block `x_{NX-1}`:
+//!
+//! 1. forward elimination over blocks `0..NX-2`, carrying the fill `E_i` in the last block
+//!    column (`E_0 = L_0`);
+//! 2. backward recursion `x_i = y_i − Z_i x_{NX-1}`;
+//! 3. the Schur complement `S = A_{NX-1} − L_{NX-1} Z_{NX-2} − U_{NX-1} Z_0` gives `x_{NX-1}`.
+//!
+//! Factorisation costs about `7 NX NY³` flops; each further right-hand side (sensitivity
+//! solves for the linearised coefficients) costs `O(NX NY²)`. Each diagonal block is factored
+//! by LU with partial pivoting.
+
+use crate::Real;
+use crate::error::SolveError;
+use crate::grid::Field;
+
+/// Dense `NY × NY` block, row-major.
+pub(crate) type Block<T, const NY: usize> = [[T; NY]; NY];
+
+/// Storage of the factorisation. Lives inside the film `Workspace`.
+pub(crate) struct BlockCyclic<T, const NX: usize, const NY: usize> {
+    /// On input: diagonal blocks `A_i`. After `factor`: LU factors of `D_i` (i < NX-1) and
+    /// of the Schur complement (i = NX-1).
+    pub(crate) diag: [Block<T, NY>; NX],
+    /// Sub-diagonal `L_i` (coefficient of `x_{i-1}` in row block i).
+    pub(crate) lower: Field<T, NX, NY>,
+    /// Super-diagonal `U_i` (coefficient of `x_{i+1}` in row block i).
+    pub(crate) upper: Field<T, NX, NY>,
+    /// Fill of the last block column, then `Z_i` after `factor`.
+    fill: [Block<T, NY>; NX],
+    /// Row permutations of the LU factors.
+    pivots: [[u8; NY]; NX],
+}
+
+impl<T: Real, const NX: usize, const NY: usize> BlockCyclic<T, NX, NY> {
+    pub(crate) fn new() -> Self {
+        const {
+            assert!(
+                NX >= 3 && NY >= 1 && NY <= 255,
+                "block-cyclic shape out of range"
+            )
+        }
+        Self {
+            diag: [[[T::ZERO; NY]; NY]; NX],
+            lower: [[T::ZERO; NY]; NX],
+            upper: [[T::ZERO; NY]; NX],
+            fill: [[[T::ZERO; NY]; NY]; NX],
+            pivots: [[0; NY]; NX],
+        }
+    }
+
+    /// Factors the assembled system in place.
+    pub(crate) fn factor(&mut self) -> Result<(), SolveError> {
+        let last = NX - 1;
+        // E_0 = L_0 (row block 0 couples to x_{NX-1}).
+        set_diag(&mut self.fill[0], &self.lower[0]);
+        if last == 1 {
+            add_diag(&mut self.fill[0], &self.upper[0]);
+        }
+        lu_factor(&mut self.diag[0], &mut self.pivots[0])?;
+        let mut x: Block<T, NY> = [[T::ZERO; NY]; NY];
+        for i in 1..last {
+            // X = D_{i-1}^{-1} [diag(U_{i-1}) | E_{i-1}] column by column;
+            // D_i = A_i − diag(L_i) D_{i-1}^{-1} diag(U_{i-1});
+            // E_i = −diag(L_i) D_{i-1}^{-1} E_{i-1} (+ U_{NX-2} on the last eliminated row).
+            let (done, rest) = self.diag.split_at_mut(i);
+            let (dprev, pprev) = (&done[i - 1], &self.pivots[i - 1]);
+            let di = &mut rest[0];
+            let li = &self.lower[i];
+            let uprev = &self.upper[i - 1];
+            for k in 0..NY {
+                let mut col = [T::ZERO; NY];
+                col[k] = uprev[k];
+                lu_solve(dprev, pprev, &mut col);
+                for j in 0..NY {
+                    di[j][k] -= li[j] * col[j];
+                }
+            }
+            let (fdone, frest) = self.fill.split_at_mut(i);
+            let eprev = &fdone[i - 1];
+            let ei = &mut frest[0];
+            for k in 0..NY {
+                let mut col = [T::ZERO; NY];
+                for j in 0..NY {
+                    col[j] = eprev[j][k];
+                }
+                lu_solve(dprev, pprev, &mut col);
+                for j in 0..NY {
+                    ei[j][k] = -li[j] * col[j];
+                }
+            }
+            if i == last - 1 {
+                add_diag(ei, &self.upper[i]);
+            }
+            lu_factor(di, &mut self.pivots[i])?;
+        }
+        // Z_{NX-2} = D^{-1} E_{NX-2}; Z_i = D_i^{-1} (E_i − diag(U_i) Z_{i+1}).
+        for i in (0..last).rev() {
+            for k in 0..NY {
+                let mut col = [T::ZERO; NY];
+                for j in 0..NY {
+                    col[j] = self.fill[i][j][k];
+                    if i + 1 < last {
+                        col[j] -= self.upper[i][j] * self.fill[i + 1][j][k];
+                    }
+                }
+                lu_solve(&self.diag[i], &self.pivots[i], &mut col);
+                for j in 0..NY {
+                    x[j][k] = col[j];
+                }
+            }
+            self.fill[i] = x;
+        }
+        // Schur complement of the last block.
+        for j in 0..NY {
+            for k in 0..NY {
+                self.diag[last][j][k] -= self.lower[last][j] * self.fill[last - 1][j][k]
+                    + self.upper[last][j] * self.fill[0][j][k];
+            }
+        }
+        lu_factor(&mut self.diag[last], &mut self.pivots[last])
+    }
+
+    /// Solves the factored system; `b` is overwritten with the solution.
+    pub(crate) fn solve(&self, b: &mut Field<T, NX, NY>) {
+        let last = NX - 1;
+        // r_i = D_i^{-1} g_i, g_i = b_i − L_i ⊙ r_{i-1}.
+        lu_solve(&self.diag[0], &self.pivots[0], &mut b[0]);
+        for i in 1..last {
+            let (done, rest) = b.split_at_mut(i);
+            let bi = &mut rest[0];
+            for j in 0..NY {
+                bi[j] -= self.lower[i][j] * done[i - 1][j];
+            }
+            lu_solve(&self.diag[i], &self.pivots[i], bi);
+        }
+        // y_i = r_i − D_i^{-1} (U_i ⊙ y_{i+1}).
+        for i in (0..last.saturating_sub(1)).rev() {
+            let mut t = [T::ZERO; NY];
+            for j in 0..NY {
+                t[j] = self.upper[i][j] * b[i + 1][j];
+            }
+            lu_solve(&self.diag[i], &self.pivots[i], &mut t);
+            for j in 0..NY {
+                b[i][j] -= t[j];
+            }
+        }
+        // S x_last = b_last − L_last ⊙ y_{last-1} − U_last ⊙ y_0.
+        let mut xl = [T::ZERO; NY];
+        for j in 0..NY {
+            xl[j] =
+                b[last][j] - self.lower[last][j] * b[last - 1][j] - self.upper[last][j] * b[0][j];
+        }
+        lu_solve(&self.diag[last], &self.pivots[last], &mut xl);
+        b[last] = xl;
+        for i in 0..last {
+            for j in 0..NY {
+                let mut s = T::ZERO;
+                for k in 0..NY {
+                    s += self.fill[i][j][k] * xl[k];
+                }
+                b[i][j] -= s;
+            }
+        }
+    }
+}
+
+fn set_diag<T: Real, const NY: usize>(m: &mut Block<T, NY>, d: &[T; NY]) {
+    for (j, row) in m.iter_mut().enumerate() {
+        for (k, v) in row.iter_mut().enumerate() {
+            *v = if j == k { d[j] } else { T::ZERO };
+        }
+    }
+}
+
+fn add_diag<T: Real, const NY: usize>(m: &mut Block<T, NY>, d: &[T; NY]) {
+    for (j, row) in m.iter_mut().enumerate() {
+        row[j] += d[j];
+    }
+}
+
+/// In-place LU with partial pivoting (Doolittle, unit lower triangle).
+fn lu_factor<T: Real, const NY: usize>(
+    a: &mut Block<T, NY>,
+    piv: &mut [u8; NY],
+) -> Result<(), SolveError> {
+    // Scale for the singularity test: largest entry of the block.
+    let mut scale = T::ZERO;
+    for row in a.iter() {
+        for v in row.iter() {
+            scale = scale.max(v.abs());
+        }
+    }
+    if !scale.is_finite() {
+        return Err(SolveError::NonFinite);
+    }
+    let tiny = scale * T::EPSILON * T::EPSILON;
+    for k in 0..NY {
+        let mut p = k;
+        let mut best = a[k][k].abs();
+        for r in (k + 1)..NY {
+            let v = a[r][k].abs();
+            if v > best {
+                best = v;
+                p = r;
+            }
+        }
+        if !(best > tiny) {
+            return Err(SolveError::Singular);
+        }
+        piv[k] = p as u8;
+        if p != k {
+            a.swap(p, k);
+        }
+        let inv = T::ONE / a[k][k];
+        let pivot_row = a[k];
+        for row in a.iter_mut().skip(k + 1) {
+            let m = row[k] * inv;
+            row[k] = m;
+            if m != T::ZERO {
+                for c in (k + 1)..NY {
+                    row[c] -= m * pivot_row[c];
+                }
+            }
+        }
+    }
+    Ok(())
+}
+
+/// Solves `A x = b` with the factors of [`lu_factor`]; `b` is overwritten.
+fn lu_solve<T: Real, const NY: usize>(lu: &Block<T, NY>, piv: &[u8; NY], b: &mut [T; NY]) {
+    for k in 0..NY {
+        let p = piv[k] as usize;
+        if p != k && p < NY {
+            b.swap(p, k);
+        }
+    }
+    for r in 1..NY {
+        let mut s = b[r];
+        for c in 0..r {
+            s -= lu[r][c] * b[c];
+        }
+        b[r] = s;
+    }
+    for r in (0..NY).rev() {
+        let mut s = b[r];
+        for c in (r + 1)..NY {
+            s -= lu[r][c] * b[c];
+        }
+        b[r] = s / lu[r][r];
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Deterministic pseudo-random numbers in [-1, 1).
+    fn lcg(seed: &mut u64) -> f64 {
+        *seed = seed
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        ((*seed >> 11) as f64 / (1u64 << 53) as f64) * 2.0 - 1.0
+    }
+
+    /// The periodic solver against a dense Gaussian elimination of the same system.
+    fn check<const NX: usize, const NY: usize>(seed0: u64) {
+        let mut seed = seed0;
+        let mut s = BlockCyclic::<f64, NX, NY>::new();
+        let n = NX * NY;
+        let mut dense = std::vec![std::vec![0.0; n]; n];
+        for i in 0..NX {
+            for j in 0..NY {
+                for k in 0..NY {
+                    // Diagonally heavy, but with a BC-like row that needs pivoting.
+                    let v = lcg(&mut seed) + if j == k { 6.0 } else { 0.0 };
+                    s.diag[i][j][k] = v;
+                    dense[i * NY + j][i * NY + k] = v;
+                }
+                s.lower[i][j] = lcg(&mut seed);
+                s.upper[i][j] = lcg(&mut seed);
+                dense[i * NY + j][((i + NX - 1) % NX) * NY + j] += s.lower[i][j];
+                dense[i * NY + j][((i + 1) % NX) * NY + j] += s.upper[i][j];
+            }
+            // A zero pivot in row 0 forces a row swap.
+            s.diag[i][0][0] = 0.0;
+            dense[i * NY][i * NY] = 0.0;
+        }
+        let mut b = [[0.0; NY]; NX];
+        let mut rhs = std::vec![0.0; n];
+        for i in 0..NX {
+            for j in 0..NY {
+                b[i][j] = lcg(&mut seed);
+                rhs[i * NY + j] = b[i][j];
+            }
+        }
+        s.factor().unwrap();
+        s.solve(&mut b);
+        // Residual of the dense system with the computed solution.
+        let mut worst: f64 = 0.0;
+        for r in 0..n {
+            let mut acc = -rhs[r];
+            for c in 0..n {
+                acc += dense[r][c] * b[c / NY][c % NY];
+            }
+            worst = worst.max(acc.abs());
+        }
+        // Backward-stable: the residual is a few ulps of |A|·|x| (random blocks can be
+        // ill-conditioned, so the error of x itself is not the measure).
+        const REL_RESIDUAL: f64 = 1e-13;
+        let xmax = b.iter().flatten().fold(0.0f64, |m, v| m.max(v.abs()));
+        let amax = dense
+            .iter()
+            .map(|r| r.iter().map(|v| v.abs()).sum::<f64>())
+            .fold(0.0, f64::max);
+        assert!(
+            worst <= REL_RESIDUAL * amax * xmax,
+            "residual {worst} vs |A| {amax} |x| {xmax}"
+        );
+    }
+
+    #[test]
+    fn matches_dense_solve() {
+        check::<8, 3>(1);
+        check::<12, 5>(7);
+        check::<40, 13>(3);
+    }
+}

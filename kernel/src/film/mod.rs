@@ -1,0 +1,1235 @@
+//! Journal and squeeze films: the Reynolds equation (S 19) by finite volumes with a choice of
+//! cavitation model, solved by Newton-Raphson with a heap-free periodic block solver.
+//!
+//! # Indexing convention
+//!
+//! See [`crate::grid`]: cells `i` around (periodic), nodes `j` across the width with the
+//! edge nodes `j = 0, NY − 1` carrying boundary conditions. Interior nodes inside supply
+//! grooves (the [`Gap`](crate::gap::Gap)'s `fed` points) are held at the supply pressure.
+//!
+//! # What the caller provides / owns
+//!
+//! The caller owns a [`Journal`] (built once: geometry sampled, parameters validated), one
+//! [`FilmState`] per film (pressure field for warm starts, lubricant field of the last accepted
+//! time step) and a [`Workspace`] (Jacobian blocks and scratch, reusable across films of the
+//! same shape). [`Journal::solve`] mutates the state and the workspace only. Nothing
+//! allocates; on the host box the state and workspace (they are `O(NX·NY²)`).
+//!
+//! # Discretisation (physics notes §2)
+//!
+//! Mass flux per unit length, liquid density divided out (`F_D·p = F`):
+//! `q_x = −h³/(12η)·∂p/∂x + (u_S + u_H)/2·h·F`, `q_y = −h³/(12η)·∂p/∂y`, and the balance
+//! `∇·q + ∂(hF)/∂t = 0`. Poiseuille fluxes use the face gap (`h` at the x-face, the mean of
+//! the nodes at y-faces); the Couette flux uses the face gap times the **upwind** lubricant
+//! fraction. Transient term: `F·∂h/∂t` ([`Transient::QuasiStatic`], history-free) or
+//! `F·∂h/∂t + h·(F − F_prev)/Δt` ([`Transient::History`], mass conserving in time against the
+//! field of the last accepted step).
+//!
+//! # Boundary conditions (S 21-23)
+//!
+//! Supply grooves: `p = p_supply`. Edges: `p = p_amb`, except for models with free-draining
+//! edges (two-phase) where an edge whose neighbouring interior node is below ambient pressure
+//! gets `3p₀ − 4p₁ + p₂ = 0` (zero gradient, no air drawn in). The physics notes phrase the
+//! switch as "F < 1 at the edge node"; with `p_amb < p_sat` (the usual case) an edge held at
+//! ambient always has `F < 1`, so that literal test would drain every edge and remove the
+//! film's pressure reference. We therefore test the flow direction: an edge drains freely
+//! where a held edge would draw fluid in. When `p_sat = p_amb` both tests coincide. The
+//! switch is re-decided every Newton iteration and frozen after half the iteration budget.
+//!
+//! # Forces and sign conventions
+//!
+//! `F_X = −∬ p_load cos θ R dθ dy`, `F_Y = −∬ p_load sin θ R dθ dy` with the gauge load
+//! pressure of the model (physics notes §2): the force **on the journal**. Moments about the
+//! film centre: `M_X = −∬ y dF_Y`, `M_Y = +∬ y dF_X` (right-handed, Z along the axis).
+
+mod block;
+
+use crate::Real;
+use crate::cavitation::{Cavitation, Treatment};
+use crate::error::{ParamError, SolveError, positive};
+use crate::fluid::Fluid;
+use crate::gap::{Gap, Pose, PoseRate};
+use crate::grid::{Field, Grid};
+use block::BlockCyclic;
+
+/// Condition at the two bearing edges.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
+pub enum Edges {
+    /// Held at ambient pressure everywhere: a flooded bearing that may draw oil in where the
+    /// film pressure is sub-ambient (the classic design-table assumption).
+    Ambient,
+    /// Non-sealed, free-draining edges (S 21-23): held at ambient where oil flows out, zero
+    /// gradient where a held edge would draw fluid in. Only the two-phase model drains
+    /// (the others have no gas to release and keep ambient edges). A free-draining film
+    /// needs a supply (groove or hole): without one its only steady state is an empty film.
+    FreeDraining,
+}
+
+/// Pressures and conditions at the film boundaries.
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
+pub struct Boundary<T> {
+    /// Ambient pressure p_amb at the edges, Pa (absolute).
+    pub ambient_pressure: T,
+    /// Supply pressure p_supply in grooves and holes, Pa (absolute).
+    pub supply_pressure: T,
+    /// Edge condition.
+    pub edges: Edges,
+}
+
+/// Treatment of the transient term ∂(hF)/∂t.
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
+pub enum Transient<T> {
+    /// `F·∂h/∂t`: history-free (steady solves, firmware, coefficients).
+    QuasiStatic,
+    /// `F·∂h/∂t + h·(F − F_prev)/dt` against [`FilmState::fraction_prev`].
+    History {
+        /// Time step Δt since the last accepted step, s.
+        dt: T,
+    },
+}
+
+/// Kinematic state of one film solve.
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
+pub struct Kinematics<T> {
+    /// Journal pose relative to the bore centre.
+    pub pose: Pose<T>,
+    /// Journal velocity relative to the bore.
+    pub rate: PoseRate<T>,
+    /// Journal spin ω_S, rad/s (u_S = ω_S R).
+    pub omega_journal: T,
+    /// Bore (bushing) spin ω_H, rad/s (u_H = ω_H R); 0 for a fixed bore.
+    pub omega_bushing: T,
+    /// Film temperature, K (viscosity and gas solubility).
+    pub temperature: T,
+}
+
+impl<T: Real> Kinematics<T> {
+    /// A journal at `pose`, at rest except for spin `omega_journal` (rad/s), at `temperature` (K).
+    pub fn steady(pose: Pose<T>, omega_journal: T, temperature: T) -> Self {
+        Self {
+            pose,
+            rate: PoseRate::default(),
+            omega_journal,
+            omega_bushing: T::ZERO,
+            temperature,
+        }
+    }
+    fn is_finite(&self) -> bool {
+        let p = &self.pose;
+        let r = &self.rate;
+        [
+            p.ex,
+            p.ey,
+            p.gx,
+            p.gy,
+            r.vx,
+            r.vy,
+            r.wx,
+            r.wy,
+            self.omega_journal,
+            self.omega_bushing,
+            self.temperature,
+        ]
+        .iter()
+        .all(|v| v.is_finite())
+    }
+}
+
+/// Options of a film solve.
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
+pub struct SolveOptions<T> {
+    /// Convergence tolerance on the scaled residual (max-norm of the flux imbalance over the
+    /// largest flux term), dimensionless.
+    pub tolerance: T,
+    /// Newton iteration limit.
+    pub max_iterations: u16,
+    /// Transient term.
+    pub transient: Transient<T>,
+}
+
+impl<T: Real> Default for SolveOptions<T> {
+    /// `1e-10` in f64, `2e-5` in f32 (a few hundred ulps of the flux terms); 50 iterations;
+    /// quasi-static.
+    fn default() -> Self {
+        let tolerance = if T::EPSILON < T::from_f64(1e-10) {
+            T::from_f64(1e-10)
+        } else {
+            T::from_f64(2e-5)
+        };
+        Self {
+            tolerance,
+            max_iterations: 50,
+            transient: Transient::QuasiStatic,
+        }
+    }
+}
+
+/// Diagnostics of a converged solve.
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
+pub struct SolveInfo {
+    /// Newton iterations (Jacobian factorisations).
+    pub iterations: u16,
+    /// Final scaled residual, dimensionless.
+    pub residual: f32,
+    /// Number of nodes in the cavitation zone (F < 1, or on the cavitation pressure).
+    pub cavitated_nodes: u16,
+    /// Number of edge nodes draining freely.
+    pub draining_edges: u16,
+}
+
+/// Results of a film solve. Forces and torques act **on the journal** unless named otherwise.
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
+pub struct FilmOutput<T> {
+    /// Film force on the journal (F_X, F_Y), N.
+    pub force: [T; 2],
+    /// Film moment on the journal about its centre (M_X, M_Y), N·m.
+    pub moment: [T; 2],
+    /// Minimum film thickness, m.
+    pub h_min: T,
+    /// Maximum absolute pressure, Pa.
+    pub p_max: T,
+    /// Minimum lubricant fraction over the interior nodes, dimensionless.
+    pub fraction_min: T,
+    /// Net volume flow out through both edges, m³/s (negative where a held edge draws in).
+    pub side_flow: T,
+    /// Volume flow supplied by the grooves and holes, m³/s.
+    pub supply_flow: T,
+    /// Rate of change of the lubricant volume of the film (∬ ∂(hF)/∂t over the interior
+    /// volumes), m³/s.
+    pub storage_flow: T,
+    /// Volume flow the model creates in the cavitation zone, m³/s (Swift-Stieber only;
+    /// zero for mass-conserving models).
+    pub cavitation_source: T,
+    /// Relative closure error of supply + source = side + storage, scaled by the largest of
+    /// these flows and the Couette throughput (u_S + u_H)/2·c·B, dimensionless.
+    pub mass_balance_error: T,
+    /// Torque of the film on the journal about +Z, N·m (negative: brakes a journal spinning
+    /// in +Z).
+    pub torque_journal: T,
+    /// Torque of the film on the bore about +Z, N·m.
+    pub torque_bushing: T,
+    /// Power dissipated in the film, W (−(T_S ω_S + T_H ω_H)).
+    pub power_loss: T,
+    /// Solver diagnostics.
+    pub info: SolveInfo,
+}
+
+/// Linearised film coefficients at a converged state.
+///
+/// Generalised coordinates `q = (e_X, e_Y, g_X, g_Y)` (m, m, m/m, m/m) and the conjugate
+/// generalised forces `Q = (F_X, F_Y, ∬ y dF_X, ∬ y dF_Y)` (N, N, N·m, N·m); note
+/// `∬ y dF_X = M_Y` and `∬ y dF_Y = −M_X`. `stiffness[a][b] = −∂Q_a/∂q_b`,
+/// `damping[a][b] = −∂Q_a/∂q̇_b`. The translational 2×2 blocks are the classic 8 coefficients.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Coefficients<T> {
+    /// Stiffness K, N/m (translational block; tilt entries N·m/rad, N/rad, N·m/m).
+    pub stiffness: [[T; 4]; 4],
+    /// Damping C, N·s/m (same layout).
+    pub damping: [[T; 4]; 4],
+}
+
+/// Row kinds of the Newton system.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Row {
+    /// Flux balance of an interior volume.
+    Flow,
+    /// Held at supply pressure.
+    Supply,
+    /// Edge held at ambient pressure.
+    Ambient,
+    /// Edge with zero gradient (free draining).
+    Drain,
+    /// On the cavitation pressure (complementarity models).
+    Cavitated,
+}
+
+/// Per-solve sampled geometry of a journal (independent of the pose).
+#[derive(Clone, Copy, Debug)]
+struct Geometry<T, const NX: usize, const NY: usize> {
+    cos_c: [T; NX],
+    sin_c: [T; NX],
+    cos_f: [T; NX],
+    sin_f: [T; NX],
+    /// Bore clearance at node (i, j).
+    c_node: Field<T, NX, NY>,
+    /// Bore clearance at the x-face between cells i and i+1, axial index j.
+    c_face: Field<T, NX, NY>,
+    fed: [[bool; NY]; NX],
+    y: [T; NY],
+    c_mean: T,
+}
+
+/// A film between a journal and a bore: geometry, cavitation model, fluid and boundary
+/// pressures. Built once, solved many times (`&self`).
+#[derive(Clone, Copy, Debug)]
+pub struct Journal<T, C, const NX: usize, const NY: usize> {
+    /// Grid (radius, width).
+    pub grid: Grid<T, NX, NY>,
+    /// Cavitation model.
+    pub cavitation: C,
+    /// Lubricant.
+    pub fluid: Fluid<T>,
+    /// Boundary pressures.
+    pub boundary: Boundary<T>,
+    geometry: Geometry<T, NX, NY>,
+    drains: bool,
+}
+
+/// Mutable state of one film: pressure (warm start) and lubricant field of the last accepted
+/// time step (transient history).
+#[derive(Clone, Copy, Debug)]
+pub struct FilmState<T, const NX: usize, const NY: usize> {
+    /// Absolute pressure at the nodes, Pa.
+    pub pressure: Field<T, NX, NY>,
+    /// Lubricant fraction of the last accepted time step, dimensionless.
+    pub fraction_prev: Field<T, NX, NY>,
+    warm: bool,
+}
+
+impl<T: Real, const NX: usize, const NY: usize> FilmState<T, NX, NY> {
+    /// A cold state: ambient pressure, full film history. The first solve starts from the
+    /// full-film (linear) solution.
+    pub fn new(ambient_pressure: T) -> Self {
+        Self {
+            pressure: [[ambient_pressure; NY]; NX],
+            fraction_prev: [[T::ONE; NY]; NX],
+            warm: false,
+        }
+    }
+    /// Forgets the warm start (the next solve starts cold).
+    pub fn reset(&mut self) {
+        self.warm = false;
+    }
+    /// Whether the next solve warm-starts from [`FilmState::pressure`].
+    pub fn is_warm(&self) -> bool {
+        self.warm
+    }
+}
+
+/// Scratch memory of the film solver (Jacobian blocks, residual, face coefficients).
+pub struct Workspace<T, const NX: usize, const NY: usize> {
+    sys: BlockCyclic<T, NX, NY>,
+    /// x-face Poiseuille conductance (east face of cell i), m³/(s·Pa).
+    gx: Field<T, NX, NY>,
+    /// y-face Poiseuille conductance (between j and j+1), m³/(s·Pa).
+    gy: Field<T, NX, NY>,
+    /// x-face Couette coefficient (u_S + u_H)/2·h·Δy, m³/s.
+    cx: Field<T, NX, NY>,
+    /// Storage: `sa·F − sb` is the node's ∬ ∂(hF)/∂t, m³/s.
+    sa: Field<T, NX, NY>,
+    sb: Field<T, NX, NY>,
+    f: Field<T, NX, NY>,
+    df: Field<T, NX, NY>,
+    r: Field<T, NX, NY>,
+    trial: Field<T, NX, NY>,
+    rows: [[Row; NY]; NX],
+    /// Conductance that scales the boundary rows, m³/(s·Pa).
+    g0: T,
+    /// Couette velocity sign (true: u_S + u_H ≥ 0).
+    forward: bool,
+}
+
+impl<T: Real, const NX: usize, const NY: usize> Workspace<T, NX, NY> {
+    /// Zeroed workspace.
+    pub fn new() -> Self {
+        let z = [[T::ZERO; NY]; NX];
+        Self {
+            sys: BlockCyclic::new(),
+            gx: z,
+            gy: z,
+            cx: z,
+            sa: z,
+            sb: z,
+            f: z,
+            df: z,
+            r: z,
+            trial: z,
+            rows: [[Row::Flow; NY]; NX],
+            g0: T::ONE,
+            forward: true,
+        }
+    }
+}
+
+impl<T: Real, const NX: usize, const NY: usize> Default for Workspace<T, NX, NY> {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+#[inline]
+fn east<const NX: usize>(i: usize) -> usize {
+    if i + 1 == NX { 0 } else { i + 1 }
+}
+#[inline]
+fn west<const NX: usize>(i: usize) -> usize {
+    if i == 0 { NX - 1 } else { i - 1 }
+}
+
+impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, NX, NY> {
+    /// Builds a film: validates the parameters and samples the bore profile `gap` on the grid.
+    pub fn new(
+        grid: Grid<T, NX, NY>,
+        gap: &impl Gap<T>,
+        cavitation: C,
+        fluid: Fluid<T>,
+        boundary: Boundary<T>,
+    ) -> Result<Self, ParamError> {
+        positive(boundary.ambient_pressure, "ambient pressure (Pa, absolute)")?;
+        positive(boundary.supply_pressure, "supply pressure (Pa, absolute)")?;
+        positive(fluid.density, "fluid density (kg/m^3)")?;
+        let dth = grid.dtheta();
+        let mut g = Geometry {
+            cos_c: [T::ZERO; NX],
+            sin_c: [T::ZERO; NX],
+            cos_f: [T::ZERO; NX],
+            sin_f: [T::ZERO; NX],
+            c_node: [[T::ZERO; NY]; NX],
+            c_face: [[T::ZERO; NY]; NX],
+            fed: [[false; NY]; NX],
+            y: [T::ZERO; NY],
+            c_mean: T::ZERO,
+        };
+        for j in 0..NY {
+            g.y[j] = grid.y(j);
+        }
+        let mut sum = T::ZERO;
+        for i in 0..NX {
+            let th = grid.theta(i);
+            let thf = th + dth * T::HALF;
+            (g.sin_c[i], g.cos_c[i]) = th.sin_cos();
+            (g.sin_f[i], g.cos_f[i]) = thf.sin_cos();
+            for j in 0..NY {
+                let c = gap.clearance(th, g.y[j]);
+                let cf = gap.clearance(thf, g.y[j]);
+                positive(c, "bore clearance (m)")?;
+                positive(cf, "bore clearance (m)")?;
+                g.c_node[i][j] = c;
+                g.c_face[i][j] = cf;
+                g.fed[i][j] = j > 0 && j + 1 < NY && gap.fed(th, g.y[j]);
+                sum += c;
+            }
+        }
+        g.c_mean = sum / T::from_usize(NX * NY);
+        if g.c_mean >= grid.radius {
+            return Err(ParamError::OutOfRange(
+                "clearance must be smaller than the radius (m)",
+            ));
+        }
+        let drains = boundary.edges == Edges::FreeDraining && C::TREATMENT == Treatment::Fraction;
+        if drains && !g.fed.iter().flatten().any(|&f| f) {
+            return Err(ParamError::OutOfRange(
+                "free-draining edges need a supply groove or hole (or use ambient edges)",
+            ));
+        }
+        Ok(Self {
+            grid,
+            cavitation,
+            fluid,
+            boundary,
+            geometry: g,
+            drains,
+        })
+    }
+
+    /// Mean bore clearance of the centred journal, m.
+    pub fn mean_clearance(&self) -> T {
+        self.geometry.c_mean
+    }
+
+    /// Gap h at node (i, j) for `pose`, m.
+    #[inline]
+    fn h_node(&self, pose: &Pose<T>, i: usize, j: usize) -> T {
+        let g = &self.geometry;
+        let y = g.y[j];
+        g.c_node[i][j] - (pose.ex + pose.gx * y) * g.cos_c[i] - (pose.ey + pose.gy * y) * g.sin_c[i]
+    }
+
+    /// Gap h at the x-face east of cell i, m.
+    #[inline]
+    fn h_face(&self, pose: &Pose<T>, i: usize, j: usize) -> T {
+        let g = &self.geometry;
+        let y = g.y[j];
+        g.c_face[i][j] - (pose.ex + pose.gx * y) * g.cos_f[i] - (pose.ey + pose.gy * y) * g.sin_f[i]
+    }
+
+    /// dh/dt at node (i, j), m/s.
+    #[inline]
+    fn hdot_node(&self, rate: &PoseRate<T>, i: usize, j: usize) -> T {
+        let g = &self.geometry;
+        let y = g.y[j];
+        -(rate.vx + rate.wx * y) * g.cos_c[i] - (rate.vy + rate.wy * y) * g.sin_c[i]
+    }
+
+    /// Viscosity at the film temperature, checked.
+    fn viscosity(&self, temperature: T) -> Result<T, SolveError> {
+        let eta = self.fluid.viscosity.at(temperature);
+        if eta.is_finite() && eta > T::ZERO {
+            Ok(eta)
+        } else {
+            Err(SolveError::NonFinite)
+        }
+    }
+
+    /// Fills the pose-dependent face coefficients of the workspace.
+    fn prepare(
+        &self,
+        ws: &mut Workspace<T, NX, NY>,
+        state: &FilmState<T, NX, NY>,
+        kin: &Kinematics<T>,
+        transient: &Transient<T>,
+    ) -> Result<(), SolveError> {
+        let eta = self.viscosity(kin.temperature)?;
+        let r = self.grid.radius;
+        let dx = r * self.grid.dtheta();
+        let dy = self.grid.dy();
+        let kx = dy / (T::from_f64(12.0) * eta * dx);
+        let ky = dx / (T::from_f64(12.0) * eta * dy);
+        let u_half = (kin.omega_journal + kin.omega_bushing) * r * T::HALF;
+        let vol = dx * dy;
+        let inv_dt = match *transient {
+            Transient::QuasiStatic => T::ZERO,
+            Transient::History { dt } => {
+                if !(dt.is_finite() && dt > T::ZERO) {
+                    return Err(SolveError::NonFinite);
+                }
+                T::ONE / dt
+            }
+        };
+        let pose = &kin.pose;
+        for i in 0..NX {
+            for j in 0..NY {
+                let h = self.h_node(pose, i, j);
+                let hf = self.h_face(pose, i, j);
+                if !(h > T::ZERO && hf > T::ZERO) {
+                    return Err(SolveError::GapClosed {
+                        i: i as u16,
+                        j: j as u16,
+                    });
+                }
+                ws.gx[i][j] = kx * hf.cube();
+                ws.cx[i][j] = u_half * hf * dy;
+                if j + 1 < NY {
+                    let hn = self.h_node(pose, i, j + 1);
+                    ws.gy[i][j] = ky * ((h + hn) * T::HALF).cube();
+                } else {
+                    ws.gy[i][j] = T::ZERO;
+                }
+                let hdot = self.hdot_node(&kin.rate, i, j);
+                ws.sa[i][j] = vol * (hdot + h * inv_dt);
+                ws.sb[i][j] = vol * h * inv_dt * state.fraction_prev[i][j];
+            }
+        }
+        ws.g0 = T::TWO * (kx + ky) * self.geometry.c_mean.cube();
+        ws.forward = u_half >= T::ZERO;
+        Ok(())
+    }
+
+    /// Lubricant fraction and derivative of every node into the workspace.
+    fn fractions(
+        &self,
+        ws: &mut Workspace<T, NX, NY>,
+        p: &Field<T, NX, NY>,
+        temperature: T,
+        full: bool,
+    ) {
+        for i in 0..NX {
+            for j in 0..NY {
+                if full {
+                    ws.f[i][j] = T::ONE;
+                    ws.df[i][j] = T::ZERO;
+                } else {
+                    let fr = self.cavitation.fraction(p[i][j], temperature);
+                    ws.f[i][j] = fr.f;
+                    ws.df[i][j] = fr.df_dp;
+                }
+            }
+        }
+    }
+
+    /// Flux imbalance (net outflow + storage) of interior node (i, j), m³/s, and the sum of
+    /// the magnitudes of its terms (for scaling). Requires `ws.f`.
+    #[inline]
+    fn flow_residual(
+        &self,
+        ws: &Workspace<T, NX, NY>,
+        p: &Field<T, NX, NY>,
+        i: usize,
+        j: usize,
+    ) -> (T, T) {
+        let (ie, iw) = (east::<NX>(i), west::<NX>(i));
+        let pc = p[i][j];
+        let t_e = ws.gx[i][j] * (pc - p[ie][j]);
+        let t_w = ws.gx[iw][j] * (pc - p[iw][j]);
+        let t_n = ws.gy[i][j] * (pc - p[i][j + 1]);
+        let t_s = ws.gy[i][j - 1] * (pc - p[i][j - 1]);
+        let (fe, fw) = if ws.forward {
+            (ws.f[i][j], ws.f[iw][j])
+        } else {
+            (ws.f[ie][j], ws.f[i][j])
+        };
+        let q_e = ws.cx[i][j] * fe;
+        let q_w = ws.cx[iw][j] * fw;
+        let st = ws.sa[i][j] * ws.f[i][j] - ws.sb[i][j];
+        let r = t_e + t_w + t_n + t_s + q_e - q_w + st;
+        let mag = t_e.abs() + t_w.abs() + t_n.abs() + t_s.abs() + q_e.abs() + q_w.abs() + st.abs();
+        (r, mag)
+    }
+
+    /// Decides the row kinds from the current iterate.
+    fn decide_rows(&self, ws: &mut Workspace<T, NX, NY>, p: &Field<T, NX, NY>, edges: bool) {
+        let g = &self.geometry;
+        let p_amb = self.boundary.ambient_pressure;
+        for i in 0..NX {
+            for j in 1..NY - 1 {
+                ws.rows[i][j] = if g.fed[i][j] { Row::Supply } else { Row::Flow };
+            }
+            if edges {
+                let drain = self.drains;
+                ws.rows[i][0] = if drain && p[i][1] < p_amb {
+                    Row::Drain
+                } else {
+                    Row::Ambient
+                };
+                ws.rows[i][NY - 1] = if drain && p[i][NY - 2] < p_amb {
+                    Row::Drain
+                } else {
+                    Row::Ambient
+                };
+            }
+        }
+        if C::TREATMENT == Treatment::Complementarity {
+            let p_cav = self.cavitation.floor().unwrap_or(T::ZERO);
+            for i in 0..NX {
+                for j in 1..NY - 1 {
+                    if ws.rows[i][j] != Row::Flow {
+                        continue;
+                    }
+                    let (r, _) = self.flow_residual(ws, p, i, j);
+                    let diag =
+                        ws.gx[i][j] + ws.gx[west::<NX>(i)][j] + ws.gy[i][j] + ws.gy[i][j - 1];
+                    // Semi-smooth Newton on min(p − p_cav, R/J_ii): the node sits on the
+                    // cavitation pressure when that branch is the smaller one.
+                    if p[i][j] - p_cav < r / diag {
+                        ws.rows[i][j] = Row::Cavitated;
+                    }
+                }
+            }
+        }
+    }
+
+    /// Residual of every row into `ws.r` (and the Jacobian into `ws.sys` when `jac`).
+    /// Returns (max |scaled flow residual|, 2-norm² of all rows, scale).
+    fn assemble(
+        &self,
+        ws: &mut Workspace<T, NX, NY>,
+        p: &Field<T, NX, NY>,
+        jac: bool,
+    ) -> (T, T, T) {
+        let p_amb = self.boundary.ambient_pressure;
+        let p_sup = self.boundary.supply_pressure;
+        let p_cav = self.cavitation.floor().unwrap_or(T::ZERO);
+        let g0 = ws.g0;
+        let mut scale = T::ZERO;
+        let mut norm2 = T::ZERO;
+        let mut worst = T::ZERO;
+        for i in 0..NX {
+            if jac {
+                for row in ws.sys.diag[i].iter_mut() {
+                    for v in row.iter_mut() {
+                        *v = T::ZERO;
+                    }
+                }
+                ws.sys.lower[i] = [T::ZERO; NY];
+                ws.sys.upper[i] = [T::ZERO; NY];
+            }
+            for j in 0..NY {
+                let row = ws.rows[i][j];
+                let r = match row {
+                    Row::Flow => {
+                        let (r, mag) = self.flow_residual(ws, p, i, j);
+                        scale = scale.max(mag);
+                        if jac {
+                            let iw = west::<NX>(i);
+                            let ie = east::<NX>(i);
+                            let (ge, gw, gn, gs) =
+                                (ws.gx[i][j], ws.gx[iw][j], ws.gy[i][j], ws.gy[i][j - 1]);
+                            let d = &mut ws.sys.diag[i];
+                            d[j][j] = ge + gw + gn + gs + ws.sa[i][j] * ws.df[i][j];
+                            d[j][j + 1] = -gn;
+                            d[j][j - 1] = -gs;
+                            ws.sys.upper[i][j] = -ge;
+                            ws.sys.lower[i][j] = -gw;
+                            if ws.forward {
+                                d[j][j] += ws.cx[i][j] * ws.df[i][j];
+                                ws.sys.lower[i][j] -= ws.cx[iw][j] * ws.df[iw][j];
+                            } else {
+                                ws.sys.upper[i][j] += ws.cx[i][j] * ws.df[ie][j];
+                                d[j][j] -= ws.cx[iw][j] * ws.df[i][j];
+                            }
+                        }
+                        r
+                    }
+                    Row::Supply | Row::Ambient | Row::Cavitated => {
+                        let target = match row {
+                            Row::Supply => p_sup,
+                            Row::Ambient => p_amb,
+                            _ => p_cav,
+                        };
+                        if jac {
+                            ws.sys.diag[i][j][j] = g0;
+                        }
+                        g0 * (p[i][j] - target)
+                    }
+                    Row::Drain => {
+                        let (j1, j2) = if j == 0 { (1, 2) } else { (NY - 2, NY - 3) };
+                        if jac {
+                            let d = &mut ws.sys.diag[i];
+                            d[j][j] = T::from_f64(3.0) * g0;
+                            d[j][j1] = T::from_f64(-4.0) * g0;
+                            d[j][j2] = g0;
+                        }
+                        g0 * (T::from_f64(3.0) * p[i][j] - T::from_f64(4.0) * p[i][j1] + p[i][j2])
+                    }
+                };
+                ws.r[i][j] = r;
+                norm2 += r * r;
+                if row == Row::Flow {
+                    worst = worst.max(r.abs());
+                }
+            }
+        }
+        // A film with nothing moving has no flux scale: fall back to the boundary rows' scale.
+        let floor = g0 * p_amb * T::EPSILON;
+        let scale = scale.max(floor);
+        (worst / scale, norm2, scale)
+    }
+
+    /// Solves the film at the kinematic state `kin`, warm-starting from `state`.
+    ///
+    /// On success `state.pressure` holds the converged field. On error the state keeps the
+    /// last iterate (finite) and is marked cold.
+    pub fn solve(
+        &self,
+        state: &mut FilmState<T, NX, NY>,
+        ws: &mut Workspace<T, NX, NY>,
+        kin: &Kinematics<T>,
+        opts: &SolveOptions<T>,
+    ) -> Result<FilmOutput<T>, SolveError> {
+        if !kin.is_finite() {
+            return Err(SolveError::NonFinite);
+        }
+        self.prepare(ws, state, kin, &opts.transient)?;
+        let result = self.newton(state, ws, kin, opts);
+        match result {
+            Ok(info) => {
+                state.warm = true;
+                Ok(self.output(state, ws, kin, info))
+            }
+            Err(e) => {
+                state.warm = false;
+                Err(e)
+            }
+        }
+    }
+
+    fn newton(
+        &self,
+        state: &mut FilmState<T, NX, NY>,
+        ws: &mut Workspace<T, NX, NY>,
+        kin: &Kinematics<T>,
+        opts: &SolveOptions<T>,
+    ) -> Result<SolveInfo, SolveError> {
+        let temp = kin.temperature;
+        let floor = match C::TREATMENT {
+            Treatment::Fraction => self.cavitation.floor(),
+            _ => None,
+        };
+        // Cold start: one full-film (linear) step gives the Sommerfeld-like field.
+        let mut full = !state.warm || C::TREATMENT != Treatment::Fraction;
+        if !state.warm {
+            state.pressure = [[self.boundary.ambient_pressure; NY]; NX];
+        }
+        let freeze_edges_after = opts.max_iterations / 2;
+        let mut iterations: u16 = 0;
+        let mut prev_rows_changed = true;
+        loop {
+            self.fractions(ws, &state.pressure, temp, full);
+            let old_rows = ws.rows;
+            self.decide_rows(
+                ws,
+                &state.pressure,
+                iterations < freeze_edges_after.max(1) || iterations == 0,
+            );
+            let rows_changed = old_rows != ws.rows;
+            let (res, norm2, _) = self.assemble(ws, &state.pressure, true);
+            if !(res.is_finite() && norm2.is_finite()) {
+                return Err(SolveError::NonFinite);
+            }
+            let converged = !full && res <= opts.tolerance && !rows_changed && iterations > 0;
+            if converged || (C::TREATMENT == Treatment::Linear && iterations > 0) {
+                return Ok(self.info(ws, iterations, res));
+            }
+            if iterations >= opts.max_iterations {
+                return Err(SolveError::NotConverged {
+                    iterations,
+                    residual: res.to_f32(),
+                });
+            }
+            let _ = prev_rows_changed;
+            prev_rows_changed = rows_changed;
+            ws.sys.factor()?;
+            for i in 0..NX {
+                for j in 0..NY {
+                    ws.r[i][j] = -ws.r[i][j];
+                }
+            }
+            ws.sys.solve(&mut ws.r);
+            iterations += 1;
+            if C::TREATMENT != Treatment::Fraction || full {
+                // Linear in p for the fixed rows: take the full step.
+                for i in 0..NX {
+                    for j in 0..NY {
+                        let mut v = state.pressure[i][j] + ws.r[i][j];
+                        // Project the film unknowns only: a drained edge node is an
+                        // extrapolation (S 23), not a film pressure.
+                        if let (Some(fl), Row::Flow) = (floor, ws.rows[i][j]) {
+                            v = v.max(fl);
+                        }
+                        state.pressure[i][j] = v;
+                    }
+                }
+                full = false;
+                continue;
+            }
+            // Damped Newton with backtracking on the residual 2-norm.
+            let mut lambda = T::ONE;
+            let min_lambda = T::from_f64(1.0 / 64.0);
+            loop {
+                for i in 0..NX {
+                    for j in 0..NY {
+                        let mut v = state.pressure[i][j] + lambda * ws.r[i][j];
+                        if let (Some(fl), Row::Flow) = (floor, ws.rows[i][j]) {
+                            v = v.max(fl);
+                        }
+                        ws.trial[i][j] = v;
+                    }
+                }
+                let trial = ws.trial;
+                self.fractions(ws, &trial, temp, false);
+                let n2 = self.residual_norm2(ws, &trial);
+                if n2 < norm2 * (T::ONE - T::from_f64(1e-4) * lambda)
+                    || lambda <= min_lambda
+                    || !n2.is_finite()
+                {
+                    if !n2.is_finite() {
+                        return Err(SolveError::NonFinite);
+                    }
+                    state.pressure = trial;
+                    break;
+                }
+                lambda *= T::HALF;
+            }
+        }
+    }
+
+    /// 2-norm² of the residual with the current rows (no Jacobian, `ws.r` untouched).
+    fn residual_norm2(&self, ws: &Workspace<T, NX, NY>, p: &Field<T, NX, NY>) -> T {
+        let p_amb = self.boundary.ambient_pressure;
+        let p_sup = self.boundary.supply_pressure;
+        let p_cav = self.cavitation.floor().unwrap_or(T::ZERO);
+        let g0 = ws.g0;
+        let mut n2 = T::ZERO;
+        for i in 0..NX {
+            for j in 0..NY {
+                let r = match ws.rows[i][j] {
+                    Row::Flow => self.flow_residual(ws, p, i, j).0,
+                    Row::Supply => g0 * (p[i][j] - p_sup),
+                    Row::Ambient => g0 * (p[i][j] - p_amb),
+                    Row::Cavitated => g0 * (p[i][j] - p_cav),
+                    Row::Drain => {
+                        let (j1, j2) = if j == 0 { (1, 2) } else { (NY - 2, NY - 3) };
+                        g0 * (T::from_f64(3.0) * p[i][j] - T::from_f64(4.0) * p[i][j1] + p[i][j2])
+                    }
+                };
+                n2 += r * r;
+            }
+        }
+        n2
+    }
+
+    fn info(&self, ws: &Workspace<T, NX, NY>, iterations: u16, res: T) -> SolveInfo {
+        let mut cav = 0u16;
+        let mut drain = 0u16;
+        for i in 0..NX {
+            for j in 0..NY {
+                match ws.rows[i][j] {
+                    Row::Cavitated => cav += 1,
+                    Row::Drain => drain += 1,
+                    Row::Flow if ws.f[i][j] < T::ONE => cav += 1,
+                    _ => {}
+                }
+            }
+        }
+        SolveInfo {
+            iterations,
+            residual: res.to_f32(),
+            cavitated_nodes: cav,
+            draining_edges: drain,
+        }
+    }
+
+    /// Gauge load pressure of node (i, j), Pa.
+    #[inline]
+    fn load(&self, p: T) -> T {
+        // A drained edge node is an extrapolation that may dip below the floor.
+        let p = match self.cavitation.floor() {
+            Some(fl) => p.max(fl),
+            None => p,
+        };
+        self.cavitation
+            .load_pressure(p - self.boundary.ambient_pressure)
+    }
+
+    /// Integrates forces, flows and friction of a converged state. Requires `ws.f` at the
+    /// converged pressure (true after `newton`).
+    fn output(
+        &self,
+        state: &FilmState<T, NX, NY>,
+        ws: &mut Workspace<T, NX, NY>,
+        kin: &Kinematics<T>,
+        info: SolveInfo,
+    ) -> FilmOutput<T> {
+        let p = &state.pressure;
+        let g = &self.geometry;
+        let r = self.grid.radius;
+        let dth = self.grid.dtheta();
+        let dx = r * dth;
+        let eta = self.fluid.viscosity.at(kin.temperature);
+        let (us, uh) = (kin.omega_journal * r, kin.omega_bushing * r);
+        let mut fx = T::ZERO;
+        let mut fy = T::ZERO;
+        let mut qx = T::ZERO; // ∬ y dF_X
+        let mut qy = T::ZERO; // ∬ y dF_Y
+        let mut h_min = T::from_f64(f64::MAX);
+        let mut p_max = T::ZERO;
+        let mut f_min = T::ONE;
+        let mut tj = T::ZERO;
+        let mut tb = T::ZERO;
+        let mut side = T::ZERO;
+        let mut supply = T::ZERO;
+        let mut storage = T::ZERO;
+        let mut source = T::ZERO;
+        for i in 0..NX {
+            let (ie, iw) = (east::<NX>(i), west::<NX>(i));
+            for j in 0..NY {
+                let w = self.grid.y_weight(j);
+                let da = r * dth * w;
+                let pl = self.load(p[i][j]);
+                let dfx = -pl * g.cos_c[i] * da;
+                let dfy = -pl * g.sin_c[i] * da;
+                fx += dfx;
+                fy += dfy;
+                qx += g.y[j] * dfx;
+                qy += g.y[j] * dfy;
+                let h = self.h_node(&kin.pose, i, j);
+                h_min = h_min.min(h);
+                p_max = p_max.max(p[i][j]);
+                let interior = j > 0 && j + 1 < NY;
+                if interior {
+                    f_min = f_min.min(ws.f[i][j]);
+                }
+                // Wall shear: τ_S = η_eff (u_H − u_S)/h − (h/2) ∂p/∂x on the journal,
+                // τ_H = −η_eff (u_H − u_S)/h − (h/2) ∂p/∂x on the bore.
+                let f_shear = if C::SHEAR_SCALES_WITH_FRACTION {
+                    ws.f[i][j]
+                } else {
+                    T::ONE
+                };
+                let dpdx = (self.load(p[ie][j]) - self.load(p[iw][j])) / (T::TWO * dx);
+                let couette = eta * f_shear * (uh - us) / h;
+                tj += r * (couette - h * T::HALF * dpdx) * da;
+                tb += r * (-couette - h * T::HALF * dpdx) * da;
+                if interior {
+                    let (rf, _) = self.flow_residual(ws, p, i, j);
+                    storage += ws.sa[i][j] * ws.f[i][j] - ws.sb[i][j];
+                    match ws.rows[i][j] {
+                        Row::Supply => supply += rf,
+                        Row::Cavitated => source += rf,
+                        _ => {}
+                    }
+                }
+            }
+            side += ws.gy[i][0] * (p[i][1] - p[i][0])
+                + ws.gy[i][NY - 2] * (p[i][NY - 2] - p[i][NY - 1]);
+        }
+        // Σ(outflow + storage) over all interior volumes = side + storage; the flow rows sum
+        // to zero, so supply + source = side + storage. Scale: the Couette throughput.
+        let couette = (kin.omega_journal + kin.omega_bushing).abs()
+            * r
+            * T::HALF
+            * self.geometry.c_mean
+            * self.grid.width;
+        let denom = supply
+            .abs()
+            .max(side.abs())
+            .max(storage.abs())
+            .max(source.abs())
+            .max(couette);
+        let imbalance = supply + source - side - storage;
+        let mass_balance_error = if denom > T::ZERO {
+            imbalance.abs() / denom
+        } else {
+            T::ZERO
+        };
+        FilmOutput {
+            force: [fx, fy],
+            moment: [-qy, qx],
+            h_min,
+            p_max,
+            fraction_min: f_min,
+            side_flow: side,
+            supply_flow: supply,
+            storage_flow: storage,
+            cavitation_source: source,
+            mass_balance_error,
+            torque_journal: tj,
+            torque_bushing: tb,
+            power_loss: -(tj * kin.omega_journal + tb * kin.omega_bushing),
+            info,
+        }
+    }
+
+    /// Lubricant fraction field of a solved state, dimensionless.
+    pub fn fraction_field(&self, state: &FilmState<T, NX, NY>, temperature: T) -> Field<T, NX, NY> {
+        let mut f = [[T::ONE; NY]; NX];
+        for (fi, pi) in f.iter_mut().zip(state.pressure.iter()) {
+            for (fv, &pv) in fi.iter_mut().zip(pi.iter()) {
+                *fv = self.cavitation.fraction(pv, temperature).f;
+            }
+        }
+        f
+    }
+
+    /// Marks the current solution as the accepted time step: its lubricant field becomes the
+    /// history of the next [`Transient::History`] solve.
+    pub fn accept(&self, state: &mut FilmState<T, NX, NY>, temperature: T) {
+        state.fraction_prev = self.fraction_field(state, temperature);
+    }
+
+    /// Linearised coefficients at the converged state of the last [`Journal::solve`] with the
+    /// same `kin` (sensitivity solves with the Newton Jacobian; row kinds frozen).
+    pub fn coefficients(
+        &self,
+        state: &FilmState<T, NX, NY>,
+        ws: &mut Workspace<T, NX, NY>,
+        kin: &Kinematics<T>,
+        opts: &SolveOptions<T>,
+    ) -> Result<Coefficients<T>, SolveError> {
+        let mut k = [[T::ZERO; 4]; 4];
+        let mut c = [[T::ZERO; 4]; 4];
+        self.factor_at(state, ws, kin, opts)?;
+        for q in 0..8 {
+            let d = self.sensitivity(state, ws, kin, opts, q)?;
+            for a in 0..4 {
+                if q < 4 {
+                    k[a][q] = -d[a]
+                } else {
+                    c[a][q - 4] = -d[a]
+                }
+            }
+        }
+        Ok(Coefficients {
+            stiffness: k,
+            damping: c,
+        })
+    }
+
+    /// Assembles and factors the Jacobian at the state's pressure with the frozen rows.
+    fn factor_at(
+        &self,
+        state: &FilmState<T, NX, NY>,
+        ws: &mut Workspace<T, NX, NY>,
+        kin: &Kinematics<T>,
+        opts: &SolveOptions<T>,
+    ) -> Result<(), SolveError> {
+        if !state.warm {
+            return Err(SolveError::NotConverged {
+                iterations: 0,
+                residual: f32::INFINITY,
+            });
+        }
+        self.prepare(ws, state, kin, &opts.transient)?;
+        let full = C::TREATMENT != Treatment::Fraction;
+        self.fractions(ws, &state.pressure, kin.temperature, full);
+        self.assemble(ws, &state.pressure, true);
+        ws.sys.factor()
+    }
+
+    /// dQ/dq_index of the generalised forces (index 0..4: e_X, e_Y, g_X, g_Y; 4..8 their
+    /// rates), by central differences of the residual in q and one solve with the factored
+    /// Jacobian. Leaves `ws` coefficients at `kin`.
+    fn sensitivity(
+        &self,
+        state: &FilmState<T, NX, NY>,
+        ws: &mut Workspace<T, NX, NY>,
+        kin: &Kinematics<T>,
+        opts: &SolveOptions<T>,
+        index: usize,
+    ) -> Result<[T; 4], SolveError> {
+        let c = self.geometry.c_mean;
+        let b = self.grid.width;
+        let omega = (kin.omega_journal.abs() + kin.omega_bushing.abs()).max(T::ONE);
+        let rel = T::EPSILON.sqrt() * T::from_f64(4.0);
+        let step = match index {
+            0 | 1 => rel * c,
+            2 | 3 => rel * c / b,
+            4 | 5 => rel * c * omega,
+            _ => rel * c * omega / b,
+        };
+        let mut rp = [[T::ZERO; NY]; NX];
+        let mut rm = [[T::ZERO; NY]; NX];
+        for (sign, out) in [(T::ONE, &mut rp), (-T::ONE, &mut rm)] {
+            let mut kq = *kin;
+            let d = sign * step;
+            match index {
+                0 => kq.pose.ex += d,
+                1 => kq.pose.ey += d,
+                2 => kq.pose.gx += d,
+                3 => kq.pose.gy += d,
+                4 => kq.rate.vx += d,
+                5 => kq.rate.vy += d,
+                6 => kq.rate.wx += d,
+                _ => kq.rate.wy += d,
+            }
+            self.prepare(ws, state, &kq, &opts.transient)?;
+            for i in 0..NX {
+                for j in 0..NY {
+                    out[i][j] = if ws.rows[i][j] == Row::Flow {
+                        self.flow_residual(ws, &state.pressure, i, j).0
+                    } else {
+                        T::ZERO
+                    };
+                }
+            }
+        }
+        // J dp/dq = −dR/dq.
+        for i in 0..NX {
+            for j in 0..NY {
+                ws.r[i][j] = -(rp[i][j] - rm[i][j]) / (T::TWO * step);
+            }
+        }
+        ws.sys.solve(&mut ws.r);
+        self.prepare(ws, state, kin, &opts.transient)?;
+        // dQ/dq = Σ ∂Q/∂p_k dp_k/dq (the force depends on q only through p).
+        let g = &self.geometry;
+        let r = self.grid.radius;
+        let dth = self.grid.dtheta();
+        let mut dq = [T::ZERO; 4];
+        for i in 0..NX {
+            for j in 0..NY {
+                let gauge = state.pressure[i][j] - self.boundary.ambient_pressure;
+                let slope = if self.cavitation.load_pressure(gauge) == gauge {
+                    T::ONE
+                } else {
+                    T::ZERO
+                };
+                let da = r * dth * self.grid.y_weight(j) * slope * ws.r[i][j];
+                let dfx = -g.cos_c[i] * da;
+                let dfy = -g.sin_c[i] * da;
+                dq[0] += dfx;
+                dq[1] += dfy;
+                dq[2] += g.y[j] * dfx;
+                dq[3] += g.y[j] * dfy;
+            }
+        }
+        Ok(dq)
+    }
+
+    /// Static equilibrium: finds the journal position (e_X, e_Y) where the film carries the
+    /// external `load` (N, on the journal), by Newton with the film stiffness. Tilt, spin and
+    /// temperature come from `kin`; velocities are taken as zero. Returns the kinematics at
+    /// equilibrium and the film output there.
+    pub fn equilibrium(
+        &self,
+        state: &mut FilmState<T, NX, NY>,
+        ws: &mut Workspace<T, NX, NY>,
+        load: [T; 2],
+        kin: &Kinematics<T>,
+        opts: &SolveOptions<T>,
+    ) -> Result<(Kinematics<T>, FilmOutput<T>), SolveError> {
+        let w = (load[0].sq() + load[1].sq()).sqrt();
+        if !w.is_finite() || !kin.is_finite() {
+            return Err(SolveError::NonFinite);
+        }
+        let c = self.geometry.c_mean;
+        let mut k = *kin;
+        k.rate = PoseRate::default();
+        let tol = opts.tolerance.sqrt() * T::from_f64(1e-2);
+        let e_max = T::from_f64(0.995) * self.min_clearance_centred();
+        let max_outer = 60;
+        for it in 0..max_outer {
+            let out = self.solve(state, ws, &k, opts)?;
+            let rx = out.force[0] + load[0];
+            let ry = out.force[1] + load[1];
+            let resid = (rx.sq() + ry.sq()).sqrt();
+            if resid <= tol * w.max(T::EPSILON) && it > 0 {
+                return Ok((k, out));
+            }
+            self.factor_at(state, ws, &k, opts)?;
+            let dx = self.sensitivity(state, ws, &k, opts, 0)?;
+            let dy = self.sensitivity(state, ws, &k, opts, 1)?;
+            // F(e + δ) ≈ F + J δ with J = dF/de; solve J δ = −(F + W).
+            let (a, b2, c2, d) = (dx[0], dy[0], dx[1], dy[1]);
+            let det = a * d - b2 * c2;
+            if !(det.abs() > T::ZERO) || !det.is_finite() {
+                return Err(SolveError::Singular);
+            }
+            let mut sx = -(d * rx - b2 * ry) / det;
+            let mut sy = -(-c2 * rx + a * ry) / det;
+            // Limit the step to a fraction of the clearance and stay inside the bore.
+            let smax = T::from_f64(0.2) * c;
+            let sn = (sx.sq() + sy.sq()).sqrt();
+            if sn > smax {
+                sx = sx * smax / sn;
+                sy = sy * smax / sn;
+            }
+            let mut nx = k.pose.ex + sx;
+            let mut ny = k.pose.ey + sy;
+            let en = (nx.sq() + ny.sq()).sqrt();
+            if en > e_max {
+                // Halfway to the wall along the step.
+                let target = (k.pose.ex.sq() + k.pose.ey.sq()).sqrt() * T::HALF + e_max * T::HALF;
+                nx = nx * target / en;
+                ny = ny * target / en;
+            }
+            k.pose.ex = nx;
+            k.pose.ey = ny;
+        }
+        Err(SolveError::NotConverged {
+            iterations: max_outer,
+            residual: f32::NAN,
+        })
+    }
+
+    /// Smallest bore clearance of the centred journal, m.
+    fn min_clearance_centred(&self) -> T {
+        let mut m = T::from_f64(f64::MAX);
+        for i in 0..NX {
+            for j in 0..NY {
+                m = m.min(self.geometry.c_node[i][j]);
+            }
+        }
+        m
+    }
+}
+
+#[cfg(test)]
+mod tests;

@@ -1,0 +1,281 @@
+//! Unit tests of the film solver: closed forms, conservation and symmetry.
+
+use super::Edges;
+use super::*;
+use crate::cavitation::{HalfSommerfeld, SwiftStieber};
+use crate::fixtures::{
+    self, AMBIENT, OIL_VISCOSITY, PLAIN_CLEARANCE, PLAIN_RADIUS, PLAIN_WIDTH, TEMPERATURE,
+};
+use crate::gap::PlainBore;
+use std::boxed::Box;
+
+const OMEGA: f64 = 6000.0 / 60.0 * core::f64::consts::TAU;
+
+fn kin(ex: f64, ey: f64) -> Kinematics<f64> {
+    Kinematics::steady(
+        Pose {
+            ex,
+            ey,
+            gx: 0.0,
+            gy: 0.0,
+        },
+        OMEGA,
+        TEMPERATURE,
+    )
+}
+
+fn boxed<const NX: usize, const NY: usize>()
+-> (Box<FilmState<f64, NX, NY>>, Box<Workspace<f64, NX, NY>>) {
+    (
+        Box::new(FilmState::new(AMBIENT)),
+        Box::new(Workspace::new()),
+    )
+}
+
+/// Petroff: a centred journal carries no load and brakes with T = 2π η ω R³ B / c.
+/// Relative tolerance: the discrete sum of a constant shear is exact up to rounding.
+#[test]
+fn centred_journal_has_zero_force_and_petroff_torque() {
+    const RTOL_PETROFF: f64 = 1e-9;
+    let j = fixtures::plain_journal::<f64, _, 32, 8>(HalfSommerfeld).unwrap();
+    let (mut s, mut w) = boxed::<32, 8>();
+    let out = j
+        .solve(&mut s, &mut w, &kin(0.0, 0.0), &SolveOptions::default())
+        .unwrap();
+    assert!(
+        out.force[0].abs() < 1e-9 && out.force[1].abs() < 1e-9,
+        "{:?}",
+        out.force
+    );
+    let petroff =
+        core::f64::consts::TAU * OIL_VISCOSITY * OMEGA * PLAIN_RADIUS.powi(3) * PLAIN_WIDTH
+            / PLAIN_CLEARANCE;
+    assert!(
+        (-out.torque_journal - petroff).abs() / petroff < RTOL_PETROFF,
+        "{} vs {petroff}",
+        out.torque_journal
+    );
+    assert!((out.power_loss - petroff * OMEGA).abs() / (petroff * OMEGA) < RTOL_PETROFF);
+}
+
+#[test]
+fn all_models_converge_and_conserve_mass() {
+    let opts = SolveOptions::default();
+    let k = kin(0.0, -0.6 * PLAIN_CLEARANCE);
+    let hs = fixtures::plain_journal::<f64, _, 48, 10>(HalfSommerfeld).unwrap();
+    let ss = fixtures::plain_journal::<f64, _, 48, 10>(SwiftStieber { p_cav: AMBIENT }).unwrap();
+    let tp = fixtures::plain_journal::<f64, _, 48, 10>(fixtures::two_phase::<f64>()).unwrap();
+    let (mut s, mut w) = boxed::<48, 10>();
+    let o_hs = hs.solve(&mut s, &mut w, &k, &opts).unwrap();
+    s.reset();
+    let o_ss = ss.solve(&mut s, &mut w, &k, &opts).unwrap();
+    s.reset();
+    let o_tp = tp.solve(&mut s, &mut w, &k, &opts).unwrap();
+    std::println!("HS {:?}\nSS {:?}\nTP {:?}", o_hs, o_ss, o_tp);
+    for o in [&o_hs, &o_ss, &o_tp] {
+        // Load carried upwards against a journal pushed down.
+        assert!(o.force[1] > 0.0);
+        assert!(o.mass_balance_error < 1e-6, "{}", o.mass_balance_error);
+    }
+    assert!(o_tp.fraction_min < 1.0 && o_tp.fraction_min > 0.0);
+    assert_eq!(o_tp.cavitation_source, 0.0);
+}
+
+#[test]
+fn two_phase_equals_half_sommerfeld_while_full() {
+    // Supply and ambient far above saturation keep the film full everywhere: the models
+    // must then agree (the forces differ only by the clip of negative gauge pressure, which
+    // never happens when p stays above ambient... so compare total absolute pressure fields).
+    let high = Boundary {
+        ambient_pressure: 5.0e6,
+        supply_pressure: 5.0e6,
+        edges: Edges::Ambient,
+    };
+    let mk = |b| {
+        Journal::<f64, _, 32, 8>::new(
+            Grid::new(PLAIN_RADIUS, PLAIN_WIDTH).unwrap(),
+            &PlainBore {
+                clearance: PLAIN_CLEARANCE,
+            },
+            b,
+            fixtures::oil(),
+            high,
+        )
+    };
+    let tp = mk(fixtures::two_phase::<f64>()).unwrap();
+    let k = kin(0.0, -0.2 * PLAIN_CLEARANCE);
+    let opts = SolveOptions::default();
+    let (mut s1, mut w) = boxed::<32, 8>();
+    let o_tp = tp.solve(&mut s1, &mut w, &k, &opts).unwrap();
+    let hs = Journal::<f64, _, 32, 8>::new(
+        Grid::new(PLAIN_RADIUS, PLAIN_WIDTH).unwrap(),
+        &PlainBore {
+            clearance: PLAIN_CLEARANCE,
+        },
+        HalfSommerfeld,
+        fixtures::oil(),
+        high,
+    )
+    .unwrap();
+    let mut s2 = Box::new(FilmState::new(5.0e6));
+    let o_hs = hs.solve(&mut s2, &mut w, &k, &opts).unwrap();
+    assert_eq!(o_tp.fraction_min, 1.0);
+    let mut worst: f64 = 0.0;
+    for i in 0..32 {
+        for jj in 0..8 {
+            worst = worst.max((s1.pressure[i][jj] - s2.pressure[i][jj]).abs());
+        }
+    }
+    assert!(worst < 1e-6 * o_hs.p_max, "{worst}");
+}
+
+/// The analytic Newton Jacobian against central differences of the residual, on a
+/// two-phase film with pressures straddling the saturation pressure and drained edges.
+#[test]
+fn jacobian_matches_finite_differences() {
+    const RTOL_JAC: f64 = 1e-6; // central differences with a relative step of 1e-7
+    let j = fixtures::plain_journal::<f64, _, 12, 5>(fixtures::two_phase::<f64>()).unwrap();
+    let (mut s, mut w) = boxed::<12, 5>();
+    let k = Kinematics {
+        rate: PoseRate {
+            vx: 1e-3,
+            vy: -2e-3,
+            wx: 0.0,
+            wy: 0.0,
+        },
+        ..kin(1e-5, -2e-5)
+    };
+    j.prepare(&mut w, &s, &k, &Transient::History { dt: 1e-4 })
+        .unwrap();
+    for i in 0..12 {
+        for jj in 0..5 {
+            s.fraction_prev[i][jj] = 0.5 + 0.04 * (i as f64);
+            s.pressure[i][jj] = 2e4 + 1.5e4 * ((i * 7 + jj * 3) % 11) as f64;
+        }
+    }
+    s.pressure[3][1] = 0.7e5; // below ambient: drained edge
+    let p0 = s.pressure;
+    j.fractions(&mut w, &p0, k.temperature, false);
+    j.decide_rows(&mut w, &p0, true);
+    j.assemble(&mut w, &p0, true);
+    let sys_diag = w.sys.diag;
+    let (lo, up) = (w.sys.lower, w.sys.upper);
+    let mut worst: f64 = 0.0;
+    for ic in 0..12 {
+        for jc in 0..5 {
+            let h = 1e-7 * p0[ic][jc];
+            let mut col = [[0.0; 5]; 12];
+            for sign in [1.0, -1.0] {
+                let mut p = p0;
+                p[ic][jc] += sign * h;
+                j.fractions(&mut w, &p, k.temperature, false);
+                j.assemble(&mut w, &p, false);
+                for i in 0..12 {
+                    for jj in 0..5 {
+                        col[i][jj] += sign * w.r[i][jj] / (2.0 * h);
+                    }
+                }
+            }
+            for i in 0..12 {
+                for jj in 0..5 {
+                    let an = if i == ic {
+                        sys_diag[i][jj][jc]
+                    } else if ic == (i + 11) % 12 && jj == jc {
+                        lo[i][jj]
+                    } else if ic == (i + 1) % 12 && jj == jc {
+                        up[i][jj]
+                    } else {
+                        0.0
+                    };
+                    let scale = sys_diag[i][jj][jj].abs();
+                    worst = worst.max((an - col[i][jj]).abs() / scale);
+                }
+            }
+        }
+    }
+    assert!(worst < RTOL_JAC, "worst relative Jacobian error {worst:e}");
+}
+
+/// Two-phase film with a supply groove and free-draining edges: converges from cold and
+/// warm, keeps 0 < F <= 1, is full wherever the pressure is above saturation, closes the mass
+/// balance, and the seed-like inner film reaches edge fractions in the range the seed reports
+/// for its inner films (F 0.30-0.52; our geometry is only seed-like, hence the wider band).
+#[test]
+fn two_phase_grooved_film_is_sensible() {
+    const MASS_BALANCE_TOL: f64 = 1e-9;
+    const SEED_F_MIN_BAND: (f64, f64) = (0.2, 0.7);
+    let g = [crate::gap::AxialGroove {
+        centre: core::f64::consts::FRAC_PI_2,
+        span: 0.3,
+        length: 0.6 * PLAIN_WIDTH,
+        depth: 2e-4,
+    }];
+    let gap = crate::gap::Grooved {
+        bore: PlainBore {
+            clearance: PLAIN_CLEARANCE,
+        },
+        grooves: &g,
+    };
+    let b = Boundary {
+        ambient_pressure: AMBIENT,
+        supply_pressure: 2e5,
+        edges: Edges::FreeDraining,
+    };
+    let cav = fixtures::two_phase::<f64>();
+    let j = Journal::<f64, _, 48, 10>::new(
+        Grid::new(PLAIN_RADIUS, PLAIN_WIDTH).unwrap(),
+        &gap,
+        cav,
+        fixtures::oil(),
+        b,
+    )
+    .unwrap();
+    let (mut s, mut w) = boxed::<48, 10>();
+    let p_sat = cav.saturation_pressure(TEMPERATURE);
+    for (n, eps) in [0.3, 0.5, 0.7, 0.8].into_iter().enumerate() {
+        let o = j
+            .solve(
+                &mut s,
+                &mut w,
+                &kin(0.0, -eps * PLAIN_CLEARANCE),
+                &SolveOptions::default(),
+            )
+            .unwrap();
+        if n > 0 {
+            assert!(
+                o.info.iterations <= 8,
+                "warm start took {} iterations",
+                o.info.iterations
+            );
+        }
+        assert!(o.fraction_min > 0.0 && o.fraction_min < 1.0);
+        assert!(
+            o.mass_balance_error < MASS_BALANCE_TOL,
+            "{}",
+            o.mass_balance_error
+        );
+        assert!(o.supply_flow > 0.0 && o.side_flow > 0.0);
+        let f = j.fraction_field(&s, TEMPERATURE);
+        for i in 0..48 {
+            for jj in 1..9 {
+                assert!(f[i][jj] > 0.0 && f[i][jj] <= 1.0);
+                if s.pressure[i][jj] >= p_sat {
+                    assert_eq!(f[i][jj], 1.0);
+                }
+            }
+        }
+    }
+    let js = fixtures::seed_inner_film::<f64, _, 48, 10>(cav).unwrap();
+    s.reset();
+    let mut k = kin(0.0, -10e-6);
+    k.omega_journal = core::f64::consts::TAU * 1500.0;
+    let o = js
+        .solve(&mut s, &mut w, &k, &SolveOptions::default())
+        .unwrap();
+    assert!(
+        o.fraction_min > SEED_F_MIN_BAND.0 && o.fraction_min < SEED_F_MIN_BAND.1,
+        "{}",
+        o.fraction_min
+    );
+    assert!(o.info.draining_edges > 0);
+}
