@@ -1133,14 +1133,10 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
         let r = self.grid.radius;
         let dth = self.grid.dtheta();
         let mut dq = [T::ZERO; 4];
+        let p_amb = self.boundary.ambient_pressure;
         for i in 0..NX {
             for j in 0..NY {
-                let gauge = state.pressure[i][j] - self.boundary.ambient_pressure;
-                let slope = if self.cavitation.load_pressure(gauge) == gauge {
-                    T::ONE
-                } else {
-                    T::ZERO
-                };
+                let slope = self.load_slope(state, i, j, p_amb);
                 let da = r * dth * self.grid.y_weight(j) * slope * ws.r[i][j];
                 let dfx = -g.cos_c[i] * da;
                 let dfy = -g.sin_c[i] * da;
@@ -1151,6 +1147,31 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
             }
         }
         Ok(dq)
+    }
+
+    /// ∂p_load/∂p of node (i, j) as a cell weight in [0, 1]. For a clipping model
+    /// (half-Sommerfeld) the weight is the part of the cell where the gauge pressure,
+    /// interpolated linearly between neighbouring nodes, is positive: counting boundary cells
+    /// whole would make the coefficients first-order in Δθ (measured: C_xy 6 % high at
+    /// ε = 0.6 with 160 cells).
+    fn load_slope(&self, state: &FilmState<T, NX, NY>, i: usize, j: usize, p_amb: T) -> T {
+        let clips = self.cavitation.load_pressure(-T::ONE) == T::ZERO;
+        if !clips {
+            return T::ONE;
+        }
+        let g = state.pressure[i][j] - p_amb;
+        let half = |gn: T| -> T {
+            if (g > T::ZERO) == (gn > T::ZERO) {
+                if g > T::ZERO { T::ONE } else { T::ZERO }
+            } else {
+                // Zero crossing at t node spacings from this node; this half cell is 0.5.
+                let share = (g / (g - gn) * T::TWO).min(T::ONE);
+                if g > T::ZERO { share } else { T::ONE - share }
+            }
+        };
+        let gw = state.pressure[west::<NX>(i)][j] - p_amb;
+        let ge = state.pressure[east::<NX>(i)][j] - p_amb;
+        (half(gw) + half(ge)) * T::HALF
     }
 
     /// Static equilibrium: finds the journal position (e_X, e_Y) where the film carries the
