@@ -1,0 +1,6 @@
+/* Arm MPS2-AN386 (Cortex-M4F) as emulated by QEMU. */
+MEMORY
+{
+  FLASH : ORIGIN = 0x00000000, LENGTH = 512K
+  RAM   : ORIGIN = 0x20000000, LENGTH = 128K
+}

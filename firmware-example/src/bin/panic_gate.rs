@@ -1,0 +1,43 @@
+//! `panic_gate`: links only if no kernel call of [`whirl_firmware::cases::CASES`] can panic.
+//!
+//! Every case is called through an opaque function pointer on opaque inputs
+//! (`core::hint::black_box`), so the optimiser must keep each call valid for any input. The
+//! panic handler calls a function that is defined nowhere: if any panic path survives release
+//! optimisation with LTO, the handler is reachable and the link fails with
+//! `undefined symbol: whirl_kernel_panic_path_is_reachable`. Build it with
+//! `cargo build --release --features panic-gate --bin panic_gate`; it is never run.
+#![no_std]
+#![no_main]
+
+use core::hint::black_box;
+use core::panic::PanicInfo;
+
+use cortex_m_rt::entry;
+use whirl_firmware::cases::CASES;
+
+#[entry]
+fn main() -> ! {
+    for case in CASES {
+        let eval = black_box(case.eval);
+        let _ = black_box(eval(&black_box(case.inputs)));
+    }
+    loop {
+        cortex_m::asm::wfi();
+    }
+}
+
+#[allow(
+    unsafe_code,
+    reason = "the gate relies on a deliberately undefined symbol"
+)]
+mod never {
+    unsafe extern "C" {
+        /// Defined nowhere, on purpose.
+        pub safe fn whirl_kernel_panic_path_is_reachable() -> !;
+    }
+}
+
+#[panic_handler]
+fn panic(_: &PanicInfo) -> ! {
+    never::whirl_kernel_panic_path_is_reachable()
+}

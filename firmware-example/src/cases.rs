@@ -1,0 +1,168 @@
+// The kernel calls exercised on the target: one table drives the firmware checks, the
+// panic-freedom gate and the instruction-count report.
+//
+// This file is compiled twice: into the firmware library (thumbv7em, `mod cases`) and into
+// `build.rs` on the host (`include!`), which evaluates every case with the same kernel code and
+// writes the expected results to `OUT_DIR/expected.rs`. It may therefore use only `core` and
+// `whirl_kernel`, with absolute paths, and no inner attributes or inner doc comments.
+//
+// Adding a call: write an `eval` function below and append one `Case` to `CASES`.
+
+use core::fmt;
+
+use whirl_kernel::{
+    Cavitation, Fluid, ParamError, SolveError, ThermalClearance, TwoPhase, Viscosity,
+};
+
+/// Number of input and of output slots of a case (unused slots are zero).
+pub const SLOTS: usize = 8;
+
+/// Inputs or outputs of a case, f32 as on the target.
+pub type Values = [f32; SLOTS];
+
+/// An error returned by a kernel call.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum KernelError {
+    /// A parameter failed validation.
+    Param(ParamError),
+    /// A film solve failed.
+    Solve(SolveError),
+}
+
+impl From<ParamError> for KernelError {
+    fn from(e: ParamError) -> Self {
+        Self::Param(e)
+    }
+}
+
+impl From<SolveError> for KernelError {
+    fn from(e: SolveError) -> Self {
+        Self::Solve(e)
+    }
+}
+
+impl fmt::Display for KernelError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Self::Param(e) => write!(f, "{e}"),
+            Self::Solve(e) => write!(f, "{e}"),
+        }
+    }
+}
+
+/// One kernel entry point on fixed inputs.
+pub struct Case {
+    /// Name printed by the firmware and in the instruction-count report.
+    pub name: &'static str,
+    /// Fixed inputs, SI units (the meaning of each slot is documented at the `eval` function).
+    pub inputs: Values,
+    /// Name and unit of each output slot that is checked, in order.
+    pub outputs: &'static [&'static str],
+    /// The kernel call. Only array slots with constant indices: no panic paths of its own.
+    pub eval: fn(&Values) -> Result<Values, KernelError>,
+}
+
+/// Pads `x` with zeros to [`SLOTS`] values (a compile error if `N > SLOTS`).
+pub const fn pad<const N: usize>(x: [f32; N]) -> Values {
+    let mut out = [0.0; SLOTS];
+    let mut k = 0;
+    while k < N {
+        out[k] = x[k];
+        k += 1;
+    }
+    out
+}
+
+/// The table. The firmware measures and checks the cases in this order.
+pub const CASES: &[Case] = &[
+    Case {
+        name: "vogel_viscosity",
+        inputs: pad([5.0e-5, 900.0, -160.0, OIL_TEMPERATURE]),
+        outputs: &["eta (Pa s)"],
+        eval: vogel_viscosity,
+    },
+    Case {
+        name: "fluid_validate",
+        inputs: pad([860.0, 2000.0, 5.0e-5, 900.0, -160.0, OIL_TEMPERATURE]),
+        outputs: &["valid (1)"],
+        eval: fluid_validate,
+    },
+    Case {
+        name: "two_phase_new_saturation",
+        inputs: pad([1.0e5, 293.15, 0.01, 0.085, OIL_TEMPERATURE]),
+        outputs: &["p_sat (Pa)"],
+        eval: two_phase_new_saturation,
+    },
+    Case {
+        name: "two_phase_fraction",
+        inputs: pad([1.0e5, 293.15, 0.01, 0.085, 0.6e5, OIL_TEMPERATURE]),
+        outputs: &["F (-)", "dF/dp (1/Pa)"],
+        eval: two_phase_fraction,
+    },
+    Case {
+        name: "two_phase_pressure_related",
+        inputs: pad([1.0e5, 293.15, 0.01, 0.085, 0.6e5, OIL_TEMPERATURE]),
+        outputs: &["F_D (1/Pa)"],
+        eval: two_phase_pressure_related,
+    },
+    Case {
+        name: "thermal_clearance",
+        inputs: pad([2.0e-3, 293.15, 19.0e-6, 12.0e-6, 1.0, OIL_TEMPERATURE, 0.01]),
+        outputs: &["psi (-)", "c (m)"],
+        eval: thermal_clearance,
+    },
+];
+
+/// Oil temperature of the demo, K (80 °C, a warm turbocharger bearing feed).
+const OIL_TEMPERATURE: f32 = 353.15;
+
+/// Vogel viscosity (S 31). Inputs: `[a (Pa s), b (K), c (K), T (K)]`.
+fn vogel_viscosity(x: &Values) -> Result<Values, KernelError> {
+    let law = Viscosity::Vogel { a: x[0], b: x[1], c: x[2] };
+    Ok(pad([law.at(x[3])]))
+}
+
+/// Lubricant validation. Inputs: `[rho (kg/m3), c_p (J/(kg K)), a, b, c, T (K)]`.
+fn fluid_validate(x: &Values) -> Result<Values, KernelError> {
+    let fluid = Fluid {
+        density: x[0],
+        specific_heat: x[1],
+        viscosity: Viscosity::Vogel { a: x[2], b: x[3], c: x[4] },
+    };
+    fluid.validate_at(x[5])?;
+    Ok(pad([1.0]))
+}
+
+/// Validated two-phase model and its saturation pressure.
+/// Inputs: `[p0 (Pa), T0 (K), r_B0 (-), alpha_B (-), T (K)]`.
+fn two_phase_new_saturation(x: &Values) -> Result<Values, KernelError> {
+    let oil = TwoPhase::new(x[0], x[1], x[2], x[3])?;
+    Ok(pad([oil.saturation_pressure(x[4])]))
+}
+
+/// Lubricant fraction and its pressure derivative (S 17), below saturation.
+/// Inputs: `[p0 (Pa), T0 (K), r_B0 (-), alpha_B (-), p (Pa), T (K)]`.
+fn two_phase_fraction(x: &Values) -> Result<Values, KernelError> {
+    let oil = TwoPhase { p0: x[0], t0: x[1], r_b0: x[2], alpha_b: x[3] };
+    let fraction = oil.fraction(x[4], x[5]);
+    Ok(pad([fraction.f, fraction.df_dp]))
+}
+
+/// Pressure-related fraction F_D = F/p (S 18). Inputs as [`two_phase_fraction`].
+fn two_phase_pressure_related(x: &Values) -> Result<Values, KernelError> {
+    let oil = TwoPhase { p0: x[0], t0: x[1], r_b0: x[2], alpha_b: x[3] };
+    Ok(pad([oil.pressure_related(x[4], x[5])]))
+}
+
+/// Thermal clearance (S 32).
+/// Inputs: `[psi_ref (-), T_ref (K), alpha_H (1/K), alpha_S (1/K), d_S/d_H (-), T (K), R (m)]`.
+fn thermal_clearance(x: &Values) -> Result<Values, KernelError> {
+    let model = ThermalClearance {
+        relative_clearance_ref: x[0],
+        temperature_ref: x[1],
+        expansion_bore: x[2],
+        expansion_journal: x[3],
+        diameter_ratio: x[4],
+    };
+    Ok(pad([model.relative_clearance(x[5]), model.clearance(x[5], x[6])]))
+}
