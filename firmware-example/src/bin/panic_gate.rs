@@ -6,6 +6,7 @@
 //! optimisation with LTO, the handler is reachable and the link fails with
 //! `undefined symbol: whirl_kernel_panic_path_is_reachable`. Build it with
 //! `cargo build --release --features panic-gate --bin panic_gate`; it is never run.
+//! When it fails, `bash tools/panic-sites` lists the source lines of the surviving panic paths.
 #![no_std]
 #![no_main]
 
@@ -26,6 +27,7 @@ fn main() -> ! {
     }
 }
 
+#[cfg(not(feature = "panic-sites"))]
 #[allow(
     unsafe_code,
     reason = "the gate relies on a deliberately undefined symbol"
@@ -37,7 +39,16 @@ mod never {
     }
 }
 
+#[cfg(not(feature = "panic-sites"))]
 #[panic_handler]
 fn panic(_: &PanicInfo) -> ! {
     never::whirl_kernel_panic_path_is_reachable()
+}
+
+/// With `panic-sites` the gate links anyway, so `tools/panic-sites` can disassemble it and
+/// list the source lines that still reach this handler.
+#[cfg(feature = "panic-sites")]
+#[panic_handler]
+fn panic(_: &PanicInfo) -> ! {
+    cortex_m::asm::udf()
 }
