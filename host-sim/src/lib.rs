@@ -5,7 +5,10 @@
 //! integration, post-processing and I/O. The command-line tool `whirl` is a thin layer over
 //! the modules in [`cli`].
 
+pub mod bearing;
 pub mod cli;
 pub mod error;
+pub mod plot;
+pub mod rotor;
 
 pub use error::SimError;

@@ -1,5 +1,11 @@
 #![cfg_attr(not(test), no_std)]
 #![doc = include_str!("../README.md")]
+#![warn(clippy::std_instead_of_core, clippy::alloc_instead_of_core)]
+// Stencil and block-matrix loops index several arrays by the same (i, j, k); range loops
+// read as the equations they implement.
+#![allow(clippy::needless_range_loop)]
+// `!(x > tiny)` is deliberate: it is also true for NaN.
+#![allow(clippy::neg_cmp_op_on_partial_ord)]
 
 pub mod cavitation;
 pub mod error;

@@ -69,7 +69,7 @@ pub trait Real:
     fn is_finite(self) -> bool;
     /// Larger of two values (NaN-ignoring as `libm::fmax`).
     fn max(self, other: Self) -> Self {
-        if self >= other || other != other {
+        if self >= other || other.partial_cmp(&other).is_none() {
             self
         } else {
             other
@@ -77,7 +77,7 @@ pub trait Real:
     }
     /// Smaller of two values.
     fn min(self, other: Self) -> Self {
-        if self <= other || other != other {
+        if self <= other || other.partial_cmp(&other).is_none() {
             self
         } else {
             other

@@ -14,9 +14,30 @@ struct Cli {
 }
 
 #[derive(Subcommand)]
-enum Command {}
+enum Command {
+    /// Campbell diagram of a rotor on linear bearings (damped modes, log dec, critical speeds).
+    Modes(whirl_sim::cli::modes::ModesArgs),
+    /// One journal film: static equilibrium under a load (or a prescribed position), film
+    /// extremes, friction, flows and the 8 linearised coefficients.
+    Bearing(whirl_sim::cli::bearing::BearingArgs),
+}
 
-fn main() -> anyhow::Result<()> {
+fn main() -> std::process::ExitCode {
     let cli = Cli::parse();
-    match cli.command {}
+    let result: anyhow::Result<()> = (|| {
+        match cli.command {
+            Command::Modes(args) => whirl_sim::cli::modes::run(&args)?,
+            Command::Bearing(args) => println!("{}", whirl_sim::cli::bearing::run(&args)?),
+        }
+        Ok(())
+    })();
+    match result {
+        Ok(()) => std::process::ExitCode::SUCCESS,
+        Err(e) => {
+            // One line: the error and its causes.
+            let chain: Vec<String> = e.chain().map(|c| c.to_string()).collect();
+            eprintln!("whirl: {}", chain.join(": "));
+            std::process::ExitCode::from(2)
+        }
+    }
 }

@@ -1,2 +1,5 @@
 //! Implementations of the `whirl` subcommands. Each submodule owns one subcommand: its
 //! argument struct (clap derive) and its `run` function.
+
+pub mod bearing;
+pub mod modes;

@@ -1,0 +1,467 @@
+//! The `whirl bearing` case file (TOML). Every quantity is SI unless its key says otherwise
+//! (`speed_rpm`, `*_deg`). Unknown keys are errors. See `docs/bearing-case.md`.
+
+use crate::SimError;
+use serde::Deserialize;
+
+/// A single journal-film case.
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct BearingCase {
+    /// Bore and journal geometry.
+    pub geometry: GeometryConfig,
+    /// Lubricant.
+    pub fluid: FluidConfig,
+    /// Speeds, load or position, boundary pressures.
+    pub operating: OperatingConfig,
+    /// Cavitation model.
+    #[serde(default)]
+    pub cavitation: CavitationConfig,
+    /// Grid.
+    #[serde(default)]
+    pub grid: GridConfig,
+}
+
+/// `[geometry]`.
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct GeometryConfig {
+    /// Journal radius R, m.
+    pub radius: f64,
+    /// Bearing width B, m.
+    pub width: f64,
+    /// Radial clearance c, m (the lobe clearance c_l for a multilobe bore).
+    pub clearance: f64,
+    /// Optional multilobe bore.
+    pub multilobe: Option<MultilobeConfig>,
+    /// Axial grooves held at the supply pressure.
+    #[serde(default)]
+    pub axial_groove: Vec<GrooveConfig>,
+}
+
+/// `[geometry.multilobe]`.
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct MultilobeConfig {
+    /// Number of lobes (2..=8).
+    pub lobes: u8,
+    /// Preload m = 1 − c_min/c_l, dimensionless.
+    pub preload: f64,
+    /// Centre of the first lobe, degrees from +X towards +Y.
+    #[serde(default)]
+    pub first_lobe_deg: f64,
+}
+
+/// `[[geometry.axial_groove]]`.
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct GrooveConfig {
+    /// Centre angle, degrees from +X towards +Y.
+    pub center_deg: f64,
+    /// Angular span, degrees.
+    pub span_deg: f64,
+    /// Axial length, m, centred (default: the whole width).
+    pub length: Option<f64>,
+    /// Groove depth, m (default 0.2 mm).
+    #[serde(default = "default_groove_depth")]
+    pub depth: f64,
+}
+
+fn default_groove_depth() -> f64 {
+    2e-4
+}
+
+/// `[fluid]`.
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct FluidConfig {
+    /// Density ρ, kg/m³.
+    pub density: f64,
+    /// Constant viscosity η, Pa·s (or give `[fluid.vogel]`).
+    pub viscosity: Option<f64>,
+    /// Vogel law η = a·exp(b/(T + c)).
+    pub vogel: Option<VogelConfig>,
+    /// Film temperature, K (default 323.15 K): Vogel viscosity and gas solubility.
+    #[serde(default = "default_temperature")]
+    pub temperature: f64,
+    /// Specific heat c_p, J/(kg·K) (default 2000).
+    #[serde(default = "default_specific_heat")]
+    pub specific_heat: f64,
+}
+
+fn default_temperature() -> f64 {
+    323.15
+}
+fn default_specific_heat() -> f64 {
+    2000.0
+}
+
+/// `[fluid.vogel]`.
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct VogelConfig {
+    /// a, Pa·s.
+    pub a: f64,
+    /// b, K.
+    pub b: f64,
+    /// c, K.
+    pub c: f64,
+}
+
+/// `[operating]`.
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct OperatingConfig {
+    /// Journal speed, rev/min.
+    pub speed_rpm: f64,
+    /// Bushing (bore) speed, rev/min (default 0: fixed bore).
+    #[serde(default)]
+    pub bushing_speed_rpm: f64,
+    /// Static load on the journal [F_X, F_Y], N: solve for equilibrium.
+    pub load: Option<[f64; 2]>,
+    /// Prescribed journal position [e_X, e_Y], m.
+    pub position: Option<[f64; 2]>,
+    /// Ambient pressure, Pa absolute (default 1e5).
+    #[serde(default = "default_ambient")]
+    pub ambient_pressure: f64,
+    /// Supply pressure in the grooves, Pa absolute (default: ambient).
+    pub supply_pressure: Option<f64>,
+}
+
+fn default_ambient() -> f64 {
+    1.0e5
+}
+
+impl OperatingConfig {
+    /// Supply pressure, Pa absolute.
+    pub fn supply_pressure(&self) -> f64 {
+        self.supply_pressure.unwrap_or(self.ambient_pressure)
+    }
+}
+
+/// Cavitation model names.
+#[derive(Clone, Copy, Debug, Deserialize, PartialEq, Eq)]
+#[serde(rename_all = "kebab-case")]
+pub enum CavitationModel {
+    /// Mass-conserving two-phase model (S 17-19).
+    TwoPhase,
+    /// Gümbel / half-Sommerfeld.
+    HalfSommerfeld,
+    /// Reynolds / Swift-Stieber.
+    SwiftStieber,
+}
+
+/// Edge condition names.
+#[derive(Clone, Copy, Debug, Deserialize, PartialEq, Eq)]
+#[serde(rename_all = "kebab-case")]
+pub enum EdgeConfig {
+    /// Held at ambient (flooded).
+    Ambient,
+    /// Free draining (two-phase only; needs a groove).
+    FreeDraining,
+}
+
+/// `[cavitation]`.
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct CavitationConfig {
+    /// `"two-phase"` (default), `"half-sommerfeld"` or `"swift-stieber"`.
+    #[serde(default = "default_model")]
+    pub model: CavitationModel,
+    /// Bunsen coefficient α_B, dimensionless (two-phase; default 0.085).
+    #[serde(default = "default_bunsen")]
+    pub bunsen: f64,
+    /// Bubble content r_B0 at the reference state, dimensionless (two-phase; default 0.01).
+    #[serde(default = "default_bubble")]
+    pub bubble_content: f64,
+    /// Reference pressure p0 of the bubble content, Pa absolute (default 1e5).
+    #[serde(default = "default_ambient")]
+    pub reference_pressure: f64,
+    /// Reference temperature T0 of the bubble content, K (default 293.15).
+    #[serde(default = "default_ref_temperature")]
+    pub reference_temperature: f64,
+    /// Cavitation pressure, Pa absolute (Swift-Stieber; default: ambient).
+    pub cavitation_pressure: Option<f64>,
+    /// `"free-draining"` (default for two-phase) or `"ambient"` edges.
+    pub edges: Option<EdgeConfig>,
+}
+
+fn default_model() -> CavitationModel {
+    CavitationModel::TwoPhase
+}
+fn default_bunsen() -> f64 {
+    0.085
+}
+fn default_bubble() -> f64 {
+    0.01
+}
+fn default_ref_temperature() -> f64 {
+    293.15
+}
+
+impl Default for CavitationConfig {
+    fn default() -> Self {
+        Self {
+            model: default_model(),
+            bunsen: default_bunsen(),
+            bubble_content: default_bubble(),
+            reference_pressure: default_ambient(),
+            reference_temperature: default_ref_temperature(),
+            cavitation_pressure: None,
+            edges: None,
+        }
+    }
+}
+
+impl CavitationConfig {
+    /// Edge condition with its model-dependent default.
+    pub fn edges(&self) -> EdgeConfig {
+        self.edges.unwrap_or(match self.model {
+            CavitationModel::TwoPhase => EdgeConfig::FreeDraining,
+            _ => EdgeConfig::Ambient,
+        })
+    }
+}
+
+/// `[grid]`.
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct GridConfig {
+    /// Cells around the circumference.
+    pub nx: usize,
+    /// Nodes across the width (including both edges).
+    pub ny: usize,
+}
+
+impl Default for GridConfig {
+    fn default() -> Self {
+        Self { nx: 80, ny: 13 }
+    }
+}
+
+/// One-line parse error: line number, the offending line (which names the key) and the
+/// parser's message.
+pub(crate) fn toml_reason(text: &str, e: &toml::de::Error) -> String {
+    match e.span() {
+        Some(span) => {
+            let line_no = text[..span.start.min(text.len())].matches('\n').count() + 1;
+            let line = text.lines().nth(line_no - 1).unwrap_or("").trim();
+            format!("line {line_no} `{line}`: {}", e.message().trim())
+        }
+        None => e.message().trim().to_string(),
+    }
+}
+
+fn positive(key: &str, v: f64, unit: &str) -> Result<(), SimError> {
+    if !v.is_finite() {
+        Err(SimError::config(
+            key,
+            format!("must be a finite number ({unit})"),
+        ))
+    } else if v <= 0.0 {
+        Err(SimError::config(
+            key,
+            format!("must be positive ({unit}), got {v}"),
+        ))
+    } else {
+        Ok(())
+    }
+}
+
+fn finite(key: &str, v: f64, unit: &str) -> Result<(), SimError> {
+    if v.is_finite() {
+        Ok(())
+    } else {
+        Err(SimError::config(
+            key,
+            format!("must be a finite number ({unit})"),
+        ))
+    }
+}
+
+impl BearingCase {
+    /// Reads and parses a case file.
+    pub fn from_file(path: &std::path::Path) -> Result<Self, SimError> {
+        let text = std::fs::read_to_string(path).map_err(|e| SimError::Parse {
+            path: path.display().to_string(),
+            reason: e.to_string(),
+        })?;
+        Self::from_toml(&text).map_err(|e| match e {
+            SimError::Parse { reason, .. } => SimError::Parse {
+                path: path.display().to_string(),
+                reason,
+            },
+            other => other,
+        })
+    }
+
+    /// Parses a case from TOML text.
+    pub fn from_toml(text: &str) -> Result<Self, SimError> {
+        toml::from_str(text).map_err(|e| SimError::Parse {
+            path: "<text>".into(),
+            reason: toml_reason(text, &e),
+        })
+    }
+
+    /// Checks every value, naming the key and its unit.
+    pub fn validate(&self) -> Result<(), SimError> {
+        let g = &self.geometry;
+        positive("geometry.radius", g.radius, "m")?;
+        positive("geometry.width", g.width, "m")?;
+        positive("geometry.clearance", g.clearance, "m")?;
+        if g.clearance >= g.radius {
+            return Err(SimError::config(
+                "geometry.clearance",
+                "must be smaller than geometry.radius (m)",
+            ));
+        }
+        if let Some(m) = &g.multilobe {
+            if !(2..=8).contains(&m.lobes) {
+                return Err(SimError::config(
+                    "geometry.multilobe.lobes",
+                    "must be 2..=8",
+                ));
+            }
+            if !(m.preload.is_finite() && (0.0..1.0).contains(&m.preload)) {
+                return Err(SimError::config(
+                    "geometry.multilobe.preload",
+                    "must be in [0, 1) (dimensionless)",
+                ));
+            }
+            finite(
+                "geometry.multilobe.first_lobe_deg",
+                m.first_lobe_deg,
+                "degrees",
+            )?;
+        }
+        for (k, gr) in g.axial_groove.iter().enumerate() {
+            let key = |f: &str| format!("geometry.axial_groove[{k}].{f}");
+            finite(&key("center_deg"), gr.center_deg, "degrees")?;
+            positive(&key("span_deg"), gr.span_deg, "degrees")?;
+            if gr.span_deg >= 360.0 {
+                return Err(SimError::config(
+                    key("span_deg"),
+                    "must be below 360 degrees",
+                ));
+            }
+            if let Some(l) = gr.length {
+                positive(&key("length"), l, "m")?;
+            }
+            if !(gr.depth.is_finite() && gr.depth >= 0.0) {
+                return Err(SimError::config(key("depth"), "must be >= 0 (m)"));
+            }
+        }
+        let f = &self.fluid;
+        positive("fluid.density", f.density, "kg/m^3")?;
+        positive("fluid.temperature", f.temperature, "K")?;
+        positive("fluid.specific_heat", f.specific_heat, "J/(kg K)")?;
+        match (&f.viscosity, &f.vogel) {
+            (Some(eta), None) => positive("fluid.viscosity", *eta, "Pa s")?,
+            (None, Some(v)) => {
+                positive("fluid.vogel.a", v.a, "Pa s")?;
+                finite("fluid.vogel.b", v.b, "K")?;
+                finite("fluid.vogel.c", v.c, "K")?;
+                if f.temperature + v.c <= 0.0 {
+                    return Err(SimError::config(
+                        "fluid.vogel.c",
+                        "fluid.temperature + c must be positive (K)",
+                    ));
+                }
+            }
+            _ => {
+                return Err(SimError::config(
+                    "fluid.viscosity",
+                    "give exactly one of viscosity (Pa s) or [fluid.vogel]",
+                ));
+            }
+        }
+        let op = &self.operating;
+        finite("operating.speed_rpm", op.speed_rpm, "rev/min")?;
+        finite(
+            "operating.bushing_speed_rpm",
+            op.bushing_speed_rpm,
+            "rev/min",
+        )?;
+        positive(
+            "operating.ambient_pressure",
+            op.ambient_pressure,
+            "Pa absolute",
+        )?;
+        if let Some(p) = op.supply_pressure {
+            positive("operating.supply_pressure", p, "Pa absolute")?;
+        }
+        match (op.load, op.position) {
+            (Some(l), None) => {
+                finite("operating.load", l[0], "N")?;
+                finite("operating.load", l[1], "N")?;
+                if l[0] == 0.0 && l[1] == 0.0 {
+                    return Err(SimError::config(
+                        "operating.load",
+                        "must not be zero (N); give position = [0, 0] for a centred journal",
+                    ));
+                }
+                if op.speed_rpm == 0.0 {
+                    return Err(SimError::config(
+                        "operating.speed_rpm",
+                        "must be non-zero to carry a static load (rev/min)",
+                    ));
+                }
+            }
+            (None, Some(p)) => {
+                finite("operating.position", p[0], "m")?;
+                finite("operating.position", p[1], "m")?;
+                let cmin = match &g.multilobe {
+                    Some(m) => g.clearance * (1.0 - m.preload),
+                    None => g.clearance,
+                };
+                if (p[0].powi(2) + p[1].powi(2)).sqrt() >= cmin {
+                    return Err(SimError::config(
+                        "operating.position",
+                        format!("|position| must be below the minimum clearance {cmin:e} m"),
+                    ));
+                }
+            }
+            _ => {
+                return Err(SimError::config(
+                    "operating",
+                    "give exactly one of load = [Fx, Fy] (N) or position = [ex, ey] (m)",
+                ));
+            }
+        }
+        let c = &self.cavitation;
+        if c.model == CavitationModel::TwoPhase {
+            positive("cavitation.bunsen", c.bunsen, "dimensionless")?;
+            if c.bunsen >= 1.0 {
+                return Err(SimError::config(
+                    "cavitation.bunsen",
+                    "must be below 1 (dimensionless)",
+                ));
+            }
+            positive(
+                "cavitation.bubble_content",
+                c.bubble_content,
+                "dimensionless",
+            )?;
+            positive(
+                "cavitation.reference_pressure",
+                c.reference_pressure,
+                "Pa absolute",
+            )?;
+            positive(
+                "cavitation.reference_temperature",
+                c.reference_temperature,
+                "K",
+            )?;
+            if c.edges() == EdgeConfig::FreeDraining && g.axial_groove.is_empty() {
+                return Err(SimError::config(
+                    "cavitation.edges",
+                    "free-draining edges need a supply: add [[geometry.axial_groove]] or set edges = \"ambient\"",
+                ));
+            }
+        }
+        if let Some(p) = c.cavitation_pressure {
+            positive("cavitation.cavitation_pressure", p, "Pa absolute")?;
+        }
+        Ok(())
+    }
+}

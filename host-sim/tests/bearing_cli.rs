@@ -1,0 +1,97 @@
+//! `whirl bearing` end to end: the example case, JSON keys, and one-line errors on bad input.
+
+use std::process::Command;
+
+fn whirl(args: &[&str]) -> std::process::Output {
+    Command::new(env!("CARGO_BIN_EXE_whirl"))
+        .args(args)
+        .output()
+        .unwrap()
+}
+
+fn example() -> String {
+    format!("{}/../examples/bearing.toml", env!("CARGO_MANIFEST_DIR"))
+}
+
+#[test]
+fn example_case_json_has_every_key_and_carries_the_load() {
+    let out = whirl(&["bearing", &example(), "--json"]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    for key in [
+        "eccentricity_ratio",
+        "attitude_angle_deg",
+        "position_m",
+        "force_N",
+        "sommerfeld",
+        "min_film_m",
+        "max_pressure_Pa",
+        "min_fraction",
+        "friction_torque_Nm",
+        "power_loss_W",
+        "side_flow_m3_s",
+        "stiffness_N_per_m",
+        "damping_N_s_per_m",
+        "mass_balance_rel_error",
+        "iterations",
+    ] {
+        assert!(v.get(key).is_some(), "missing {key}");
+    }
+    // Equilibrium: the film force balances the 2 kN downward load (kernel tolerance 1e-7).
+    let f = &v["force_N"];
+    assert!((f[1].as_f64().unwrap() - 2000.0).abs() < 1e-4 && f[0].as_f64().unwrap().abs() < 1e-4);
+    // Sommerfeld number is the closed-form definition of the inputs: (R/c)^2 eta N / P.
+    let s_expected = (0.025f64 / 5e-5).powi(2) * 0.02 * 100.0 / (2000.0 / (2.0 * 0.025 * 0.025));
+    assert!((v["sommerfeld"].as_f64().unwrap() - s_expected).abs() < 1e-9 * s_expected);
+    let e = v["eccentricity_ratio"].as_f64().unwrap();
+    assert!(e > 0.0 && e < 1.0);
+    assert!(v["min_fraction"].as_f64().unwrap() < 1.0);
+}
+
+fn run_case(text: &str) -> std::process::Output {
+    let dir = std::env::temp_dir().join(format!("whirl-bearing-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join(format!("case-{}.toml", text.len()));
+    std::fs::write(&path, text).unwrap();
+    whirl(&["bearing", path.to_str().unwrap()])
+}
+
+#[test]
+fn bad_input_exits_non_zero_with_one_line_naming_the_key() {
+    let base = std::fs::read_to_string(example()).unwrap();
+    let cases = [
+        (
+            base.replace("clearance = 5.0e-5", "clearance = -5.0e-5"),
+            "geometry.clearance",
+        ),
+        (
+            base.replace("clearance = 5.0e-5", "clearance = 0.03"),
+            "geometry.clearance",
+        ),
+        (
+            base.replace("viscosity = 0.02 ", "viscosity = nan "),
+            "fluid.viscosity",
+        ),
+        (
+            base.replace("model = \"two-phase\"", "model = \"elrod\""),
+            "model",
+        ),
+        (
+            base.replace("load = [0.0, -2000.0]", "position = [0.0, -6.0e-5]"),
+            "operating.position",
+        ),
+        (base.replace("[fluid]", "[fluid]\ncolour = 3"), "colour"),
+        (base.replace("nx = 80", "nx = 81"), "grid"),
+    ];
+    for (text, key) in cases {
+        let out = run_case(&text);
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert!(!out.status.success(), "accepted bad input for {key}");
+        assert_eq!(err.trim().lines().count(), 1, "not one line: {err}");
+        assert!(err.contains(key), "{key} not named in: {err}");
+    }
+}
