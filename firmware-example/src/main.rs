@@ -4,7 +4,7 @@
 #![no_std]
 #![no_main]
 
-use cortex_m_rt::entry;
+use cortex_m_rt::{ExceptionFrame, entry, exception};
 use cortex_m_semihosting::{debug, hprintln};
 use panic_semihosting as _;
 
@@ -25,6 +25,20 @@ fn main() -> ! {
         debug::exit(debug::EXIT_FAILURE);
     }
     // Only reached if no debugger or emulator handles semihosting.
+    loop {
+        cortex_m::asm::wfi();
+    }
+}
+
+/// A fault ends the run at once with a failure code, instead of hanging until the timeout.
+#[allow(
+    unsafe_code,
+    reason = "cortex-m-rt requires the HardFault handler to be an unsafe fn"
+)]
+#[exception]
+unsafe fn HardFault(frame: &ExceptionFrame) -> ! {
+    hprintln!("HardFault at pc {:#010x}", frame.pc());
+    debug::exit(debug::EXIT_FAILURE);
     loop {
         cortex_m::asm::wfi();
     }
