@@ -36,6 +36,18 @@ pub trait Cavitation<T: Real>: Copy {
     fn fraction(&self, p: T, t: T) -> Fraction<T>;
     /// Lowest admissible absolute pressure, Pa (`None`: unbounded).
     fn floor(&self) -> Option<T>;
+    /// Universal variable u(p) of the Newton update and du/dp, at pressure `p` (Pa) and
+    /// temperature `t` (K). Newton steps are taken in u: for the two-phase model u = F below
+    /// saturation, so a step is linear in the lubricant fraction there. Default: u = p.
+    #[inline]
+    fn universal(&self, p: T, _t: T) -> (T, T) {
+        (p, T::ONE)
+    }
+    /// Inverse of [`Cavitation::universal`]: the pressure of universal value `u`, Pa.
+    #[inline]
+    fn pressure_of(&self, u: T, _t: T) -> T {
+        u
+    }
     /// Gauge pressure that loads the surfaces, Pa, from the solved gauge pressure.
     /// Identity except for half-Sommerfeld.
     #[inline]
@@ -129,6 +141,35 @@ impl<T: Real> Cavitation<T> for TwoPhase<T> {
 
     fn floor(&self) -> Option<T> {
         Some(T::ZERO)
+    }
+
+    /// `u = p/(a + (1 − α)p)` (= F) below p_sat = a/α, continued linearly with the same slope
+    /// α²/a above it (C¹), where `a = (r_B0 + α_B) p0 T/T0`.
+    #[inline]
+    fn universal(&self, p: T, t: T) -> (T, T) {
+        let a = (self.r_b0 + self.alpha_b) * self.p0 * t / self.t0;
+        let al = self.alpha_b;
+        let p_sat = a / al;
+        if p >= p_sat {
+            let s = al * al / a;
+            (T::ONE + (p - p_sat) * s, s)
+        } else {
+            let p = p.max(T::ZERO);
+            let d = a + (T::ONE - al) * p;
+            (p / d, a / (d * d))
+        }
+    }
+
+    #[inline]
+    fn pressure_of(&self, u: T, t: T) -> T {
+        let a = (self.r_b0 + self.alpha_b) * self.p0 * t / self.t0;
+        let al = self.alpha_b;
+        if u >= T::ONE {
+            a / al + (u - T::ONE) * a / (al * al)
+        } else {
+            let u = u.max(T::ZERO);
+            a * u / (T::ONE - (T::ONE - al) * u)
+        }
     }
 }
 
@@ -232,6 +273,34 @@ mod tests {
             let an = m.fraction(p, 300.0).df_dp;
             assert!((fd - an).abs() <= 1e-6 * an.abs(), "p={p}: {fd} vs {an}");
         }
+    }
+
+    #[test]
+    fn universal_variable_round_trips_and_is_c1() {
+        let m = oil();
+        let t = 330.0;
+        let ps = m.saturation_pressure(t);
+        for &p in &[0.0, 1e3, 3e4, 0.999 * ps, ps, 1.001 * ps, 3e5, 5e6] {
+            let (u, du) = m.universal(p, t);
+            assert!(
+                (m.pressure_of(u, t) - p).abs() <= 1e-9 * p.max(1.0),
+                "p {p}"
+            );
+            // u = F below saturation.
+            if p < ps {
+                assert!((u - m.fraction(p, t).f).abs() < 1e-15);
+            }
+            // du/dp against a central difference (smooth except exactly at p_sat).
+            if (p - ps).abs() > 1e-3 * ps && p > 0.0 {
+                let h = 1e-6 * p;
+                let fd = (m.universal(p + h, t).0 - m.universal(p - h, t).0) / (2.0 * h);
+                assert!((fd - du).abs() < 1e-6 * du, "p {p}: {fd} vs {du}");
+            }
+        }
+        // C¹ at the saturation pressure.
+        let below = m.universal(ps * (1.0 - 1e-9), t).1;
+        let above = m.universal(ps * (1.0 + 1e-9), t).1;
+        assert!((below - above).abs() < 1e-6 * above);
     }
 
     #[test]

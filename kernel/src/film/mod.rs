@@ -815,11 +815,21 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
             loop {
                 for i in 0..NX {
                     for j in 0..NY {
-                        let mut v = state.pressure[i][j] + lambda * ws.r[i][j];
-                        if let (Some(fl), Row::Flow) = (floor, ws.rows[i][j]) {
-                            v = v.max(fl);
-                        }
-                        ws.trial[i][j] = v;
+                        let p0 = state.pressure[i][j];
+                        let dp = ws.r[i][j];
+                        ws.trial[i][j] = if ws.rows[i][j] == Row::Flow {
+                            // Step in the model's universal variable u(p) (the Newton step
+                            // δp maps to δu = u'(p) δp): linear in F in a cavitation zone,
+                            // so Newton does not overshoot the saturating F(p).
+                            let (u, du_dp) = self.cavitation.universal(p0, temp);
+                            let mut v = self.cavitation.pressure_of(u + lambda * du_dp * dp, temp);
+                            if let Some(fl) = floor {
+                                v = v.max(fl);
+                            }
+                            v
+                        } else {
+                            p0 + lambda * dp
+                        };
                     }
                 }
                 let trial = ws.trial;

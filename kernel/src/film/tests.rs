@@ -204,6 +204,8 @@ fn jacobian_matches_finite_differences() {
 fn two_phase_grooved_film_is_sensible() {
     const MASS_BALANCE_TOL: f64 = 1e-9;
     const SEED_F_MIN_BAND: (f64, f64) = (0.2, 0.7);
+    // Newton in the universal variable: a cold solve converges in ~10 iterations.
+    const COLD_ITERATIONS: u16 = 12; // measured 9
     let g = [crate::gap::AxialGroove {
         centre: core::f64::consts::FRAC_PI_2,
         span: 0.3,
@@ -272,6 +274,15 @@ fn two_phase_grooved_film_is_sensible() {
     let o = js
         .solve(&mut s, &mut w, &k, &SolveOptions::default())
         .unwrap();
+    std::println!(
+        "seed inner film cold solve: {} iterations",
+        o.info.iterations
+    );
+    assert!(
+        o.info.iterations <= COLD_ITERATIONS,
+        "cold start took {}",
+        o.info.iterations
+    );
     assert!(
         o.fraction_min > SEED_F_MIN_BAND.0 && o.fraction_min < SEED_F_MIN_BAND.1,
         "{}",
