@@ -49,6 +49,9 @@ pub enum SimError {
 impl SimError {
     /// Shorthand for a [`SimError::Config`].
     pub fn config(key: impl Into<String>, reason: impl Into<String>) -> Self {
-        Self::Config { key: key.into(), reason: reason.into() }
+        Self::Config {
+            key: key.into(),
+            reason: reason.into(),
+        }
     }
 }

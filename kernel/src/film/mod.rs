@@ -5,7 +5,7 @@
 //!
 //! See [`crate::grid`]: cells `i` around (periodic), nodes `j` across the width with the
 //! edge nodes `j = 0, NY − 1` carrying boundary conditions. Interior nodes inside supply
-//! grooves (the [`Gap`](crate::gap::Gap)'s `fed` points) are held at the supply pressure.
+//! grooves (the [`Gap`]'s `fed` points) are held at the supply pressure.
 //!
 //! # What the caller provides / owns
 //!
