@@ -36,6 +36,16 @@ pub enum SimError {
     /// A numerical procedure of the host failed (eigen-solution, integration, equilibrium).
     #[error("{0}")]
     Numerics(String),
+    /// A data file (e.g. a run's `timeseries.csv` or `run.json`) is missing, malformed or
+    /// lacks a column that is needed. `reason` names the line or column; regenerate or fix
+    /// the file.
+    #[error("bad data in {path}: {reason}")]
+    Data {
+        /// Path of the file.
+        path: String,
+        /// What is wrong (line, column, value).
+        reason: String,
+    },
     /// Writing an output file failed.
     #[error("cannot write {path}: {reason}")]
     Output {

@@ -9,6 +9,7 @@ pub mod bearing;
 pub mod cli;
 pub mod error;
 pub mod plot;
+pub mod post;
 pub mod rotor;
 
 pub use error::SimError;
