@@ -20,6 +20,9 @@ enum Command {
     /// One journal film: static equilibrium under a load (or a prescribed position), film
     /// extremes, friction, flows and the 8 linearised coefficients.
     Bearing(whirl_sim::cli::bearing::BearingArgs),
+    /// Post-process a run-up folder: spectrogram, envelope, eccentricities, orbits and
+    /// summary.json (resonance, oil whip onset and frequency).
+    Report(whirl_sim::cli::report::ReportArgs),
 }
 
 fn main() -> std::process::ExitCode {
@@ -28,6 +31,7 @@ fn main() -> std::process::ExitCode {
         match cli.command {
             Command::Modes(args) => whirl_sim::cli::modes::run(&args)?,
             Command::Bearing(args) => println!("{}", whirl_sim::cli::bearing::run(&args)?),
+            Command::Report(args) => whirl_sim::cli::report::run(&args)?,
         }
         Ok(())
     })();

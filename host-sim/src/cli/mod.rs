@@ -3,3 +3,4 @@
 
 pub mod bearing;
 pub mod modes;
+pub mod report;

@@ -1,0 +1,101 @@
+//! `whirl report`: regenerates the plots, data files and `summary.json` of a run folder from
+//! its `timeseries.csv` and `run.json` (see [`crate::post`] and docs/output.md).
+
+use std::path::PathBuf;
+
+use crate::SimError;
+use crate::post::ReportOptions;
+
+/// Arguments of `whirl report`.
+#[derive(Debug, Clone, clap::Args)]
+#[command(
+    about = "Post-process a run-up folder: spectrogram, envelope, eccentricities, lubricant \
+             fraction, orbits and summary.json (resonance, oil whip onset and frequency)",
+    long_about = "Post-process a run-up folder.\n\n\
+        Reads DIR/timeseries.csv and DIR/run.json (written by the run-up) and writes into DIR: \
+        summary.json (synchronous resonance f_Rot, oil whip onset f_Rot and frequency f, \
+        maximum envelope amplitude, plus the run's cost from run.json), spectrogram.png \
+        (waterfall: f_Rot = speed / max speed against f = frequency / max speed, with the 1x \
+        and 0.5x lines), envelope.png, eccentricity.png, fmin.png, orbit_<node>.png, \
+        orbit_<film>.png, and NumPy-loadable data: timeseries.npy + columns.txt, \
+        spectrogram.npy, spectrogram_f_rot.npy, spectrogram_f.npy, frames.csv. \
+        Every file, column and key is defined in docs/output.md.\n\n\
+        The summary is also printed on stdout as JSON.\n\n\
+        Example: whirl report runs/seed --orbits 0.48,0.62,0.97"
+)]
+pub struct ReportArgs {
+    /// Run folder holding timeseries.csv (and run.json).
+    pub dir: PathBuf,
+    /// Rotor node whose horizontal motion x_NAME_m is analysed [default: run.json's
+    /// record_node, else the first node in the CSV].
+    #[arg(long, value_name = "NAME")]
+    pub record_node: Option<String>,
+    /// Speeds f_Rot = speed / max speed at which orbits are drawn, comma-separated.
+    #[arg(
+        long,
+        value_name = "F_ROT,..",
+        value_delimiter = ',',
+        default_value = "0.48,0.62,0.97"
+    )]
+    pub orbits: Vec<f64>,
+    /// Spectrogram window, samples [default: sqrt(run duration / max speed in rev/s) in time,
+    /// which balances frequency and speed resolution].
+    #[arg(long, value_name = "SAMPLES")]
+    pub window: Option<usize>,
+    /// Step between spectrogram frames, samples [default: about 200 frames over the run].
+    #[arg(long, value_name = "SAMPLES")]
+    pub hop: Option<usize>,
+    /// Whip threshold as a fraction of the highest 1x amplitude of the run.
+    #[arg(long, value_name = "RATIO", default_value_t = 0.2)]
+    pub whip_ratio: f64,
+    /// Absolute whip threshold on the subsynchronous amplitude, m (overrides --whip-ratio).
+    #[arg(long, value_name = "M")]
+    pub whip_threshold: Option<f64>,
+    /// Write the data files and summary.json only, no PNGs.
+    #[arg(long)]
+    pub no_plots: bool,
+}
+
+impl ReportArgs {
+    /// The library options these arguments select.
+    pub fn options(&self) -> Result<ReportOptions, SimError> {
+        let mut o = ReportOptions {
+            record_node: self.record_node.clone(),
+            orbit_f_rot: self.orbits.clone(),
+            plots: !self.no_plots,
+            ..ReportOptions::default()
+        };
+        if let Some(f) = self.orbits.iter().find(|f| !(f.is_finite() && **f > 0.0)) {
+            return Err(SimError::config(
+                "--orbits",
+                format!("f_Rot values must be positive (got {f})"),
+            ));
+        }
+        o.stft.window = self.window;
+        o.stft.hop = self.hop;
+        if !(self.whip_ratio.is_finite() && self.whip_ratio > 0.0) {
+            return Err(SimError::config("--whip-ratio", "must be positive"));
+        }
+        o.whip.threshold_ratio = self.whip_ratio;
+        if let Some(t) = self.whip_threshold {
+            if !(t.is_finite() && t > 0.0) {
+                return Err(SimError::config("--whip-threshold", "must be positive, m"));
+            }
+            o.whip.threshold = Some(t);
+        }
+        Ok(o)
+    }
+}
+
+/// Runs `whirl report`: writes the outputs into the folder, prints the summary JSON on stdout
+/// and the files written on stderr.
+pub fn run(args: &ReportArgs) -> Result<(), SimError> {
+    let summary = crate::post::report(&args.dir, &args.options()?)?;
+    let json = serde_json::to_string_pretty(&summary)
+        .map_err(|e| SimError::Numerics(format!("summary: {e}")))?;
+    println!("{json}");
+    for f in &summary.files {
+        eprintln!("wrote {}", args.dir.join(f).display());
+    }
+    Ok(())
+}
