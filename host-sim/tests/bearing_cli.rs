@@ -41,12 +41,22 @@ fn example_case_json_has_every_key_and_carries_the_load() {
     ] {
         assert!(v.get(key).is_some(), "missing {key}");
     }
-    // Equilibrium: the film force balances the 2 kN downward load (kernel tolerance 1e-7).
+    // Equilibrium: the film force balances the 2 kN downward load to the kernel's equilibrium
+    // tolerance, |F + W| <= 1e-7 |W| (sqrt of the film tolerance 1e-10, times 1e-2).
+    const EQUILIBRIUM_RTOL: f64 = 1e-7;
     let f = &v["force_N"];
-    assert!((f[1].as_f64().unwrap() - 2000.0).abs() < 1e-4 && f[0].as_f64().unwrap().abs() < 1e-4);
+    let (fx, fy) = (f[0].as_f64().unwrap(), f[1].as_f64().unwrap());
+    assert!(
+        (fx.powi(2) + (fy - 2000.0).powi(2)).sqrt() <= EQUILIBRIUM_RTOL * 2000.0,
+        "film force ({fx}, {fy}) N"
+    );
     // Sommerfeld number is the closed-form definition of the inputs: (R/c)^2 eta N / P.
     let s_expected = (0.025f64 / 5e-5).powi(2) * 0.02 * 100.0 / (2000.0 / (2.0 * 0.025 * 0.025));
-    assert!((v["sommerfeld"].as_f64().unwrap() - s_expected).abs() < 1e-9 * s_expected);
+    // S uses the film force, which equals the load to the equilibrium tolerance.
+    assert!(
+        (v["sommerfeld"].as_f64().unwrap() - s_expected).abs()
+            <= 2.0 * EQUILIBRIUM_RTOL * s_expected
+    );
     let e = v["eccentricity_ratio"].as_f64().unwrap();
     assert!(e > 0.0 && e < 1.0);
     assert!(v["min_fraction"].as_f64().unwrap() < 1.0);

@@ -22,8 +22,8 @@
 //! `∇·q + ∂(hF)/∂t = 0`. Poiseuille fluxes use the face gap (`h` at the x-face, the mean of
 //! the nodes at y-faces); the Couette flux uses the face gap times the **upwind** lubricant
 //! fraction. Transient term: `F·∂h/∂t` ([`Transient::QuasiStatic`], history-free) or
-//! `F·∂h/∂t + h·(F − F_prev)/Δt` ([`Transient::History`], mass conserving in time against the
-//! field of the last accepted step).
+//! `F_prev·∂h/∂t + h·(F − F_prev)/Δt` ([`Transient::History`], the discrete change of `h F`
+//! against the field of the last accepted step: mass conserving exactly in time).
 //!
 //! # Boundary conditions (S 21-23)
 //!
@@ -138,6 +138,12 @@ impl<T: Real> Kinematics<T> {
         .all(|v| v.is_finite())
     }
 }
+
+/// A residual up to this many times the tolerance counts as converged when the Newton step
+/// has stalled at round-off ([`STALL_STEP_ULPS`]).
+const STALL_RESIDUAL_FACTOR: f64 = 1.0e3;
+/// A Newton step below this many ulps of the largest pressure no longer changes the solution.
+const STALL_STEP_ULPS: f64 = 1.0e3;
 
 /// Options of a film solve.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -523,8 +529,18 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
                     ws.gy[i][j] = T::ZERO;
                 }
                 let hdot = self.hdot_node(&kin.rate, i, j);
-                ws.sa[i][j] = vol * (hdot + h * inv_dt);
-                ws.sb[i][j] = vol * h * inv_dt * state.fraction_prev[i][j];
+                // Storage `sa·F − sb`. Quasi-static: `F·ḣ`. History:
+                // `F_prev·ḣ + h·(F − F_prev)/Δt = (h F − (h − ḣΔt) F_prev)/Δt`, the discrete
+                // change of the lubricant volume `∬ h F` over the step (with `ḣΔt = Δh`), so
+                // the stored volume telescopes exactly from step to step. (`F·ḣ` here would
+                // add the product `Δh·ΔF/Δt`: a first-order-in-Δt mass defect.)
+                if inv_dt > T::ZERO {
+                    ws.sa[i][j] = vol * h * inv_dt;
+                    ws.sb[i][j] = vol * (h * inv_dt - hdot) * state.fraction_prev[i][j];
+                } else {
+                    ws.sa[i][j] = vol * hdot;
+                    ws.sb[i][j] = T::ZERO;
+                }
             }
         }
         ws.g0 = T::TWO * (kx + ky) * self.geometry.c_mean.cube();
@@ -760,6 +776,8 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
         let freeze_edges_after = opts.max_iterations / 2;
         let mut iterations: u16 = 0;
         let mut prev_rows_changed = true;
+        // Largest relative pressure change of the last damped Newton step.
+        let mut last_step = T::ONE;
         loop {
             self.fractions(ws, &state.pressure, temp, full);
             let old_rows = ws.rows;
@@ -773,7 +791,14 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
             if !(res.is_finite() && norm2.is_finite()) {
                 return Err(SolveError::NonFinite);
             }
-            let converged = !full && res <= opts.tolerance && !rows_changed && iterations > 0;
+            // Converged: the residual is below the tolerance, or it has stalled at the
+            // round-off floor just above it (very thin films: the h³ contrast of the cells
+            // lifts the floor of the scaled residual) with a last Newton step that no longer
+            // moves the pressure beyond round-off.
+            let stalled = res <= opts.tolerance * T::from_f64(STALL_RESIDUAL_FACTOR)
+                && last_step <= T::EPSILON * T::from_f64(STALL_STEP_ULPS);
+            let converged =
+                !full && (res <= opts.tolerance || stalled) && !rows_changed && iterations > 0;
             if converged || (C::TREATMENT == Treatment::Linear && iterations > 0) {
                 return Ok(self.info(ws, iterations, res));
             }
@@ -813,6 +838,8 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
             let mut lambda = T::ONE;
             let min_lambda = T::from_f64(1.0 / 64.0);
             loop {
+                let mut step = T::ZERO;
+                let mut scale = T::ZERO;
                 for i in 0..NX {
                     for j in 0..NY {
                         let p0 = state.pressure[i][j];
@@ -830,8 +857,15 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
                         } else {
                             p0 + lambda * dp
                         };
+                        step = step.max((ws.trial[i][j] - p0).abs());
+                        scale = scale.max(p0.abs());
                     }
                 }
+                last_step = if scale > T::ZERO {
+                    step / scale
+                } else {
+                    T::ONE
+                };
                 let trial = ws.trial;
                 self.fractions(ws, &trial, temp, false);
                 let n2 = self.residual_norm2(ws, &trial);
@@ -1165,6 +1199,13 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
     /// whole would make the coefficients first-order in Δθ (measured: C_xy 6 % high at
     /// ε = 0.6 with 160 cells).
     fn load_slope(&self, state: &FilmState<T, NX, NY>, i: usize, j: usize, p_amb: T) -> T {
+        // `load()` clamps a drained edge node's extrapolated pressure to the model's floor:
+        // there the load does not move with the pressure.
+        if let Some(fl) = self.cavitation.floor()
+            && state.pressure[i][j] < fl
+        {
+            return T::ZERO;
+        }
         let clips = self.cavitation.load_pressure(-T::ONE) == T::ZERO;
         if !clips {
             return T::ONE;

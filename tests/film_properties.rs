@@ -1,0 +1,780 @@
+//! Properties of the film solver that hold whatever the bearing: consistency of the linearised
+//! coefficients with the nonlinear force, symmetry, grid convergence, precision, conservation
+//! of lubricant in time, and agreement of the cavitation models where they must agree.
+//!
+//! Fixtures: the plain test journal of `whirl_kernel::fixtures` (R = 25 mm, B = 25 mm,
+//! c = 50 µm, η = 0.02 Pa·s) at 6000 rpm, and the same journal with one axial supply groove at
+//! the top (θ = 90°) fed at 2 bar with free-draining edges (the two-phase film of the kernel's
+//! unit tests). Every tolerance is a named constant with the reason for its size; the measured
+//! values are printed (`cargo test --test film_properties -- --nocapture`).
+
+use core::f64::consts::{FRAC_PI_2, TAU};
+use whirl_kernel::fixtures::{self, AMBIENT, PLAIN_CLEARANCE, PLAIN_RADIUS, PLAIN_WIDTH};
+use whirl_kernel::{
+    AxialGroove, Boundary, Cavitation, CircumferentialGroove, Edges, FilmOutput, FilmState, Grid,
+    Grooved, HalfSommerfeld, Journal, Kinematics, PlainBore, Pose, PoseRate, Real, SolveInfo,
+    SolveOptions, SwiftStieber, Transient, Workspace,
+};
+
+/// Journal speed, rad/s (6000 rpm).
+const OMEGA: f64 = 6000.0 / 60.0 * TAU;
+/// Film temperature, K.
+const T_FILM: f64 = fixtures::TEMPERATURE;
+
+fn boxed<T: Real, const NX: usize, const NY: usize>(
+    p_amb: T,
+) -> (Box<FilmState<T, NX, NY>>, Box<Workspace<T, NX, NY>>) {
+    (Box::new(FilmState::new(p_amb)), Box::new(Workspace::new()))
+}
+
+fn kin<T: Real>(ex: f64, ey: f64, omega: f64) -> Kinematics<T> {
+    Kinematics::steady(
+        Pose {
+            ex: T::from_f64(ex),
+            ey: T::from_f64(ey),
+            gx: T::ZERO,
+            gy: T::ZERO,
+        },
+        T::from_f64(omega),
+        T::from_f64(T_FILM),
+    )
+}
+
+/// The plain journal with one axial supply groove at the top (θ = 90°, 0.3 rad span, 60 % of
+/// the width, 0.2 mm deep) fed at 2 bar, free-draining edges, two-phase cavitation.
+fn grooved_two_phase<T: Real, const NX: usize, const NY: usize>()
+-> Journal<T, whirl_kernel::TwoPhase<T>, NX, NY> {
+    let g = [AxialGroove {
+        centre: T::from_f64(FRAC_PI_2),
+        span: T::from_f64(0.3),
+        length: T::from_f64(0.6 * PLAIN_WIDTH),
+        depth: T::from_f64(2e-4),
+    }];
+    let gap = Grooved {
+        bore: PlainBore::new(T::from_f64(PLAIN_CLEARANCE)).unwrap(),
+        grooves: &g,
+    };
+    let b = Boundary {
+        ambient_pressure: T::from_f64(AMBIENT),
+        supply_pressure: T::from_f64(2e5),
+        edges: Edges::FreeDraining,
+    };
+    Journal::new(
+        Grid::new(T::from_f64(PLAIN_RADIUS), T::from_f64(PLAIN_WIDTH)).unwrap(),
+        &gap,
+        fixtures::two_phase::<T>(),
+        fixtures::oil(),
+        b,
+    )
+    .unwrap()
+}
+
+fn norm2(f: [f64; 2]) -> f64 {
+    (f[0] * f[0] + f[1] * f[1]).sqrt()
+}
+
+fn rotate(f: [f64; 2], a: f64) -> [f64; 2] {
+    let (s, c) = a.sin_cos();
+    [c * f[0] - s * f[1], s * f[0] + c * f[1]]
+}
+
+/// Runs `f` on a thread with a large stack: the finest grids' workspaces are megabytes, and
+/// the solver keeps some fields on the stack.
+fn big_stack<R: Send + 'static>(f: impl FnOnce() -> R + Send + 'static) -> R {
+    std::thread::Builder::new()
+        .stack_size(64 << 20)
+        .spawn(f)
+        .unwrap()
+        .join()
+        .unwrap()
+}
+
+// ---------------------------------------------------------------------------------------------
+// 1. Linearised coefficients against finite differences of the nonlinear force.
+// ---------------------------------------------------------------------------------------------
+
+/// Relative step of the finite differences: position step `REL_STEP·c`, velocity step
+/// `REL_STEP·c·ω`. Truncation error `O(REL_STEP²)` ≈ 1e-10 relative. The discrete force is
+/// only piecewise smooth (F(p) has a kink at the saturation pressure, rows switch between
+/// kinds), and the step must stay inside one piece: at ε = 0.2 a step of 1e-4 already moves
+/// two nodes across saturation (FD error 8e-4), 3e-5 does not (1e-9). The perturbed solves
+/// must report the base solve's cavitated-node and drained-edge counts (asserted).
+const REL_STEP: f64 = 1e-5;
+/// Residual tolerance of the perturbed solves: tighter than the default (1e-10) so the
+/// force noise divided by the step (1e-13 / 1e-5) stays below the tolerance.
+const FD_SOLVE_TOLERANCE: f64 = 1e-13;
+/// Coefficients against central differences, relative to the largest entry of each 2×2
+/// block: well above the step-size and convergence noise (measured 6e-12 to 1.2e-9). Both
+/// sides are derivatives of the same discrete force, so anything larger is an inconsistency
+/// of the sensitivity solve.
+const RTOL_COEFFICIENTS: f64 = 1e-6;
+
+/// Translational K and C (2×2 blocks) by central differences of re-solved forces, each
+/// perturbed solve warm-started from the converged base state. Asserts that no perturbed
+/// solve changes the base solve's node classification (`info`).
+fn fd_coefficients<C: Cavitation<f64>, const NX: usize, const NY: usize>(
+    j: &Journal<f64, C, NX, NY>,
+    base: &FilmState<f64, NX, NY>,
+    k0: &Kinematics<f64>,
+    info: &SolveInfo,
+) -> ([[f64; 2]; 2], [[f64; 2]; 2]) {
+    let opts = SolveOptions {
+        tolerance: FD_SOLVE_TOLERANCE,
+        ..SolveOptions::default()
+    };
+    let step_e = REL_STEP * PLAIN_CLEARANCE;
+    let step_v = step_e * OMEGA;
+    let mut ws = Box::new(Workspace::new());
+    let mut k = [[0.0; 2]; 2];
+    let mut c = [[0.0; 2]; 2];
+    for q in 0..4 {
+        let mut f = [[0.0; 2]; 2];
+        for (n, sign) in [1.0, -1.0].into_iter().enumerate() {
+            let mut kq = *k0;
+            match q {
+                0 => kq.pose.ex += sign * step_e,
+                1 => kq.pose.ey += sign * step_e,
+                2 => kq.rate.vx += sign * step_v,
+                _ => kq.rate.vy += sign * step_v,
+            }
+            let mut s = Box::new(*base);
+            let o = j.solve(&mut s, &mut ws, &kq, &opts).unwrap();
+            assert_eq!(
+                (o.info.cavitated_nodes, o.info.draining_edges),
+                (info.cavitated_nodes, info.draining_edges),
+                "precondition: the step {q} must not move a node across a kink"
+            );
+            f[n] = o.force;
+        }
+        for a in 0..2 {
+            if q < 2 {
+                k[a][q] = -(f[0][a] - f[1][a]) / (2.0 * step_e);
+            } else {
+                c[a][q - 2] = -(f[0][a] - f[1][a]) / (2.0 * step_v);
+            }
+        }
+    }
+    (k, c)
+}
+
+/// Largest entry-wise difference of the translational 2×2 block of `an` from `fd`, relative
+/// to the largest entry of `fd` (cross-coupled entries can be small, so each is judged
+/// against the block).
+fn block_error(an: &[[f64; 4]; 4], fd: &[[f64; 2]; 2]) -> f64 {
+    let mut scale: f64 = 0.0;
+    let mut err: f64 = 0.0;
+    for a in 0..2 {
+        for b in 0..2 {
+            scale = scale.max(fd[a][b].abs());
+            err = err.max((an[a][b] - fd[a][b]).abs());
+        }
+    }
+    err / scale
+}
+
+/// Solves at `k0`, returns the relative errors (K, C) of the kernel's coefficients against
+/// finite differences and the converged base state.
+fn coefficient_errors<C: Cavitation<f64>, const NX: usize, const NY: usize>(
+    name: &str,
+    j: &Journal<f64, C, NX, NY>,
+    k0: &Kinematics<f64>,
+) -> (f64, f64, Box<FilmState<f64, NX, NY>>) {
+    let opts = SolveOptions::default();
+    let (mut s, mut ws) = boxed::<f64, NX, NY>(AMBIENT);
+    let o = j.solve(&mut s, &mut ws, k0, &opts).unwrap();
+    let coef = j.coefficients(&s, &mut ws, k0, &opts).unwrap();
+    let (kf, cf) = fd_coefficients(j, &s, k0, &o.info);
+    let (ek, ec) = (
+        block_error(&coef.stiffness, &kf),
+        block_error(&coef.damping, &cf),
+    );
+    println!(
+        "{name}: {} cavitated nodes, {} draining edges; K {} / FD {} N/m; \
+         C {} / FD {} N s/m; relative error K {ek:.2e}, C {ec:.2e}",
+        o.info.cavitated_nodes,
+        o.info.draining_edges,
+        show(&coef.stiffness),
+        show2(&kf),
+        show(&coef.damping),
+        show2(&cf),
+    );
+    (ek, ec, s)
+}
+
+fn show2(m: &[[f64; 2]; 2]) -> String {
+    format!(
+        "[{:.5e} {:.5e}; {:.5e} {:.5e}]",
+        m[0][0], m[0][1], m[1][0], m[1][1]
+    )
+}
+
+fn show(m: &[[f64; 4]; 4]) -> String {
+    show2(&[[m[0][0], m[0][1]], [m[1][0], m[1][1]]])
+}
+
+/// Lowest extrapolated edge pressure of a state, Pa (absolute).
+fn edge_pressure_min<const NX: usize, const NY: usize>(s: &FilmState<f64, NX, NY>) -> f64 {
+    s.pressure
+        .iter()
+        .map(|c| c[0].min(c[NY - 1]))
+        .fold(f64::MAX, f64::min)
+}
+
+/// Two-phase film with a supply groove and free-draining edges at ε = 0.2, where the film
+/// ruptures (F_min ≈ 0.7) and the edges drain but no drained edge node is extrapolated below
+/// zero pressure (asserted: see the test below for the case where one is).
+#[test]
+fn coefficients_match_finite_differences_two_phase_grooved() {
+    let j = grooved_two_phase::<f64, 48, 10>();
+    let k0 = kin(0.0, -0.2 * PLAIN_CLEARANCE, OMEGA);
+    let (ek, ec, s) = coefficient_errors("two-phase grooved, eps 0.2", &j, &k0);
+    assert!(edge_pressure_min(&s) > 0.0, "precondition: no clamped edge");
+    assert!(
+        j.fraction_field(&s, T_FILM)
+            .iter()
+            .flatten()
+            .any(|&f| f < 0.9)
+    );
+    assert!(ek < RTOL_COEFFICIENTS, "stiffness error {ek:e}");
+    assert!(ec < RTOL_COEFFICIENTS, "damping error {ec:e}");
+}
+
+/// Where a free-draining edge node is extrapolated below the floor of the two-phase model
+/// (p < 0, here one column at ε ≥ 0.3), `load()` clamps its load pressure to the floor, and
+/// the coefficient path (`load_slope`) must then give that node slope 0. (Without it K and C
+/// were off by 6.3e-5 and 8.0e-5 relative, constant for steps from 1e-3 to 1e-6: not a
+/// finite-difference error but the clamped nodes' share of ∂F/∂q.)
+#[test]
+fn coefficients_match_finite_differences_two_phase_clamped_edge() {
+    let j = grooved_two_phase::<f64, 48, 10>();
+    let k0 = kin(0.1 * PLAIN_CLEARANCE, -0.5 * PLAIN_CLEARANCE, OMEGA);
+    let (ek, ec, s) = coefficient_errors("two-phase grooved, eps 0.5", &j, &k0);
+    assert!(edge_pressure_min(&s) < 0.0, "precondition: a clamped edge");
+    assert!(ek < RTOL_COEFFICIENTS, "stiffness error {ek:e}");
+    assert!(ec < RTOL_COEFFICIENTS, "damping error {ec:e}");
+}
+
+/// Swift-Stieber plain journal (ambient edges, p_cav = ambient) at ε ≈ 0.5: the cavitated set
+/// is frozen in the kernel's coefficients; the steps are small enough not to move it
+/// (asserted in `fd_coefficients`: a moved rupture node changes the force by O(Δθ)).
+#[test]
+fn coefficients_match_finite_differences_swift_stieber() {
+    let j = fixtures::plain_journal::<f64, _, 48, 10>(SwiftStieber { p_cav: AMBIENT }).unwrap();
+    let k0 = kin(0.1 * PLAIN_CLEARANCE, -0.5 * PLAIN_CLEARANCE, OMEGA);
+    let (ek, ec, _) = coefficient_errors("Swift-Stieber, eps 0.51", &j, &k0);
+    assert!(ek < RTOL_COEFFICIENTS, "stiffness error {ek:e}");
+    assert!(ec < RTOL_COEFFICIENTS, "damping error {ec:e}");
+}
+
+/// Half-Sommerfeld: the kernel's coefficients weight the cells the clip line crosses by their
+/// positive share (sub-cell), while the reported force clips whole nodes, so finite
+/// differences of that force differ from the coefficients at O(Δθ): whether the node next to
+/// the clip line counts or not shifts the FD derivative by up to one cell of the positive arc
+/// (≈ π), Δθ/π ≈ 4 % at 48 cells, and more where dp/dq peaks near the clip line. Loose
+/// tolerances: 10 % at 48 cells (measured 7.8 %), 1 % at 96 and 192 cells (measured 0.13 % at
+/// both: at NY = 10 the difference stops falling with NX; not investigated further).
+const RTOL_COEFFICIENTS_HS: (f64, f64) = (0.1, 0.01);
+
+fn hs_coefficient_error<const NX: usize>() -> f64 {
+    let j = fixtures::plain_journal::<f64, _, NX, 10>(HalfSommerfeld).unwrap();
+    let k0 = kin(0.1 * PLAIN_CLEARANCE, -0.5 * PLAIN_CLEARANCE, OMEGA);
+    let (ek, ec, _) = coefficient_errors(&format!("half-Sommerfeld {NX}x10"), &j, &k0);
+    ek.max(ec)
+}
+
+#[test]
+fn coefficients_match_finite_differences_half_sommerfeld_loosely() {
+    let e = [
+        hs_coefficient_error::<48>(),
+        hs_coefficient_error::<96>(),
+        hs_coefficient_error::<192>(),
+    ];
+    println!(
+        "half-Sommerfeld: coefficients vs FD {:.2e} / {:.2e} / {:.2e} at 48 / 96 / 192 cells",
+        e[0], e[1], e[2]
+    );
+    assert!(e[0] < RTOL_COEFFICIENTS_HS.0, "48 cells: {:e}", e[0]);
+    assert!(e[1] < RTOL_COEFFICIENTS_HS.1, "96 cells: {:e}", e[1]);
+    assert!(e[2] < RTOL_COEFFICIENTS_HS.1, "192 cells: {:e}", e[2]);
+}
+
+// ---------------------------------------------------------------------------------------------
+// 2. Centred journal.
+// ---------------------------------------------------------------------------------------------
+
+fn centred_force<C: Cavitation<f64>>(cav: C) -> FilmOutput<f64> {
+    let j = fixtures::plain_journal::<f64, _, 48, 10>(cav).unwrap();
+    let (mut s, mut ws) = boxed::<f64, 48, 10>(AMBIENT);
+    j.solve(
+        &mut s,
+        &mut ws,
+        &kin(0.0, 0.0, OMEGA),
+        &SolveOptions::default(),
+    )
+    .unwrap()
+}
+
+#[test]
+fn centred_journal_carries_no_load() {
+    // Scale: the load of the same journal at ε = 0.5. A centred plain journal has uniform
+    // gap and uniform Couette flux, so any force is round-off in the force sum.
+    const RTOL: f64 = 1e-10;
+    let j = fixtures::plain_journal::<f64, _, 48, 10>(HalfSommerfeld).unwrap();
+    let (mut s, mut ws) = boxed::<f64, 48, 10>(AMBIENT);
+    let w_ref = norm2(
+        j.solve(
+            &mut s,
+            &mut ws,
+            &kin(0.0, -0.5 * PLAIN_CLEARANCE, OMEGA),
+            &SolveOptions::default(),
+        )
+        .unwrap()
+        .force,
+    );
+    for (name, o) in [
+        ("half-Sommerfeld", centred_force(HalfSommerfeld)),
+        (
+            "Swift-Stieber",
+            centred_force(SwiftStieber { p_cav: AMBIENT }),
+        ),
+        ("two-phase", centred_force(fixtures::two_phase::<f64>())),
+    ] {
+        let rel = norm2(o.force) / w_ref;
+        println!("{name}: centred force {:?} N, relative {rel:.2e}", o.force);
+        assert!(rel < RTOL, "{name}: centred force {:?}", o.force);
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
+// 3. Rotational symmetry of the plain journal.
+// ---------------------------------------------------------------------------------------------
+
+/// Solves the plain journal (cold) displaced by `e` at angle `a`: (force, state).
+fn at_angle<C: Cavitation<f64>, const NX: usize, const NY: usize>(
+    j: &Journal<f64, C, NX, NY>,
+    e: f64,
+    a: f64,
+) -> ([f64; 2], Box<FilmState<f64, NX, NY>>) {
+    let (mut s, mut ws) = boxed::<f64, NX, NY>(AMBIENT);
+    let o = j
+        .solve(
+            &mut s,
+            &mut ws,
+            &kin(e * a.cos(), e * a.sin(), OMEGA),
+            &SolveOptions::default(),
+        )
+        .unwrap();
+    (o.force, s)
+}
+
+/// An exact grid rotation maps node i to node i + k with the same gap up to the rounding of
+/// cos/sin, and both cold solves take the same Newton path: force and pressure agree to
+/// round-off (measured 1e-15) times a modest condition factor.
+const RTOL_GRID_ROTATION: f64 = 1e-12;
+/// Rotation by half a cell (the worst alignment of the pressure peak and the rupture line
+/// with the nodes) at 64 × 10: a discretisation error, bounded by the grid error of the load
+/// itself at this resolution (64 × 17 is 4.6e-3 below the Richardson limit, test 4).
+/// Measured 0.4e-3 (half-Sommerfeld) to 1.4e-3 (two-phase).
+const RTOL_HALF_CELL_ROTATION: f64 = 5e-3;
+
+fn check_rotation<C: Cavitation<f64>>(name: &str, cav: C) {
+    const NX: usize = 64;
+    const NY: usize = 10;
+    const SHIFT: usize = 5;
+    let j = fixtures::plain_journal::<f64, _, NX, NY>(cav).unwrap();
+    let e = 0.6 * PLAIN_CLEARANCE;
+    let a0 = -1.2;
+    let dth = TAU / NX as f64;
+    let (f0, s0) = at_angle(&j, e, a0);
+    let (f1, s1) = at_angle(&j, e, a0 + SHIFT as f64 * dth);
+    let w = norm2(f0);
+    let r0 = rotate(f0, SHIFT as f64 * dth);
+    let err_f = norm2([f1[0] - r0[0], f1[1] - r0[1]]) / w;
+    let p_scale = s0
+        .pressure
+        .iter()
+        .flatten()
+        .fold(0.0f64, |m, &p| m.max(p - AMBIENT));
+    let mut err_p: f64 = 0.0;
+    for i in 0..NX {
+        for jj in 0..NY {
+            err_p = err_p.max((s1.pressure[(i + SHIFT) % NX][jj] - s0.pressure[i][jj]).abs());
+        }
+    }
+    err_p /= p_scale;
+    let off = 0.5 * dth;
+    let (f2, _) = at_angle(&j, e, a0 + off);
+    let r2 = rotate(f0, off);
+    let err_off = norm2([f2[0] - r2[0], f2[1] - r2[1]]) / w;
+    println!(
+        "{name}: |F| {w:.3} N; {SHIFT}-cell rotation: force {err_f:.2e}, pressure {err_p:.2e}; \
+         half-cell rotation: force {err_off:.2e}"
+    );
+    assert!(
+        err_f < RTOL_GRID_ROTATION,
+        "{name}: grid-rotated force {err_f:e}"
+    );
+    assert!(
+        err_p < RTOL_GRID_ROTATION,
+        "{name}: grid-rotated pressure {err_p:e}"
+    );
+    assert!(
+        err_off < RTOL_HALF_CELL_ROTATION,
+        "{name}: half-cell-rotated force {err_off:e}"
+    );
+}
+
+#[test]
+fn rotated_position_rotates_the_force() {
+    check_rotation("half-Sommerfeld", HalfSommerfeld);
+    check_rotation("Swift-Stieber", SwiftStieber { p_cav: AMBIENT });
+    check_rotation("two-phase", fixtures::two_phase::<f64>());
+}
+
+// ---------------------------------------------------------------------------------------------
+// 4. Grid convergence of the load capacity.
+// ---------------------------------------------------------------------------------------------
+
+/// Band of the observed order. Expected: second order (centred Poiseuille fluxes with face
+/// gaps, midpoint force quadrature, and no upwind error because F ≡ 1 in these models); the
+/// rupture line (Swift-Stieber) or the clip line (half-Sommerfeld) is only located to within
+/// a cell, which pulls the order below 2. The lower bound catches a regression to first order
+/// (e.g. an upwinded full-film flux), the upper one non-asymptotic or erratic convergence.
+/// Measured 1.81 (Swift-Stieber), 1.99 (half-Sommerfeld).
+const ORDER_BAND: (f64, f64) = (1.5, 2.5);
+/// The finest grid (128 × 33) against the Richardson-extrapolated limit: within 0.3 %
+/// (measured 1.3e-3 Swift-Stieber, 0.9e-3 half-Sommerfeld), i.e. a grid fine enough for
+/// design-table comparisons (3 % tolerances in `film_validation`).
+const RTOL_RICHARDSON: f64 = 3e-3;
+
+fn load_capacity<C: Cavitation<f64>, const NX: usize, const NY: usize>(cav: C, eps: f64) -> f64 {
+    let j = fixtures::plain_journal::<f64, _, NX, NY>(cav).unwrap();
+    let (f, _) = at_angle(&j, eps * PLAIN_CLEARANCE, -FRAC_PI_2);
+    norm2(f)
+}
+
+/// Load of the plain journal (L/D = 0.5) at ε = 0.6 on grids refined by 2 in both directions
+/// (NX doubles, the number of axial intervals NY − 1 doubles).
+fn check_convergence<C: Cavitation<f64> + Send + 'static>(name: &str, cav: C) {
+    const EPS: f64 = 0.6;
+    let (w1, w2, w3) = big_stack(move || {
+        (
+            load_capacity::<_, 32, 9>(cav, EPS),
+            load_capacity::<_, 64, 17>(cav, EPS),
+            load_capacity::<_, 128, 33>(cav, EPS),
+        )
+    });
+    let ratio = (w1 - w2) / (w2 - w3);
+    let p = ratio.log2();
+    let limit = w3 + (w3 - w2) / (2f64.powf(p) - 1.0);
+    let rel = (limit - w3).abs() / limit;
+    println!(
+        "{name}: W = {w1:.4} / {w2:.4} / {w3:.4} N on 32x9 / 64x17 / 128x33; \
+         observed order {p:.3}; Richardson limit {limit:.4} N, finest grid {rel:.2e} from it"
+    );
+    assert!(ratio > 0.0, "{name}: non-monotone convergence");
+    assert!(
+        p > ORDER_BAND.0 && p < ORDER_BAND.1,
+        "{name}: observed order {p}"
+    );
+    assert!(rel < RTOL_RICHARDSON, "{name}: finest grid {rel:e} off");
+}
+
+#[test]
+fn load_capacity_converges_under_grid_refinement() {
+    check_convergence("Swift-Stieber", SwiftStieber { p_cav: AMBIENT });
+    check_convergence("half-Sommerfeld", HalfSommerfeld);
+}
+
+// ---------------------------------------------------------------------------------------------
+// 5. Single against double precision.
+// ---------------------------------------------------------------------------------------------
+
+/// Budget of the f32 force relative to f64: the f32 default residual tolerance (2e-5). A
+/// converged f32 solve is not expected closer to the exact discrete solution than its
+/// stopping criterion allows; f32 rounding of the inputs alone (6e-8) is far below it.
+/// Measured 1.6e-7 (two-phase grooved), 2.7e-7 (half-Sommerfeld).
+const RTOL_F32: f64 = 2e-5;
+
+fn f32_vs_f64<C32, C64>(
+    name: &str,
+    j32: &Journal<f32, C32, 32, 8>,
+    j64: &Journal<f64, C64, 32, 8>,
+) -> f64
+where
+    C32: Cavitation<f32>,
+    C64: Cavitation<f64>,
+{
+    let (ex, ey) = (0.1 * PLAIN_CLEARANCE, -0.5 * PLAIN_CLEARANCE);
+    let opts = SolveOptions::<f32>::default();
+    let (mut s, mut ws) = boxed::<f32, 32, 8>(AMBIENT as f32);
+    let o32 = j32
+        .solve(&mut s, &mut ws, &kin(ex, ey, OMEGA), &opts)
+        .unwrap();
+    assert!(o32.info.residual <= opts.tolerance, "{name}: f32 residual");
+    let (mut s, mut ws) = boxed::<f64, 32, 8>(AMBIENT);
+    let o64 = j64
+        .solve(
+            &mut s,
+            &mut ws,
+            &kin(ex, ey, OMEGA),
+            &SolveOptions::default(),
+        )
+        .unwrap();
+    let f = [o32.force[0] as f64, o32.force[1] as f64];
+    let rel = norm2([f[0] - o64.force[0], f[1] - o64.force[1]]) / norm2(o64.force);
+    println!(
+        "{name}: f32 {:?} N ({} iterations, residual {:.2e}), f64 {:?} N ({} iterations): \
+         relative difference {rel:.2e}",
+        o32.force, o32.info.iterations, o32.info.residual, o64.force, o64.info.iterations
+    );
+    rel
+}
+
+#[test]
+fn single_precision_matches_double() {
+    let tp = f32_vs_f64(
+        "two-phase grooved",
+        &grooved_two_phase::<f32, 32, 8>(),
+        &grooved_two_phase::<f64, 32, 8>(),
+    );
+    let hs = f32_vs_f64(
+        "half-Sommerfeld",
+        &fixtures::plain_journal::<f32, _, 32, 8>(HalfSommerfeld).unwrap(),
+        &fixtures::plain_journal::<f64, _, 32, 8>(HalfSommerfeld).unwrap(),
+    );
+    assert!(tp < RTOL_F32, "two-phase: f32 off by {tp:e}");
+    assert!(hs < RTOL_F32, "half-Sommerfeld: f32 off by {hs:e}");
+}
+
+// ---------------------------------------------------------------------------------------------
+// 6. Lubricant conservation of the two-phase history transient.
+// ---------------------------------------------------------------------------------------------
+
+const SQ_NX: usize = 48;
+const SQ_NY: usize = 10;
+
+/// Gap h at the node centres θ_i = (i + ½)·2π/NX of a plain bore (physics notes §1).
+fn gap_field(pose: &Pose<f64>, clearance: f64) -> [[f64; SQ_NY]; SQ_NX] {
+    let dth = TAU / SQ_NX as f64;
+    let mut h = [[0.0; SQ_NY]; SQ_NX];
+    for (i, hi) in h.iter_mut().enumerate() {
+        let th = (i as f64 + 0.5) * dth;
+        for (jj, hv) in hi.iter_mut().enumerate() {
+            let y = -0.5 * PLAIN_WIDTH + jj as f64 * PLAIN_WIDTH / (SQ_NY - 1) as f64;
+            *hv =
+                clearance - (pose.ex + pose.gx * y) * th.cos() - (pose.ey + pose.gy * y) * th.sin();
+        }
+    }
+    h
+}
+
+/// Σ over the interior control volumes of `a·b·R Δθ Δy`. These are the volumes that carry a
+/// balance (and so a storage term): the edge nodes hold boundary rows, and their half-cells
+/// of the trapezoid rule store nothing.
+fn interior_integral(a: &[[f64; SQ_NY]; SQ_NX], b: &[[f64; SQ_NY]; SQ_NX]) -> f64 {
+    let da = PLAIN_RADIUS * TAU / SQ_NX as f64 * PLAIN_WIDTH / (SQ_NY - 1) as f64;
+    let mut v = 0.0;
+    for (ai, bi) in a.iter().zip(b) {
+        for jj in 1..SQ_NY - 1 {
+            v += ai[jj] * bi[jj] * da;
+        }
+    }
+    v
+}
+
+struct SqueezeRun {
+    /// ∬hF dA at the last minus at the first (accepted initial) step, m³.
+    volume_change: f64,
+    /// Σ storage_flow·dt, m³.
+    storage: f64,
+    /// Σ (supply_flow − side_flow)·dt, m³.
+    net_inflow: f64,
+    /// Σ |∬ Δh·ΔF dA| over the steps, m³: the product term of d(hF) = F dh + h dF + dh dF.
+    product_term: f64,
+    /// Smallest lubricant fraction met.
+    fraction_min: f64,
+}
+
+/// A non-rotating plain journal (two-phase, ambient edges) pulled away from the bottom of the
+/// bore at `v` from ε = 0.6, `steps` history steps of `dt`, `accept` after each.
+fn squeeze_run(v: f64, dt: f64, steps: usize) -> SqueezeRun {
+    let c = PLAIN_CLEARANCE;
+    let j = fixtures::plain_journal::<f64, _, SQ_NX, SQ_NY>(fixtures::two_phase::<f64>()).unwrap();
+    let (mut s, mut ws) = boxed::<f64, SQ_NX, SQ_NY>(AMBIENT);
+    let pose = |t: f64| Pose {
+        ex: 0.0,
+        ey: -0.6 * c + v * t,
+        gx: 0.0,
+        gy: 0.0,
+    };
+    let kin_at = |t: f64| Kinematics {
+        pose: pose(t),
+        rate: PoseRate {
+            vx: 0.0,
+            vy: v,
+            wx: 0.0,
+            wy: 0.0,
+        },
+        omega_journal: 0.0,
+        omega_bushing: 0.0,
+        temperature: T_FILM,
+    };
+    // Start from the quasi-static film at t = 0 and accept it as the history.
+    j.solve(&mut s, &mut ws, &kin_at(0.0), &SolveOptions::default())
+        .unwrap();
+    j.accept(&mut s, T_FILM);
+    let mut h_prev = gap_field(&pose(0.0), c);
+    let mut f_prev = j.fraction_field(&s, T_FILM);
+    let v0 = interior_integral(&h_prev, &f_prev);
+    let opts = SolveOptions {
+        transient: Transient::History { dt },
+        ..SolveOptions::default()
+    };
+    let mut run = SqueezeRun {
+        volume_change: 0.0,
+        storage: 0.0,
+        net_inflow: 0.0,
+        product_term: 0.0,
+        fraction_min: 1.0,
+    };
+    for n in 1..=steps {
+        let t = n as f64 * dt;
+        let o = j.solve(&mut s, &mut ws, &kin_at(t), &opts).unwrap();
+        j.accept(&mut s, T_FILM);
+        run.storage += o.storage_flow * dt;
+        run.net_inflow += (o.supply_flow - o.side_flow) * dt;
+        run.fraction_min = run.fraction_min.min(o.fraction_min);
+        let h = gap_field(&pose(t), c);
+        let f = j.fraction_field(&s, T_FILM);
+        let mut dh = h;
+        let mut df = f;
+        for i in 0..SQ_NX {
+            for jj in 0..SQ_NY {
+                dh[i][jj] -= h_prev[i][jj];
+                df[i][jj] -= f_prev[i][jj];
+            }
+        }
+        run.product_term += interior_integral(&dh, &df).abs();
+        if n == steps {
+            run.volume_change = interior_integral(&h, &f) - v0;
+        }
+        (h_prev, f_prev) = (h, f);
+    }
+    run
+}
+
+/// Squeeze speed, m/s, and run: ε from 0.6 to 0.3 in 15 ms, deep film rupture (F_min ≈ 1e-3)
+/// under the receding journal.
+const SQ_SPEED: f64 = 5e-4;
+const SQ_DURATION: f64 = 0.015;
+/// The kernel's own per-step closure, supply − side = storage, summed over the run: solver
+/// tolerance (measured 4e-12 relative).
+const RTOL_FLUX_CLOSURE: f64 = 1e-9;
+/// Exact discrete conservation, Σ storage·dt = Δ∬hF dA: a telescoping sum, so round-off
+/// (the volume change is 1.7 % of the film volume, ≈ 1e-14 relative).
+const RTOL_CONSERVATION: f64 = 1e-9;
+
+/// The run with 30 and 60 steps: the kernel's flow balance closes, and the lubricant volume
+/// change matches the stored volume up to the product term `Σ ∬ Δh ΔF dA` (exactly, in fact: see the
+/// test below: the history term misses it, a first-order-in-dt defect).
+#[test]
+fn history_transient_closes_the_lubricant_balance() {
+    for steps in [30, 60] {
+        let dt = SQ_DURATION / steps as f64;
+        let r = squeeze_run(SQ_SPEED, dt, steps);
+        let defect = (r.storage - r.volume_change).abs();
+        let closure = (r.net_inflow - r.storage).abs() / r.storage.abs();
+        println!(
+            "dt {dt:.1e} s: dV {:.6e} m3, sum storage dt {:.6e}, sum (supply - side) dt {:.6e}, \
+             F_min {:.1e}; closure {closure:.1e}; |storage - dV| {:.2e} relative, product \
+             term {:.2e} relative",
+            r.volume_change,
+            r.storage,
+            r.net_inflow,
+            r.fraction_min,
+            defect / r.volume_change.abs(),
+            r.product_term / r.volume_change.abs()
+        );
+        assert!(r.fraction_min < 0.5, "precondition: the film ruptures");
+        assert!(closure < RTOL_FLUX_CLOSURE, "flux closure {closure:e}");
+        assert!(
+            defect <= r.product_term + RTOL_CONSERVATION * r.volume_change.abs(),
+            "volume change off by {defect:e} m3, more than the product term {:e}",
+            r.product_term
+        );
+    }
+}
+
+/// `Transient::History` stores `F_prev·ḣ + h·(F − F_prev)/Δt`, which sums over the steps to
+/// the discrete change `∬ h_n F_n − h_0 F_0` of the lubricant volume exactly (with ḣΔt = Δh).
+/// (The earlier `F·ḣ + h·(F − F_prev)/Δt` added the product term Σ∬ΔhΔF: 1.9e-3 of the
+/// change at Δt = 0.5 ms, 0.94e-3 at 0.25 ms, first order in Δt.)
+#[test]
+fn history_transient_conserves_lubricant_exactly() {
+    let steps = 30;
+    let r = squeeze_run(SQ_SPEED, SQ_DURATION / steps as f64, steps);
+    let defect = (r.storage - r.volume_change).abs() / r.volume_change.abs();
+    println!("|sum storage dt - dV| / |dV| = {defect:.3e}");
+    assert!(
+        defect < RTOL_CONSERVATION,
+        "lubricant volume off by {defect:e}"
+    );
+}
+
+// ---------------------------------------------------------------------------------------------
+// 7. Half-Sommerfeld equals two-phase while the film is full.
+// ---------------------------------------------------------------------------------------------
+
+/// With every node above saturation (F ≡ 1) and above ambient (no clip), both models solve
+/// the same linear system; the two-phase Newton stops after the full-film step. Solver
+/// tolerance (measured: bit-identical).
+const RTOL_FULL_FILM: f64 = 1e-10;
+
+#[test]
+fn half_sommerfeld_equals_two_phase_in_a_full_film() {
+    // Ambient 2 bar (above the 1.23 bar saturation pressure at 50 °C) and a circumferential
+    // groove at mid-width fed at 50 bar: every node stays above ambient and saturation.
+    const P_AMB: f64 = 2e5;
+    let b = Boundary {
+        ambient_pressure: P_AMB,
+        supply_pressure: 50e5,
+        edges: Edges::Ambient,
+    };
+    let gap = CircumferentialGroove {
+        bore: PlainBore::new(PLAIN_CLEARANCE).unwrap(),
+        width: 0.2 * PLAIN_WIDTH,
+        depth: 5e-4,
+    };
+    let grid = Grid::new(PLAIN_RADIUS, PLAIN_WIDTH).unwrap();
+    let cav = fixtures::two_phase::<f64>();
+    let tp = Journal::<f64, _, 48, 10>::new(grid, &gap, cav, fixtures::oil(), b).unwrap();
+    let hs =
+        Journal::<f64, _, 48, 10>::new(grid, &gap, HalfSommerfeld, fixtures::oil(), b).unwrap();
+    let k = kin(0.1 * PLAIN_CLEARANCE, -0.4 * PLAIN_CLEARANCE, OMEGA);
+    let opts = SolveOptions::default();
+    let (mut s1, mut ws) = boxed::<f64, 48, 10>(P_AMB);
+    let mut s2 = Box::new(FilmState::new(P_AMB));
+    let o_tp = tp.solve(&mut s1, &mut ws, &k, &opts).unwrap();
+    let o_hs = hs.solve(&mut s2, &mut ws, &k, &opts).unwrap();
+    let p_min = s2
+        .pressure
+        .iter()
+        .flat_map(|c| c[1..9].iter())
+        .fold(f64::MAX, |m, &p| m.min(p));
+    let rel =
+        norm2([o_tp.force[0] - o_hs.force[0], o_tp.force[1] - o_hs.force[1]]) / norm2(o_hs.force);
+    println!(
+        "two-phase {:?} N, half-Sommerfeld {:?} N: relative {rel:.2e}; lowest interior gauge \
+         pressure {:.0} Pa, F_min {}",
+        o_tp.force,
+        o_hs.force,
+        p_min - P_AMB,
+        o_tp.fraction_min
+    );
+    assert!(p_min > P_AMB, "precondition: no negative gauge pressure");
+    assert!(p_min > cav.saturation_pressure(T_FILM), "precondition");
+    assert_eq!(o_tp.fraction_min, 1.0, "precondition: full film");
+    assert!(rel < RTOL_FULL_FILM, "forces differ by {rel:e}");
+    assert!(norm2(o_hs.force) > 10.0, "the film must carry a load");
+}
