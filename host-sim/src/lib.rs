@@ -11,5 +11,6 @@ pub mod error;
 pub mod plot;
 pub mod post;
 pub mod rotor;
+pub mod runup;
 
 pub use error::SimError;

@@ -89,6 +89,25 @@ pub struct FluidConfig {
     pub specific_heat: f64,
 }
 
+impl FluidConfig {
+    /// The kernel's fluid (validated by [`BearingCase::validate`] or the run-up's checks).
+    pub fn kernel(&self) -> whirl_kernel::Fluid<f64> {
+        let viscosity = match &self.vogel {
+            Some(v) => whirl_kernel::Viscosity::Vogel {
+                a: v.a,
+                b: v.b,
+                c: v.c,
+            },
+            None => whirl_kernel::Viscosity::Constant(self.viscosity.unwrap_or(f64::NAN)),
+        };
+        whirl_kernel::Fluid {
+            density: self.density,
+            specific_heat: self.specific_heat,
+            viscosity,
+        }
+    }
+}
+
 fn default_temperature() -> f64 {
     323.15
 }
@@ -306,75 +325,8 @@ impl BearingCase {
     /// Checks every value, naming the key and its unit.
     pub fn validate(&self) -> Result<(), SimError> {
         let g = &self.geometry;
-        positive("geometry.radius", g.radius, "m")?;
-        positive("geometry.width", g.width, "m")?;
-        positive("geometry.clearance", g.clearance, "m")?;
-        if g.clearance >= g.radius {
-            return Err(SimError::config(
-                "geometry.clearance",
-                "must be smaller than geometry.radius (m)",
-            ));
-        }
-        if let Some(m) = &g.multilobe {
-            if !(2..=8).contains(&m.lobes) {
-                return Err(SimError::config(
-                    "geometry.multilobe.lobes",
-                    "must be 2..=8",
-                ));
-            }
-            if !(m.preload.is_finite() && (0.0..1.0).contains(&m.preload)) {
-                return Err(SimError::config(
-                    "geometry.multilobe.preload",
-                    "must be in [0, 1) (dimensionless)",
-                ));
-            }
-            finite(
-                "geometry.multilobe.first_lobe_deg",
-                m.first_lobe_deg,
-                "degrees",
-            )?;
-        }
-        for (k, gr) in g.axial_groove.iter().enumerate() {
-            let key = |f: &str| format!("geometry.axial_groove[{k}].{f}");
-            finite(&key("center_deg"), gr.center_deg, "degrees")?;
-            positive(&key("span_deg"), gr.span_deg, "degrees")?;
-            if gr.span_deg >= 360.0 {
-                return Err(SimError::config(
-                    key("span_deg"),
-                    "must be below 360 degrees",
-                ));
-            }
-            if let Some(l) = gr.length {
-                positive(&key("length"), l, "m")?;
-            }
-            if !(gr.depth.is_finite() && gr.depth >= 0.0) {
-                return Err(SimError::config(key("depth"), "must be >= 0 (m)"));
-            }
-        }
-        let f = &self.fluid;
-        positive("fluid.density", f.density, "kg/m^3")?;
-        positive("fluid.temperature", f.temperature, "K")?;
-        positive("fluid.specific_heat", f.specific_heat, "J/(kg K)")?;
-        match (&f.viscosity, &f.vogel) {
-            (Some(eta), None) => positive("fluid.viscosity", *eta, "Pa s")?,
-            (None, Some(v)) => {
-                positive("fluid.vogel.a", v.a, "Pa s")?;
-                finite("fluid.vogel.b", v.b, "K")?;
-                finite("fluid.vogel.c", v.c, "K")?;
-                if f.temperature + v.c <= 0.0 {
-                    return Err(SimError::config(
-                        "fluid.vogel.c",
-                        "fluid.temperature + c must be positive (K)",
-                    ));
-                }
-            }
-            _ => {
-                return Err(SimError::config(
-                    "fluid.viscosity",
-                    "give exactly one of viscosity (Pa s) or [fluid.vogel]",
-                ));
-            }
-        }
+        g.validate("")?;
+        self.fluid.validate("")?;
         let op = &self.operating;
         finite("operating.speed_rpm", op.speed_rpm, "rev/min")?;
         finite(
@@ -428,39 +380,127 @@ impl BearingCase {
                 ));
             }
         }
-        let c = &self.cavitation;
+        self.cavitation.validate("", !g.axial_groove.is_empty())?;
+        Ok(())
+    }
+}
+
+impl GeometryConfig {
+    /// Checks the geometry; `prefix` is prepended to the key names (e.g. `"film[0]."`).
+    pub fn validate(&self, prefix: &str) -> Result<(), SimError> {
+        let g = self;
+        let k = |name: &str| format!("{prefix}geometry.{name}");
+        positive(&k("radius"), g.radius, "m")?;
+        positive(&k("width"), g.width, "m")?;
+        positive(&k("clearance"), g.clearance, "m")?;
+        if g.clearance >= g.radius {
+            return Err(SimError::config(
+                k("clearance"),
+                "must be smaller than geometry.radius (m)",
+            ));
+        }
+        if let Some(m) = &g.multilobe {
+            if !(2..=8).contains(&m.lobes) {
+                return Err(SimError::config(k("multilobe.lobes"), "must be 2..=8"));
+            }
+            if !(m.preload.is_finite() && (0.0..1.0).contains(&m.preload)) {
+                return Err(SimError::config(
+                    k("multilobe.preload"),
+                    "must be in [0, 1) (dimensionless)",
+                ));
+            }
+            finite(&k("multilobe.first_lobe_deg"), m.first_lobe_deg, "degrees")?;
+        }
+        for (n, gr) in g.axial_groove.iter().enumerate() {
+            let key = |f: &str| format!("{prefix}geometry.axial_groove[{n}].{f}");
+            finite(&key("center_deg"), gr.center_deg, "degrees")?;
+            positive(&key("span_deg"), gr.span_deg, "degrees")?;
+            if gr.span_deg >= 360.0 {
+                return Err(SimError::config(
+                    key("span_deg"),
+                    "must be below 360 degrees",
+                ));
+            }
+            if let Some(l) = gr.length {
+                positive(&key("length"), l, "m")?;
+            }
+            if !(gr.depth.is_finite() && gr.depth >= 0.0) {
+                return Err(SimError::config(key("depth"), "must be >= 0 (m)"));
+            }
+        }
+        Ok(())
+    }
+
+    /// Smallest bore clearance of the centred journal, m.
+    pub fn min_clearance(&self) -> f64 {
+        match &self.multilobe {
+            Some(m) => self.clearance * (1.0 - m.preload),
+            None => self.clearance,
+        }
+    }
+}
+
+impl FluidConfig {
+    /// Checks the fluid; `prefix` is prepended to the key names.
+    pub fn validate(&self, prefix: &str) -> Result<(), SimError> {
+        let f = self;
+        let k = |name: &str| format!("{prefix}fluid.{name}");
+        positive(&k("density"), f.density, "kg/m^3")?;
+        positive(&k("temperature"), f.temperature, "K")?;
+        positive(&k("specific_heat"), f.specific_heat, "J/(kg K)")?;
+        match (&f.viscosity, &f.vogel) {
+            (Some(eta), None) => positive(&k("viscosity"), *eta, "Pa s")?,
+            (None, Some(v)) => {
+                positive(&k("vogel.a"), v.a, "Pa s")?;
+                finite(&k("vogel.b"), v.b, "K")?;
+                finite(&k("vogel.c"), v.c, "K")?;
+                if f.temperature + v.c <= 0.0 {
+                    return Err(SimError::config(
+                        k("vogel.c"),
+                        "fluid.temperature + c must be positive (K)",
+                    ));
+                }
+            }
+            _ => {
+                return Err(SimError::config(
+                    k("viscosity"),
+                    "give exactly one of viscosity (Pa s) or [fluid.vogel]",
+                ));
+            }
+        }
+        Ok(())
+    }
+}
+
+impl CavitationConfig {
+    /// Checks the model parameters; `grooved` says whether the film has a supply groove.
+    pub fn validate(&self, prefix: &str, grooved: bool) -> Result<(), SimError> {
+        let c = self;
+        let k = |name: &str| format!("{prefix}cavitation.{name}");
         if c.model == CavitationModel::TwoPhase {
-            positive("cavitation.bunsen", c.bunsen, "dimensionless")?;
+            positive(&k("bunsen"), c.bunsen, "dimensionless")?;
             if c.bunsen >= 1.0 {
                 return Err(SimError::config(
-                    "cavitation.bunsen",
+                    k("bunsen"),
                     "must be below 1 (dimensionless)",
                 ));
             }
+            positive(&k("bubble_content"), c.bubble_content, "dimensionless")?;
             positive(
-                "cavitation.bubble_content",
-                c.bubble_content,
-                "dimensionless",
-            )?;
-            positive(
-                "cavitation.reference_pressure",
+                &k("reference_pressure"),
                 c.reference_pressure,
                 "Pa absolute",
             )?;
-            positive(
-                "cavitation.reference_temperature",
-                c.reference_temperature,
-                "K",
-            )?;
-            if c.edges() == EdgeConfig::FreeDraining && g.axial_groove.is_empty() {
+            positive(&k("reference_temperature"), c.reference_temperature, "K")?;
+            if c.edges() == EdgeConfig::FreeDraining && !grooved {
                 return Err(SimError::config(
-                    "cavitation.edges",
+                    k("edges"),
                     "free-draining edges need a supply: add [[geometry.axial_groove]] or set edges = \"ambient\"",
                 ));
             }
         }
         if let Some(p) = c.cavitation_pressure {
-            positive("cavitation.cavitation_pressure", p, "Pa absolute")?;
+            positive(&k("cavitation_pressure"), p, "Pa absolute")?;
         }
         Ok(())
     }

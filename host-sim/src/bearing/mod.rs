@@ -9,6 +9,7 @@
 //! Grids offered: 32×8, 48×10, 80×13, 160×26 (`NX × NY`: cells around × nodes across).
 
 mod config;
+pub(crate) use config::toml_reason;
 
 pub use config::{
     BearingCase, CavitationConfig, CavitationModel, EdgeConfig, FluidConfig, GeometryConfig,
@@ -18,9 +19,9 @@ pub use config::{
 use crate::SimError;
 use serde::Serialize;
 use whirl_kernel::{
-    AxialGroove, Boundary, Cavitation, Edges, FilmState, Fluid, Gap, Grid, Grooved, HalfSommerfeld,
+    AxialGroove, Boundary, Cavitation, Edges, FilmState, Gap, Grid, Grooved, HalfSommerfeld,
     Journal, Kinematics, Multilobe, PlainBore, Pose, SolveOptions, SwiftStieber, TwoPhase,
-    Viscosity, Workspace,
+    Workspace,
 };
 
 /// Bore profile chosen at run time.
@@ -131,24 +132,42 @@ fn dispatch<const NX: usize, const NY: usize>(
     }
 }
 
-fn solve<C: Cavitation<f64>, const NX: usize, const NY: usize>(
-    case: &BearingCase,
+/// The keys that define one journal film, shared by `whirl bearing` and the run-up's films.
+#[derive(Clone, Copy, Debug)]
+pub struct FilmSpec<'a> {
+    /// Geometry tables.
+    pub geometry: &'a GeometryConfig,
+    /// Lubricant.
+    pub fluid: &'a FluidConfig,
+    /// Cavitation model and edges.
+    pub cavitation: &'a CavitationConfig,
+    /// Ambient pressure, Pa absolute.
+    pub ambient_pressure: f64,
+    /// Supply pressure in the grooves, Pa absolute.
+    pub supply_pressure: f64,
+}
+
+/// Builds the kernel film of `spec` with the cavitation model `cav` at grid `NX × NY`.
+/// `prefix` is the key path of the film's tables in the case file (for error messages, e.g.
+/// `"film[0]."`; empty for `whirl bearing`).
+pub fn build_journal<C: Cavitation<f64>, const NX: usize, const NY: usize>(
+    spec: &FilmSpec<'_>,
     cav: C,
-    name: &str,
-) -> Result<BearingResult, SimError> {
-    let geo = &case.geometry;
-    let op = &case.operating;
+    prefix: &str,
+) -> Result<Journal<f64, C, NX, NY>, SimError> {
+    let geo = spec.geometry;
+    let key = |k: &str| format!("{prefix}{k}");
     let grid = Grid::<f64, NX, NY>::new(geo.radius, geo.width)
-        .map_err(|e| SimError::config("geometry", e.to_string()))?;
+        .map_err(|e| SimError::config(key("geometry"), e.to_string()))?;
     let deg = std::f64::consts::PI / 180.0;
     let bore = match &geo.multilobe {
         None => Bore::Plain(
             PlainBore::new(geo.clearance)
-                .map_err(|e| SimError::config("geometry.clearance", e.to_string()))?,
+                .map_err(|e| SimError::config(key("geometry.clearance"), e.to_string()))?,
         ),
         Some(m) => Bore::Lobed(
             Multilobe::new(m.lobes, geo.clearance, m.preload, m.first_lobe_deg * deg)
-                .map_err(|e| SimError::config("geometry.multilobe", e.to_string()))?,
+                .map_err(|e| SimError::config(key("geometry.multilobe"), e.to_string()))?,
         ),
     };
     let grooves: Vec<AxialGroove<f64>> = geo
@@ -165,37 +184,41 @@ fn solve<C: Cavitation<f64>, const NX: usize, const NY: usize>(
         bore,
         grooves: &grooves,
     };
-    let viscosity = match &case.fluid.vogel {
-        Some(v) => Viscosity::Vogel {
-            a: v.a,
-            b: v.b,
-            c: v.c,
-        },
-        None => Viscosity::Constant(case.fluid.viscosity.unwrap_or(f64::NAN)),
-    };
-    let fluid = Fluid {
-        density: case.fluid.density,
-        specific_heat: case.fluid.specific_heat,
-        viscosity,
-    };
-    let edges = match case.cavitation.edges() {
+    let edges = match spec.cavitation.edges() {
         EdgeConfig::Ambient => Edges::Ambient,
         EdgeConfig::FreeDraining => Edges::FreeDraining,
     };
     let boundary = Boundary {
-        ambient_pressure: op.ambient_pressure,
-        supply_pressure: op.supply_pressure(),
+        ambient_pressure: spec.ambient_pressure,
+        supply_pressure: spec.supply_pressure,
         edges,
     };
-    let journal =
-        Journal::<f64, C, NX, NY>::new(grid, &gap, cav, fluid, boundary).map_err(|e| {
-            let key = if e.to_string().contains("free-draining") {
-                "cavitation.edges"
-            } else {
-                "geometry"
-            };
-            SimError::config(key, e.to_string())
-        })?;
+    Journal::<f64, C, NX, NY>::new(grid, &gap, cav, spec.fluid.kernel(), boundary).map_err(|e| {
+        let k = if e.to_string().contains("free-draining") {
+            "cavitation.edges"
+        } else {
+            "geometry"
+        };
+        SimError::config(key(k), e.to_string())
+    })
+}
+
+fn solve<C: Cavitation<f64>, const NX: usize, const NY: usize>(
+    case: &BearingCase,
+    cav: C,
+    name: &str,
+) -> Result<BearingResult, SimError> {
+    let geo = &case.geometry;
+    let op = &case.operating;
+    let spec = FilmSpec {
+        geometry: geo,
+        fluid: &case.fluid,
+        cavitation: &case.cavitation,
+        ambient_pressure: op.ambient_pressure,
+        supply_pressure: op.supply_pressure(),
+    };
+    let journal = build_journal::<C, NX, NY>(&spec, cav, "")?;
+    let fluid = case.fluid.kernel();
     let mut state = Box::new(FilmState::<f64, NX, NY>::new(op.ambient_pressure));
     let mut ws = Box::new(Workspace::<f64, NX, NY>::new());
     let omega = op.speed_rpm * std::f64::consts::TAU / 60.0;

@@ -23,6 +23,9 @@ enum Command {
     /// Post-process a run-up folder: spectrogram, envelope, eccentricities, orbits and
     /// summary.json (resonance, oil whip onset and frequency).
     Report(whirl_sim::cli::report::ReportArgs),
+    /// Nonlinear run-up through the speed range on oil films solved at every step; without a
+    /// case, the built-in reference turbocharger at the quick preset.
+    Runup(whirl_sim::cli::runup::RunUpArgs),
 }
 
 fn main() -> std::process::ExitCode {
@@ -32,6 +35,7 @@ fn main() -> std::process::ExitCode {
             Command::Modes(args) => whirl_sim::cli::modes::run(&args)?,
             Command::Bearing(args) => println!("{}", whirl_sim::cli::bearing::run(&args)?),
             Command::Report(args) => whirl_sim::cli::report::run(&args)?,
+            Command::Runup(args) => println!("{}", whirl_sim::cli::runup::run(&args)?),
         }
         Ok(())
     })();
@@ -39,8 +43,17 @@ fn main() -> std::process::ExitCode {
         Ok(()) => std::process::ExitCode::SUCCESS,
         Err(e) => {
             // One line: the error and its causes.
-            let chain: Vec<String> = e.chain().map(|c| c.to_string()).collect();
-            eprintln!("whirl: {}", chain.join(": "));
+            // An error whose message already ends with its cause's text is not repeated.
+            let mut line = String::new();
+            for cause in e.chain().map(|c| c.to_string()) {
+                if !line.ends_with(&cause) {
+                    if !line.is_empty() {
+                        line += ": ";
+                    }
+                    line += &cause;
+                }
+            }
+            eprintln!("whirl: {line}");
             std::process::ExitCode::from(2)
         }
     }

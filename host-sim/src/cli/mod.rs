@@ -4,3 +4,4 @@
 pub mod bearing;
 pub mod modes;
 pub mod report;
+pub mod runup;

@@ -1,0 +1,260 @@
+//! `whirl runup [CASE.toml] [--out DIR] [--preset quick|seed]`: the nonlinear run-up.
+
+use crate::SimError;
+use crate::rotor::{ModesCase, RotorConfig};
+use crate::runup::{RunUp, RunUpCase, Sample};
+use clap::{Args, ValueEnum};
+use std::io::Write;
+use std::path::{Path, PathBuf};
+
+/// The built-in reference turbocharger (examples/turbocharger.toml with its rotor file).
+const BUILTIN_CASE: &str = include_str!("../../../examples/turbocharger.toml");
+const BUILTIN_ROTOR: &str = include_str!("../../../examples/turbocharger_rotor.toml");
+
+/// Simulates a rotor accelerating through its speed range on nonlinear oil films solved at
+/// every time step, and records the motion (unbalance resonance, oil whirl, oil whip).
+///
+/// Without a case file it runs the built-in reference turbocharger at the quick preset.
+/// Results go to DIR: timeseries.csv (streamed while running), run.json, the resolved case,
+/// and the post-processing (spectrogram, envelope, eccentricities, orbits, summary.json; see
+/// docs/output.md). A progress bar on stderr shows simulated time, speed and steps per second.
+#[derive(Args, Debug)]
+pub struct RunUpArgs {
+    /// Case file (TOML); see docs/runup.md. Default: the built-in turbocharger.
+    pub case: Option<PathBuf>,
+    /// Output folder (created).
+    #[arg(long, default_value = "out/runup")]
+    pub out: PathBuf,
+    /// Resolution preset: `quick` (32 x 8 films, ramp shortened to at most 2 s, tolerances
+    /// 1e-3) or `seed` (80 x 13 films, 10 s ramp, rtol = atol = 1e-4 as the seed paper).
+    /// Default: the case as written, or `quick` for the built-in case.
+    #[arg(long, value_enum)]
+    pub preset: Option<Preset>,
+    /// No progress bar.
+    #[arg(long)]
+    pub quiet: bool,
+}
+
+/// Resolution presets.
+#[derive(Clone, Copy, Debug, ValueEnum, PartialEq, Eq)]
+pub enum Preset {
+    /// Coarse and short: minutes, for a first look.
+    Quick,
+    /// The seed paper's discretisation and tolerances.
+    Seed,
+}
+
+fn apply_preset(case: &mut RunUpCase, preset: Preset) {
+    for f in &mut case.film {
+        (f.grid.nx, f.grid.ny) = match preset {
+            Preset::Quick => (32, 8),
+            Preset::Seed => (80, 13),
+        };
+    }
+    match preset {
+        Preset::Quick => {
+            case.speed.duration = case.speed.duration.min(2.0);
+            case.integration.rtol = 1e-3;
+            case.integration.atol = 1e-3;
+        }
+        Preset::Seed => {
+            case.speed.duration = 10.0;
+            case.integration.rtol = 1e-4;
+            case.integration.atol = 1e-4;
+        }
+    }
+}
+
+/// Streams uniformly spaced samples to CSV, interpolating between accepted steps (cubic
+/// Hermite for the record node, linear for film values).
+struct Recorder {
+    out: std::io::BufWriter<std::fs::File>,
+    dt: f64,
+    next: f64,
+    prev: Option<Sample>,
+    rows: u64,
+}
+
+impl Recorder {
+    fn new(path: &Path, dt: f64, record: &str, films: &[String]) -> Result<Self, SimError> {
+        let file = std::fs::File::create(path).map_err(|e| SimError::Output {
+            path: path.display().to_string(),
+            reason: e.to_string(),
+        })?;
+        let mut out = std::io::BufWriter::new(file);
+        let mut header = format!("time_s,speed_rpm,x_{record}_m,y_{record}_m");
+        for f in films {
+            header += &format!(",ex_{f}_m,ey_{f}_m,eps_{f},fmin_{f},fx_{f}_N,fy_{f}_N");
+        }
+        writeln!(out, "{header}").map_err(|e| SimError::Output {
+            path: path.display().to_string(),
+            reason: e.to_string(),
+        })?;
+        Ok(Self {
+            out,
+            dt,
+            next: 0.0,
+            prev: None,
+            rows: 0,
+        })
+    }
+
+    fn observe(&mut self, s: Sample) -> std::io::Result<()> {
+        if let Some(p) = &self.prev {
+            let h = s.time - p.time;
+            while self.next <= s.time + 1e-15 && h > 0.0 {
+                let u = ((self.next - p.time) / h).clamp(0.0, 1.0);
+                let (h00, h10, h01, h11) = (
+                    2.0 * u * u * u - 3.0 * u * u + 1.0,
+                    u * u * u - 2.0 * u * u + u,
+                    -2.0 * u * u * u + 3.0 * u * u,
+                    u * u * u - u * u,
+                );
+                let herm = |k: usize| {
+                    h00 * p.record[k]
+                        + h10 * h * p.record_rate[k]
+                        + h01 * s.record[k]
+                        + h11 * h * s.record_rate[k]
+                };
+                let lin = |a: f64, b: f64| a + u * (b - a);
+                let mut line = format!(
+                    "{:.9e},{:.6e},{:.9e},{:.9e}",
+                    self.next,
+                    lin(p.speed_rpm, s.speed_rpm),
+                    herm(0),
+                    herm(1)
+                );
+                for (a, b) in p.films.iter().zip(&s.films) {
+                    line += &format!(
+                        ",{:.9e},{:.9e},{:.6e},{:.6e},{:.6e},{:.6e}",
+                        lin(a.position[0], b.position[0]),
+                        lin(a.position[1], b.position[1]),
+                        lin(a.eccentricity, b.eccentricity),
+                        lin(a.fraction_min, b.fraction_min),
+                        lin(a.force[0], b.force[0]),
+                        lin(a.force[1], b.force[1])
+                    );
+                }
+                writeln!(self.out, "{line}")?;
+                self.rows += 1;
+                self.next += self.dt;
+                if self.rows.is_multiple_of(2000) {
+                    self.out.flush()?;
+                }
+            }
+        } else {
+            self.next = s.time;
+        }
+        self.prev = Some(s);
+        Ok(())
+    }
+}
+
+/// Runs the command; returns the summary text.
+pub fn run(args: &RunUpArgs) -> Result<String, SimError> {
+    let (mut case, rotor, name): (RunUpCase, RotorConfig, String) = match &args.case {
+        Some(path) => {
+            let (c, r) = RunUpCase::from_file(path)?;
+            (c, r, path.display().to_string())
+        }
+        None => {
+            let c = RunUpCase::from_toml(BUILTIN_CASE)?;
+            let mut r =
+                ModesCase::from_toml("examples/turbocharger_rotor.toml", BUILTIN_ROTOR)?.rotor();
+            c.replace_film_bearings(&mut r);
+            r.unbalance.extend(c.unbalance.iter().cloned());
+            r.bearing.extend(c.bearing.iter().cloned());
+            (c, r, "built-in turbocharger".to_string())
+        }
+    };
+    let preset = args.preset.or(if args.case.is_none() {
+        Some(Preset::Quick)
+    } else {
+        None
+    });
+    if let Some(p) = preset {
+        apply_preset(&mut case, p);
+    }
+    let io = |p: &Path| {
+        let p = p.display().to_string();
+        move |e: std::io::Error| SimError::Output {
+            path: p.clone(),
+            reason: e.to_string(),
+        }
+    };
+    std::fs::create_dir_all(&args.out).map_err(io(&args.out))?;
+    let start = std::time::Instant::now();
+    let mut run = RunUp::new(&case, &rotor)?;
+    let films = run.film_names();
+    let max_hz = case.speed.max_rpm / 60.0;
+    let dt_out = 1.0 / (max_hz * case.output.samples_per_revolution);
+    let csv = args.out.join("timeseries.csv");
+    let mut rec = Recorder::new(&csv, dt_out, run.record_name(), &films)?;
+    rec.observe(run.sample()).map_err(io(&csv))?;
+    let bar = if args.quiet {
+        indicatif::ProgressBar::hidden()
+    } else {
+        let b = indicatif::ProgressBar::new(1000);
+        b.set_style(
+            indicatif::ProgressStyle::with_template(
+                "{spinner} [{elapsed_precise}] {bar:30} {msg} (ETA {eta})",
+            )
+            .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
+        );
+        b
+    };
+    let end = run.end_time();
+    while run.time() < end * (1.0 - 1e-12) {
+        run.step()?;
+        rec.observe(run.sample()).map_err(io(&csv))?;
+        let st = run.stats();
+        if st.steps % 20 == 0 {
+            let s = run.sample();
+            bar.set_position((1000.0 * run.time() / end) as u64);
+            bar.set_message(format!(
+                "t {:.3}/{:.1} s, {:.0} rpm, {:.0} steps/s",
+                run.time(),
+                end,
+                s.speed_rpm,
+                st.steps as f64 / start.elapsed().as_secs_f64().max(1e-9)
+            ));
+        }
+    }
+    bar.finish_and_clear();
+    rec.out.flush().map_err(io(&csv))?;
+    let wall = start.elapsed().as_secs_f64();
+    let st = run.stats();
+    let info = serde_json::json!({
+        "case": name,
+        "max_speed_rpm": case.speed.max_rpm,
+        "min_speed_rpm": case.speed.min_rpm,
+        "duration_s": case.speed.duration,
+        "record_node": run.record_name(),
+        "films": films,
+        "wall_time_s": wall,
+        "steps": st.steps,
+        "rejected_steps": st.rejected_steps,
+        "film_solves": st.film_solves,
+        "newton_iterations": st.newton_iterations,
+        "preset": preset.map(|p| format!("{p:?}").to_lowercase()),
+    });
+    let run_json = args.out.join("run.json");
+    std::fs::write(
+        &run_json,
+        serde_json::to_string_pretty(&info).unwrap_or_default(),
+    )
+    .map_err(io(&run_json))?;
+    let summary = crate::post::report(&args.out, &crate::post::ReportOptions::default())?;
+    let merit = serde_json::to_string_pretty(&summary).unwrap_or_default();
+    Ok(format!(
+        "whirl runup: {name}\n  simulated {:.2} s ({:.0} -> {:.0} rpm) in {:.1} s wall\n  {} steps ({} rejected), {} film solves\n  results in {}\n{merit}",
+        case.speed.duration,
+        case.speed.min_rpm,
+        case.speed.max_rpm,
+        wall,
+        st.steps,
+        st.rejected_steps,
+        st.film_solves,
+        args.out.display()
+    ))
+}

@@ -1,0 +1,332 @@
+//! The run-up case file (TOML): rotor tables, film bearings, speed ramp, integration and
+//! output. SI units unless a key says otherwise. See `docs/runup.md`.
+
+use crate::SimError;
+use crate::bearing::{CavitationConfig, FluidConfig, GeometryConfig, GridConfig, toml_reason};
+use crate::rotor::config::{
+    BearingConfig, DiskConfig, MaterialConfig, ShaftConfig, UnbalanceConfig,
+};
+use crate::rotor::{ModesCase, RotorConfig};
+use serde::Deserialize;
+use std::path::{Path, PathBuf};
+
+/// A run-up case.
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RunUpCase {
+    /// Path of a rotor file (`whirl modes` format) relative to this file, instead of inline
+    /// rotor tables.
+    pub rotor_file: Option<PathBuf>,
+    /// Shaft material (inline rotor).
+    pub material: Option<MaterialConfig>,
+    /// Shaft elements (inline rotor).
+    #[serde(default)]
+    pub shaft: Vec<ShaftConfig>,
+    /// Rigid disks (inline rotor).
+    #[serde(default)]
+    pub disk: Vec<DiskConfig>,
+    /// Linear bearings and seals (inline rotor).
+    #[serde(default)]
+    pub bearing: Vec<BearingConfig>,
+    /// Unbalances (added to those of the rotor file).
+    #[serde(default)]
+    pub unbalance: Vec<UnbalanceConfig>,
+    /// Nonlinear journal films between rotor nodes and the housing.
+    pub film: Vec<FilmConfig>,
+    /// Speed ramp.
+    pub speed: SpeedConfig,
+    /// Time integration.
+    #[serde(default)]
+    pub integration: IntegrationConfig,
+    /// Recording.
+    #[serde(default)]
+    pub output: OutputConfig,
+}
+
+/// `[[film]]`: a journal film at a rotor node.
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct FilmConfig {
+    /// Name used in output columns (letters, digits, `-`, `_`).
+    pub name: String,
+    /// Rotor node of the journal.
+    pub node: u16,
+    /// Geometry (as in `whirl bearing`).
+    pub geometry: GeometryConfig,
+    /// Lubricant.
+    pub fluid: FluidConfig,
+    /// Cavitation model.
+    #[serde(default)]
+    pub cavitation: CavitationConfig,
+    /// Grid (32x8, 48x10, 80x13 or 160x26).
+    #[serde(default = "default_film_grid")]
+    pub grid: GridConfig,
+    /// Ambient pressure, Pa absolute (default 1e5).
+    #[serde(default = "default_ambient")]
+    pub ambient_pressure: f64,
+    /// Supply pressure in the grooves, Pa absolute (default: ambient).
+    pub supply_pressure: Option<f64>,
+    /// Whether the journal's tilt (the rotor's slope at the node) enters the film gap and the
+    /// film's tilting moments act on the rotor (default true). `false` models a
+    /// self-aligning bearing: the film sees the journal's translation only.
+    #[serde(default = "default_tilt")]
+    pub tilt: bool,
+}
+
+fn default_film_grid() -> GridConfig {
+    GridConfig { nx: 48, ny: 10 }
+}
+fn default_tilt() -> bool {
+    true
+}
+fn default_ambient() -> f64 {
+    1.0e5
+}
+
+/// `[speed]`: linear ramp Ω(t) from `min_rpm` to `max_rpm` over `duration`.
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SpeedConfig {
+    /// Speed at t = 0, rev/min (> 0: the films need speed to carry the rotor).
+    pub min_rpm: f64,
+    /// Speed at the end, rev/min.
+    pub max_rpm: f64,
+    /// Ramp duration, s.
+    pub duration: f64,
+}
+
+/// `[integration]`.
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct IntegrationConfig {
+    /// Relative tolerance of the local error (default 1e-4, as the seed).
+    #[serde(default = "default_tol")]
+    pub rtol: f64,
+    /// Absolute tolerance of the local error, as a fraction of the smallest film clearance
+    /// (default 1e-4: displacements are measured in clearances).
+    #[serde(default = "default_tol")]
+    pub atol: f64,
+    /// Largest step, s (default: 1/20 of a revolution at max speed).
+    pub max_step: Option<f64>,
+    /// Interior fixed-interface modes of the Craig-Bampton reduction (film and record nodes
+    /// stay physical); default 6.
+    #[serde(default = "default_modes")]
+    pub interior_modes: usize,
+    /// Gravity along −Y, m/s² (default 9.80665).
+    #[serde(default = "default_gravity")]
+    pub gravity: f64,
+    /// Mass-conserving film history (`true`) or quasi-static films.
+    #[serde(default = "default_true")]
+    pub film_history: bool,
+}
+
+fn default_tol() -> f64 {
+    1e-4
+}
+fn default_modes() -> usize {
+    6
+}
+fn default_gravity() -> f64 {
+    crate::rotor::STANDARD_GRAVITY
+}
+fn default_true() -> bool {
+    true
+}
+
+impl Default for IntegrationConfig {
+    fn default() -> Self {
+        Self {
+            rtol: default_tol(),
+            atol: default_tol(),
+            max_step: None,
+            interior_modes: default_modes(),
+            gravity: default_gravity(),
+            film_history: true,
+        }
+    }
+}
+
+/// `[output]`.
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct OutputConfig {
+    /// Rotor node whose motion is recorded and analysed (the seed: the sealing disk).
+    pub record_node: Option<u16>,
+    /// Its name in the output columns (default `node<N>`).
+    pub record_name: Option<String>,
+    /// Output samples per revolution at max speed (default 16).
+    #[serde(default = "default_samples")]
+    pub samples_per_revolution: f64,
+}
+
+fn default_samples() -> f64 {
+    16.0
+}
+
+impl Default for OutputConfig {
+    fn default() -> Self {
+        Self {
+            record_node: None,
+            record_name: None,
+            samples_per_revolution: default_samples(),
+        }
+    }
+}
+
+impl RunUpCase {
+    /// Parses a case file; a `rotor_file` is resolved relative to it.
+    pub fn from_file(path: &Path) -> Result<(Self, RotorConfig), SimError> {
+        let text = std::fs::read_to_string(path).map_err(|e| SimError::Parse {
+            path: path.display().to_string(),
+            reason: e.to_string(),
+        })?;
+        let case = Self::from_toml(&text).map_err(|e| match e {
+            SimError::Parse { reason, .. } => SimError::Parse {
+                path: path.display().to_string(),
+                reason,
+            },
+            o => o,
+        })?;
+        let rotor = case.rotor(path.parent().unwrap_or(Path::new(".")))?;
+        Ok((case, rotor))
+    }
+
+    /// Parses a case from TOML text.
+    pub fn from_toml(text: &str) -> Result<Self, SimError> {
+        toml::from_str(text).map_err(|e| SimError::Parse {
+            path: "<text>".into(),
+            reason: toml_reason(text, &e),
+        })
+    }
+
+    /// The rotor tables: from `rotor_file` (plus inline unbalances) or inline.
+    pub fn rotor(&self, base: &Path) -> Result<RotorConfig, SimError> {
+        match &self.rotor_file {
+            Some(file) => {
+                if !self.shaft.is_empty() || !self.disk.is_empty() || self.material.is_some() {
+                    return Err(SimError::config(
+                        "rotor_file",
+                        "give either rotor_file or inline [[shaft]] tables, not both",
+                    ));
+                }
+                let p = base.join(file);
+                let text = std::fs::read_to_string(&p).map_err(|e| SimError::Parse {
+                    path: p.display().to_string(),
+                    reason: e.to_string(),
+                })?;
+                let modes = ModesCase::from_toml(&p.display().to_string(), &text)?;
+                let mut r = modes.rotor();
+                self.replace_film_bearings(&mut r);
+                r.bearing.extend(self.bearing.iter().cloned());
+                r.unbalance.extend(self.unbalance.iter().cloned());
+                Ok(r)
+            }
+            None => Ok(RotorConfig {
+                material: self.material.clone(),
+                shaft: self.shaft.clone(),
+                disk: self.disk.clone(),
+                bearing: self.bearing.clone(),
+                unbalance: self.unbalance.clone(),
+            }),
+        }
+    }
+
+    /// Drops the rotor file's linear bearings at film nodes: there the film replaces the
+    /// linearised bearing the modal analysis used.
+    pub fn replace_film_bearings(&self, rotor: &mut RotorConfig) {
+        let film_nodes: Vec<u32> = self.film.iter().map(|f| u32::from(f.node)).collect();
+        rotor.bearing.retain(|b| !film_nodes.contains(&b.node));
+    }
+
+    /// Checks the run-up tables (the rotor validates itself when built).
+    pub fn validate(&self, n_nodes: usize) -> Result<(), SimError> {
+        let s = &self.speed;
+        for (k, v) in [
+            ("speed.min_rpm", s.min_rpm),
+            ("speed.max_rpm", s.max_rpm),
+            ("speed.duration", s.duration),
+        ] {
+            if !(v.is_finite() && v > 0.0) {
+                return Err(SimError::config(
+                    k,
+                    format!(
+                        "must be positive ({}), got {v}",
+                        if k.ends_with("rpm") { "rev/min" } else { "s" }
+                    ),
+                ));
+            }
+        }
+        let it = &self.integration;
+        for (k, v) in [("integration.rtol", it.rtol), ("integration.atol", it.atol)] {
+            if !(v.is_finite() && v > 0.0 && v < 1.0) {
+                return Err(SimError::config(k, "must be in (0, 1) (dimensionless)"));
+            }
+        }
+        if let Some(h) = it.max_step
+            && !(h.is_finite() && h > 0.0)
+        {
+            return Err(SimError::config(
+                "integration.max_step",
+                "must be positive (s)",
+            ));
+        }
+        if !(it.gravity.is_finite() && it.gravity >= 0.0) {
+            return Err(SimError::config(
+                "integration.gravity",
+                "must be >= 0 (m/s^2)",
+            ));
+        }
+        if self.film.is_empty() {
+            return Err(SimError::config(
+                "film",
+                "a run-up needs at least one [[film]]",
+            ));
+        }
+        for (i, f) in self.film.iter().enumerate() {
+            let prefix = format!("film[{i}].");
+            if usize::from(f.node) >= n_nodes {
+                return Err(SimError::config(
+                    format!("{prefix}node"),
+                    format!("node {} does not exist (rotor has {n_nodes} nodes)", f.node),
+                ));
+            }
+            if f.name.is_empty()
+                || !f
+                    .name
+                    .chars()
+                    .all(|c| c.is_ascii_alphanumeric() || c == '-' || c == '_')
+            {
+                return Err(SimError::config(
+                    format!("{prefix}name"),
+                    "use letters, digits, '-' and '_'",
+                ));
+            }
+            f.geometry.validate(&prefix)?;
+            f.fluid.validate(&prefix)?;
+            f.cavitation
+                .validate(&prefix, !f.geometry.axial_groove.is_empty())?;
+            if !(f.ambient_pressure.is_finite() && f.ambient_pressure > 0.0) {
+                return Err(SimError::config(
+                    format!("{prefix}ambient_pressure"),
+                    "must be positive (Pa absolute)",
+                ));
+            }
+        }
+        if let Some(n) = self.output.record_node
+            && usize::from(n) >= n_nodes
+        {
+            return Err(SimError::config(
+                "output.record_node",
+                format!("node {n} does not exist"),
+            ));
+        }
+        let sp = self.output.samples_per_revolution;
+        if !(sp.is_finite() && sp >= 4.0) {
+            return Err(SimError::config(
+                "output.samples_per_revolution",
+                "must be >= 4",
+            ));
+        }
+        Ok(())
+    }
+}

@@ -1,0 +1,205 @@
+//! Nonlinear journal films of a run-up: the kernel film between a rotor node and the fixed
+//! housing, with its state and workspace, behind one object-safe trait so the model and grid
+//! are chosen once when the case is built.
+
+use crate::SimError;
+use crate::bearing::{CavitationModel, FilmSpec, build_journal};
+use whirl_kernel::{
+    Cavitation, FilmState, HalfSommerfeld, Journal, Kinematics, Pose, PoseRate, SolveOptions,
+    SwiftStieber, Transient, TwoPhase, Workspace,
+};
+
+/// Journal kinematics in the film's frame (physics notes §1).
+#[derive(Clone, Copy, Debug, Default)]
+pub struct FilmMotion {
+    /// Journal pose relative to the bore: (e_X, e_Y, g_X, g_Y), m and m/m.
+    pub pose: [f64; 4],
+    /// Its time derivative, m/s and 1/s.
+    pub rate: [f64; 4],
+    /// Journal spin, rad/s.
+    pub omega: f64,
+}
+
+/// Film forces and their linearisation at one state.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct FilmLoad {
+    /// Generalised forces on the journal conjugate to the pose: (F_X, F_Y, ∬y dF_X, ∬y dF_Y),
+    /// N and N·m.
+    pub force: [f64; 4],
+    /// Stiffness −∂Q/∂q in the same generalised coordinates (only when requested).
+    pub stiffness: [[f64; 4]; 4],
+    /// Damping −∂Q/∂q̇.
+    pub damping: [[f64; 4]; 4],
+    /// Minimum lubricant fraction.
+    pub fraction_min: f64,
+    /// Kernel Newton iterations of this solve.
+    pub iterations: u16,
+}
+
+/// A film bearing of the run-up.
+pub trait FilmBearing: Send {
+    /// Solves the film at `motion`. `dt` is the time since the last accepted step (history
+    /// transient) or `None` (quasi-static). With `linearise`, the coefficients are filled in.
+    fn evaluate(
+        &mut self,
+        motion: &FilmMotion,
+        dt: Option<f64>,
+        linearise: bool,
+    ) -> Result<FilmLoad, SimError>;
+    /// Makes the last solution the accepted time step (lubricant history).
+    fn accept(&mut self);
+    /// Keeps the accepted history but restores the accepted pressure field as warm start.
+    fn reject(&mut self);
+}
+
+struct KernelFilm<C: Cavitation<f64>, const NX: usize, const NY: usize> {
+    journal: Journal<f64, C, NX, NY>,
+    state: Box<FilmState<f64, NX, NY>>,
+    accepted: Box<FilmState<f64, NX, NY>>,
+    ws: Box<Workspace<f64, NX, NY>>,
+    temperature: f64,
+    name: String,
+}
+
+impl<C: Cavitation<f64> + Send, const NX: usize, const NY: usize> FilmBearing
+    for KernelFilm<C, NX, NY>
+{
+    fn evaluate(
+        &mut self,
+        m: &FilmMotion,
+        dt: Option<f64>,
+        linearise: bool,
+    ) -> Result<FilmLoad, SimError> {
+        let kin = Kinematics {
+            pose: Pose {
+                ex: m.pose[0],
+                ey: m.pose[1],
+                gx: m.pose[2],
+                gy: m.pose[3],
+            },
+            rate: PoseRate {
+                vx: m.rate[0],
+                vy: m.rate[1],
+                wx: m.rate[2],
+                wy: m.rate[3],
+            },
+            omega_journal: m.omega,
+            omega_bushing: 0.0,
+            temperature: self.temperature,
+        };
+        let opts = SolveOptions {
+            transient: match dt {
+                Some(dt) => Transient::History { dt },
+                None => Transient::QuasiStatic,
+            },
+            ..SolveOptions::default()
+        };
+        let context = || format!("film {} at pose {:?} m", self.name, m.pose);
+        let out = match self
+            .journal
+            .solve(&mut self.state, &mut self.ws, &kin, &opts)
+        {
+            Ok(o) => o,
+            Err(_) => {
+                // Retry once from a cold start (a large step can leave the warm start poor).
+                self.state.reset();
+                self.journal
+                    .solve(&mut self.state, &mut self.ws, &kin, &opts)
+                    .map_err(|e| SimError::Film {
+                        context: context(),
+                        source: e,
+                    })?
+            }
+        };
+        let q = [out.force[0], out.force[1], out.moment[1], -out.moment[0]];
+        let mut load = FilmLoad {
+            force: q,
+            fraction_min: out.fraction_min,
+            iterations: out.info.iterations,
+            ..FilmLoad::default()
+        };
+        if linearise {
+            let c = self
+                .journal
+                .coefficients(&self.state, &mut self.ws, &kin, &opts)
+                .map_err(|e| SimError::Film {
+                    context: context(),
+                    source: e,
+                })?;
+            load.stiffness = c.stiffness;
+            load.damping = c.damping;
+        }
+        Ok(load)
+    }
+
+    fn accept(&mut self) {
+        self.journal.accept(&mut self.state, self.temperature);
+        *self.accepted = *self.state;
+    }
+
+    fn reject(&mut self) {
+        *self.state = *self.accepted;
+    }
+}
+
+/// Builds the film of `spec` at the grid `(nx, ny)` with the configured model.
+pub fn build_film(
+    spec: &FilmSpec<'_>,
+    grid: (usize, usize),
+    name: &str,
+    prefix: &str,
+) -> Result<Box<dyn FilmBearing>, SimError> {
+    fn make<C: Cavitation<f64> + Send + 'static, const NX: usize, const NY: usize>(
+        spec: &FilmSpec<'_>,
+        cav: C,
+        name: &str,
+        prefix: &str,
+    ) -> Result<Box<dyn FilmBearing>, SimError> {
+        let journal = build_journal::<C, NX, NY>(spec, cav, prefix)?;
+        let state = Box::new(FilmState::new(spec.ambient_pressure));
+        Ok(Box::new(KernelFilm {
+            journal,
+            accepted: state.clone(),
+            state,
+            ws: Box::new(Workspace::new()),
+            temperature: spec.fluid.temperature,
+            name: name.to_string(),
+        }))
+    }
+    fn with_grid<const NX: usize, const NY: usize>(
+        spec: &FilmSpec<'_>,
+        name: &str,
+        prefix: &str,
+    ) -> Result<Box<dyn FilmBearing>, SimError> {
+        let c = spec.cavitation;
+        match c.model {
+            CavitationModel::TwoPhase => {
+                let m = TwoPhase::new(
+                    c.reference_pressure,
+                    c.reference_temperature,
+                    c.bubble_content,
+                    c.bunsen,
+                )
+                .map_err(|e| SimError::config(format!("{prefix}cavitation"), e.to_string()))?;
+                make::<_, NX, NY>(spec, m, name, prefix)
+            }
+            CavitationModel::HalfSommerfeld => {
+                make::<_, NX, NY>(spec, HalfSommerfeld, name, prefix)
+            }
+            CavitationModel::SwiftStieber => {
+                let p_cav = c.cavitation_pressure.unwrap_or(spec.ambient_pressure);
+                make::<_, NX, NY>(spec, SwiftStieber { p_cav }, name, prefix)
+            }
+        }
+    }
+    match grid {
+        (32, 8) => with_grid::<32, 8>(spec, name, prefix),
+        (48, 10) => with_grid::<48, 10>(spec, name, prefix),
+        (80, 13) => with_grid::<80, 13>(spec, name, prefix),
+        (160, 26) => with_grid::<160, 26>(spec, name, prefix),
+        (nx, ny) => Err(SimError::config(
+            format!("{prefix}grid"),
+            format!("{nx} x {ny} is not offered; use nx, ny = 32, 8 | 48, 10 | 80, 13 | 160, 26"),
+        )),
+    }
+}
