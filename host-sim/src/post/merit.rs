@@ -19,8 +19,9 @@
 //! # Figures ([`FiguresOfMerit`])
 //!
 //! - `synchronous_resonance_f_rot`: `f_Rot` of the highest 1x amplitude, refined by a parabola
-//!   through that frame and its neighbours; `None` if the highest frame is the first or the
-//!   last (no resonance inside the speed range).
+//!   through that frame and its neighbours; `None` if the 1x amplitude does not fall to
+//!   1/√2 of that peak (its half-power level) on both sides within the run (no resonance
+//!   inside the speed range, e.g. a response still rising at the top speed).
 //! - `whip_threshold`: [`WhipCriterion::threshold`] if set, else
 //!   [`WhipCriterion::threshold_ratio`] times the highest 1x amplitude of the run, m.
 //! - `whip_onset_f_rot`: the first frame whose subsynchronous amplitude exceeds the threshold
@@ -201,7 +202,15 @@ impl FiguresOfMerit {
         let (res_f, res_a, max_1x) = match argmax(&series.amplitude_1x) {
             Some(k) => {
                 let a = series.amplitude_1x[k];
-                if k == 0 || k + 1 >= n {
+                // A resonance is a peak with both half-power points (1/√2 of the peak) inside
+                // the run: a 1x amplitude still rising at the end of the range is not one.
+                let half_power = a * core::f64::consts::FRAC_1_SQRT_2;
+                let drops = |v: &[f64]| v.iter().any(|&x| x <= half_power);
+                if k == 0
+                    || k + 1 >= n
+                    || !drops(&series.amplitude_1x[..k])
+                    || !drops(&series.amplitude_1x[k + 1..])
+                {
                     (None, None, a)
                 } else {
                     let f = parabola_vertex(
@@ -294,6 +303,33 @@ mod tests {
         assert!((parabola_vertex(x, y) - 0.3).abs() < 1e-12);
         // Flat: the middle point.
         assert_eq!(parabola_vertex([0.0, 1.0, 2.0], [1.0, 1.0, 1.0]), 1.0);
+    }
+
+    fn series_with_1x(a: Vec<f64>) -> FrameSeries {
+        let n = a.len();
+        FrameSeries {
+            time_s: (0..n).map(|i| i as f64).collect(),
+            f_rot: (0..n).map(|i| (i + 1) as f64 / n as f64).collect(),
+            amplitude_1x: a,
+            amplitude_sub: vec![0.0; n],
+            frequency_sub: vec![f64::NAN; n],
+            envelope: vec![0.0; n],
+        }
+    }
+
+    /// A resonance needs its half-power points inside the run: a peak one frame before the
+    /// end of a rising response is none; a peak falling below 1/√2 on both sides is one.
+    #[test]
+    fn resonance_needs_both_half_power_points() {
+        let crit = WhipCriterion::default();
+        let rising = series_with_1x(vec![1.0, 2.0, 3.0, 4.0, 5.0, 4.9]);
+        assert_eq!(
+            FiguresOfMerit::new(&rising, &crit).synchronous_resonance_f_rot,
+            None
+        );
+        let peak = series_with_1x(vec![1.0, 2.0, 5.0, 2.0, 1.0, 1.0]);
+        let f = FiguresOfMerit::new(&peak, &crit).synchronous_resonance_f_rot;
+        assert!((f.unwrap() - 0.5).abs() < 1e-12, "{f:?}");
     }
 
     #[test]
