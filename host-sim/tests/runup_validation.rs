@@ -51,7 +51,7 @@ fn jeffcott_linear_threshold_is_a_forward_whip_mode() {
 /// nonlinear model (films solved at every step with their lubricant history): static
 /// equilibrium, a small velocity kick, `duration` s of motion; the rate is the least-squares
 /// slope of the log of the per-period peak distance from the equilibrium over the second half.
-fn nonlinear_growth_rate(rpm: f64, whirl_hz: f64, duration: f64, history: bool) -> f64 {
+fn nonlinear_growth_rate(rpm: f64, whirl_hz: f64, duration: f64, history: bool, tol: f64) -> f64 {
     let (mut case, rotor) = jeffcott();
     case.unbalance.clear();
     let mut rotor = rotor;
@@ -60,6 +60,8 @@ fn nonlinear_growth_rate(rpm: f64, whirl_hz: f64, duration: f64, history: bool) 
     case.speed.max_rpm = rpm;
     case.speed.duration = duration;
     case.integration.film_history = history;
+    case.integration.rtol = tol;
+    case.integration.atol = tol;
     let mut run = RunUp::new(&case, &rotor).unwrap();
     let eq = run.sample().record;
     // Kick to ~1e-3 of the clearance (4e-5 m) at the whirl frequency: linear motion.
@@ -121,7 +123,7 @@ fn jeffcott_whip_onset_matches_the_linear_threshold() {
         lin.stability(lo).unwrap().growth_rate(),
         lin.stability(hi).unwrap().growth_rate(),
     );
-    let grow = |rpm, history| nonlinear_growth_rate(rpm, th.frequency_hz, 1.2, history);
+    let grow = |rpm, history| nonlinear_growth_rate(rpm, th.frequency_hz, 1.2, history, 1e-4);
     let (qs_lo, qs_hi) = (grow(lo, false), grow(hi, false));
     let zero = |(a, ga): (f64, f64), (b, gb): (f64, f64)| a + (b - a) * ga / (ga - gb);
     let qs_onset = zero((lo, qs_lo), (hi, qs_hi));
@@ -193,4 +195,74 @@ fn jeffcott_unbalance_response_matches_the_linear_response() {
     );
     assert!((ax / xh.norm() - 1.0).abs() < RESPONSE_RTOL);
     assert!((ay / yh.norm() - 1.0).abs() < RESPONSE_RTOL);
+}
+
+/// Acceptance: tightening rtol and atol tenfold moves the whip onset by less than 1 %. The
+/// reference turbocharger on 32 x 8 two-phase films, ramped through its oil-whirl onset
+/// (about 17000 rpm) at the quick preset's rate (18000 rpm/s), from 12000 to 24000 rpm, at
+/// rtol = atol = 1e-3 and 1e-4; the onset is the report's `whip_onset_f_rot`.
+/// (Constant-speed growth rates do not test this: there the step is held by `max_step`.)
+#[test]
+fn turbocharger_whip_onset_converges_with_the_tolerance() {
+    /// Acceptance tolerance.
+    const ONSET_TOL_RTOL: f64 = 0.01;
+    let examples = Path::new(env!("CARGO_MANIFEST_DIR")).join("../examples");
+    let base = std::fs::read_to_string(examples.join("turbocharger.toml")).unwrap();
+    let dir = std::env::temp_dir().join(format!("whirl-tol-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    std::fs::copy(
+        examples.join("turbocharger_rotor.toml"),
+        dir.join("turbocharger_rotor.toml"),
+    )
+    .unwrap();
+    for key in [
+        "nx = 48",
+        "ny = 10",
+        "min_rpm = 4000.0",
+        "max_rpm = 40000.0",
+        "duration = 10.0",
+        "rtol = 1.0e-4",
+        "atol = 1.0e-4",
+    ] {
+        assert!(
+            base.contains(key),
+            "examples/turbocharger.toml no longer has `{key}`"
+        );
+    }
+    let onset = |tol: f64| {
+        let text = base
+            .replace("nx = 48", "nx = 32")
+            .replace("ny = 10", "ny = 8")
+            .replace("min_rpm = 4000.0", "min_rpm = 12000.0")
+            .replace("max_rpm = 40000.0", "max_rpm = 24000.0")
+            .replace(
+                "duration = 10.0",
+                &format!("duration = {}", 12000.0 / 18000.0),
+            )
+            .replace("rtol = 1.0e-4", &format!("rtol = {tol:e}"))
+            .replace("atol = 1.0e-4", &format!("atol = {tol:e}"));
+        let case = dir.join(format!("case-{tol:e}.toml"));
+        std::fs::write(&case, text).unwrap();
+        let out = dir.join(format!("out-{tol:e}"));
+        whirl_sim::cli::runup::run(&whirl_sim::cli::runup::RunUpArgs {
+            case: Some(case),
+            out: out.clone(),
+            preset: None,
+            quiet: true,
+        })
+        .unwrap();
+        let summary: serde_json::Value =
+            serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap())
+                .unwrap();
+        summary["whip_onset_f_rot"]
+            .as_f64()
+            .expect("the turbocharger whirls between 12000 and 24000 rpm")
+    };
+    let (loose, tight) = (onset(1e-3), onset(1e-4));
+    println!(
+        "whip onset f_Rot at tolerance 1e-3: {loose:.5}, at 1e-4: {tight:.5} ({:+.3} %)",
+        100.0 * (loose / tight - 1.0)
+    );
+    assert!((loose / tight - 1.0).abs() < ONSET_TOL_RTOL);
+    let _ = std::fs::remove_dir_all(&dir);
 }

@@ -68,6 +68,7 @@ pub trait Real:
     /// `true` unless NaN or infinite.
     fn is_finite(self) -> bool;
     /// Larger of two values (NaN-ignoring as `libm::fmax`).
+    #[inline]
     fn max(self, other: Self) -> Self {
         if self >= other || other.partial_cmp(&other).is_none() {
             self
@@ -76,6 +77,7 @@ pub trait Real:
         }
     }
     /// Smaller of two values.
+    #[inline]
     fn min(self, other: Self) -> Self {
         if self <= other || other.partial_cmp(&other).is_none() {
             self
@@ -84,10 +86,12 @@ pub trait Real:
         }
     }
     /// `self * self`.
+    #[inline]
     fn sq(self) -> Self {
         self * self
     }
     /// `self^3`.
+    #[inline]
     fn cube(self) -> Self {
         self * self * self
     }
@@ -101,36 +105,48 @@ impl Real for f64 {
     const PI: Self = core::f64::consts::PI;
     const TAU: Self = core::f64::consts::TAU;
     const EPSILON: Self = f64::EPSILON;
+    #[inline]
     fn from_f64(x: f64) -> Self {
         x
     }
+    #[inline]
     fn to_f64(self) -> f64 {
         self
     }
+    #[inline]
     fn to_f32(self) -> f32 {
         self as f32
     }
+    #[inline]
     fn from_usize(n: usize) -> Self {
         n as f64
     }
+    #[inline]
     fn sqrt(self) -> Self {
         libm::sqrt(self)
     }
+    #[inline]
     fn exp(self) -> Self {
         libm::exp(self)
     }
+    #[inline]
     fn ln(self) -> Self {
         libm::log(self)
     }
+    #[inline]
     fn sin_cos(self) -> (Self, Self) {
         libm::sincos(self)
     }
+    #[inline]
     fn atan2(self, x: Self) -> Self {
         libm::atan2(self, x)
     }
+    #[inline]
     fn abs(self) -> Self {
-        libm::fabs(self)
+        // core's abs is a sign-bit mask (one instruction); libm's is an out-of-line call.
+        f64::abs(self)
     }
+    #[inline]
     fn is_finite(self) -> bool {
         f64::is_finite(self)
     }
@@ -144,51 +160,65 @@ impl Real for f32 {
     const PI: Self = core::f32::consts::PI;
     const TAU: Self = core::f32::consts::TAU;
     const EPSILON: Self = f32::EPSILON;
+    #[inline]
     fn from_f64(x: f64) -> Self {
         x as f32
     }
+    #[inline]
     fn to_f64(self) -> f64 {
         self as f64
     }
+    #[inline]
     fn to_f32(self) -> f32 {
         self
     }
+    #[inline]
     fn from_usize(n: usize) -> Self {
         n as f32
     }
     #[cfg(not(feature = "micromath"))]
+    #[inline]
     fn sqrt(self) -> Self {
         libm::sqrtf(self)
     }
     #[cfg(feature = "micromath")]
+    #[inline]
     fn sqrt(self) -> Self {
         micromath::F32(self).sqrt().0
     }
     #[cfg(not(feature = "micromath"))]
+    #[inline]
     fn exp(self) -> Self {
         libm::expf(self)
     }
     #[cfg(feature = "micromath")]
+    #[inline]
     fn exp(self) -> Self {
         micromath::F32(self).exp().0
     }
+    #[inline]
     fn ln(self) -> Self {
         libm::logf(self)
     }
     #[cfg(not(feature = "micromath"))]
+    #[inline]
     fn sin_cos(self) -> (Self, Self) {
         libm::sincosf(self)
     }
     #[cfg(feature = "micromath")]
+    #[inline]
     fn sin_cos(self) -> (Self, Self) {
         (micromath::F32(self).sin().0, micromath::F32(self).cos().0)
     }
+    #[inline]
     fn atan2(self, x: Self) -> Self {
         libm::atan2f(self, x)
     }
+    #[inline]
     fn abs(self) -> Self {
-        libm::fabsf(self)
+        f32::abs(self)
     }
+    #[inline]
     fn is_finite(self) -> bool {
         f32::is_finite(self)
     }
@@ -199,6 +229,7 @@ mod tests {
     use super::*;
 
     #[test]
+    #[inline]
     fn f64_matches_std() {
         for &x in &[0.0, 0.3, 1.0, 2.5, -3.0] {
             // libm and the platform libm may differ in the last ulp.
@@ -224,6 +255,7 @@ mod tests {
 
     #[cfg(feature = "micromath")]
     #[test]
+    #[inline]
     fn micromath_accuracy_against_libm() {
         let (mut e_exp, mut e_trig, mut e_sqrt) = (0.0f32, 0.0f32, 0.0f32);
         for k in 0..2000 {

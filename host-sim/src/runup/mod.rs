@@ -43,6 +43,11 @@ use crate::rotor::{NodeId, ReducedRotor, Rotor, RotorConfig};
 
 /// Rotor-node DOF order `(x, y, θx, θy)` → film coordinate `(e_X, e_Y, g_X, g_Y)`: the node
 /// DOF index of each film coordinate and its sign.
+/// The step's Newton iteration stops when its last displacement correction on the film nodes
+/// is below this fraction of the absolute error tolerance `atol·c`: the iteration error is
+/// then two orders below the local truncation error the step is accepted with.
+const NEWTON_FRACTION: f64 = 1e-2;
+
 const FILM_MAP: [(usize, f64); 4] = [(0, 1.0), (1, 1.0), (3, 1.0), (2, -1.0)];
 
 /// Linear speed ramp.
@@ -481,6 +486,18 @@ impl RunUp {
         )))
     }
 
+    /// Stiffness `K + K_b + K_f` and damping `C_b + Ω G + C_f` (reduced coordinates) of the
+    /// motion linearised about the static equilibrium at the constant speed `rpm`; moves the
+    /// state to that equilibrium.
+    fn linearised_at(&mut self, rpm: f64) -> Result<(Mat<f64>, Mat<f64>), SimError> {
+        let omega = rpm * core::f64::consts::TAU / 60.0;
+        let (kf, cf) = self.equilibrium_at(omega)?;
+        let (kb, cb) = self.linear_bearings(omega)?;
+        let k = self.red.stiffness() + &kb + &kf;
+        let c = &cb + self.red.gyroscopic() * omega + &cf;
+        Ok((k, c))
+    }
+
     /// Linear stability of the static equilibrium at the constant speed `rpm`: the
     /// eigenvalues of the free motion linearised about it, with the films' stiffness and
     /// damping from the kernel (quasi-static films), gyroscopic coupling at that speed and the
@@ -489,12 +506,8 @@ impl RunUp {
     ///
     /// Moves the run's state to that equilibrium: use a separate [`RunUp`] for the analysis.
     pub fn stability(&mut self, rpm: f64) -> Result<Stability, SimError> {
-        let omega = rpm * core::f64::consts::TAU / 60.0;
-        let (kf, cf) = self.equilibrium_at(omega)?;
+        let (k, c) = self.linearised_at(rpm)?;
         let n = self.z.len();
-        let (kb, cb) = self.linear_bearings(omega)?;
-        let k = self.red.stiffness() + &kb + &kf;
-        let c = &cb + self.red.gyroscopic() * omega + &cf;
         // The axial DOF is unsupported (a rigid-body pair of zero roots) and uncoupled from
         // the lateral motion: leave it out.
         let ax = self.red.axial_index();
@@ -545,11 +558,8 @@ impl RunUp {
     ) -> Result<[crate::rotor::faer::c64; 2], SimError> {
         use crate::rotor::faer::c64;
         let omega = rpm * core::f64::consts::TAU / 60.0;
-        let (kf, cf) = self.equilibrium_at(omega)?;
+        let (k, c) = self.linearised_at(rpm)?;
         let n = self.z.len();
-        let (kb, cb) = self.linear_bearings(omega)?;
-        let k = self.red.stiffness() + &kb + &kf;
-        let c = &cb + self.red.gyroscopic() * omega + &cf;
         let m = self.red.mass();
         // F̂ = f(φ = 0) − i f(φ = π/2) for f(φ) = Re(F̂ e^{iφ}).
         let load = |phi: f64| {
@@ -796,7 +806,7 @@ impl RunUp {
             if !a1.iter().all(|x| x.is_finite()) {
                 break;
             }
-            if worst <= 1e-3 * self.opts.atol * self.c_ref {
+            if worst <= NEWTON_FRACTION * self.opts.atol * self.c_ref {
                 converged = true;
                 break;
             }
