@@ -11,7 +11,8 @@
 use core::fmt;
 
 use whirl_kernel::{
-    Cavitation, Fluid, ParamError, SolveError, ThermalClearance, TwoPhase, Viscosity,
+    Cavitation, FilmState, Fluid, Kinematics, ParamError, Pose, PoseRate, SolveError,
+    SolveOptions, ThermalClearance, TwoPhase, Viscosity, Workspace,
 };
 
 /// Number of input and of output slots of a case (unused slots are zero).
@@ -111,6 +112,18 @@ pub const CASES: &[Case] = &[
         outputs: &["psi (-)", "c (m)"],
         eval: thermal_clearance,
     },
+    Case {
+        name: "film_solve_cold",
+        inputs: pad([0.2, -0.5, 2.0e4, OIL_TEMPERATURE]),
+        outputs: &["F_X (N)", "F_Y (N)", "h_min (m)", "F_min (-)", "iterations"],
+        eval: film_solve_cold,
+    },
+    Case {
+        name: "film_solve_warm",
+        inputs: pad([0.22, -0.52, 2.0e4, OIL_TEMPERATURE]),
+        outputs: &["F_X (N)", "F_Y (N)", "h_min (m)", "F_min (-)", "iterations"],
+        eval: film_solve_warm,
+    },
 ];
 
 /// Oil temperature of the demo, K (80 °C, a warm turbocharger bearing feed).
@@ -165,4 +178,76 @@ fn thermal_clearance(x: &Values) -> Result<Values, KernelError> {
         diameter_ratio: x[4],
     };
     Ok(pad([model.relative_clearance(x[5]), model.clearance(x[5], x[6])]))
+}
+
+/// Grid of the demo film: 32 cells around, 8 nodes across (the condition-monitoring size).
+const FILM_NX: usize = 32;
+/// Axial nodes of the demo film.
+const FILM_NY: usize = 8;
+
+/// Scratch memory of the demo film (28 KiB in f32): a `static`, so no stack frame holds it;
+/// all zero, so it lives in .bss, not in the flash image.
+static mut FILM_WORKSPACE: Workspace<f32, FILM_NX, FILM_NY> = Workspace::new();
+/// State of the demo film (pressure field and lubricant history, 2 KiB in f32).
+static mut FILM_STATE: FilmState<f32, FILM_NX, FILM_NY> = FilmState::new(1.0e5);
+
+/// The film's memory budget (state + workspace at 32 x 8 in f32), checked at compile time.
+const FILM_MEMORY_BUDGET: usize = 32 * 1024;
+const _: () = assert!(
+    core::mem::size_of::<Workspace<f32, FILM_NX, FILM_NY>>()
+        + core::mem::size_of::<FilmState<f32, FILM_NX, FILM_NY>>()
+        <= FILM_MEMORY_BUDGET
+);
+
+/// Inner film of a seed-like floating ring (`whirl_kernel::fixtures::seed_inner_film`,
+/// two-phase), solved quasi-statically at the journal position `(e_X, e_Y) = (x0, x1)·c_l`
+/// (c_l = 30 µm) and journal speed `x2` (rad/s) at temperature `x3` (K), from the state left
+/// by the previous film case (`cold`: from a reset state).
+/// Outputs: film force (N), smallest gap (m), smallest lubricant fraction, Newton iterations.
+fn film_solve(x: &Values, cold: bool) -> Result<Values, KernelError> {
+    let journal = whirl_kernel::fixtures::seed_inner_film::<f32, _, FILM_NX, FILM_NY>(
+        whirl_kernel::fixtures::two_phase(),
+    )?;
+    #[allow(
+        unsafe_code,
+        reason = "the one mutable borrow of the static film memory: the firmware and the build \
+                  script are single-threaded and run the cases one at a time, so no other \
+                  reference to FILM_STATE or FILM_WORKSPACE is live while these are"
+    )]
+    // SAFETY: see the reason above; the borrows end when this function returns.
+    let (state, ws) = unsafe {
+        (
+            &mut *core::ptr::addr_of_mut!(FILM_STATE),
+            &mut *core::ptr::addr_of_mut!(FILM_WORKSPACE),
+        )
+    };
+    if cold {
+        state.reset();
+    }
+    let c = 30.0e-6;
+    let kin = Kinematics {
+        pose: Pose { ex: x[0] * c, ey: x[1] * c, gx: 0.0, gy: 0.0 },
+        rate: PoseRate::default(),
+        omega_journal: x[2],
+        omega_bushing: 0.0,
+        temperature: x[3],
+    };
+    let out = journal.solve(state, ws, &kin, &SolveOptions::default())?;
+    Ok(pad([
+        out.force[0],
+        out.force[1],
+        out.h_min,
+        out.fraction_min,
+        f32::from(out.info.iterations),
+    ]))
+}
+
+/// [`film_solve`] from a reset (cold) state.
+fn film_solve_cold(x: &Values) -> Result<Values, KernelError> {
+    film_solve(x, true)
+}
+
+/// [`film_solve`] warm-started from the previous case's solution (a small journal move).
+fn film_solve_warm(x: &Values) -> Result<Values, KernelError> {
+    film_solve(x, false)
 }

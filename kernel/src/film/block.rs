@@ -42,7 +42,7 @@ pub(crate) struct BlockCyclic<T, const NX: usize, const NY: usize> {
 }
 
 impl<T: Real, const NX: usize, const NY: usize> BlockCyclic<T, NX, NY> {
-    pub(crate) fn new() -> Self {
+    pub(crate) const fn new() -> Self {
         const {
             assert!(
                 NX >= 3 && NY >= 1 && NY <= 255,

@@ -241,8 +241,9 @@ pub struct Coefficients<T> {
     pub damping: [[T; 4]; 4],
 }
 
-/// Row kinds of the Newton system.
+/// Row kinds of the Newton system (`Flow` first: discriminant 0, see [`Workspace::new`]).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[repr(u8)]
 enum Row {
     /// Flux balance of an interior volume.
     Flow,
@@ -301,8 +302,8 @@ pub struct FilmState<T, const NX: usize, const NY: usize> {
 
 impl<T: Real, const NX: usize, const NY: usize> FilmState<T, NX, NY> {
     /// A cold state: ambient pressure, full film history. The first solve starts from the
-    /// full-film (linear) solution.
-    pub fn new(ambient_pressure: T) -> Self {
+    /// full-film (linear) solution. `const`, so firmware can place a state in a `static`.
+    pub const fn new(ambient_pressure: T) -> Self {
         Self {
             pressure: [[ambient_pressure; NY]; NX],
             fraction_prev: [[T::ONE; NY]; NX],
@@ -343,8 +344,9 @@ pub struct Workspace<T, const NX: usize, const NY: usize> {
 }
 
 impl<T: Real, const NX: usize, const NY: usize> Workspace<T, NX, NY> {
-    /// Zeroed workspace.
-    pub fn new() -> Self {
+    /// Zeroed workspace. `const`, so firmware can place it in a `static` (it is tens of KiB:
+    /// no stack frame has to hold it).
+    pub const fn new() -> Self {
         let z = [[T::ZERO; NY]; NX];
         Self {
             sys: BlockCyclic::new(),
@@ -358,8 +360,10 @@ impl<T: Real, const NX: usize, const NY: usize> Workspace<T, NX, NY> {
             r: z,
             trial: z,
             rows: [[Row::Flow; NY]; NX],
-            g0: T::ONE,
-            forward: true,
+            // Both set by every solve before use. All fields zero: a `static` workspace goes
+            // to zero-initialised memory (.bss), not into the flash image.
+            g0: T::ZERO,
+            forward: false,
         }
     }
 }
@@ -372,11 +376,14 @@ impl<T: Real, const NX: usize, const NY: usize> Default for Workspace<T, NX, NY>
 
 #[inline]
 fn east<const NX: usize>(i: usize) -> usize {
-    if i + 1 == NX { 0 } else { i + 1 }
+    // A remainder: the result is < NX for every input, which lets the compiler drop the
+    // bounds checks of the indexing that uses it (the firmware's panic gate). NX is a
+    // constant, so this is a multiply and a shift, not a division.
+    (i + 1) % NX
 }
 #[inline]
 fn west<const NX: usize>(i: usize) -> usize {
-    if i == 0 { NX - 1 } else { i - 1 }
+    (i + NX - 1) % NX
 }
 
 impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, NX, NY> {
@@ -581,11 +588,14 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
         j: usize,
     ) -> (T, T) {
         let (ie, iw) = (east::<NX>(i), west::<NX>(i));
+        // Interior rows have 1 <= j <= NY - 2; the clamps are no-ops there and make every
+        // index provably in range (no bounds-check panic path).
+        let (jn, js) = ((j + 1).min(NY - 1), j.saturating_sub(1));
         let pc = p[i][j];
         let t_e = ws.gx[i][j] * (pc - p[ie][j]);
         let t_w = ws.gx[iw][j] * (pc - p[iw][j]);
-        let t_n = ws.gy[i][j] * (pc - p[i][j + 1]);
-        let t_s = ws.gy[i][j - 1] * (pc - p[i][j - 1]);
+        let t_n = ws.gy[i][j] * (pc - p[i][jn]);
+        let t_s = ws.gy[i][js] * (pc - p[i][js]);
         let (fe, fw) = if ws.forward {
             (ws.f[i][j], ws.f[iw][j])
         } else {
@@ -675,12 +685,15 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
                         if jac {
                             let iw = west::<NX>(i);
                             let ie = east::<NX>(i);
+                            // Flow rows are interior (1 <= j <= NY - 2): the clamps are
+                            // no-ops that keep every index provably in range.
+                            let (jn, js) = ((j + 1).min(NY - 1), j.saturating_sub(1));
                             let (ge, gw, gn, gs) =
-                                (ws.gx[i][j], ws.gx[iw][j], ws.gy[i][j], ws.gy[i][j - 1]);
+                                (ws.gx[i][j], ws.gx[iw][j], ws.gy[i][j], ws.gy[i][js]);
                             let d = &mut ws.sys.diag[i];
                             d[j][j] = ge + gw + gn + gs + ws.sa[i][j] * ws.df[i][j];
-                            d[j][j + 1] = -gn;
-                            d[j][j - 1] = -gs;
+                            d[j][jn] = -gn;
+                            d[j][js] = -gs;
                             ws.sys.upper[i][j] = -ge;
                             ws.sys.lower[i][j] = -gw;
                             if ws.forward {
