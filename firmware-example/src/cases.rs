@@ -113,6 +113,12 @@ pub const CASES: &[Case] = &[
         eval: thermal_clearance,
     },
     Case {
+        name: "film_journal_new",
+        inputs: pad([0.0]),
+        outputs: &["c_mean (m)"],
+        eval: film_journal_new,
+    },
+    Case {
         name: "film_solve_cold",
         inputs: pad([0.2, -0.5, 2.0e4, OIL_TEMPERATURE]),
         outputs: &["F_X (N)", "F_Y (N)", "h_min (m)", "F_min (-)", "iterations"],
@@ -120,7 +126,7 @@ pub const CASES: &[Case] = &[
     },
     Case {
         name: "film_solve_warm",
-        inputs: pad([0.22, -0.52, 2.0e4, OIL_TEMPERATURE]),
+        inputs: pad([0.202, -0.505, 2.0e4, OIL_TEMPERATURE]),
         outputs: &["F_X (N)", "F_Y (N)", "h_min (m)", "F_min (-)", "iterations"],
         eval: film_solve_warm,
     },
@@ -242,12 +248,21 @@ fn film_solve(x: &Values, cold: bool) -> Result<Values, KernelError> {
     ]))
 }
 
+/// Builds the demo film alone (validation and sampling of the bore on the grid), to separate
+/// its cost from the solves' (each film case builds it too). Output: its mean clearance.
+fn film_journal_new(_: &Values) -> Result<Values, KernelError> {
+    let journal = whirl_kernel::fixtures::seed_inner_film::<f32, _, FILM_NX, FILM_NY>(
+        whirl_kernel::fixtures::two_phase(),
+    )?;
+    Ok(pad([journal.mean_clearance()]))
+}
+
 /// [`film_solve`] from a reset (cold) state.
 fn film_solve_cold(x: &Values) -> Result<Values, KernelError> {
     film_solve(x, true)
 }
 
-/// [`film_solve`] warm-started from the previous case's solution (a small journal move).
+/// [`film_solve`] warm-started from the previous case's solution after a 1 % journal move.
 fn film_solve_warm(x: &Values) -> Result<Values, KernelError> {
     film_solve(x, false)
 }

@@ -139,6 +139,10 @@ impl<T: Real> Kinematics<T> {
     }
 }
 
+/// A chord step (old factors) must cut the scaled residual at least by this factor, else the
+/// next step refactors the Jacobian.
+const CHORD_CONTRACTION: f64 = 0.1;
+
 /// A residual up to this many times the tolerance counts as converged when the Newton step
 /// has stalled at round-off ([`STALL_STEP_ULPS`]).
 const STALL_RESIDUAL_FACTOR: f64 = 1.0e3;
@@ -341,6 +345,9 @@ pub struct Workspace<T, const NX: usize, const NY: usize> {
     g0: T,
     /// Couette velocity sign (true: u_S + u_H ≥ 0).
     forward: bool,
+    /// `sys` holds a valid factorisation (of an earlier iterate, or of the previous solve)
+    /// for the current rows: chord steps may reuse it.
+    factored: bool,
 }
 
 impl<T: Real, const NX: usize, const NY: usize> Workspace<T, NX, NY> {
@@ -364,6 +371,7 @@ impl<T: Real, const NX: usize, const NY: usize> Workspace<T, NX, NY> {
             // to zero-initialised memory (.bss), not into the flash image.
             g0: T::ZERO,
             forward: false,
+            factored: false,
         }
     }
 }
@@ -666,6 +674,10 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
         let mut scale = T::ZERO;
         let mut norm2 = T::ZERO;
         let mut worst = T::ZERO;
+        if jac {
+            // The Jacobian overwrites the factors.
+            ws.factored = false;
+        }
         for i in 0..NX {
             if jac {
                 for row in ws.sys.diag[i].iter_mut() {
@@ -791,6 +803,8 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
         let mut prev_rows_changed = true;
         // Largest relative pressure change of the last damped Newton step.
         let mut last_step = T::ONE;
+        // Scaled residual before the last step (zero: no step yet).
+        let mut last_res = T::ZERO;
         loop {
             self.fractions(ws, &state.pressure, temp, full);
             let old_rows = ws.rows;
@@ -800,7 +814,14 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
                 iterations < freeze_edges_after.max(1) || iterations == 0,
             );
             let rows_changed = old_rows != ws.rows;
-            let (res, norm2, _) = self.assemble(ws, &state.pressure, true);
+            if rows_changed {
+                ws.factored = false;
+            }
+            // Chord steps (two-phase only): while a factored Jacobian of an earlier iterate or
+            // of the previous solve is at hand for these rows, assemble the residual alone;
+            // the factorisation is ~2/3 of a Newton iteration.
+            let chord = ws.factored && !full && C::TREATMENT == Treatment::Fraction;
+            let (res, norm2, _) = self.assemble(ws, &state.pressure, !chord);
             if !(res.is_finite() && norm2.is_finite()) {
                 return Err(SolveError::NonFinite);
             }
@@ -823,7 +844,18 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
             }
             let _ = prev_rows_changed;
             prev_rows_changed = rows_changed;
-            ws.sys.factor()?;
+            // Keep the old factors only while they contract the residual fast enough (the
+            // first step of a warm solve always tries them); else refactor here.
+            let contracting =
+                last_res == T::ZERO || res <= T::from_f64(CHORD_CONTRACTION) * last_res;
+            if chord && !contracting {
+                self.assemble(ws, &state.pressure, true);
+            }
+            if !(chord && contracting) {
+                ws.sys.factor()?;
+                ws.factored = true;
+            }
+            last_res = res;
             for i in 0..NX {
                 for j in 0..NY {
                     ws.r[i][j] = -ws.r[i][j];
@@ -1127,7 +1159,9 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
         let full = C::TREATMENT != Treatment::Fraction;
         self.fractions(ws, &state.pressure, kin.temperature, full);
         self.assemble(ws, &state.pressure, true);
-        ws.sys.factor()
+        ws.sys.factor()?;
+        ws.factored = true;
+        Ok(())
     }
 
     /// dQ/dq_index of the generalised forces (index 0..4: e_X, e_Y, g_X, g_Y; 4..8 their
