@@ -154,7 +154,7 @@ fn jeffcott_whip_onset_matches_the_linear_threshold() {
 
 /// Acceptance: below the onset, the steady response to a small unbalance agrees within 5 %
 /// with the linear unbalance response about the static equilibrium (measured: x 0.02 %,
-/// y 1.9 %, the film's nonlinearity over a 10 % eccentricity swing). Constant speed 3000 rpm
+/// y 1.4 %, the film's nonlinearity over a 10 % eccentricity swing). Constant speed 3000 rpm
 /// (below the first critical, about 0.6 of the threshold), 10 g mm at the disk; the steady
 /// amplitude is half the peak-to-peak motion of the disk over the last 20 revolutions, after
 /// the start transient has decayed (decay rate well above 10 /s here).

@@ -22,7 +22,7 @@
 //! Local error: the difference of corrector and second-order Taylor predictor divided by 3
 //! (Milne's device for this pair), measured on the film and record nodes' displacements and
 //! scaled by the smallest clearance: `err = max |Δ|/3 / (atol c + rtol |x|)`. Steps with
-//! `err > 1` are rejected; the next step is `h · clamp(0.9 err^(−1/3), 0.3, 2)`. The films'
+//! `err > 1` are rejected; the next step is `h · clamp(0.8 err^(−1/3), 0.3, 1.5)`. The films'
 //! lubricant history is advanced on accepted steps only.
 //!
 //! # Speed
@@ -680,7 +680,7 @@ impl RunUp {
             match self.attempt(h)? {
                 Some(err) => {
                     let grow = if err > 0.0 {
-                        (0.9 * err.powf(-1.0 / 3.0)).clamp(0.3, 2.0)
+                        (0.8 * err.powf(-1.0 / 3.0)).clamp(0.3, 1.5)
                     } else {
                         2.0
                     };
