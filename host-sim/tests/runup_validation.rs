@@ -14,11 +14,10 @@ fn jeffcott() -> (RunUpCase, whirl_sim::rotor::RotorConfig) {
 const THRESHOLD_TOL_RPM: f64 = 5.0;
 
 /// The linear stability threshold of the Jeffcott rotor on its two plain bearings: below it
-/// every mode of the linearised system decays, above it the forward mode near the rotor's
-/// first natural frequency grows (oil whip), and the threshold lies between the first critical
-/// speed and about twice it (flexible rotor on plain bearings).
+/// every mode of the linearised system decays, above it one grows (oil whip), and the mode
+/// that goes unstable whirls subsynchronously.
 #[test]
-fn jeffcott_linear_threshold_is_a_forward_whip_mode() {
+fn jeffcott_linear_threshold_is_a_subsynchronous_whirl() {
     let (case, rotor) = jeffcott();
     let mut run = RunUp::new(&case, &rotor).unwrap();
     let th = run
@@ -64,8 +63,9 @@ fn nonlinear_growth_rate(rpm: f64, whirl_hz: f64, duration: f64, history: bool, 
     case.integration.atol = tol;
     let mut run = RunUp::new(&case, &rotor).unwrap();
     let eq = run.sample().record;
-    // Kick to ~1e-3 of the clearance (4e-5 m) at the whirl frequency: linear motion.
-    let v0 = core::f64::consts::TAU * whirl_hz * 4.0e-8;
+    // Kick to 1e-3 of the clearance at the whirl frequency: linear motion.
+    let clearance = case.film[0].geometry.min_clearance();
+    let v0 = core::f64::consts::TAU * whirl_hz * 1e-3 * clearance;
     run.kick_record_node([v0, 0.0]).unwrap();
     let period = 1.0 / whirl_hz;
     let mut peaks: Vec<(f64, f64)> = Vec::new();

@@ -240,22 +240,7 @@ impl<'r> ModalSolver<'r> {
         let sub = |a: &Mat<f64>| Mat::from_fn(n, n, |i, j| a[(lat[i], lat[j])]);
         let k = &self.k_free + &self.l_inv * sub(&kb) * self.l_inv.transpose();
         let c = &self.l_inv * sub(&cb) * self.l_inv.transpose() + speed * &self.g;
-        // State z = [p; p' / w_s] with w_s ~ the highest natural frequency: both blocks of the
-        // state matrix then scale like w_s instead of I and w_s^2, which keeps the round-off
-        // of the low eigenvalues at ~eps w_s instead of ~eps w_s^2.
-        let w_s = (0..n)
-            .map(|i| k[(i, i)].abs())
-            .fold(0.0, f64::max)
-            .sqrt()
-            .max(1.0);
-        let mut a = Mat::<f64>::zeros(2 * n, 2 * n);
-        for i in 0..n {
-            a[(i, n + i)] = w_s;
-            for j in 0..n {
-                a[(n + i, j)] = -k[(i, j)] / w_s;
-                a[(n + i, n + j)] = -c[(i, j)];
-            }
-        }
+        let (a, w_s) = state_matrix(&k, &c);
         let evd = a.eigen().map_err(|e| {
             SimError::Numerics(format!(
                 "damped eigen-solution failed at {:.1} rpm: {e:?}",
@@ -344,6 +329,30 @@ impl<'r> ModalSolver<'r> {
         classify(&mut mode);
         mode
     }
+}
+
+/// First-order state matrix of `q'' + C q' + K q = 0` (unit-mass coordinates, or `K`, `C`
+/// premultiplied by `M⁻¹`) and its frequency scale `w_s`.
+///
+/// State z = [q; q' / w_s] with w_s ~ the highest natural frequency: both blocks of the state
+/// matrix then scale like w_s instead of I and w_s², which keeps the round-off of the low
+/// eigenvalues at ~eps w_s instead of ~eps w_s².
+pub(crate) fn state_matrix(k: &Mat<f64>, c: &Mat<f64>) -> (Mat<f64>, f64) {
+    let n = k.nrows();
+    let w_s = (0..n)
+        .map(|i| k[(i, i)].abs())
+        .fold(0.0, f64::max)
+        .sqrt()
+        .max(1.0);
+    let mut a = Mat::<f64>::zeros(2 * n, 2 * n);
+    for i in 0..n {
+        a[(i, n + i)] = w_s;
+        for j in 0..n {
+            a[(n + i, j)] = -k[(i, j)] / w_s;
+            a[(n + i, n + j)] = -c[(i, j)];
+        }
+    }
+    (a, w_s)
 }
 
 /// Refines an eigenvalue of the state matrix with the Rayleigh functional of its displacement

@@ -518,20 +518,7 @@ impl RunUp {
         let lu = m.partial_piv_lu();
         let mk = lu.solve(&k);
         let mc = lu.solve(&c);
-        // State [q; q'/w_s], w_s ~ the highest natural frequency, to balance the blocks.
-        let w_s = (0..nl)
-            .map(|i| mk[(i, i)].abs())
-            .fold(0.0, f64::max)
-            .sqrt()
-            .max(1.0);
-        let mut a = Mat::<f64>::zeros(2 * nl, 2 * nl);
-        for i in 0..nl {
-            a[(i, nl + i)] = w_s;
-            for j in 0..nl {
-                a[(nl + i, j)] = -mk[(i, j)] / w_s;
-                a[(nl + i, nl + j)] = -mc[(i, j)];
-            }
-        }
+        let (a, _) = crate::rotor::modal::state_matrix(&mk, &mc);
         let evd = a.eigenvalues().map_err(|e| {
             SimError::Numerics(format!(
                 "stability eigenvalues failed at {rpm:.0} rpm: {e:?}"

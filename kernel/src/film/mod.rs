@@ -800,7 +800,6 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
         }
         let freeze_edges_after = opts.max_iterations / 2;
         let mut iterations: u16 = 0;
-        let mut prev_rows_changed = true;
         // Largest relative pressure change of the last damped Newton step.
         let mut last_step = T::ONE;
         // Scaled residual before the last step (zero: no step yet).
@@ -842,8 +841,6 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
                     residual: res.to_f32(),
                 });
             }
-            let _ = prev_rows_changed;
-            prev_rows_changed = rows_changed;
             // Keep the old factors only while they contract the residual fast enough (the
             // first step of a warm solve always tries them); else refactor here.
             let contracting =
