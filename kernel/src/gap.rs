@@ -193,6 +193,22 @@ impl<T: Real, G: Gap<T>> Gap<T> for Grooved<'_, T, G> {
     }
 }
 
+/// A bore whose grooves deepen the gap but are **not** held at supply pressure: grooves at the
+/// mouths of connecting channels ([`crate::Channel`]), fed by the channels' flow. Wraps any
+/// [`Gap`] (typically [`Grooved`]) and keeps its clearance.
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
+pub struct NotFed<G>(pub G);
+
+impl<T: Real, G: Gap<T>> Gap<T> for NotFed<G> {
+    fn clearance(&self, theta: T, y: T) -> T {
+        self.0.clearance(theta, y)
+    }
+    fn fed(&self, _theta: T, _y: T) -> bool {
+        false
+    }
+}
+
 /// A squeeze-film-damper land with a circumferential supply groove at mid-width held at
 /// supply pressure (the outer film of a floating ring).
 #[derive(Clone, Copy, Debug, PartialEq)]

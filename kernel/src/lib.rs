@@ -21,12 +21,12 @@ pub mod thermal;
 pub use cavitation::{Cavitation, Fraction, HalfSommerfeld, SwiftStieber, Treatment, TwoPhase};
 pub use error::{ParamError, SolveError};
 pub use film::{
-    Boundary, Coefficients, Edges, FilmOutput, FilmState, Journal, Kinematics, SolveInfo,
-    SolveOptions, Transient, Workspace,
+    Boundary, Channel, Coefficients, Edges, FilmOutput, FilmState, Journal, Kinematics,
+    MAX_CHANNELS, SolveInfo, SolveOptions, Transient, Workspace,
 };
 pub use fluid::{Fluid, Viscosity};
 pub use gap::{
-    AxialGroove, CircumferentialGroove, Gap, Grooved, Multilobe, PlainBore, Pose, PoseRate,
+    AxialGroove, CircumferentialGroove, Gap, Grooved, Multilobe, NotFed, PlainBore, Pose, PoseRate,
 };
 pub use grid::{Field, Grid};
 pub use real::Real;

@@ -78,6 +78,43 @@ pub struct Boundary<T> {
     pub edges: Edges,
 }
 
+/// Most connecting channels one film can have.
+pub const MAX_CHANNELS: usize = 8;
+
+/// A connecting channel: a radial hole of radius `r_b` through a floating ring's wall
+/// (length `L = r_a − r_i`) from the outer film's circumferential supply groove into this
+/// film (physics notes §3).
+///
+/// Hagen-Poiseuille flow `Q = π r_b⁴/(8 η L)·(p_supply − p_node)` (m³/s, into this film) at
+/// the film node nearest the mouth: a mass source or sink of that node's volume, in the
+/// Newton system with its exact derivative, so the film and its channels are one coupled
+/// solve. The outer end opens into a groove held at [`Boundary::supply_pressure`] (the
+/// seed's arrangement: the channels sit at the feed holes of the outer groove), which makes
+/// the coupling to the outer film exact and one-way: the outer film's groove supplies
+/// `Q_outer_groove + Σ Q_channel`. Put the mouth in a shallow local groove of the bore
+/// (an [`crate::AxialGroove`] that is not fed is not offered: model it as bore profile) or
+/// accept the point source's grid dependence (a logarithmic pressure peak at the node).
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
+pub struct Channel<T> {
+    /// Angle of the mouth θ (from +X towards +Y, the film's frame), rad.
+    pub angle: T,
+    /// Axial position of the mouth from mid-width, m.
+    pub axial_position: T,
+    /// Channel radius r_b, m.
+    pub radius: T,
+    /// Channel length L (the ring wall thickness), m.
+    pub length: T,
+}
+
+/// A channel mapped onto the grid: node and `π r_b⁴/(8 L)` (m³, divided by η at the solve).
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct ChannelNode<T> {
+    i: u16,
+    j: u16,
+    k: T,
+}
+
 /// Treatment of the transient term ∂(hF)/∂t.
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[cfg_attr(feature = "defmt", derive(defmt::Format))]
@@ -211,13 +248,18 @@ pub struct FilmOutput<T> {
     pub side_flow: T,
     /// Volume flow supplied by the grooves and holes, m³/s.
     pub supply_flow: T,
+    /// Volume flow into the film through its connecting channels, m³/s (negative: out).
+    pub channel_flow: T,
+    /// Flow of each channel into the film, m³/s, in the order given
+    /// ([`Journal::with_channels`]); unused entries zero.
+    pub channel_flows: [T; MAX_CHANNELS],
     /// Rate of change of the lubricant volume of the film (∬ ∂(hF)/∂t over the interior
     /// volumes), m³/s.
     pub storage_flow: T,
     /// Volume flow the model creates in the cavitation zone, m³/s (Swift-Stieber only;
     /// zero for mass-conserving models).
     pub cavitation_source: T,
-    /// Relative closure error of supply + source = side + storage, scaled by the largest of
+    /// Relative closure error of supply + channels + source = side + storage, scaled by the largest of
     /// these flows and the Couette throughput (u_S + u_H)/2·c·B, dimensionless.
     pub mass_balance_error: T,
     /// Torque of the film on the journal about +Z, N·m (negative: brakes a journal spinning
@@ -273,6 +315,8 @@ struct Geometry<T, const NX: usize, const NY: usize> {
     /// Bore clearance at the x-face between cells i and i+1, axial index j.
     c_face: Field<T, NX, NY>,
     fed: [[bool; NY]; NX],
+    /// 0, or 1 + the index of the channel whose mouth is node (i, j).
+    channel: [[u8; NY]; NX],
     y: [T; NY],
     c_mean: T,
 }
@@ -291,6 +335,8 @@ pub struct Journal<T, C, const NX: usize, const NY: usize> {
     pub boundary: Boundary<T>,
     geometry: Geometry<T, NX, NY>,
     drains: bool,
+    channels: [ChannelNode<T>; MAX_CHANNELS],
+    n_channels: u8,
 }
 
 /// Mutable state of one film: pressure (warm start) and lubricant field of the last accepted
@@ -343,6 +389,8 @@ pub struct Workspace<T, const NX: usize, const NY: usize> {
     rows: [[Row; NY]; NX],
     /// Conductance that scales the boundary rows, m³/(s·Pa).
     g0: T,
+    /// 1/η at the solve's temperature, 1/(Pa·s) (channel conductances).
+    inv_eta: T,
     /// Couette velocity sign (true: u_S + u_H ≥ 0).
     forward: bool,
     /// `sys` holds a valid factorisation (of an earlier iterate, or of the previous solve)
@@ -370,6 +418,7 @@ impl<T: Real, const NX: usize, const NY: usize> Workspace<T, NX, NY> {
             // Both set by every solve before use. All fields zero: a `static` workspace goes
             // to zero-initialised memory (.bss), not into the flash image.
             g0: T::ZERO,
+            inv_eta: T::ZERO,
             forward: false,
             factored: false,
         }
@@ -403,6 +452,20 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
         fluid: Fluid<T>,
         boundary: Boundary<T>,
     ) -> Result<Self, ParamError> {
+        Self::with_channels(grid, gap, cavitation, fluid, boundary, &[])
+    }
+
+    /// Builds a film fed (also) through connecting channels ([`Channel`]): at most
+    /// [`MAX_CHANNELS`], each mouth at a distinct interior node that is not in a supply
+    /// groove.
+    pub fn with_channels(
+        grid: Grid<T, NX, NY>,
+        gap: &impl Gap<T>,
+        cavitation: C,
+        fluid: Fluid<T>,
+        boundary: Boundary<T>,
+        channels: &[Channel<T>],
+    ) -> Result<Self, ParamError> {
         positive(boundary.ambient_pressure, "ambient pressure (Pa, absolute)")?;
         positive(boundary.supply_pressure, "supply pressure (Pa, absolute)")?;
         positive(fluid.density, "fluid density (kg/m^3)")?;
@@ -415,6 +478,7 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
             c_node: [[T::ZERO; NY]; NX],
             c_face: [[T::ZERO; NY]; NX],
             fed: [[false; NY]; NX],
+            channel: [[0; NY]; NX],
             y: [T::ZERO; NY],
             c_mean: T::ZERO,
         };
@@ -444,10 +508,53 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
                 "clearance must be smaller than the radius (m)",
             ));
         }
+        if channels.len() > MAX_CHANNELS {
+            return Err(ParamError::OutOfRange("number of channels (at most 8)"));
+        }
+        let mut nodes = [ChannelNode {
+            i: 0,
+            j: 0,
+            k: T::ZERO,
+        }; MAX_CHANNELS];
+        for (n, (ch, node)) in channels.iter().zip(nodes.iter_mut()).enumerate() {
+            positive(ch.radius, "channel radius (m)")?;
+            positive(ch.length, "channel length (m)")?;
+            if !ch.angle.is_finite() {
+                return Err(ParamError::NonFinite("channel angle (rad)"));
+            }
+            if !(ch.axial_position.abs() < grid.width * T::HALF) {
+                return Err(ParamError::OutOfRange(
+                    "channel axial position (m, from mid-width, inside the film)",
+                ));
+            }
+            // Nearest cell centre θ_i = (i + 1/2)Δθ and nearest node y_j.
+            let turns = ch.angle.to_f64() / core::f64::consts::TAU;
+            let frac = turns - libm::floor(turns);
+            let i = (libm::floor(frac * NX as f64) as usize) % NX;
+            let jf = ((ch.axial_position + grid.width * T::HALF) / grid.dy()).to_f64() + 0.5;
+            let j = (libm::floor(jf) as usize).clamp(1, NY - 2);
+            if g.fed[i][j] {
+                return Err(ParamError::OutOfRange(
+                    "channel mouth inside a supply groove (the groove already holds the supply pressure)",
+                ));
+            }
+            if g.channel[i][j] != 0 {
+                return Err(ParamError::OutOfRange(
+                    "two channel mouths on one grid node (refine the grid or move a channel)",
+                ));
+            }
+            g.channel[i][j] = (n + 1) as u8;
+            let r2 = ch.radius * ch.radius;
+            *node = ChannelNode {
+                i: i as u16,
+                j: j as u16,
+                k: T::PI * r2 * r2 / (T::from_f64(8.0) * ch.length),
+            };
+        }
         let drains = boundary.edges == Edges::FreeDraining && C::TREATMENT == Treatment::Fraction;
-        if drains && !g.fed.iter().flatten().any(|&f| f) {
+        if drains && !g.fed.iter().flatten().any(|&f| f) && channels.is_empty() {
             return Err(ParamError::OutOfRange(
-                "free-draining edges need a supply groove or hole (or use ambient edges)",
+                "free-draining edges need a supply groove, hole or channel (or use ambient edges)",
             ));
         }
         Ok(Self {
@@ -457,7 +564,21 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
             boundary,
             geometry: g,
             drains,
+            channels: nodes,
+            n_channels: channels.len() as u8,
         })
+    }
+
+    /// Number of connecting channels.
+    pub fn n_channels(&self) -> usize {
+        self.n_channels as usize
+    }
+
+    /// Inflow of channel node `ch` (1-based) at pressure `pc`, m³/s, with 1/η = `inv_eta`.
+    #[inline]
+    fn channel_inflow(&self, ch: u8, pc: T, inv_eta: T) -> T {
+        let k = self.channels[(ch as usize + MAX_CHANNELS - 1) % MAX_CHANNELS].k;
+        k * inv_eta * (self.boundary.supply_pressure - pc)
     }
 
     /// Mean bore clearance of the centred journal, m.
@@ -559,6 +680,7 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
             }
         }
         ws.g0 = T::TWO * (kx + ky) * self.geometry.c_mean.cube();
+        ws.inv_eta = T::ONE / eta;
         ws.forward = u_half >= T::ZERO;
         Ok(())
     }
@@ -612,8 +734,15 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
         let q_e = ws.cx[i][j] * fe;
         let q_w = ws.cx[iw][j] * fw;
         let st = ws.sa[i][j] * ws.f[i][j] - ws.sb[i][j];
-        let r = t_e + t_w + t_n + t_s + q_e - q_w + st;
-        let mag = t_e.abs() + t_w.abs() + t_n.abs() + t_s.abs() + q_e.abs() + q_w.abs() + st.abs();
+        let mut r = t_e + t_w + t_n + t_s + q_e - q_w + st;
+        let mut mag =
+            t_e.abs() + t_w.abs() + t_n.abs() + t_s.abs() + q_e.abs() + q_w.abs() + st.abs();
+        let ch = self.geometry.channel[i][j];
+        if ch != 0 {
+            let q = self.channel_inflow(ch, pc, ws.inv_eta);
+            r -= q;
+            mag += q.abs();
+        }
         (r, mag)
     }
 
@@ -704,6 +833,13 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
                                 (ws.gx[i][j], ws.gx[iw][j], ws.gy[i][j], ws.gy[i][js]);
                             let d = &mut ws.sys.diag[i];
                             d[j][j] = ge + gw + gn + gs + ws.sa[i][j] * ws.df[i][j];
+                            let ch = self.geometry.channel[i][j];
+                            if ch != 0 {
+                                let k = self.channels
+                                    [(ch as usize + MAX_CHANNELS - 1) % MAX_CHANNELS]
+                                    .k;
+                                d[j][j] += k * ws.inv_eta;
+                            }
                             d[j][jn] = -gn;
                             d[j][js] = -gs;
                             ws.sys.upper[i][j] = -ge;
@@ -1013,6 +1149,17 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
         let mut supply = T::ZERO;
         let mut storage = T::ZERO;
         let mut source = T::ZERO;
+        let mut channel_flows = [T::ZERO; MAX_CHANNELS];
+        let inv_eta = T::ONE / eta;
+        for (q, c) in channel_flows
+            .iter_mut()
+            .zip(self.channels.iter())
+            .take(self.n_channels as usize)
+        {
+            let (i, j) = (c.i as usize % NX, c.j as usize % NY);
+            *q = c.k * inv_eta * (self.boundary.supply_pressure - p[i][j]);
+        }
+        let channel: T = channel_flows.iter().fold(T::ZERO, |a, &q| a + q);
         for i in 0..NX {
             let (ie, iw) = (east::<NX>(i), west::<NX>(i));
             for j in 0..NY {
@@ -1057,7 +1204,8 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
                 + ws.gy[i][NY - 2] * (p[i][NY - 2] - p[i][NY - 1]);
         }
         // Σ(outflow + storage) over all interior volumes = side + storage; the flow rows sum
-        // to zero, so supply + source = side + storage. Scale: the Couette throughput.
+        // to zero, so supply + channels + source = side + storage. Scale: the Couette
+        // throughput.
         let couette = (kin.omega_journal + kin.omega_bushing).abs()
             * r
             * T::HALF
@@ -1065,11 +1213,12 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
             * self.grid.width;
         let denom = supply
             .abs()
+            .max(channel.abs())
             .max(side.abs())
             .max(storage.abs())
             .max(source.abs())
             .max(couette);
-        let imbalance = supply + source - side - storage;
+        let imbalance = supply + channel + source - side - storage;
         let mass_balance_error = if denom > T::ZERO {
             imbalance.abs() / denom
         } else {
@@ -1083,6 +1232,8 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
             fraction_min: f_min,
             side_flow: side,
             supply_flow: supply,
+            channel_flow: channel,
+            channel_flows,
             storage_flow: storage,
             cavitation_source: source,
             mass_balance_error,
