@@ -253,10 +253,10 @@ fn coefficients_of_a_channel_fed_film_match_finite_differences() {
             );
             f[n] = o.force;
         }
-        for a in 0..2 {
+        for (a, row) in coef.stiffness.iter().take(2).enumerate() {
             let fd = -(f[0][a] - f[1][a]) / (2.0 * step);
             scale = scale.max(fd.abs());
-            err = err.max((coef.stiffness[a][q] - fd).abs());
+            err = err.max((row[q] - fd).abs());
         }
     }
     let rel = err / scale;

@@ -10,6 +10,7 @@ pub mod cli;
 pub mod error;
 pub mod plot;
 pub mod post;
+pub mod ring;
 pub mod rotor;
 pub mod runup;
 

@@ -20,6 +20,9 @@ pub struct BearingCase {
     /// Grid.
     #[serde(default)]
     pub grid: GridConfig,
+    /// A floating ring around the journal (`[ring]`): the film above becomes the ring's
+    /// inner film, and the shaft and ring are put in equilibrium together.
+    pub ring: Option<crate::ring::RingConfig>,
 }
 
 /// `[geometry]`.
@@ -34,9 +37,28 @@ pub struct GeometryConfig {
     pub clearance: f64,
     /// Optional multilobe bore.
     pub multilobe: Option<MultilobeConfig>,
-    /// Axial grooves held at the supply pressure.
+    /// Axial grooves held at the supply pressure (at a floating ring's inner film: the
+    /// grooves at the channel mouths, fed by the channels).
     #[serde(default)]
     pub axial_groove: Vec<GrooveConfig>,
+    /// Optional circumferential supply groove at mid-width, held at the supply pressure
+    /// (a squeeze-film damper land; a floating ring's outer film).
+    pub circumferential_groove: Option<CircumferentialGrooveConfig>,
+}
+
+/// `[geometry.circumferential_groove]`.
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct CircumferentialGrooveConfig {
+    /// Groove width b_g (axial), m, centred at mid-width.
+    pub width: f64,
+    /// Groove depth, m (default 0.5 mm: deep enough to hold one pressure).
+    #[serde(default = "default_circumferential_depth")]
+    pub depth: f64,
+}
+
+fn default_circumferential_depth() -> f64 {
+    5e-4
 }
 
 /// `[geometry.multilobe]`.
@@ -380,7 +402,17 @@ impl BearingCase {
                 ));
             }
         }
-        self.cavitation.validate("", !g.axial_groove.is_empty())?;
+        if let Some(r) = &self.ring {
+            r.validate("ring.", g)?;
+            if op.position.is_some() {
+                return Err(SimError::config(
+                    "operating.position",
+                    "a floating-ring case is solved at equilibrium: give load = [Fx, Fy] (N)",
+                ));
+            }
+        }
+        let channels = self.ring.as_ref().is_some_and(|r| !r.channel.is_empty());
+        self.cavitation.validate("", g.has_supply() || channels)?;
         Ok(())
     }
 }
@@ -388,8 +420,15 @@ impl BearingCase {
 impl GeometryConfig {
     /// Checks the geometry; `prefix` is prepended to the key names (e.g. `"film[0]."`).
     pub fn validate(&self, prefix: &str) -> Result<(), SimError> {
+        self.validate_table(&format!("{prefix}geometry."))
+    }
+
+    /// Checks the geometry held in the table whose key path is `table` (ending in `.`,
+    /// e.g. `"ring.outer."`).
+    pub fn validate_table(&self, table: &str) -> Result<(), SimError> {
         let g = self;
-        let k = |name: &str| format!("{prefix}geometry.{name}");
+        let prefix = table;
+        let k = |name: &str| format!("{table}{name}");
         positive(&k("radius"), g.radius, "m")?;
         positive(&k("width"), g.width, "m")?;
         positive(&k("clearance"), g.clearance, "m")?;
@@ -411,8 +450,23 @@ impl GeometryConfig {
             }
             finite(&k("multilobe.first_lobe_deg"), m.first_lobe_deg, "degrees")?;
         }
+        if let Some(cg) = &g.circumferential_groove {
+            positive(&k("circumferential_groove.width"), cg.width, "m")?;
+            if cg.width >= g.width {
+                return Err(SimError::config(
+                    k("circumferential_groove.width"),
+                    format!("must be narrower than {prefix}width (m)"),
+                ));
+            }
+            if !(cg.depth.is_finite() && cg.depth >= 0.0) {
+                return Err(SimError::config(
+                    k("circumferential_groove.depth"),
+                    "must be >= 0 (m)",
+                ));
+            }
+        }
         for (n, gr) in g.axial_groove.iter().enumerate() {
-            let key = |f: &str| format!("{prefix}geometry.axial_groove[{n}].{f}");
+            let key = |f: &str| format!("{prefix}axial_groove[{n}].{f}");
             finite(&key("center_deg"), gr.center_deg, "degrees")?;
             positive(&key("span_deg"), gr.span_deg, "degrees")?;
             if gr.span_deg >= 360.0 {
@@ -429,6 +483,11 @@ impl GeometryConfig {
             }
         }
         Ok(())
+    }
+
+    /// Whether the film has a groove held at supply pressure.
+    pub fn has_supply(&self) -> bool {
+        !self.axial_groove.is_empty() || self.circumferential_groove.is_some()
     }
 
     /// Smallest bore clearance of the centred journal, m.
@@ -495,7 +554,7 @@ impl CavitationConfig {
             if c.edges() == EdgeConfig::FreeDraining && !grooved {
                 return Err(SimError::config(
                     k("edges"),
-                    "free-draining edges need a supply: add [[geometry.axial_groove]] or set edges = \"ambient\"",
+                    "free-draining edges need a supply: add [[geometry.axial_groove]], [geometry.circumferential_groove] or channels, or set edges = \"ambient\"",
                 ));
             }
         }

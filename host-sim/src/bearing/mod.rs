@@ -12,16 +12,17 @@ mod config;
 pub(crate) use config::toml_reason;
 
 pub use config::{
-    BearingCase, CavitationConfig, CavitationModel, EdgeConfig, FluidConfig, GeometryConfig,
-    GridConfig, GrooveConfig, MultilobeConfig, OperatingConfig, VogelConfig,
+    BearingCase, CavitationConfig, CavitationModel, CircumferentialGrooveConfig, EdgeConfig,
+    FluidConfig, GeometryConfig, GridConfig, GrooveConfig, MultilobeConfig, OperatingConfig,
+    VogelConfig,
 };
 
 use crate::SimError;
 use serde::Serialize;
 use whirl_kernel::{
-    AxialGroove, Boundary, Cavitation, Edges, FilmState, Gap, Grid, Grooved, HalfSommerfeld,
-    Journal, Kinematics, Multilobe, PlainBore, Pose, SolveOptions, SwiftStieber, TwoPhase,
-    Workspace,
+    AxialGroove, Boundary, Cavitation, Channel, CircumferentialGroove, Edges, FilmState, Gap, Grid,
+    Grooved, HalfSommerfeld, Journal, Kinematics, Multilobe, NotFed, PlainBore, Pose, SolveOptions,
+    SwiftStieber, TwoPhase, Workspace,
 };
 
 /// Bore profile chosen at run time.
@@ -145,6 +146,10 @@ pub struct FilmSpec<'a> {
     pub ambient_pressure: f64,
     /// Supply pressure in the grooves, Pa absolute.
     pub supply_pressure: f64,
+    /// Connecting channels into this film (a floating ring's inner film), fed from a groove
+    /// at `supply_pressure`. With channels, the axial grooves are the channels' mouths:
+    /// they deepen the gap but are not held at supply pressure.
+    pub channels: &'a [Channel<f64>],
 }
 
 /// Builds the kernel film of `spec` with the cavitation model `cav` at grid `NX × NY`.
@@ -193,13 +198,31 @@ pub fn build_journal<C: Cavitation<f64>, const NX: usize, const NY: usize>(
         supply_pressure: spec.supply_pressure,
         edges,
     };
-    Journal::<f64, C, NX, NY>::new(grid, &gap, cav, spec.fluid.kernel(), boundary).map_err(|e| {
-        let k = if e.to_string().contains("free-draining") {
+    let fluid = spec.fluid.kernel();
+    let made = match (&geo.circumferential_groove, spec.channels.is_empty()) {
+        (None, true) => Journal::<f64, C, NX, NY>::new(grid, &gap, cav, fluid, boundary),
+        (None, false) => {
+            Journal::with_channels(grid, &NotFed(gap), cav, fluid, boundary, spec.channels)
+        }
+        (Some(cg), _) => {
+            let gap = CircumferentialGroove {
+                bore: gap,
+                width: cg.width,
+                depth: cg.depth,
+            };
+            Journal::with_channels(grid, &gap, cav, fluid, boundary, spec.channels)
+        }
+    };
+    made.map_err(|e| {
+        let text = e.to_string();
+        let k = if text.contains("free-draining") {
             "cavitation.edges"
+        } else if text.contains("channel") {
+            "channel"
         } else {
             "geometry"
         };
-        SimError::config(key(k), e.to_string())
+        SimError::config(key(k), text)
     })
 }
 
@@ -216,6 +239,7 @@ fn solve<C: Cavitation<f64>, const NX: usize, const NY: usize>(
         cavitation: &case.cavitation,
         ambient_pressure: op.ambient_pressure,
         supply_pressure: op.supply_pressure(),
+        channels: &[],
     };
     let journal = build_journal::<C, NX, NY>(&spec, cav, "")?;
     let fluid = case.fluid.kernel();

@@ -23,6 +23,15 @@ pub struct BearingArgs {
 /// Runs the command; returns the text to print.
 pub fn run(args: &BearingArgs) -> Result<String, SimError> {
     let case = BearingCase::from_file(&args.case)?;
+    if case.ring.is_some() {
+        case.validate()?;
+        let r = crate::ring::run(&case)?;
+        return if args.json {
+            serde_json::to_string_pretty(&r).map_err(|e| SimError::Numerics(e.to_string()))
+        } else {
+            Ok(ring_table(&r))
+        };
+    }
     let r = bearing::run(&case)?;
     if args.json {
         serde_json::to_string_pretty(&r).map_err(|e| SimError::Numerics(e.to_string()))
@@ -81,4 +90,78 @@ fn table(r: &BearingResult) -> String {
         c10 = c[1][0],
         c11 = c[1][1],
     )
+}
+
+fn ring_table(r: &crate::ring::RingResult) -> String {
+    use std::fmt::Write;
+    let mut t = format!(
+        "whirl bearing: {kind} ring, {model} films, {rpm:.0} rpm, load ({lx:.4e}, {ly:.4e}) N\n\
+         ring speed               {rs:>12.1} rpm (ratio {ratio:.4})\n\
+         shaft position (x, y)    {sx:>12.4e} {sy:>12.4e} m (from the housing centre)\n",
+        kind = r.kind,
+        model = r.model,
+        rpm = r.speed_rpm,
+        lx = r.load_N[0],
+        ly = r.load_N[1],
+        rs = r.ring_speed_rpm,
+        ratio = r.ring_speed_ratio,
+        sx = r.shaft_position_m[0],
+        sy = r.shaft_position_m[1],
+    );
+    for (name, f) in [("inner", &r.inner), ("outer", &r.outer)] {
+        let k = f.stiffness_N_per_m;
+        let c = f.damping_N_s_per_m;
+        let _ = write!(
+            t,
+            "{name} film\n\
+             \u{20} eccentricity ratio     {e:>12.4}\n\
+             \u{20} position (x, y)        {px:>12.4e} {py:>12.4e} m\n\
+             \u{20} film force (x, y)      {fx:>12.4e} {fy:>12.4e} N\n\
+             \u{20} contact force (x, y)   {cx:>12.4e} {cy:>12.4e} N\n\
+             \u{20} minimum film           {h:>12.4e} m\n\
+             \u{20} maximum pressure       {p:>12.4e} Pa (absolute)\n\
+             \u{20} minimum fraction       {fm:>12.4}\n\
+             \u{20} power loss             {pl:>12.4e} W\n\
+             \u{20} side flow              {q:>12.4e} m^3/s\n\
+             \u{20} groove / channel flow  {qs:>12.4e} {qc:>12.4e} m^3/s\n\
+             \u{20} stiffness kxx kxy      {k00:>12.4e} {k01:>12.4e} N/m\n\
+             \u{20}           kyx kyy      {k10:>12.4e} {k11:>12.4e} N/m\n\
+             \u{20} damping   cxx cxy      {c00:>12.4e} {c01:>12.4e} N s/m\n\
+             \u{20}           cyx cyy      {c10:>12.4e} {c11:>12.4e} N s/m\n",
+            e = f.eccentricity_ratio,
+            px = f.position_m[0],
+            py = f.position_m[1],
+            fx = f.force_N[0],
+            fy = f.force_N[1],
+            cx = f.contact_force_N[0],
+            cy = f.contact_force_N[1],
+            h = f.min_film_m,
+            p = f.max_pressure_Pa,
+            fm = f.min_fraction,
+            pl = f.power_loss_W,
+            q = f.side_flow_m3_s,
+            qs = f.supply_flow_m3_s,
+            qc = f.channel_flow_m3_s,
+            k00 = k[0][0],
+            k01 = k[0][1],
+            k10 = k[1][0],
+            k11 = k[1][1],
+            c00 = c[0][0],
+            c01 = c[0][1],
+            c10 = c[1][0],
+            c11 = c[1][1],
+        );
+    }
+    let _ = write!(
+        t,
+        "oil supplied             {qs:>12.4e} m^3/s (outer groove + channels)\n\
+         side flow, both films    {q:>12.4e} m^3/s\n\
+         oil balance error        {mb:>12.2e}\n\
+         power loss, both films   {pl:>12.4e} W",
+        qs = r.supply_flow_m3_s,
+        q = r.side_flow_m3_s,
+        mb = r.oil_balance_rel_error,
+        pl = r.power_loss_W,
+    );
+    t
 }

@@ -71,6 +71,8 @@ pub struct FilmConfig {
     /// self-aligning bearing: the film sees the journal's translation only.
     #[serde(default = "default_tilt")]
     pub tilt: bool,
+    /// A floating ring between this journal film and the housing (`[film.ring]`).
+    pub ring: Option<crate::ring::RingConfig>,
 }
 
 fn default_film_grid() -> GridConfig {
@@ -304,7 +306,7 @@ impl RunUpCase {
             f.geometry.validate(&prefix)?;
             f.fluid.validate(&prefix)?;
             f.cavitation
-                .validate(&prefix, !f.geometry.axial_groove.is_empty())?;
+                .validate(&prefix, f.geometry.has_supply() || f.ring.is_some())?;
             if !(f.ambient_pressure.is_finite() && f.ambient_pressure > 0.0) {
                 return Err(SimError::config(
                     format!("{prefix}ambient_pressure"),

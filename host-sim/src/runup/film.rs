@@ -18,6 +18,9 @@ pub struct FilmMotion {
     pub rate: [f64; 4],
     /// Journal spin, rad/s.
     pub omega: f64,
+    /// Bore (bushing) spin, rad/s: a full-floating ring's speed in its outer film's bore
+    /// and in the inner film, 0 for a fixed bore.
+    pub omega_bushing: f64,
 }
 
 /// Film forces and their linearisation at one state.
@@ -32,6 +35,26 @@ pub struct FilmLoad {
     pub damping: [[f64; 4]; 4],
     /// Minimum lubricant fraction.
     pub fraction_min: f64,
+    /// Minimum film thickness, m.
+    pub h_min: f64,
+    /// Maximum absolute pressure, Pa.
+    pub p_max: f64,
+    /// Torque of the film on the journal about +Z, N·m.
+    pub torque_journal: f64,
+    /// Torque of the film on the bore about +Z, N·m.
+    pub torque_bushing: f64,
+    /// Power dissipated in the film, W.
+    pub power_loss: f64,
+    /// Net volume flow out over both edges, m³/s.
+    pub side_flow: f64,
+    /// Volume flow from the grooves held at supply pressure, m³/s.
+    pub supply_flow: f64,
+    /// Volume flow in through the connecting channels, m³/s.
+    pub channel_flow: f64,
+    /// Rate of change of the film's lubricant volume, m³/s.
+    pub storage_flow: f64,
+    /// Relative closure error of the film's oil balance.
+    pub mass_balance_error: f64,
     /// Kernel Newton iterations of this solve.
     pub iterations: u16,
 }
@@ -84,7 +107,7 @@ impl<C: Cavitation<f64> + Send, const NX: usize, const NY: usize> FilmBearing
                 wy: m.rate[3],
             },
             omega_journal: m.omega,
-            omega_bushing: 0.0,
+            omega_bushing: m.omega_bushing,
             temperature: self.temperature,
         };
         let opts = SolveOptions {
@@ -115,6 +138,16 @@ impl<C: Cavitation<f64> + Send, const NX: usize, const NY: usize> FilmBearing
         let mut load = FilmLoad {
             force: q,
             fraction_min: out.fraction_min,
+            h_min: out.h_min,
+            p_max: out.p_max,
+            torque_journal: out.torque_journal,
+            torque_bushing: out.torque_bushing,
+            power_loss: out.power_loss,
+            side_flow: out.side_flow,
+            supply_flow: out.supply_flow,
+            channel_flow: out.channel_flow,
+            storage_flow: out.storage_flow,
+            mass_balance_error: out.mass_balance_error,
             iterations: out.info.iterations,
             ..FilmLoad::default()
         };

@@ -228,6 +228,7 @@ impl RunUp {
                 cavitation: &f.cavitation,
                 ambient_pressure: f.ambient_pressure,
                 supply_pressure: f.supply_pressure.unwrap_or(f.ambient_pressure),
+                channels: &[],
             };
             let film = build_film(
                 &spec,

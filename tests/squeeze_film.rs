@@ -1,0 +1,143 @@
+//! Squeeze-film damper (the outer film of a floating ring): forces of a centred circular
+//! orbit (CCO) against the short-bearing closed forms.
+//!
+//! A journal whirling at ω on a circle of radius e = εc about the bore centre, not spinning,
+//! with open ends (ambient pressure at both edges). The short-length (L/D → 0) Reynolds
+//! equation `∂/∂z(h³/(12μ) ∂p/∂z) = ∂h/∂t` integrates to `p = 6μ ḣ (z² − L²/4)/h³`, and
+//! the radial and tangential forces of the orbit are (e.g. Vance, *Rotordynamics of
+//! Turbomachinery*, Wiley 1988, §6; San Andrés, *Squeeze film dampers*, Texas A&M notes,
+//! eq. for the short open-end SFD):
+//!
+//! - 2π film (full film, negative pressures kept):
+//!   `F_r = 0`, `F_t = −(μ R L³ ω / c²) · π ε / (1 − ε²)^{3/2}`
+//! - π film (Gümbel: only the positive half of the pressure loads the journal):
+//!   `F_r = −(μ R L³ ω / c²) · 2 ε² / (1 − ε²)²`,
+//!   `F_t = −(μ R L³ ω / c²) · π ε / (2 (1 − ε²)^{3/2})`
+//!
+//! (`F_r` along the line of centres, positive outwards; `F_t` along the whirl velocity.)
+//! The kernel solves the finite-length film, so it approaches the closed forms as L/D → 0;
+//! the test checks both the agreement at a small L/D and that the error falls with L/D at
+//! the rate of the finite-length correction (∝ (L/D)²).
+
+use core::f64::consts::PI;
+use whirl_kernel::fixtures::{self, AMBIENT, OIL_VISCOSITY, TEMPERATURE};
+use whirl_kernel::{
+    Boundary, Cavitation, Edges, FilmState, Grid, HalfSommerfeld, Journal, Kinematics, PlainBore,
+    Pose, PoseRate, SolveOptions, SwiftStieber, Workspace,
+};
+
+const RADIUS: f64 = 0.03;
+const CLEARANCE: f64 = 1e-4;
+/// Whirl frequency, rad/s (318 Hz: a turbocharger ring's subsynchronous whirl).
+const WHIRL: f64 = 2000.0;
+const NX: usize = 160;
+const NY: usize = 26;
+
+/// (F_r, F_t) of the kernel's film for the CCO at ε, L/D.
+fn cco<C: Cavitation<f64>>(cav: C, eps: f64, l_over_d: f64) -> (f64, f64) {
+    let width = l_over_d * 2.0 * RADIUS;
+    let j = Journal::<f64, _, NX, NY>::new(
+        Grid::new(RADIUS, width).unwrap(),
+        &PlainBore::new(CLEARANCE).unwrap(),
+        cav,
+        fixtures::oil(),
+        Boundary {
+            ambient_pressure: AMBIENT,
+            supply_pressure: AMBIENT,
+            edges: Edges::Ambient,
+        },
+    )
+    .unwrap();
+    let e = eps * CLEARANCE;
+    // Journal on +X, moving along +Y (counter-clockwise whirl): radial = X, tangential = Y.
+    let k = Kinematics {
+        pose: Pose {
+            ex: e,
+            ..Pose::default()
+        },
+        rate: PoseRate {
+            vy: e * WHIRL,
+            ..PoseRate::default()
+        },
+        omega_journal: 0.0,
+        omega_bushing: 0.0,
+        temperature: TEMPERATURE,
+    };
+    let mut s = Box::new(FilmState::new(AMBIENT));
+    let mut ws = Box::new(Workspace::new());
+    let out = j
+        .solve(&mut s, &mut ws, &k, &SolveOptions::default())
+        .unwrap();
+    (out.force[0], out.force[1])
+}
+
+fn scale(l_over_d: f64) -> f64 {
+    let l = l_over_d * 2.0 * RADIUS;
+    OIL_VISCOSITY * RADIUS * l.powi(3) * WHIRL / CLEARANCE.powi(2)
+}
+
+/// Agreement with the short-bearing closed forms at L/D = 1/16: measured 3.4e-3 (ε 0.2) and
+/// 5.1e-3 (ε 0.5) for the tangential forces of both films, the finite-length correction
+/// (which the closed forms leave out, O((L/D)²)) plus the 160×26 grid's error. Twice that.
+const RTOL_SHORT: f64 = 0.01;
+/// The radial π-film force comes from the Gümbel cut at the pressure's sign change, which
+/// the grid resolves at first order in Δθ: measured 6.4e-3 and 9.0e-3. Twice that.
+const RTOL_SHORT_RADIAL: f64 = 0.02;
+/// Halving L/D must cut the relative error at least by this factor: the finite-length
+/// correction is O((L/D)²), ideally 4; measured 3.5 and 3.0 (the grid's share grows as the
+/// correction shrinks).
+const MIN_ERROR_RATIO: f64 = 2.5;
+
+#[test]
+fn full_film_cco_matches_the_short_bearing_2pi_film() {
+    // Cavitation pressure far below anything the orbit produces: a full (2π) film.
+    let full = SwiftStieber { p_cav: -1e12 };
+    let mut prev: Option<f64> = None;
+    for l_over_d in [0.25, 0.125, 0.0625] {
+        for eps in [0.2, 0.5] {
+            let (fr, ft) = cco(full, eps, l_over_d);
+            let s = scale(l_over_d);
+            let ft_cf = -s * PI * eps / (1.0 - eps * eps).powf(1.5);
+            let et = (ft - ft_cf).abs() / ft_cf.abs();
+            println!(
+                "2pi film, L/D {l_over_d}, eps {eps}: F_t {ft:.5e} N (short {ft_cf:.5e}), \
+                 rel. error {et:.2e}; F_r {fr:.3e} N ({:.1e} of F_t)",
+                fr.abs() / ft.abs()
+            );
+            assert!(
+                fr.abs() < 1e-6 * ft.abs(),
+                "a full film has no radial force"
+            );
+            if eps == 0.5 {
+                if let Some(p) = prev {
+                    assert!(p / et > MIN_ERROR_RATIO, "error {p:e} -> {et:e}");
+                }
+                prev = Some(et);
+            }
+            if l_over_d == 0.0625 {
+                assert!(et < RTOL_SHORT, "tangential {et:e}");
+            }
+        }
+    }
+}
+
+#[test]
+fn gumbel_cco_matches_the_short_bearing_pi_film() {
+    for eps in [0.2, 0.5] {
+        let l_over_d = 0.0625;
+        let (fr, ft) = cco(HalfSommerfeld, eps, l_over_d);
+        let s = scale(l_over_d);
+        let fr_cf = -s * 2.0 * eps * eps / (1.0 - eps * eps).powi(2);
+        let ft_cf = -s * PI * eps / (2.0 * (1.0 - eps * eps).powf(1.5));
+        let (er, et) = (
+            (fr - fr_cf).abs() / fr_cf.abs(),
+            (ft - ft_cf).abs() / ft_cf.abs(),
+        );
+        println!(
+            "pi film, L/D {l_over_d}, eps {eps}: F_r {fr:.5e} N (short {fr_cf:.5e}, error \
+             {er:.2e}), F_t {ft:.5e} N (short {ft_cf:.5e}, error {et:.2e})"
+        );
+        assert!(et < RTOL_SHORT, "tangential {et:e}");
+        assert!(er < RTOL_SHORT_RADIAL, "radial {er:e}");
+    }
+}
