@@ -207,7 +207,7 @@ fn turbocharger_whip_onset_converges_with_the_tolerance() {
     /// Acceptance tolerance.
     const ONSET_TOL_RTOL: f64 = 0.01;
     let examples = Path::new(env!("CARGO_MANIFEST_DIR")).join("../examples");
-    let base = std::fs::read_to_string(examples.join("turbocharger.toml")).unwrap();
+    let base = std::fs::read_to_string(examples.join("turbocharger_journal.toml")).unwrap();
     let dir = std::env::temp_dir().join(format!("whirl-tol-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     std::fs::copy(
@@ -226,7 +226,7 @@ fn turbocharger_whip_onset_converges_with_the_tolerance() {
     ] {
         assert!(
             base.contains(key),
-            "examples/turbocharger.toml no longer has `{key}`"
+            "examples/turbocharger_journal.toml no longer has `{key}`"
         );
     }
     let onset = |tol: f64| {

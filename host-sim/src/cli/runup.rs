@@ -45,11 +45,15 @@ pub enum Preset {
 }
 
 fn apply_preset(case: &mut RunUpCase, preset: Preset) {
+    let (nx, ny) = match preset {
+        Preset::Quick => (32, 8),
+        Preset::Seed => (80, 13),
+    };
     for f in &mut case.film {
-        (f.grid.nx, f.grid.ny) = match preset {
-            Preset::Quick => (32, 8),
-            Preset::Seed => (80, 13),
-        };
+        (f.grid.nx, f.grid.ny) = (nx, ny);
+        if let Some(r) = &mut f.ring {
+            r.outer_grid = Some(crate::bearing::GridConfig { nx, ny });
+        }
     }
     match preset {
         Preset::Quick => {

@@ -310,6 +310,50 @@ const SPEED_RATIO_ITERATIONS: usize = 60;
 /// Converged when the torque imbalance is below this fraction of the inner film's torque.
 const TORQUE_TOL: f64 = 1e-8;
 
+/// Root of the net torque on a ring `torque(ratio)` (N·m) for a ring speed ratio in (0, 1) by
+/// the Illinois method: positive at rest (the inner film drags the ring), negative at the
+/// shaft speed. The last evaluation is at the returned root. `what` names the ring in errors.
+pub(crate) fn illinois(
+    mut torque: impl FnMut(f64) -> Result<f64, SimError>,
+    what: &str,
+) -> Result<f64, SimError> {
+    let (mut a, mut b) = (0.0, 1.0);
+    let mut fa = torque(a)?;
+    let mut fb = torque(b)?;
+    if !(fa > 0.0 && fb < 0.0) {
+        return Err(SimError::Numerics(format!(
+            "{what}: no torque balance between ring speed 0 and the shaft speed (torques {fa:e}, {fb:e} N m)"
+        )));
+    }
+    let scale = fa.abs();
+    let mut side = 0;
+    for _ in 0..SPEED_RATIO_ITERATIONS {
+        let m = (a * fb - b * fa) / (fb - fa);
+        let fm = torque(m)?;
+        if fm.abs() < TORQUE_TOL * scale || (b - a) < 1e-12 {
+            return Ok(m);
+        }
+        if (fm > 0.0) == (fa > 0.0) {
+            a = m;
+            fa = fm;
+            if side == -1 {
+                fb *= 0.5;
+            }
+            side = -1;
+        } else {
+            b = m;
+            fb = fm;
+            if side == 1 {
+                fa *= 0.5;
+            }
+            side = 1;
+        }
+    }
+    Err(SimError::Numerics(format!(
+        "{what}: the torque balance did not converge"
+    )))
+}
+
 impl FloatingRing {
     /// Equilibrium of shaft and ring under `load` on the journal (N) and gravity `g` (m/s²,
     /// vector) on the ring, at shaft speed `omega` (rad/s); the ring's speed from the torque
@@ -330,41 +374,16 @@ impl FloatingRing {
                         st,
                     ))
                 };
-                let (mut a, mut b) = (0.0, 1.0);
-                let (mut fa, _) = torque(self, a)?;
-                let (mut fb, _) = torque(self, b)?;
-                if !(fa > 0.0 && fb < 0.0) {
-                    return Err(SimError::Numerics(format!(
-                        "full-floating ring: no torque balance between ring speed 0 and the shaft speed (torques {fa:e}, {fb:e} N m)"
-                    )));
-                }
-                let scale = fa.abs();
-                let mut side = 0;
-                for _ in 0..SPEED_RATIO_ITERATIONS {
-                    let m = (a * fb - b * fa) / (fb - fa);
-                    let (fm, st) = torque(self, m)?;
-                    if fm.abs() < TORQUE_TOL * scale || (b - a) < 1e-12 {
-                        return Ok(st);
-                    }
-                    if (fm > 0.0) == (fa > 0.0) {
-                        a = m;
-                        fa = fm;
-                        if side == -1 {
-                            fb *= 0.5;
-                        }
-                        side = -1;
-                    } else {
-                        b = m;
-                        fb = fm;
-                        if side == 1 {
-                            fa *= 0.5;
-                        }
-                        side = 1;
-                    }
-                }
-                Err(SimError::Numerics(
-                    "full-floating ring: the torque balance did not converge".into(),
-                ))
+                let mut last = None;
+                illinois(
+                    |ratio| {
+                        let (t, st) = torque(self, ratio)?;
+                        last = Some(st);
+                        Ok(t)
+                    },
+                    "full-floating ring",
+                )?;
+                last.ok_or_else(|| SimError::Numerics("full-floating ring: no solve".into()))
             }
         }
     }

@@ -305,6 +305,9 @@ impl RunUpCase {
             }
             f.geometry.validate(&prefix)?;
             f.fluid.validate(&prefix)?;
+            if let Some(r) = &f.ring {
+                r.validate(&format!("{prefix}ring."), &f.geometry)?;
+            }
             f.cavitation
                 .validate(&prefix, f.geometry.has_supply() || f.ring.is_some())?;
             if !(f.ambient_pressure.is_finite() && f.ambient_pressure > 0.0) {

@@ -9,8 +9,14 @@
 //! films between a rotor node and the fixed housing; the journal pose is
 //! `(e_X, e_Y, g_X, g_Y) = (x, y, θ_y, −θ_x)` of the node (the rotor's slope convention), and
 //! the film's generalised forces map back as `f_x = F_X`, `f_y = F_Y`, `f_θx = −∬y dF_Y`,
-//! `f_θy = ∬y dF_X`. The design leaves room for more bodies (floating rings) coupled by films:
-//! a film only needs the relative kinematics of its two surfaces.
+//! `f_θy = ∬y dF_X`.
+//!
+//! Floating rings ([`crate::ring`]) are bodies of their own: two translations `(x_r, y_r)`
+//! appended to `z` (mass m_r, gravity), and for a full-floating ring a spin angle whose rate
+//! is the ring speed (inertia J_r, driven by the films' torques). A film couples any two
+//! bodies by their relative kinematics: the inner film's pose is shaft minus ring, the outer
+//! film's the ring's; each film's force acts on its journal body and, reversed, on its bore
+//! body. Films of a ring also carry the contact law of [`crate::ring::Contact`].
 //!
 //! # Integration
 //!
@@ -37,6 +43,7 @@ pub use film::{FilmBearing, FilmLoad, FilmMotion, build_film};
 
 use crate::SimError;
 use crate::bearing::FilmSpec;
+use crate::ring::{Contact, RingKind, build_ring, film_equilibrium, illinois};
 use crate::rotor::faer::Mat;
 use crate::rotor::faer::linalg::solvers::Solve;
 use crate::rotor::{NodeId, ReducedRotor, Rotor, RotorConfig};
@@ -47,6 +54,17 @@ use crate::rotor::{NodeId, ReducedRotor, Rotor, RotorConfig};
 /// is below this fraction of the absolute error tolerance `atol·c`: the iteration error is
 /// then two orders below the local truncation error the step is accepted with.
 const NEWTON_FRACTION: f64 = 1e-2;
+
+/// Alternations of joint equilibrium and ring-speed torque balance (full-floating rings).
+const RING_SPEED_SWEEPS: usize = 20;
+/// ... until the ring speeds change by less than this fraction.
+const RING_SPEED_TOL: f64 = 1e-9;
+
+/// Corrector iterations of one step before it is rejected.
+const NEWTON_ITERATIONS: usize = 8;
+/// A correction larger than this fraction of the previous one makes the next iteration
+/// re-linearise the films at the iterate (modified Newton → Newton).
+const NEWTON_SLOW_CONTRACTION: f64 = 0.2;
 
 const FILM_MAP: [(usize, f64); 4] = [(0, 1.0), (1, 1.0), (3, 1.0), (2, -1.0)];
 
@@ -76,15 +94,47 @@ impl SpeedProfile {
     }
 }
 
-/// One film bearing of the model.
+/// How one surface of a film spins.
+#[derive(Clone, Copy, Debug)]
+enum Spin {
+    /// With the shaft: the speed profile Ω(t).
+    Shaft,
+    /// Not at all (the housing, a semi-floating ring).
+    Fixed,
+    /// At the rate of this DOF (a full-floating ring's spin angle).
+    Dof(usize),
+}
+
+/// One film of the model, between a journal body and a bore body.
 struct Site {
     name: String,
-    dofs: [usize; 4],
-    /// Film coordinates coupled to the rotor: 4 (translation and tilt) or 2 (self-aligning).
-    coords: usize,
+    /// Film coordinate i = Σ sign·z[dof] over `terms[i]` (journal terms +, bore terms −).
+    terms: Vec<Vec<(usize, f64)>>,
+    /// Translation DOFs watched by the error control and the Newton iterations.
+    watch: Vec<usize>,
     clearance: f64,
+    journal_spin: Spin,
+    bore_spin: Spin,
+    /// Petroff torque slope 2π η R³ B / c, N·m·s (the iteration matrix's ∂T/∂ω only).
+    petroff: f64,
+    contact: Option<Contact>,
     film: Box<dyn FilmBearing>,
     last: FilmLoad,
+    last_contact: [f64; 2],
+}
+
+/// A floating ring: DOFs appended to the rotor's reduced coordinates.
+#[derive(Clone, Debug)]
+struct Ring {
+    /// (x_r, y_r) DOFs.
+    dofs: [usize; 2],
+    /// Spin-angle DOF of a full-floating ring.
+    spin: Option<usize>,
+    /// Index of its outer film's site.
+    outer_site: usize,
+    /// Index of its inner film's site.
+    inner_site: usize,
+    mass: f64,
 }
 
 /// Eigen-analysis of the linearised motion about a static equilibrium ([`RunUp::stability`]).
@@ -140,6 +190,8 @@ pub struct RunStats {
     pub film_solves: u64,
     /// Newton iterations of the step equations.
     pub newton_iterations: u64,
+    /// Re-linearisations of the films inside a step's Newton iteration.
+    pub jacobian_refreshes: u64,
 }
 
 /// A state sample handed to observers after every accepted step.
@@ -155,6 +207,8 @@ pub struct Sample {
     pub record_rate: [f64; 2],
     /// Per film: journal (e_X, e_Y) m, ε, F_min, (F_X, F_Y) N.
     pub films: Vec<FilmSample>,
+    /// Speed of each floating ring, rev/min (in the order of the films with rings).
+    pub ring_speeds_rpm: Vec<f64>,
 }
 
 /// Per-film values of a [`Sample`].
@@ -168,6 +222,18 @@ pub struct FilmSample {
     pub fraction_min: f64,
     /// Film force on the journal, N.
     pub force: [f64; 2],
+    /// Minimum film thickness, m.
+    pub h_min: f64,
+    /// Contact force on the journal, N (films of floating rings).
+    pub contact_force: [f64; 2],
+    /// Side leakage, m³/s.
+    pub side_flow: f64,
+    /// Flow from grooves held at supply pressure, m³/s.
+    pub supply_flow: f64,
+    /// Flow in through connecting channels, m³/s.
+    pub channel_flow: f64,
+    /// Rate of change of the film's lubricant volume, m³/s.
+    pub storage_flow: f64,
 }
 
 /// The run-up: model, state and integrator. The caller owns the loop:
@@ -176,7 +242,14 @@ pub struct RunUp {
     red: ReducedRotor,
     rotor: Rotor,
     gravity: Vec<f64>,
+    /// Mass, stiffness, gyroscopic and acceleration-stiffness matrices of all DOFs (rotor
+    /// reduced coordinates, then the rings'), built once.
+    m_all: std::sync::Arc<Mat<f64>>,
+    k_all: Mat<f64>,
+    g_all: Mat<f64>,
+    ka_all: Mat<f64>,
     sites: Vec<Site>,
+    rings: Vec<Ring>,
     record_rows: [usize; 2],
     speed: SpeedProfile,
     opts: IntegrationConfig,
@@ -221,7 +294,10 @@ impl RunUp {
             duration: case.speed.duration,
         };
         let mut sites = Vec::new();
+        let mut rings = Vec::new();
+        let mut n_all = n;
         for (i, f) in case.film.iter().enumerate() {
+            let prefix = format!("film[{i}].");
             let spec = FilmSpec {
                 geometry: &f.geometry,
                 fluid: &f.fluid,
@@ -230,25 +306,92 @@ impl RunUp {
                 supply_pressure: f.supply_pressure.unwrap_or(f.ambient_pressure),
                 channels: &[],
             };
-            let film = build_film(
-                &spec,
-                (f.grid.nx, f.grid.ny),
-                &f.name,
-                &format!("film[{i}]."),
-            )?;
             let dofs = red.node_dofs(NodeId(f.node)).ok_or_else(|| {
                 SimError::config(
-                    format!("film[{i}].node"),
+                    format!("{prefix}node"),
                     "not a physical node of the reduced model",
                 )
             })?;
+            let coords = if f.tilt { 4 } else { 2 };
+            let shaft_terms: Vec<Vec<(usize, f64)>> = FILM_MAP
+                .iter()
+                .take(coords)
+                .map(|&(d, sign)| vec![(dofs[d], sign)])
+                .collect();
+            let eta = f.fluid.kernel().viscosity.at(f.fluid.temperature);
+            let petroff = |r: f64, b: f64, c: f64| core::f64::consts::TAU * eta * r.powi(3) * b / c;
+            let Some(rc) = &f.ring else {
+                let film = build_film(&spec, (f.grid.nx, f.grid.ny), &f.name, &prefix)?;
+                sites.push(Site {
+                    name: f.name.clone(),
+                    terms: shaft_terms,
+                    watch: vec![dofs[0], dofs[1]],
+                    clearance: f.geometry.min_clearance(),
+                    journal_spin: Spin::Shaft,
+                    bore_spin: Spin::Fixed,
+                    petroff: 0.0,
+                    contact: None,
+                    film,
+                    last: FilmLoad::default(),
+                    last_contact: [0.0; 2],
+                });
+                continue;
+            };
+            let fr = build_ring(&spec, rc, (f.grid.nx, f.grid.ny), &f.name, &prefix)?;
+            let ring_dofs = [n_all, n_all + 1];
+            n_all += 2;
+            let spin = match rc.kind {
+                RingKind::SemiFloating => None,
+                RingKind::FullFloating => {
+                    if rc.polar_inertia.is_none() {
+                        return Err(SimError::config(
+                            format!("{prefix}ring.polar_inertia"),
+                            "a full-floating ring in a run-up needs its polar moment of inertia (kg m^2)",
+                        ));
+                    }
+                    n_all += 1;
+                    Some(n_all - 1)
+                }
+            };
+            let ring_spin = spin.map_or(Spin::Fixed, Spin::Dof);
+            // Inner film: shaft minus ring (the ring does not tilt).
+            let mut inner_terms = shaft_terms;
+            inner_terms[0].push((ring_dofs[0], -1.0));
+            inner_terms[1].push((ring_dofs[1], -1.0));
+            let g = &f.geometry;
+            rings.push(Ring {
+                dofs: ring_dofs,
+                spin,
+                inner_site: sites.len(),
+                outer_site: sites.len() + 1,
+                mass: fr.mass,
+            });
             sites.push(Site {
-                name: f.name.clone(),
-                dofs,
-                coords: if f.tilt { 4 } else { 2 },
-                clearance: f.geometry.min_clearance(),
-                film,
+                name: format!("{}_inner", f.name),
+                terms: inner_terms,
+                watch: vec![dofs[0], dofs[1], ring_dofs[0], ring_dofs[1]],
+                clearance: fr.inner_clearance,
+                journal_spin: Spin::Shaft,
+                bore_spin: ring_spin,
+                petroff: petroff(g.radius, g.width, g.clearance),
+                contact: Some(fr.contact),
+                film: fr.inner,
                 last: FilmLoad::default(),
+                last_contact: [0.0; 2],
+            });
+            let o = &rc.outer;
+            sites.push(Site {
+                name: format!("{}_outer", f.name),
+                terms: vec![vec![(ring_dofs[0], 1.0)], vec![(ring_dofs[1], 1.0)]],
+                watch: vec![ring_dofs[0], ring_dofs[1]],
+                clearance: fr.outer_clearance,
+                journal_spin: ring_spin,
+                bore_spin: Spin::Fixed,
+                petroff: petroff(o.radius, o.width, o.clearance),
+                contact: Some(fr.contact),
+                film: fr.outer,
+                last: FilmLoad::default(),
+                last_contact: [0.0; 2],
             });
         }
         let c_ref = sites
@@ -258,7 +401,30 @@ impl RunUp {
         let rec = red
             .node_dofs(record)
             .ok_or_else(|| SimError::config("output.record_node", "not a physical node"))?;
-        let gravity = red.project(&rotor.gravity_load(case.integration.gravity));
+        let pad = |a: crate::rotor::faer::MatRef<'_, f64>| {
+            Mat::from_fn(
+                n_all,
+                n_all,
+                |i, j| if i < n && j < n { a[(i, j)] } else { 0.0 },
+            )
+        };
+        let mut m_all = pad(red.mass());
+        let k_all = pad(red.stiffness());
+        let g_all = pad(red.gyroscopic());
+        let ka_all = pad(red.acceleration_stiffness());
+        let mut gravity = red.project(&rotor.gravity_load(case.integration.gravity));
+        gravity.resize(n_all, 0.0);
+        for (r, f) in rings
+            .iter()
+            .zip(case.film.iter().filter_map(|f| f.ring.as_ref()))
+        {
+            m_all[(r.dofs[0], r.dofs[0])] = r.mass;
+            m_all[(r.dofs[1], r.dofs[1])] = r.mass;
+            gravity[r.dofs[1]] = -r.mass * case.integration.gravity;
+            if let Some(d) = r.spin {
+                m_all[(d, d)] = f.polar_inertia.unwrap_or(0.0);
+            }
+        }
         let rev = core::f64::consts::TAU / speed.end.max(speed.start);
         let max_step = case.integration.max_step.unwrap_or(rev / 20.0);
         let record_name = case
@@ -270,16 +436,21 @@ impl RunUp {
             red,
             rotor,
             gravity,
+            m_all: std::sync::Arc::new(m_all),
+            k_all,
+            g_all,
+            ka_all,
             sites,
+            rings,
             record_rows: [rec[0], rec[1]],
             speed,
             opts: case.integration.clone(),
             c_ref,
             max_step,
             t: 0.0,
-            z: vec![0.0; n],
-            v: vec![0.0; n],
-            a: vec![0.0; n],
+            z: vec![0.0; n_all],
+            v: vec![0.0; n_all],
+            a: vec![0.0; n_all],
             h: max_step / 10.0,
             stats: RunStats::default(),
             record_name,
@@ -326,13 +497,28 @@ impl RunUp {
                 .sites
                 .iter()
                 .map(|s| {
-                    let (ex, ey) = (self.z[s.dofs[0]], self.z[s.dofs[1]]);
+                    let m = self.motion(s, &self.z, &self.v, 0.0);
+                    let (ex, ey) = (m.pose[0], m.pose[1]);
                     FilmSample {
                         position: [ex, ey],
                         eccentricity: (ex * ex + ey * ey).sqrt() / s.clearance,
                         fraction_min: s.last.fraction_min,
                         force: [s.last.force[0], s.last.force[1]],
+                        h_min: s.last.h_min,
+                        contact_force: s.last_contact,
+                        side_flow: s.last.side_flow,
+                        supply_flow: s.last.supply_flow,
+                        channel_flow: s.last.channel_flow,
+                        storage_flow: s.last.storage_flow,
                     }
+                })
+                .collect(),
+            ring_speeds_rpm: self
+                .rings
+                .iter()
+                .map(|r| {
+                    r.spin
+                        .map_or(0.0, |d| self.v[d] * 60.0 / core::f64::consts::TAU)
                 })
                 .collect(),
         }
@@ -342,23 +528,123 @@ impl RunUp {
     /// may depend on speed, so they are evaluated at every use.
     fn linear_bearings(&self, omega: f64) -> Result<(Mat<f64>, Mat<f64>), SimError> {
         let n = self.z.len();
+        let nr = self.red.n_reduced();
         let mut k = Mat::<f64>::zeros(n, n);
         let mut c = Mat::<f64>::zeros(n, n);
-        self.red
-            .add_bearings_into(&self.rotor, omega, k.as_mut(), c.as_mut())?;
+        self.red.add_bearings_into(
+            &self.rotor,
+            omega,
+            k.as_mut().submatrix_mut(0, 0, nr, nr),
+            c.as_mut().submatrix_mut(0, 0, nr, nr),
+        )?;
         Ok((k, c))
     }
 
+    /// The unbalance load at (φ, Ω, Ω̇) on all DOFs.
+    fn unbalance(&self, phi: f64, omega: f64, alpha: f64) -> Vec<f64> {
+        let mut full = vec![0.0; self.rotor.n_dof()];
+        self.rotor.add_unbalance_load(phi, omega, alpha, &mut full);
+        let mut f = self.red.project(&full);
+        f.resize(self.z.len(), 0.0);
+        f
+    }
+
+    /// DOFs without static stiffness that the static problems hold: the rotor's axial DOF
+    /// (it floats axially) and the rings' spin angles.
+    fn held_dofs(&self) -> Vec<usize> {
+        let mut h = vec![self.red.axial_index()];
+        h.extend(self.rings.iter().filter_map(|r| r.spin));
+        h
+    }
+
     fn motion(&self, site: &Site, z: &[f64], v: &[f64], omega: f64) -> FilmMotion {
+        let spin = |s: Spin| match s {
+            Spin::Shaft => omega,
+            Spin::Fixed => 0.0,
+            Spin::Dof(d) => v[d],
+        };
         let mut m = FilmMotion {
-            omega,
+            omega: spin(site.journal_spin),
+            omega_bushing: spin(site.bore_spin),
             ..FilmMotion::default()
         };
-        for (i, &(d, sign)) in FILM_MAP.iter().take(site.coords).enumerate() {
-            m.pose[i] = sign * z[site.dofs[d]];
-            m.rate[i] = sign * v[site.dofs[d]];
+        for (i, terms) in site.terms.iter().enumerate() {
+            for &(d, sign) in terms {
+                m.pose[i] += sign * z[d];
+                m.rate[i] += sign * v[d];
+            }
         }
         m
+    }
+
+    /// Adds site `s`'s film `load` (and its contact at `motion`) into `f` and, with `jac`,
+    /// its stiffness and damping into `kf`, `cf`. Returns the contact force.
+    fn add_site_load(
+        site: &Site,
+        motion: &FilmMotion,
+        load: &FilmLoad,
+        f: &mut [f64],
+        jac: Option<(&mut Mat<f64>, &mut Mat<f64>)>,
+    ) -> [f64; 2] {
+        let contact = site.contact.map(|c| {
+            c.load(
+                [motion.pose[0], motion.pose[1]],
+                [motion.rate[0], motion.rate[1]],
+                load.h_min,
+            )
+        });
+        let mut q = load.force;
+        if let Some(c) = &contact {
+            q[0] += c.force[0];
+            q[1] += c.force[1];
+        }
+        for (i, terms) in site.terms.iter().enumerate() {
+            for &(d, sign) in terms {
+                f[d] += sign * q[i];
+            }
+        }
+        let spin_dof = |s: Spin| match s {
+            Spin::Dof(d) => Some(d),
+            _ => None,
+        };
+        let (sj, sb) = (spin_dof(site.journal_spin), spin_dof(site.bore_spin));
+        if let Some(d) = sj {
+            f[d] += load.torque_journal;
+        }
+        if let Some(d) = sb {
+            f[d] += load.torque_bushing;
+        }
+        if let Some((kf, cf)) = jac {
+            for (i, ti) in site.terms.iter().enumerate() {
+                for (j, tj) in site.terms.iter().enumerate() {
+                    let (mut k, mut c) = (load.stiffness[i][j], load.damping[i][j]);
+                    if let (Some(cl), true) = (&contact, i < 2 && j < 2) {
+                        k += cl.stiffness[i][j];
+                        c += cl.damping[i][j];
+                    }
+                    for &(di, si) in ti {
+                        for &(dj, sj) in tj {
+                            kf[(di, dj)] += si * sj * k;
+                            cf[(di, dj)] += si * sj * c;
+                        }
+                    }
+                }
+            }
+            // Torques: Petroff slopes ∂T_journal/∂ω_journal = −P, ∂T_journal/∂ω_bore = +P
+            // (and alike for the bore): damping entries of the spin DOFs.
+            let p = site.petroff;
+            for (a, b) in [(sj, sj), (sb, sb)] {
+                if let (Some(a), Some(b)) = (a, b) {
+                    cf[(a, b)] += p;
+                }
+            }
+            for (a, b) in [(sj, sb), (sb, sj)] {
+                if let (Some(a), Some(b)) = (a, b) {
+                    cf[(a, b)] -= p;
+                }
+            }
+        }
+        contact.map_or([0.0; 2], |c| c.force)
     }
 
     /// External and film forces at (t, z, v) into `f` (reduced); with `jac`, the film
@@ -373,14 +659,7 @@ impl RunUp {
         jac: Option<(&mut Mat<f64>, &mut Mat<f64>)>,
     ) -> Result<(), SimError> {
         let omega = self.speed.speed(t);
-        let mut full = vec![0.0; self.rotor.n_dof()];
-        self.rotor.add_unbalance_load(
-            self.speed.angle(t),
-            omega,
-            self.speed.acceleration(),
-            &mut full,
-        );
-        let unb = self.red.project(&full);
+        let unb = self.unbalance(self.speed.angle(t), omega, self.speed.acceleration());
         for (i, fi) in f.iter_mut().enumerate() {
             *fi = self.gravity[i] + unb[i];
         }
@@ -391,17 +670,8 @@ impl RunUp {
             let site = &mut self.sites[s];
             let load = site.film.evaluate(&m, dt, linearise)?;
             self.stats.film_solves += 1;
-            for (i, &(d, sign)) in FILM_MAP.iter().take(site.coords).enumerate() {
-                f[site.dofs[d]] += sign * load.force[i];
-            }
-            if let Some((kf, cf)) = jac.as_mut() {
-                for (i, &(di, si)) in FILM_MAP.iter().take(site.coords).enumerate() {
-                    for (j, &(dj, sj)) in FILM_MAP.iter().take(site.coords).enumerate() {
-                        kf[(site.dofs[di], site.dofs[dj])] += si * sj * load.stiffness[i][j];
-                        cf[(site.dofs[di], site.dofs[dj])] += si * sj * load.damping[i][j];
-                    }
-                }
-            }
+            let j = jac.as_mut().map(|(k, c)| (&mut **k, &mut **c));
+            site.last_contact = Self::add_site_load(site, &m, &load, f, j);
             site.last = load;
         }
         Ok(())
@@ -415,32 +685,174 @@ impl RunUp {
 
     /// Static equilibrium under gravity at the constant speed `omega` (rad/s), unbalance
     /// excluded: Newton on z with the film stiffness, journal steps limited to a fifth of the
-    /// clearance. Leaves the state at the equilibrium (zero velocity and acceleration) and
-    /// returns the films' stiffness and damping there (reduced coordinates).
+    /// clearance. Leaves the state at the equilibrium (zero velocity and acceleration, rings
+    /// spinning at their torque balance) and returns the films' stiffness and damping there.
+    ///
+    /// With floating rings, three stages: the rotor with the rings held where they are; each
+    /// ring put in equilibrium on its outer film (and contact) under the inner film's push,
+    /// its speed from the torque balance if it floats fully, the journal moved with it; then
+    /// all DOFs together. (A semi-floating ring's outer film has no static stiffness, so the
+    /// joint Newton needs a start in contact.)
     fn equilibrium_at(&mut self, omega: f64) -> Result<(Mat<f64>, Mat<f64>), SimError> {
+        self.a.fill(0.0);
+        let spins: Vec<(usize, f64)> = self
+            .rings
+            .iter()
+            .filter_map(|r| r.spin.map(|d| (d, self.v[d])))
+            .collect();
+        self.v.fill(0.0);
+        for (d, w) in spins {
+            self.v[d] = w;
+        }
+        if !self.rings.is_empty() {
+            let ring_dofs: Vec<usize> = self.rings.iter().flat_map(|r| r.dofs).collect();
+            self.newton_equilibrium(omega, &ring_dofs)?;
+            self.place_rings(omega)?;
+        }
+        let mut result = self.newton_equilibrium(omega, &[])?;
+        // Full-floating rings: the torque balance at the joint equilibrium's positions moves
+        // the ring speeds, which moves the positions: alternate to a fixed point.
+        for _ in 0..RING_SPEED_SWEEPS {
+            if self.rebalance_ring_speeds(omega)? < RING_SPEED_TOL {
+                break;
+            }
+            result = self.newton_equilibrium(omega, &[])?;
+        }
+        Ok(result)
+    }
+
+    /// Sets each full-floating ring's speed to the torque balance of its films at the
+    /// current positions; returns the largest relative change.
+    fn rebalance_ring_speeds(&mut self, omega: f64) -> Result<f64, SimError> {
+        let mut change: f64 = 0.0;
+        for r in 0..self.rings.len() {
+            let ring = self.rings[r].clone();
+            let Some(spin) = ring.spin else { continue };
+            let zero = vec![0.0; self.z.len()];
+            let mi = self.motion(&self.sites[ring.inner_site], &self.z, &zero, omega);
+            let mo = self.motion(&self.sites[ring.outer_site], &self.z, &zero, omega);
+            let name = self.sites[ring.inner_site].name.clone();
+            let ratio = illinois(
+                |ratio| {
+                    let w = ratio * omega;
+                    let (mut a, mut b) = (mi, mo);
+                    a.omega_bushing = w;
+                    b.omega = w;
+                    let ti = self.sites[ring.inner_site].film.evaluate(&a, None, false)?;
+                    let to = self.sites[ring.outer_site].film.evaluate(&b, None, false)?;
+                    self.sites[ring.inner_site].film.reject();
+                    self.sites[ring.outer_site].film.reject();
+                    Ok(ti.torque_bushing + to.torque_journal)
+                },
+                &name,
+            )?;
+            let w = ratio * omega;
+            change = change.max((w - self.v[spin]).abs() / w.abs().max(1e-300));
+            self.v[spin] = w;
+        }
+        Ok(change)
+    }
+
+    /// Stage 2 of [`Self::equilibrium_at`]: each ring on its outer film.
+    fn place_rings(&mut self, omega: f64) -> Result<(), SimError> {
+        for r in 0..self.rings.len() {
+            let ring = self.rings[r].clone();
+            let (is, os) = (ring.inner_site, ring.outer_site);
+            let weight = [self.gravity[ring.dofs[0]], self.gravity[ring.dofs[1]]];
+            let zero = vec![0.0; self.z.len()];
+            let inner_motion = self.motion(&self.sites[is], &self.z, &zero, omega);
+            // Push of the inner film (and its contact) on the ring at ring speed `w`, and the
+            // outer film's equilibrium under it.
+            let at_speed = |run: &mut Self, w: f64| -> Result<(f64, [f64; 2]), SimError> {
+                let mut m = inner_motion;
+                m.omega_bushing = w;
+                let site = &mut run.sites[is];
+                let l = site.film.evaluate(&m, None, false)?;
+                site.film.reject();
+                let c = site.contact.map_or([0.0; 2], |c| {
+                    c.load([m.pose[0], m.pose[1]], [0.0; 2], l.h_min).force
+                });
+                let push = [
+                    -l.force[0] - c[0] + weight[0],
+                    -l.force[1] - c[1] + weight[1],
+                ];
+                let site = &mut run.sites[os];
+                let c_o = site.clearance;
+                let fr = (push[0] * push[0] + push[1] * push[1]).sqrt().max(1e-300);
+                let start = [0.3 * c_o * push[0] / fr, 0.3 * c_o * push[1] / fr];
+                let contact = site.contact.unwrap_or(Contact {
+                    onset_film: 0.0,
+                    stiffness: 0.0,
+                    damping: 0.0,
+                });
+                let eq = film_equilibrium(
+                    site.film.as_mut(),
+                    &contact,
+                    c_o,
+                    push,
+                    w,
+                    0.0,
+                    [0.0; 2],
+                    start,
+                )?;
+                Ok((l.torque_bushing + eq.load.torque_journal, eq.position))
+            };
+            let (w, pos) = match ring.spin {
+                None => (0.0, at_speed(self, 0.0)?.1),
+                Some(_) => {
+                    let name = self.sites[is].name.clone();
+                    let mut pos = [0.0; 2];
+                    let ratio = illinois(
+                        |ratio| {
+                            let (t, p) = at_speed(self, ratio * omega)?;
+                            pos = p;
+                            Ok(t)
+                        },
+                        &name,
+                    )?;
+                    (ratio * omega, pos)
+                }
+            };
+            if let Some(d) = ring.spin {
+                self.v[d] = w;
+            }
+            // Move the ring and, by as much, the journal (the inner film's first terms are
+            // the journal's translation DOFs): the inner film's pose is kept.
+            for (k, &p) in pos.iter().enumerate() {
+                let delta = p - self.z[ring.dofs[k]];
+                self.z[ring.dofs[k]] = p;
+                let (shaft, _) = self.sites[is].terms[k][0];
+                self.z[shaft] += delta;
+            }
+        }
+        Ok(())
+    }
+
+    /// Newton on the static equilibrium with the DOFs `held` (and [`Self::held_dofs`]) kept
+    /// at their values.
+    fn newton_equilibrium(
+        &mut self,
+        omega: f64,
+        held: &[usize],
+    ) -> Result<(Mat<f64>, Mat<f64>), SimError> {
         let n = self.z.len();
         let (k_lin, _) = self.linear_bearings(omega)?;
-        let ktot = self.red.stiffness() + &k_lin;
-        let zero = vec![0.0; n];
-        self.v.fill(0.0);
-        self.a.fill(0.0);
+        let ktot = &self.k_all + &k_lin;
+        let v0 = self.v.clone();
+        let mut hold = self.held_dofs();
+        hold.extend_from_slice(held);
         for it in 0..60 {
             let mut f = self.gravity.clone();
             let mut kf = Mat::<f64>::zeros(n, n);
             let mut cf = Mat::<f64>::zeros(n, n);
             let z = self.z.clone();
             for s in 0..self.sites.len() {
-                let m = self.motion(&self.sites[s], &z, &zero, omega);
+                let m = self.motion(&self.sites[s], &z, &v0, omega);
                 let site = &mut self.sites[s];
                 let load = site.film.evaluate(&m, None, true)?;
                 self.stats.film_solves += 1;
-                for (i, &(di, si)) in FILM_MAP.iter().take(site.coords).enumerate() {
-                    f[site.dofs[di]] += si * load.force[i];
-                    for (j, &(dj, sj)) in FILM_MAP.iter().take(site.coords).enumerate() {
-                        kf[(site.dofs[di], site.dofs[dj])] += si * sj * load.stiffness[i][j];
-                        cf[(site.dofs[di], site.dofs[dj])] += si * sj * load.damping[i][j];
-                    }
-                }
+                site.last_contact =
+                    Self::add_site_load(site, &m, &load, &mut f, Some((&mut kf, &mut cf)));
                 site.last = load;
             }
             // Residual r = f − (K + K_lin) z; J = K + K_lin + K_f.
@@ -449,14 +861,16 @@ impl RunUp {
             let r: Vec<f64> = (0..n).map(|i| f[i] - kz[i]).collect();
             let mut j = &ktot + &kf;
             // The axial DOF has no static stiffness (the rotor floats axially) and no static
-            // load: hold it at zero instead of solving a singular row.
-            let ax = self.red.axial_index();
-            for i in 0..n {
-                j[(ax, i)] = 0.0;
-                j[(i, ax)] = 0.0;
+            // load, nor has a ring's spin angle: hold them (and `held`) instead of solving
+            // singular rows.
+            for &h in &hold {
+                for i in 0..n {
+                    j[(h, i)] = 0.0;
+                    j[(i, h)] = 0.0;
+                }
+                j[(h, h)] = 1.0;
             }
-            j[(ax, ax)] = 1.0;
-            let rhs = Mat::from_fn(n, 1, |i, _| if i == ax { 0.0 } else { r[i] });
+            let rhs = Mat::from_fn(n, 1, |i, _| if hold.contains(&i) { 0.0 } else { r[i] });
             let dz = j.partial_piv_lu().solve(&rhs);
             if !dz.col(0).iter().all(|x| x.is_finite()) {
                 return Err(SimError::Numerics(
@@ -465,7 +879,7 @@ impl RunUp {
             }
             let mut worst: f64 = 0.0;
             for s in &self.sites {
-                for &d in &s.dofs[..2] {
+                for &d in &s.watch {
                     worst = worst.max(dz[(d, 0)].abs() / s.clearance);
                 }
             }
@@ -494,8 +908,8 @@ impl RunUp {
         let omega = rpm * core::f64::consts::TAU / 60.0;
         let (kf, cf) = self.equilibrium_at(omega)?;
         let (kb, cb) = self.linear_bearings(omega)?;
-        let k = self.red.stiffness() + &kb + &kf;
-        let c = &cb + self.red.gyroscopic() * omega + &cf;
+        let k = &self.k_all + &kb + &kf;
+        let c = &cb + &self.g_all * omega + &cf;
         Ok((k, c))
     }
 
@@ -510,12 +924,13 @@ impl RunUp {
         let (k, c) = self.linearised_at(rpm)?;
         let n = self.z.len();
         // The axial DOF is unsupported (a rigid-body pair of zero roots) and uncoupled from
-        // the lateral motion: leave it out.
-        let ax = self.red.axial_index();
-        let lat: Vec<usize> = (0..n).filter(|&i| i != ax).collect();
+        // the lateral motion, and a full-floating ring's spin is a zero root of the lateral
+        // problem too: leave them out.
+        let held = self.held_dofs();
+        let lat: Vec<usize> = (0..n).filter(|i| !held.contains(i)).collect();
         let nl = lat.len();
         let sub = |a: &Mat<f64>| Mat::from_fn(nl, nl, |i, j| a[(lat[i], lat[j])]);
-        let (m, k, c) = (sub(&self.red.mass().to_owned()), sub(&k), sub(&c));
+        let (m, k, c) = (sub(&self.m_all), sub(&k), sub(&c));
         let lu = m.partial_piv_lu();
         let mk = lu.solve(&k);
         let mc = lu.solve(&c);
@@ -548,24 +963,22 @@ impl RunUp {
         let omega = rpm * core::f64::consts::TAU / 60.0;
         let (k, c) = self.linearised_at(rpm)?;
         let n = self.z.len();
-        let m = self.red.mass();
+        let m = &*self.m_all;
         // F̂ = f(φ = 0) − i f(φ = π/2) for f(φ) = Re(F̂ e^{iφ}).
-        let load = |phi: f64| {
-            let mut full = vec![0.0; self.rotor.n_dof()];
-            self.rotor.add_unbalance_load(phi, omega, 0.0, &mut full);
-            self.red.project(&full)
-        };
-        let (f0, f90) = (load(0.0), load(core::f64::consts::FRAC_PI_2));
-        let ax = self.red.axial_index();
+        let (f0, f90) = (
+            self.unbalance(0.0, omega, 0.0),
+            self.unbalance(core::f64::consts::FRAC_PI_2, omega, 0.0),
+        );
+        let held = self.held_dofs();
         let a = Mat::<c64>::from_fn(n, n, |i, j| {
-            if i == ax || j == ax {
-                // No axial unbalance load: hold the free axial DOF at zero.
+            if held.contains(&i) || held.contains(&j) {
+                // No axial unbalance load or spin excitation: hold those DOFs.
                 return c64::new(if i == j { 1.0 } else { 0.0 }, 0.0);
             }
             c64::new(k[(i, j)] - omega * omega * m[(i, j)], omega * c[(i, j)])
         });
         let rhs = Mat::<c64>::from_fn(n, 1, |i, _| {
-            if i == ax {
+            if held.contains(&i) {
                 c64::new(0.0, 0.0)
             } else {
                 c64::new(f0[i], -f90[i])
@@ -638,10 +1051,8 @@ impl RunUp {
             s.film.reject();
         }
         let (k_lin, c_lin) = self.linear_bearings(omega)?;
-        let damping = &c_lin + self.red.gyroscopic() * omega;
-        let stiffness = self.red.stiffness()
-            + &k_lin
-            + self.red.acceleration_stiffness() * self.speed.acceleration();
+        let damping = &c_lin + &self.g_all * omega;
+        let stiffness = &self.k_all + &k_lin + &self.ka_all * self.speed.acceleration();
         let mut tmp = vec![0.0; n];
         matvec(&damping, &v, &mut tmp);
         let mut r: Vec<f64> = (0..n).map(|i| f[i] - tmp[i]).collect();
@@ -650,7 +1061,7 @@ impl RunUp {
             r[i] -= tmp[i];
         }
         let rhs = Mat::from_fn(n, 1, |i, _| r[i]);
-        let a = self.red.mass().to_owned().partial_piv_lu().solve(&rhs);
+        let a = self.m_all.partial_piv_lu().solve(&rhs);
         for i in 0..n {
             self.a[i] = a[(i, 0)];
         }
@@ -742,32 +1153,50 @@ impl RunUp {
             self.last_reject = Some(r);
             return Ok(None);
         }
-        let m = self.red.mass().to_owned();
+        // Shared, not borrowed: the corrector loop calls `self.forces`.
+        let m_all = std::sync::Arc::clone(&self.m_all);
+        let m = &*m_all;
         let (k_lin, c_lin) = self.linear_bearings(omega)?;
-        let damping = &c_lin + self.red.gyroscopic() * omega;
-        let stiffness = self.red.stiffness() + &k_lin + self.red.acceleration_stiffness() * alpha;
-        let iter = &m + (&damping + &cf) * (0.5 * h) + (&stiffness + &kf) * (0.25 * h * h);
-        let lu = iter.partial_piv_lu();
+        let damping = &c_lin + &self.g_all * omega;
+        let stiffness = &self.k_all + &k_lin + &self.ka_all * alpha;
+        let iteration_matrix = |kf: &Mat<f64>, cf: &Mat<f64>| {
+            (m + (&damping + cf) * (0.5 * h) + (&stiffness + kf) * (0.25 * h * h)).partial_piv_lu()
+        };
+        let mut lu = iteration_matrix(&kf, &cf);
         let mut a1 = self.a.clone();
         let mut z1 = zp.clone();
         let mut v1 = vp.clone();
         let mut converged = false;
         let mut tmp = vec![0.0; n];
-        for k in 0..6 {
+        let mut prev_worst = f64::INFINITY;
+        let mut refresh = false;
+        for k in 0..NEWTON_ITERATIONS {
             for i in 0..n {
                 z1[i] = self.z[i] + h * self.v[i] + 0.25 * h * h * (self.a[i] + a1[i]);
                 v1[i] = self.v[i] + 0.5 * h * (self.a[i] + a1[i]);
             }
-            if k > 0
-                && let Some(r) = Self::retry(self.forces(t1, &z1, &v1, dt, &mut f, None))?
-            {
-                self.h = h * 0.25;
-                self.last_reject = Some(r);
-                return Ok(None);
+            if k > 0 {
+                let jac = if refresh {
+                    kf.fill(0.0);
+                    cf.fill(0.0);
+                    Some((&mut kf, &mut cf))
+                } else {
+                    None
+                };
+                if let Some(r) = Self::retry(self.forces(t1, &z1, &v1, dt, &mut f, jac))? {
+                    self.h = h * 0.25;
+                    self.last_reject = Some(r);
+                    return Ok(None);
+                }
+                if refresh {
+                    lu = iteration_matrix(&kf, &cf);
+                    self.stats.jacobian_refreshes += 1;
+                    refresh = false;
+                }
             }
             // r = f − M a − D v − K z.
             let mut r = f.clone();
-            matvec(&m, &a1, &mut tmp);
+            matvec(m, &a1, &mut tmp);
             for i in 0..n {
                 r[i] -= tmp[i];
             }
@@ -787,7 +1216,7 @@ impl RunUp {
                 a1[i] += da[(i, 0)];
             }
             for s in &self.sites {
-                for &d in &s.dofs[..2] {
+                for &d in &s.watch {
                     worst = worst.max(0.25 * h * h * da[(d, 0)].abs());
                 }
             }
@@ -798,6 +1227,13 @@ impl RunUp {
                 converged = true;
                 break;
             }
+            // Slow contraction: the films' (or contacts') linearisation at the predictor is
+            // too far off (a ring squeezing its film near contact): re-linearise at the
+            // iterate for the next correction.
+            if worst > NEWTON_SLOW_CONTRACTION * prev_worst {
+                refresh = true;
+            }
+            prev_worst = worst;
         }
         if !converged {
             self.last_reject = Some("the step's Newton iteration did not converge".into());
@@ -813,7 +1249,7 @@ impl RunUp {
         let mut rows: Vec<usize> = self
             .sites
             .iter()
-            .flat_map(|s| [s.dofs[0], s.dofs[1]])
+            .flat_map(|s| s.watch.iter().copied())
             .collect();
         rows.extend(self.record_rows);
         for &d in &rows {
