@@ -665,16 +665,39 @@ impl RunUp {
         }
         let linearise = jac.is_some();
         let mut jac = jac;
-        for s in 0..self.sites.len() {
-            let m = self.motion(&self.sites[s], z, v, omega);
-            let site = &mut self.sites[s];
-            let load = site.film.evaluate(&m, dt, linearise)?;
-            self.stats.film_solves += 1;
+        let (motions, loads) = self.evaluate_films(z, v, omega, dt, linearise)?;
+        for ((site, m), load) in self.sites.iter_mut().zip(&motions).zip(loads) {
             let j = jac.as_mut().map(|(k, c)| (&mut **k, &mut **c));
-            site.last_contact = Self::add_site_load(site, &m, &load, f, j);
+            site.last_contact = Self::add_site_load(site, m, &load, f, j);
             site.last = load;
         }
         Ok(())
+    }
+
+    /// Solves every film at (z, v) — in parallel on the machine's cores (the films are
+    /// independent given the state) — and returns their motions and loads in site order.
+    fn evaluate_films(
+        &mut self,
+        z: &[f64],
+        v: &[f64],
+        omega: f64,
+        dt: Option<f64>,
+        linearise: bool,
+    ) -> Result<(Vec<FilmMotion>, Vec<FilmLoad>), SimError> {
+        use rayon::prelude::*;
+        let motions: Vec<FilmMotion> = self
+            .sites
+            .iter()
+            .map(|s| self.motion(s, z, v, omega))
+            .collect();
+        let loads = self
+            .sites
+            .par_iter_mut()
+            .zip(motions.par_iter())
+            .map(|(site, m)| site.film.evaluate(m, dt, linearise))
+            .collect::<Result<Vec<_>, _>>()?;
+        self.stats.film_solves += loads.len() as u64;
+        Ok((motions, loads))
     }
 
     /// Static equilibrium at t = 0 under gravity (and no unbalance motion).
@@ -846,13 +869,10 @@ impl RunUp {
             let mut kf = Mat::<f64>::zeros(n, n);
             let mut cf = Mat::<f64>::zeros(n, n);
             let z = self.z.clone();
-            for s in 0..self.sites.len() {
-                let m = self.motion(&self.sites[s], &z, &v0, omega);
-                let site = &mut self.sites[s];
-                let load = site.film.evaluate(&m, None, true)?;
-                self.stats.film_solves += 1;
+            let (motions, loads) = self.evaluate_films(&z, &v0, omega, None, true)?;
+            for ((site, m), load) in self.sites.iter_mut().zip(&motions).zip(loads) {
                 site.last_contact =
-                    Self::add_site_load(site, &m, &load, &mut f, Some((&mut kf, &mut cf)));
+                    Self::add_site_load(site, m, &load, &mut f, Some((&mut kf, &mut cf)));
                 site.last = load;
             }
             // Residual r = f − (K + K_lin) z; J = K + K_lin + K_f.
