@@ -204,36 +204,81 @@ fn full_floating_ring_speed_follows_the_petroff_torque_balance_at_light_load() {
     assert!(t.abs() < 1e-6 * r.inner.torque_bore_Nm.abs(), "{t:e}");
 }
 
-/// Turbocharger full-floating rings run at 20-50 % of the shaft speed (isothermal analyses
-/// near the Petroff ratio; measured rings lower, since the hotter inner film drives the ring
-/// less: e.g. San Andrés and Kerth, "Thermal effects on the performance of floating ring
-/// bearings for turbochargers", Proc. IMechE J 218, 2004; Trippett and Li, ASME J. Tribol.
-/// 106, 1984). In this isothermal model the ratio rises with speed towards the Petroff value:
-/// at low speed the heavily loaded outer film (ε_o → 1) brakes the ring harder.
-const RING_RATIO_RANGE: (f64, f64) = (0.2, 0.55);
+/// Turbocharger full-floating rings run at 20-50 % of the shaft speed, and the ratio falls
+/// as the shaft speeds up: the inner film runs hotter and thinner than the outer one and
+/// drives the ring less (San Andrés and Kerth, "Thermal effects on the performance of
+/// floating ring bearings for turbochargers", Proc. IMechE J 218, 2004; Trippett and Li,
+/// ASME J. Tribol. 106, 1984).
+const RING_RATIO_RANGE: (f64, f64) = (0.2, 0.5);
 
+/// The example as a full-floating ring on a Vogel oil (8 mPa·s at 90 °C supply).
+fn full_floating(rpm: &str, thermal: bool) -> RingResult {
+    let path = format!(
+        "{}/../examples/floating_ring.toml",
+        env!("CARGO_MANIFEST_DIR")
+    );
+    let mut text = std::fs::read_to_string(path).unwrap();
+    for (old, new) in [
+        ("kind = \"semi-floating\"", "kind = \"full-floating\""),
+        ("speed_rpm = 20000.0", &format!("speed_rpm = {rpm}")),
+        (
+            "viscosity = 0.008 ",
+            "vogel = { a = 5.0e-5, b = 1100.0, c = -140.0 } ",
+        ),
+    ] {
+        assert!(text.contains(old));
+        text = text.replacen(old, new, 1);
+    }
+    if thermal {
+        text.push_str("\n[thermal]\nheat_fraction = 0.5\n");
+    }
+    ring::run(&BearingCase::from_toml(&text).unwrap()).unwrap()
+}
+
+/// Isothermal, the ratio rises with speed towards the Petroff value: the outer film's
+/// eccentricity under the load brakes the ring most at low speed.
 #[test]
-fn full_floating_ring_speed_ratio_lies_in_the_turbocharger_range() {
+fn isothermal_full_floating_ring_speeds_up_towards_petroff() {
     let mut last = 0.0;
     for rpm in ["5000.0", "20000.0", "60000.0"] {
-        let r = solve(&[
-            ("kind = \"semi-floating\"", "kind = \"full-floating\""),
-            ("speed_rpm = 20000.0", &format!("speed_rpm = {rpm}")),
-        ]);
+        let r = full_floating(rpm, false);
         println!(
-            "full-floating two-phase, 150 N, {rpm} rpm: ratio {:.4}, eps inner {:.4}, outer {:.4}",
+            "full-floating isothermal, 150 N, {rpm} rpm: ratio {:.4}, eps inner {:.4}, outer {:.4}",
             r.ring_speed_ratio, r.inner.eccentricity_ratio, r.outer.eccentricity_ratio
+        );
+        assert!(r.ring_speed_ratio > last);
+        assert!(r.film_temperatures_K == [363.15, 363.15]);
+        last = r.ring_speed_ratio;
+    }
+}
+
+/// With the lumped energy balance (half of each film's heat to its oil) the inner film heats
+/// with speed (power ∝ ω², through-flow set by the supply), its viscosity drops, and once the
+/// ring has lifted off (above 20 000 rpm here) the ratio falls with speed, in the range
+/// reported for turbocharger rings.
+#[test]
+fn full_floating_ring_slows_relative_to_the_shaft_as_its_inner_film_heats() {
+    let mut last = (f64::INFINITY, 0.0);
+    for rpm in ["20000.0", "40000.0", "60000.0"] {
+        let r = full_floating(rpm, true);
+        let [ti, to] = r.film_temperatures_K;
+        println!(
+            "full-floating, lumped thermal, 150 N, {rpm} rpm: ratio {:.4}, inner {:.1} C, \
+             outer {:.1} C, eps inner {:.3}, outer {:.3}",
+            r.ring_speed_ratio,
+            ti - 273.15,
+            to - 273.15,
+            r.inner.eccentricity_ratio,
+            r.outer.eccentricity_ratio
         );
         assert!(
             (RING_RATIO_RANGE.0..RING_RATIO_RANGE.1).contains(&r.ring_speed_ratio),
             "{}",
             r.ring_speed_ratio
         );
-        assert!(
-            r.ring_speed_ratio > last,
-            "isothermal: rises towards Petroff"
-        );
-        last = r.ring_speed_ratio;
+        assert!(r.ring_speed_ratio < last.0, "the ratio falls with speed");
+        assert!(ti > last.1 && ti > to, "the inner film heats most");
+        last = (r.ring_speed_ratio, ti);
     }
 }
 

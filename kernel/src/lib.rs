@@ -30,4 +30,4 @@ pub use gap::{
 };
 pub use grid::{Field, Grid};
 pub use real::Real;
-pub use thermal::ThermalClearance;
+pub use thermal::{LumpedFilm, ThermalClearance};

@@ -97,6 +97,7 @@ fn ring_table(r: &crate::ring::RingResult) -> String {
     let mut t = format!(
         "whirl bearing: {kind} ring, {model} films, {rpm:.0} rpm, load ({lx:.4e}, {ly:.4e}) N\n\
          ring speed               {rs:>12.1} rpm (ratio {ratio:.4})\n\
+         film temperatures        {ti:>12.2} {to:>12.2} K (inner, outer)\n\
          shaft position (x, y)    {sx:>12.4e} {sy:>12.4e} m (from the housing centre)\n",
         kind = r.kind,
         model = r.model,
@@ -105,6 +106,8 @@ fn ring_table(r: &crate::ring::RingResult) -> String {
         ly = r.load_N[1],
         rs = r.ring_speed_rpm,
         ratio = r.ring_speed_ratio,
+        ti = r.film_temperatures_K[0],
+        to = r.film_temperatures_K[1],
         sx = r.shaft_position_m[0],
         sy = r.shaft_position_m[1],
     );

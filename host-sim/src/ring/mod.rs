@@ -128,7 +128,30 @@ pub struct FloatingRing {
     pub outer_clearance: f64,
     /// Number of channels.
     pub channels: usize,
+    /// Lumped energy balance of both films (None: isothermal at the fluid temperature).
+    pub thermal: Option<Thermal>,
 }
+
+/// The lumped film energy balance of a ring's films.
+#[derive(Clone, Copy, Debug)]
+pub struct Thermal {
+    /// Kernel model.
+    pub model: whirl_kernel::LumpedFilm<f64>,
+    /// Oil supply temperature, K.
+    pub supply_temperature: f64,
+    /// Oil density, kg/m³.
+    pub density: f64,
+    /// Specific heat, J/(kg·K).
+    pub specific_heat: f64,
+}
+
+/// Fixed-point iterations of the lumped film temperatures.
+const THERMAL_ITERATIONS: usize = 200;
+/// Converged when no film temperature moves by more than this, K.
+const THERMAL_TOL: f64 = 1e-4;
+/// Under-relaxation of the temperature update (the balance's slope is negative: hotter oil
+/// dissipates less and flows more; plain substitution can oscillate).
+const THERMAL_RELAXATION: f64 = 0.5;
 
 /// The films of a floating ring from the inner film's spec and the ring's table, at the
 /// inner grid and the ring's outer grid (default: the inner one). `prefix` is the key path
@@ -168,6 +191,7 @@ pub fn build_ring(
         inner_clearance: inner.geometry.min_clearance(),
         outer_clearance: ring.outer.clearance,
         channels: channels.len(),
+        thermal: None,
     })
 }
 
@@ -303,6 +327,8 @@ pub struct RingState {
     pub inner: FilmEquilibrium,
     /// Outer film (ring relative to housing).
     pub outer: FilmEquilibrium,
+    /// Film temperatures (inner, outer) the films were solved at, K.
+    pub temperatures: [f64; 2],
 }
 
 /// Bisection steps (Illinois) of the full-floating ring's speed ratio.
@@ -388,8 +414,51 @@ impl FloatingRing {
         }
     }
 
-    /// Equilibrium of both films at a given ring speed (rad/s).
+    /// Equilibrium of both films at a given ring speed (rad/s); with a [`Thermal`] model the
+    /// films' temperatures are iterated to their energy balances.
     fn at_ring_speed(
+        &mut self,
+        load: [f64; 2],
+        g: [f64; 2],
+        omega: f64,
+        ring_speed: f64,
+    ) -> Result<RingState, SimError> {
+        let Some(th) = self.thermal else {
+            return self.isothermal(load, g, omega, ring_speed);
+        };
+        for _ in 0..THERMAL_ITERATIONS {
+            let st = self.isothermal(load, g, omega, ring_speed)?;
+            let mut moved: f64 = 0.0;
+            for (film, eq) in [
+                (self.inner.as_mut(), &st.inner),
+                (self.outer.as_mut(), &st.outer),
+            ] {
+                let l = &eq.load;
+                let target = th
+                    .model
+                    .effective_temperature(
+                        th.supply_temperature,
+                        l.power_loss,
+                        l.side_flow.max(1e-12),
+                        th.density,
+                        th.specific_heat,
+                    )
+                    .map_err(|e| SimError::Numerics(format!("lumped film temperature: {e}")))?;
+                let t = film.temperature();
+                let next = t + THERMAL_RELAXATION * (target - t);
+                moved = moved.max((target - t).abs());
+                film.set_temperature(next);
+            }
+            if moved < THERMAL_TOL {
+                return Ok(st);
+            }
+        }
+        Err(SimError::Numerics(
+            "floating ring: the lumped film temperatures did not converge".into(),
+        ))
+    }
+
+    fn isothermal(
         &mut self,
         load: [f64; 2],
         g: [f64; 2],
@@ -430,6 +499,7 @@ impl FloatingRing {
             ring_speed,
             inner,
             outer,
+            temperatures: [self.inner.temperature(), self.outer.temperature()],
         })
     }
 }
@@ -528,6 +598,9 @@ pub struct RingResult {
     pub oil_balance_rel_error: f64,
     /// Total power loss, W.
     pub power_loss_W: f64,
+    /// Film temperatures (inner, outer), K: the fluid temperature, or the lumped energy
+    /// balance's with `[thermal]`.
+    pub film_temperatures_K: [f64; 2],
 }
 
 /// Solves a `whirl bearing` case with a `[ring]` table: equilibrium of shaft and ring under
@@ -552,7 +625,16 @@ pub fn run(case: &BearingCase) -> Result<RingResult, SimError> {
         supply_pressure: op.supply_pressure(),
         channels: &[],
     };
+    case.validate()?;
     let mut fr = build_ring(&spec, ring, (case.grid.nx, case.grid.ny), "bearing", "")?;
+    fr.thermal = case.thermal.map(|t| Thermal {
+        model: whirl_kernel::LumpedFilm {
+            heat_fraction: t.heat_fraction,
+        },
+        supply_temperature: case.fluid.temperature,
+        density: case.fluid.density,
+        specific_heat: case.fluid.specific_heat,
+    });
     let omega = op.speed_rpm * std::f64::consts::TAU / 60.0;
     let g = [0.0, -crate::rotor::STANDARD_GRAVITY];
     let st = fr.equilibrium(load, g, omega)?;
@@ -584,6 +666,7 @@ pub fn run(case: &BearingCase) -> Result<RingResult, SimError> {
         supply_flow_m3_s: supply,
         side_flow_m3_s: side,
         power_loss_W: st.inner.load.power_loss + st.outer.load.power_loss,
+        film_temperatures_K: st.temperatures,
         inner,
         outer,
     })

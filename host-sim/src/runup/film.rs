@@ -73,6 +73,10 @@ pub trait FilmBearing: Send {
     fn accept(&mut self);
     /// Keeps the accepted history but restores the accepted pressure field as warm start.
     fn reject(&mut self);
+    /// Film temperature used by the next solves, K.
+    fn temperature(&self) -> f64;
+    /// Sets the film temperature (viscosity, gas solubility) of the next solves, K.
+    fn set_temperature(&mut self, kelvin: f64);
 }
 
 struct KernelFilm<C: Cavitation<f64>, const NX: usize, const NY: usize> {
@@ -172,6 +176,14 @@ impl<C: Cavitation<f64> + Send, const NX: usize, const NY: usize> FilmBearing
 
     fn reject(&mut self) {
         *self.state = *self.accepted;
+    }
+
+    fn temperature(&self) -> f64 {
+        self.temperature
+    }
+
+    fn set_temperature(&mut self, kelvin: f64) {
+        self.temperature = kelvin;
     }
 }
 
