@@ -22,7 +22,8 @@
 //!
 //! The axial DOF is decoupled from the lateral motion and is not part of this analysis.
 
-use faer::{Mat, c64};
+use faer::linalg::evd::EvdError;
+use faer::{Mat, MatRef, c64, unzip, zip};
 
 use super::assembly::{DOF_PER_NODE, Rotor};
 use super::reduction::{ReducedRotor, cholesky_inverse_factor, generalized_symmetric_eigen};
@@ -241,14 +242,12 @@ impl<'r> ModalSolver<'r> {
         let k = &self.k_free + &self.l_inv * sub(&kb) * self.l_inv.transpose();
         let c = &self.l_inv * sub(&cb) * self.l_inv.transpose() + speed * &self.g;
         let (a, w_s) = state_matrix(&k, &c);
-        let evd = a.eigen().map_err(|e| {
+        let (s, u) = eigen_sequential(a.as_ref()).map_err(|e| {
             SimError::Numerics(format!(
                 "damped eigen-solution failed at {:.1} rpm: {e:?}",
                 speed * 60.0 / core::f64::consts::TAU
             ))
         })?;
-        let s = evd.S().column_vector();
-        let u = evd.U();
         let rigid = rigid_body_modes(self.rotor, speed)?;
         // Drop the 2 x rigid state eigenvalues of smallest |lambda| (a double zero root per
         // rigid-body DOF), as long as they are below the tolerance.
@@ -353,6 +352,59 @@ pub(crate) fn state_matrix(k: &Mat<f64>, c: &Mat<f64>) -> (Mat<f64>, f64) {
         }
     }
     (a, w_s)
+}
+
+/// Eigenvalues and right eigenvectors (columns) of a real square matrix, on the calling thread.
+///
+/// `Mat::eigen` uses faer's global parallelism (rayon over all cores): at the state-matrix
+/// sizes of the modal analysis (~128) the threads cost more than they save, about twice the
+/// single-threaded time on two cores, and more when the cores are busy. Same algorithm and
+/// parameters as `Mat::eigen` otherwise.
+fn eigen_sequential(a: MatRef<'_, f64>) -> Result<(Vec<c64>, Mat<c64>), EvdError> {
+    use faer::dyn_stack::{MemBuffer, MemStack};
+    use faer::linalg::evd::{self, ComputeEigenvectors};
+    let n = a.nrows();
+    let par = faer::Par::Seq;
+    let mut s_re = faer::diag::Diag::<f64>::zeros(n);
+    let mut s_im = faer::diag::Diag::<f64>::zeros(n);
+    let mut u_real = Mat::<f64>::zeros(n, n);
+    let scratch = evd::evd_scratch::<f64>(
+        n,
+        ComputeEigenvectors::No,
+        ComputeEigenvectors::Yes,
+        par,
+        Default::default(),
+    );
+    evd::evd_real(
+        a,
+        s_re.as_mut(),
+        s_im.as_mut(),
+        None,
+        Some(u_real.as_mut()),
+        par,
+        MemStack::new(&mut MemBuffer::new(scratch)),
+        Default::default(),
+    )?;
+    // A complex pair is stored as (re, im) in two columns: eigenvectors re +- i im.
+    let (s_re, s_im) = (s_re.column_vector(), s_im.column_vector());
+    let mut s = Vec::with_capacity(n);
+    let mut u = Mat::<c64>::zeros(n, n);
+    let mut j = 0;
+    while j < n {
+        if s_im[j] == 0.0 || j + 1 == n {
+            s.push(c64::new(s_re[j], s_im[j]));
+            zip!(u.col_mut(j), u_real.col(j)).for_each(|unzip!(z, r)| *z = c64::new(*r, 0.0));
+            j += 1;
+        } else {
+            s.push(c64::new(s_re[j], s_im[j]));
+            s.push(c64::new(s_re[j], -s_im[j]));
+            let (re, im) = (u_real.col(j), u_real.col(j + 1));
+            zip!(u.col_mut(j), re, im).for_each(|unzip!(z, r, i)| *z = c64::new(*r, *i));
+            zip!(u.col_mut(j + 1), re, im).for_each(|unzip!(z, r, i)| *z = c64::new(*r, -*i));
+            j += 2;
+        }
+    }
+    Ok((s, u))
 }
 
 /// Refines an eigenvalue of the state matrix with the Rayleigh functional of its displacement
