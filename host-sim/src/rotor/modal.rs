@@ -7,7 +7,9 @@
 //! d/dt [p; p'] = [[0, I], [-L^-1 K L^-T, -L^-1 (C + Omega G) L^-T]] [p; p']
 //! ```
 //!
-//! and the general (non-symmetric) eigenproblem of that state matrix is solved with faer. Each
+//! and the eigenvalues of that general (non-symmetric) state matrix are computed with faer. The
+//! eigenvector of each reported mode follows by inverse iteration on the quadratic form
+//! `lambda^2 I + lambda L^-1 (C + Omega G) L^-T + L^-1 K L^-T` at its eigenvalue. Each
 //! complex pair `lambda = sigma +- i omega_d` gives one mode: damped natural frequency
 //! `omega_d / 2 pi` (Hz), logarithmic decrement `-2 pi sigma / omega_d`, and the mode shape.
 //! Real eigenvalues (overdamped motion) and rigid-body zero modes (see
@@ -23,7 +25,7 @@
 //! The axial DOF is decoupled from the lateral motion and is not part of this analysis.
 
 use faer::linalg::evd::EvdError;
-use faer::{Mat, MatRef, c64, unzip, zip};
+use faer::{Accum, Col, ColRef, Mat, MatRef, Par, c64, unzip, zip};
 
 use super::assembly::{DOF_PER_NODE, Rotor};
 use super::reduction::{ReducedRotor, cholesky_inverse_factor, generalized_symmetric_eigen};
@@ -176,9 +178,10 @@ pub struct ModalSolver<'r> {
     rotor: &'r Rotor,
     reduced: ReducedRotor,
     options: ModalOptions,
-    /// Lateral reduced coordinates (the axial one left out).
-    lateral: Vec<usize>,
-    l_inv: Mat<f64>,
+    /// Reduced indices of the DOF the bearings act on (lateral, in the order of `w_b`).
+    bearing_dofs: Vec<usize>,
+    /// Columns of `L^-1` at `bearing_dofs`: `L^-1 K_b L^-T = W_b K_bb W_b^T`.
+    w_b: Mat<f64>,
     /// `L^-1 K L^-T` of the free rotor, lateral.
     k_free: Mat<f64>,
     /// `L^-1 G L^-T`, lateral.
@@ -200,24 +203,34 @@ impl<'r> ModalSolver<'r> {
         let lateral: Vec<usize> = (0..reduced.n_reduced())
             .filter(|&i| i != reduced.axial_index())
             .collect();
-        let sub = |a: faer::MatRef<'_, f64>| {
-            Mat::from_fn(lateral.len(), lateral.len(), |i, j| {
-                a[(lateral[i], lateral[j])]
-            })
-        };
+        let sub = |a: MatRef<'_, f64>| select(a, &lateral, &lateral);
         let l_inv = cholesky_inverse_factor(sub(reduced.mass()).as_ref())?;
         let k_free = &l_inv * sub(reduced.stiffness()) * l_inv.transpose();
         let g = &l_inv * sub(reduced.gyroscopic()) * l_inv.transpose();
         let nl = rotor.n_lateral_dof();
-        let basis = reduced.basis();
-        let t_lat = Mat::from_fn(nl, lateral.len(), |i, j| basis[(i, lateral[j])]);
+        let all_lateral: Vec<usize> = (0..nl).collect();
+        let t_lat = select(reduced.basis(), &all_lateral, &lateral);
         let shape_map = t_lat * l_inv.transpose();
+        // Lateral DOF of the bearing nodes (the axial one is left out of this analysis).
+        let mut bearing_dofs: Vec<usize> = Vec::new();
+        for b in rotor.bearings() {
+            // A bearing off the boundary is reported by `add_bearings_into` in `solve`.
+            if let Some(dofs) = reduced.node_dofs(b.node) {
+                bearing_dofs.extend(dofs);
+            }
+        }
+        bearing_dofs.sort_unstable();
+        bearing_dofs.dedup();
+        let position = |r: usize| lateral.iter().position(|&l| l == r);
+        let w_cols: Vec<usize> = bearing_dofs.iter().filter_map(|&r| position(r)).collect();
+        let all_rows: Vec<usize> = (0..lateral.len()).collect();
+        let w_b = select(l_inv.as_ref(), &all_rows, &w_cols);
         Ok(Self {
             rotor,
             reduced,
             options: *options,
-            lateral,
-            l_inv,
+            bearing_dofs,
+            w_b,
             k_free,
             g,
             shape_map,
@@ -236,13 +249,14 @@ impl<'r> ModalSolver<'r> {
         let mut cb = Mat::<f64>::zeros(nr, nr);
         self.reduced
             .add_bearings_into(self.rotor, speed, kb.as_mut(), cb.as_mut())?;
-        let lat = &self.lateral;
-        let n = lat.len();
-        let sub = |a: &Mat<f64>| Mat::from_fn(n, n, |i, j| a[(lat[i], lat[j])]);
-        let k = &self.k_free + &self.l_inv * sub(&kb) * self.l_inv.transpose();
-        let c = &self.l_inv * sub(&cb) * self.l_inv.transpose() + speed * &self.g;
+        // The bearings act on `bearing_dofs` only, so `L^-1 K_b L^-T = W_b K_bb W_b^T`.
+        let bd = &self.bearing_dofs;
+        let w = self.w_b.as_ref();
+        let k = &self.k_free + congruence(w, select(kb.as_ref(), bd, bd).as_ref());
+        let c = congruence(w, select(cb.as_ref(), bd, bd).as_ref()) + speed * &self.g;
+        let n = k.nrows();
         let (a, w_s) = state_matrix(&k, &c);
-        let (s, u) = eigen_sequential(a.as_ref()).map_err(|e| {
+        let s = eigenvalues_sequential(a.as_ref()).map_err(|e| {
             SimError::Numerics(format!(
                 "damped eigen-solution failed at {:.1} rpm: {e:?}",
                 speed * 60.0 / core::f64::consts::TAU
@@ -259,22 +273,18 @@ impl<'r> ModalSolver<'r> {
                 dropped[i] = true;
             }
         }
-        let mut modes = Vec::new();
-        for i in 0..2 * n {
-            let lambda = s[i];
-            if dropped[i] || lambda.im <= 0.0 {
-                continue;
-            }
-            modes.push((i, lambda));
-        }
-        modes.sort_by(|a, b| a.1.im.total_cmp(&b.1.im));
+        let mut modes: Vec<c64> = (0..2 * n)
+            .filter(|&i| !dropped[i] && s[i].im > 0.0)
+            .map(|i| s[i])
+            .collect();
+        modes.sort_by(|a, b| a.im.total_cmp(&b.im));
         // Refine isolated eigenvalues. Members of a degenerate pair keep the solver's value:
-        // a semisimple double root is well conditioned, but its computed eigenvectors are not
-        // (any basis of the plane, back-substituted through a near-singular triangle).
+        // a semisimple double root is well conditioned, but its eigenvectors are not (any
+        // basis of the plane).
         let isolated: Vec<bool> = (0..modes.len())
             .map(|j| {
                 let near = |o: usize| {
-                    let (a, b) = (modes[j].1.im, modes[o].1.im);
+                    let (a, b) = (modes[j].im, modes[o].im);
                     (a - b).abs() <= DEGENERATE_PAIR * a.abs().max(b.abs())
                 };
                 let before = j > 0 && near(j - 1);
@@ -282,15 +292,29 @@ impl<'r> ModalSolver<'r> {
                 !before && !after
             })
             .collect();
-        for (j, m) in modes.iter_mut().enumerate().take(self.options.modes) {
+        modes.truncate(self.options.modes);
+        // Displacement parts of the eigenvectors of the kept modes, real and imaginary parts.
+        let m = modes.len();
+        let mut p_re = Mat::<f64>::zeros(n, m);
+        let mut p_im = Mat::<f64>::zeros(n, m);
+        for (j, &lambda) in modes.iter().enumerate() {
+            let p = null_vector(lambda, &k, &c, j);
+            zip!(p_re.col_mut(j), p_im.col_mut(j), p.as_ref())
+                .for_each(|unzip!(r, i, z)| (*r, *i) = (z.re, z.im));
+        }
+        for (j, lambda) in modes.iter_mut().enumerate() {
             if isolated[j] {
-                m.1 = refine(m.1, &u.col(m.0), &k, &c);
+                *lambda = refine(*lambda, p_re.col(j), p_im.col(j), &k, &c);
             }
         }
-        modes.truncate(self.options.modes);
+        let (q_re, q_im) = (
+            mul(self.shape_map.as_ref(), p_re.as_ref()),
+            mul(self.shape_map.as_ref(), p_im.as_ref()),
+        );
         let mut out: Vec<Mode> = modes
             .iter()
-            .map(|&(col, lambda)| self.mode(lambda, &u.col(col)))
+            .enumerate()
+            .map(|(j, &lambda)| Self::mode(lambda, q_re.col(j), q_im.col(j)))
             .collect();
         circularize_degenerate_pairs(&mut out);
         Ok(ModalResult {
@@ -300,20 +324,16 @@ impl<'r> ModalSolver<'r> {
         })
     }
 
-    fn mode(&self, lambda: c64, v: &faer::ColRef<'_, c64>) -> Mode {
-        let n = self.lateral.len();
-        let nl = self.shape_map.nrows();
-        let mut q = vec![c64::new(0.0, 0.0); nl];
-        for (r, qr) in q.iter_mut().enumerate() {
-            let mut acc = c64::new(0.0, 0.0);
-            for j in 0..n {
-                acc += v[j] * self.shape_map[(r, j)];
-            }
-            *qr = acc;
-        }
-        let nodes = nl / DOF_PER_NODE;
+    /// The mode of eigenvalue `lambda` with the physical lateral shape `q_re + i q_im`.
+    fn mode(lambda: c64, q_re: ColRef<'_, f64>, q_im: ColRef<'_, f64>) -> Mode {
+        let nodes = q_re.nrows() / DOF_PER_NODE;
         let mut shape: Vec<[c64; 4]> = (0..nodes)
-            .map(|nd| core::array::from_fn(|d| q[DOF_PER_NODE * nd + d]))
+            .map(|nd| {
+                core::array::from_fn(|d| {
+                    let r = DOF_PER_NODE * nd + d;
+                    c64::new(q_re[r], q_im[r])
+                })
+            })
             .collect();
         normalize(&mut shape);
         let mut mode = Mode {
@@ -328,6 +348,23 @@ impl<'r> ModalSolver<'r> {
         classify(&mut mode);
         mode
     }
+}
+
+/// `a[rows, cols]`.
+fn select(a: MatRef<'_, f64>, rows: &[usize], cols: &[usize]) -> Mat<f64> {
+    Mat::from_fn(rows.len(), cols.len(), |i, j| a[(rows[i], cols[j])])
+}
+
+/// `a b`, on the calling thread.
+fn mul(a: MatRef<'_, f64>, b: MatRef<'_, f64>) -> Mat<f64> {
+    let mut out = Mat::<f64>::zeros(a.nrows(), b.ncols());
+    faer::linalg::matmul::matmul(out.as_mut(), Accum::Replace, a, b, 1.0, Par::Seq);
+    out
+}
+
+/// `w a w^T`, on the calling thread.
+fn congruence(w: MatRef<'_, f64>, a: MatRef<'_, f64>) -> Mat<f64> {
+    mul(mul(w, a).as_ref(), w.transpose())
 }
 
 /// First-order state matrix of `q'' + C q' + K q = 0` (unit-mass coordinates, or `K`, `C`
@@ -354,25 +391,25 @@ pub(crate) fn state_matrix(k: &Mat<f64>, c: &Mat<f64>) -> (Mat<f64>, f64) {
     (a, w_s)
 }
 
-/// Eigenvalues and right eigenvectors (columns) of a real square matrix, on the calling thread.
+/// Eigenvalues of a real square matrix (faer's real Schur form), on the calling thread.
 ///
-/// `Mat::eigen` uses faer's global parallelism (rayon over all cores): at the state-matrix
-/// sizes of the modal analysis (~128) the threads cost more than they save, about twice the
-/// single-threaded time on two cores, and more when the cores are busy. Same algorithm and
-/// parameters as `Mat::eigen` otherwise.
-fn eigen_sequential(a: MatRef<'_, f64>) -> Result<(Vec<c64>, Mat<c64>), EvdError> {
+/// `Mat::eigenvalues` and `Mat::eigen` use faer's global parallelism (rayon over all cores):
+/// at the state-matrix sizes of the modal analysis (~128) the threads cost more than they
+/// save, about twice the single-threaded time on two cores, and more when the cores are busy.
+/// Same algorithm and parameters otherwise; the eigenvalues are those of `Mat::eigen`, without
+/// the Schur vectors and the back-substitution for all `n` eigenvectors, which cost about a
+/// third more when only the few reported modes need one (see [`null_vector`]).
+fn eigenvalues_sequential(a: MatRef<'_, f64>) -> Result<Vec<c64>, EvdError> {
     use faer::dyn_stack::{MemBuffer, MemStack};
     use faer::linalg::evd::{self, ComputeEigenvectors};
     let n = a.nrows();
-    let par = faer::Par::Seq;
     let mut s_re = faer::diag::Diag::<f64>::zeros(n);
     let mut s_im = faer::diag::Diag::<f64>::zeros(n);
-    let mut u_real = Mat::<f64>::zeros(n, n);
     let scratch = evd::evd_scratch::<f64>(
         n,
         ComputeEigenvectors::No,
-        ComputeEigenvectors::Yes,
-        par,
+        ComputeEigenvectors::No,
+        Par::Seq,
         Default::default(),
     );
     evd::evd_real(
@@ -380,31 +417,96 @@ fn eigen_sequential(a: MatRef<'_, f64>) -> Result<(Vec<c64>, Mat<c64>), EvdError
         s_re.as_mut(),
         s_im.as_mut(),
         None,
-        Some(u_real.as_mut()),
-        par,
+        None,
+        Par::Seq,
         MemStack::new(&mut MemBuffer::new(scratch)),
         Default::default(),
     )?;
-    // A complex pair is stored as (re, im) in two columns: eigenvectors re +- i im.
     let (s_re, s_im) = (s_re.column_vector(), s_im.column_vector());
-    let mut s = Vec::with_capacity(n);
-    let mut u = Mat::<c64>::zeros(n, n);
-    let mut j = 0;
-    while j < n {
-        if s_im[j] == 0.0 || j + 1 == n {
-            s.push(c64::new(s_re[j], s_im[j]));
-            zip!(u.col_mut(j), u_real.col(j)).for_each(|unzip!(z, r)| *z = c64::new(*r, 0.0));
-            j += 1;
-        } else {
-            s.push(c64::new(s_re[j], s_im[j]));
-            s.push(c64::new(s_re[j], -s_im[j]));
-            let (re, im) = (u_real.col(j), u_real.col(j + 1));
-            zip!(u.col_mut(j), re, im).for_each(|unzip!(z, r, i)| *z = c64::new(*r, *i));
-            zip!(u.col_mut(j + 1), re, im).for_each(|unzip!(z, r, i)| *z = c64::new(*r, -*i));
-            j += 2;
+    Ok((0..n).map(|j| c64::new(s_re[j], s_im[j])).collect())
+}
+
+/// Unit null vector `p` of `Q(lambda) = lambda^2 I + lambda C + K` (unit-mass coordinates):
+/// the displacement part of the state matrix's eigenvector `[p; lambda p / w_s]` for its
+/// eigenvalue `lambda`, by inverse iteration (two steps) with an LU factor of `Q(lambda)`.
+///
+/// `lambda` is a computed eigenvalue, so `Q(lambda)` is singular up to round-off: one step
+/// amplifies the start vector's component along the eigenvector over the others by about
+/// (distance to the next eigenvalue) / (error of `lambda`), and the second step removes what
+/// is left of the others. The error that remains is that of the LU solve, backward stable for
+/// the quadratic problem itself. Different
+/// `seed`s give different start vectors, so the two members of a degenerate pair (the same
+/// `lambda` to round-off) get two independent vectors spanning their plane.
+fn null_vector(lambda: c64, k: &Mat<f64>, c: &Mat<f64>, seed: usize) -> Col<c64> {
+    use faer::dyn_stack::{MemBuffer, MemStack};
+    use faer::linalg::lu::partial_pivoting::{factor, solve};
+    let n = k.nrows();
+    // Deterministic start vector with generic (pseudo-random) entries in [0.5, 1.5).
+    let mut state = 0x9e37_79b9_7f4a_7c15_u64 ^ (seed as u64).wrapping_mul(0xbf58_476d_1ce4_e5b9);
+    let start = Col::<c64>::from_fn(n, |_| {
+        state = state
+            .wrapping_mul(6_364_136_223_846_793_005)
+            .wrapping_add(1_442_695_040_888_963_407);
+        c64::new(0.5 + (state >> 11) as f64 / (1u64 << 53) as f64, 0.0)
+    });
+    let unit = |x: &mut Col<c64>| {
+        let norm = x.norm_l2();
+        let ok = norm.is_finite() && norm > 0.0;
+        if ok {
+            zip!(x.as_mut()).for_each(|unzip!(z)| *z /= norm);
         }
+        ok
+    };
+    let mut shift = lambda;
+    for _ in 0..3 {
+        let mut q = Mat::<c64>::zeros(n, n);
+        zip!(q.as_mut(), k.as_ref(), c.as_ref())
+            .for_each(|unzip!(q, k, c)| *q = c64::new(*k + shift.re * *c, shift.im * *c));
+        let l2 = shift * shift;
+        for i in 0..n {
+            q[(i, i)] += l2;
+        }
+        let mut perm = vec![0usize; n];
+        let mut perm_inv = vec![0usize; n];
+        let mut buf = MemBuffer::new(
+            factor::lu_in_place_scratch::<usize, c64>(n, n, Par::Seq, Default::default())
+                .or(solve::solve_in_place_scratch::<usize, c64>(n, 1, Par::Seq)),
+        );
+        let stack = MemStack::new(&mut buf);
+        let (_, perm) = factor::lu_in_place(
+            q.as_mut(),
+            &mut perm,
+            &mut perm_inv,
+            Par::Seq,
+            stack,
+            Default::default(),
+        );
+        let mut x = start.clone();
+        let mut ok = true;
+        for _ in 0..2 {
+            solve::solve_in_place(
+                q.as_ref(),
+                q.as_ref(),
+                perm,
+                x.as_mat_mut(),
+                Par::Seq,
+                stack,
+            );
+            ok = ok && unit(&mut x);
+        }
+        if ok {
+            return x;
+        }
+        // An exactly singular pivot (the eigenvalue exact in floating point): move the shift
+        // by a few ulps of |lambda| and factor again.
+        shift += c64::new(
+            0.0,
+            8.0 * f64::EPSILON * lambda.norm().max(f64::MIN_POSITIVE),
+        );
     }
-    Ok((s, u))
+    let mut x = start;
+    unit(&mut x);
+    x
 }
 
 /// Refines an eigenvalue of the state matrix with the Rayleigh functional of its displacement
@@ -415,19 +517,22 @@ fn eigen_sequential(a: MatRef<'_, f64>) -> Result<(Vec<c64>, Mat<c64>), EvdError
 /// (2e-4 relative on a cantilever with a very light shaft); for the nearly Hermitian
 /// rotor problem (`M`, `K` symmetric, `G` skew, light damping) the Rayleigh functional is
 /// stationary, so its error is of the order of the squared eigenvector error.
-fn refine(lambda: c64, v: &faer::ColRef<'_, c64>, k: &Mat<f64>, c: &Mat<f64>) -> c64 {
-    let n = k.nrows();
-    let (mut a, mut b, mut cc) = (0.0, c64::new(0.0, 0.0), c64::new(0.0, 0.0));
-    for i in 0..n {
-        a += v[i].norm_sqr();
-        let (mut kv, mut cv) = (c64::new(0.0, 0.0), c64::new(0.0, 0.0));
-        for j in 0..n {
-            kv += v[j] * k[(i, j)];
-            cv += v[j] * c[(i, j)];
-        }
-        b += v[i].conj() * cv;
-        cc += v[i].conj() * kv;
-    }
+fn refine(
+    lambda: c64,
+    p_re: ColRef<'_, f64>,
+    p_im: ColRef<'_, f64>,
+    k: &Mat<f64>,
+    c: &Mat<f64>,
+) -> c64 {
+    // p^H A p for real A and p = p_re + i p_im.
+    let form = |m: &Mat<f64>| {
+        let (ar, ai) = (m * p_re, m * p_im);
+        let (rr, ii) = (p_re.transpose() * &ar, p_im.transpose() * &ai);
+        let (ri, ir) = (p_re.transpose() * &ai, p_im.transpose() * &ar);
+        c64::new(rr + ii, ri - ir)
+    };
+    let a = p_re.squared_norm_l2() + p_im.squared_norm_l2();
+    let (b, cc) = (form(c), form(k));
     if a.is_nan() || a <= 0.0 {
         return lambda;
     }
