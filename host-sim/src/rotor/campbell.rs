@@ -9,6 +9,7 @@
 use std::path::Path;
 
 use faer::c64;
+use rayon::prelude::*;
 
 use super::assembly::Rotor;
 use super::modal::{ModalOptions, ModalResult, ModalSolver, Whirl};
@@ -80,9 +81,14 @@ pub fn campbell(
         }
     }
     let solver = ModalSolver::new(rotor, options)?;
+    // The speeds are independent: solve them on rayon's pool. Each solve is sequential and
+    // deterministic, `collect` keeps the speed order, and the first failing speed (in that
+    // order) is the error reported, so the result does not depend on the thread count.
     let results = speeds
-        .iter()
+        .par_iter()
         .map(|&s| solver.solve(s))
+        .collect::<Vec<_>>()
+        .into_iter()
         .collect::<Result<Vec<_>, _>>()?;
     let tracks = track_modes(&results);
     let critical_speeds = critical_speeds(&results, &tracks);
