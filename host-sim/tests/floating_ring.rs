@@ -335,6 +335,8 @@ fn whirl_bearing_solves_the_example_ring_and_names_bad_keys() {
         "side_flow_m3_s",
         "oil_balance_rel_error",
         "power_loss_W",
+        "channel_flows_m3_s",
+        "film_temperatures_K",
     ] {
         assert!(v.get(key).is_some(), "missing {key}");
     }

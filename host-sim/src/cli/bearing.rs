@@ -157,10 +157,17 @@ fn ring_table(r: &crate::ring::RingResult) -> String {
     }
     let _ = write!(
         t,
-        "oil supplied             {qs:>12.4e} m^3/s (outer groove + channels)\n\
+        "channel flows            {ch} m^3/s\n\
+         oil supplied             {qs:>12.4e} m^3/s (outer groove + channels)\n\
          side flow, both films    {q:>12.4e} m^3/s\n\
          oil balance error        {mb:>12.2e}\n\
          power loss, both films   {pl:>12.4e} W",
+        ch = r
+            .channel_flows_m3_s
+            .iter()
+            .map(|q| format!("{q:.4e}"))
+            .collect::<Vec<_>>()
+            .join(" "),
         qs = r.supply_flow_m3_s,
         q = r.side_flow_m3_s,
         mb = r.oil_balance_rel_error,

@@ -88,7 +88,9 @@ impl Recorder {
         let mut out = std::io::BufWriter::new(file);
         let mut header = format!("time_s,speed_rpm,x_{record}_m,y_{record}_m");
         for f in films {
-            header += &format!(",ex_{f}_m,ey_{f}_m,eps_{f},fmin_{f},fx_{f}_N,fy_{f}_N");
+            header += &format!(
+                ",ex_{f}_m,ey_{f}_m,eps_{f},fmin_{f},fx_{f}_N,fy_{f}_N,hmin_{f}_m,power_{f}_W,qside_{f}_m3_s"
+            );
         }
         writeln!(out, "{header}").map_err(|e| SimError::Output {
             path: path.display().to_string(),
@@ -130,13 +132,16 @@ impl Recorder {
                 );
                 for (a, b) in p.films.iter().zip(&s.films) {
                     line += &format!(
-                        ",{:.9e},{:.9e},{:.6e},{:.6e},{:.6e},{:.6e}",
+                        ",{:.9e},{:.9e},{:.6e},{:.6e},{:.6e},{:.6e},{:.6e},{:.6e},{:.6e}",
                         lin(a.position[0], b.position[0]),
                         lin(a.position[1], b.position[1]),
                         lin(a.eccentricity, b.eccentricity),
                         lin(a.fraction_min, b.fraction_min),
                         lin(a.force[0], b.force[0]),
-                        lin(a.force[1], b.force[1])
+                        lin(a.force[1], b.force[1]),
+                        lin(a.h_min, b.h_min),
+                        lin(a.power_loss, b.power_loss),
+                        lin(a.side_flow, b.side_flow)
                     );
                 }
                 writeln!(self.out, "{line}")?;

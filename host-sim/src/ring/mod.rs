@@ -592,6 +592,9 @@ pub struct RingResult {
     /// Oil supplied to the bearing: the outer groove's flow into the outer film plus the
     /// channels' flow into the inner film, m³/s.
     pub supply_flow_m3_s: f64,
+    /// Flow of each channel from the outer groove into the inner film, m³/s (negative: oil
+    /// returning to the groove), in the order of `[[ring.channel]]`.
+    pub channel_flows_m3_s: Vec<f64>,
     /// Side leakage of both films, m³/s.
     pub side_flow_m3_s: f64,
     /// |supply − side| / supply of the whole bearing, dimensionless.
@@ -649,7 +652,12 @@ pub fn run(case: &BearingCase) -> Result<RingResult, SimError> {
             RingKind::FullFloating => "full-floating",
         }
         .into(),
-        model: format!("{:?}", case.cavitation.model),
+        model: match case.cavitation.model {
+            crate::bearing::CavitationModel::TwoPhase => "two-phase",
+            crate::bearing::CavitationModel::HalfSommerfeld => "half-sommerfeld",
+            crate::bearing::CavitationModel::SwiftStieber => "swift-stieber",
+        }
+        .into(),
         speed_rpm: op.speed_rpm,
         ring_speed_rpm: st.ring_speed * rpm,
         ring_speed_ratio: if omega != 0.0 {
@@ -664,6 +672,7 @@ pub fn run(case: &BearingCase) -> Result<RingResult, SimError> {
         ],
         oil_balance_rel_error: (supply - side).abs() / supply.abs().max(side.abs()),
         supply_flow_m3_s: supply,
+        channel_flows_m3_s: st.inner.load.channel_flows[..fr.channels].to_vec(),
         side_flow_m3_s: side,
         power_loss_W: st.inner.load.power_loss + st.outer.load.power_loss,
         film_temperatures_K: st.temperatures,

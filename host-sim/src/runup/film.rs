@@ -51,6 +51,8 @@ pub struct FilmLoad {
     pub supply_flow: f64,
     /// Volume flow in through the connecting channels, m³/s.
     pub channel_flow: f64,
+    /// Flow of each channel into the film, m³/s (unused entries zero).
+    pub channel_flows: [f64; whirl_kernel::MAX_CHANNELS],
     /// Rate of change of the film's lubricant volume, m³/s.
     pub storage_flow: f64,
     /// Relative closure error of the film's oil balance.
@@ -150,6 +152,7 @@ impl<C: Cavitation<f64> + Send, const NX: usize, const NY: usize> FilmBearing
             side_flow: out.side_flow,
             supply_flow: out.supply_flow,
             channel_flow: out.channel_flow,
+            channel_flows: out.channel_flows,
             storage_flow: out.storage_flow,
             mass_balance_error: out.mass_balance_error,
             iterations: out.info.iterations,

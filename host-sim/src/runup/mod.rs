@@ -224,6 +224,8 @@ pub struct FilmSample {
     pub force: [f64; 2],
     /// Minimum film thickness, m.
     pub h_min: f64,
+    /// Power dissipated in the film, W.
+    pub power_loss: f64,
     /// Contact force on the journal, N (films of floating rings).
     pub contact_force: [f64; 2],
     /// Side leakage, m³/s.
@@ -505,6 +507,7 @@ impl RunUp {
                         fraction_min: s.last.fraction_min,
                         force: [s.last.force[0], s.last.force[1]],
                         h_min: s.last.h_min,
+                        power_loss: s.last.power_loss,
                         contact_force: s.last_contact,
                         side_flow: s.last.side_flow,
                         supply_flow: s.last.supply_flow,
