@@ -37,9 +37,10 @@ fn jeffcott_linear_threshold_is_a_subsynchronous_whirl() {
     );
     assert!(below.growth_rate() < 0.0 && above.growth_rate() > 0.0);
     let ratio = th.frequency_hz * 60.0 / th.speed_rpm;
-    // A subsynchronous forward whirl. Measured 0.571: the whirl frequency ratio of these
-    // two-phase films at the equilibrium (0.572 from the classical rigid-rotor criterion on
-    // the `whirl bearing` coefficients at the same load and speed).
+    // A subsynchronous forward whirl. Measured 0.522 with the films' lubricant history
+    // (frequency-dependent coefficients); 0.571 with quasi-static coefficients, the whirl
+    // frequency ratio of these two-phase films at the equilibrium (0.572 from the classical
+    // rigid-rotor criterion on the `whirl bearing` coefficients at the same load and speed).
     assert!(
         ratio > 0.3 && ratio < 0.7,
         "whirl ratio at the threshold {ratio}"
@@ -99,65 +100,89 @@ fn nonlinear_growth_rate(rpm: f64, whirl_hz: f64, duration: f64, history: bool, 
 }
 
 /// Acceptance: the speed where the nonlinear model starts to whip agrees within 5 % with the
-/// linear stability threshold (quasi-static films: measured +0.3 %). Measured at constant speeds 4 % below and above the linear
+/// linear stability threshold, for both film models: quasi-static films against the
+/// quasi-static coefficients (measured +0.3 %), and the run-up's default films with lubricant
+/// history against the frequency-dependent coefficients evaluated at the critical mode's
+/// frequency (measured below). Measured at constant speeds 4 % below and above each linear
 /// threshold (a ramp adds a lag that depends on the ramp rate and on the seed amplitude; the
 /// constant-speed growth rate does not): the nonlinear growth rates are interpolated to their
 /// zero, and each is compared with the linear eigenvalue's real part.
 #[test]
 fn jeffcott_whip_onset_matches_the_linear_threshold() {
-    /// Bound on the onset shift of the films with lubricant history (see below).
-    const HISTORY_ONSET_RTOL: f64 = 0.08;
+    /// Acceptance tolerance of the onsets.
+    const ONSET_RTOL: f64 = 0.05;
     /// Quasi-static nonlinear films vs the linear eigenvalue: the same model, so only the
-    /// finite kick, the step error and the peak-fit differ (measured 2 % and 0.8 %).
+    /// finite kick, the step error and the peak-fit differ (measured 0.9 % and 1.2 %).
     const GROWTH_RTOL: f64 = 0.05;
+    /// Films with history: their storage term is a backward difference in time (first
+    /// order), at the step limit (a twentieth of a revolution: 0.16 rad of the whirl per step)
+    /// it lags the harmonic storage the linear analysis has. Measured at 1.04 × threshold:
+    /// nonlinear 4.49, 4.77, 4.92 /s at max_step 5.4e-4, 2.7e-4, 1.35e-4 s (first-order
+    /// convergence towards the linear 5.28 /s); 15 % at the default step, bounded at 20 %.
+    const GROWTH_RTOL_HISTORY: f64 = 0.2;
     /// Quasi-static onset vs the linear threshold (interpolated between the same two speeds).
     const QS_ONSET_RTOL: f64 = 0.01;
     let (case, rotor) = jeffcott();
-    let mut lin = RunUp::new(&case, &rotor).unwrap();
-    let th = lin
-        .stability_threshold(2000.0, 12000.0, 21, THRESHOLD_TOL_RPM)
-        .unwrap()
-        .unwrap();
-    let (lo, hi) = (0.96 * th.speed_rpm, 1.04 * th.speed_rpm);
-    let (lin_lo, lin_hi) = (
-        lin.stability(lo).unwrap().growth_rate(),
-        lin.stability(hi).unwrap().growth_rate(),
-    );
-    let grow = |rpm, history| nonlinear_growth_rate(rpm, th.frequency_hz, 1.2, history, 1e-4);
-    let (qs_lo, qs_hi) = (grow(lo, false), grow(hi, false));
-    let zero = |(a, ga): (f64, f64), (b, gb): (f64, f64)| a + (b - a) * ga / (ga - gb);
-    let qs_onset = zero((lo, qs_lo), (hi, qs_hi));
-    // The run-up's own films carry the lubricant history: bracket their onset separately.
-    let (h1, h2) = (1.04 * th.speed_rpm, 1.10 * th.speed_rpm);
-    let (nl_1, nl_2) = (grow(h1, true), grow(h2, true));
-    let onset = zero((h1, nl_1), (h2, nl_2));
-    println!(
-        "linear threshold {:.0} rpm; growth at {lo:.0} rpm: linear {lin_lo:.3} /s, quasi-static films {qs_lo:.3} /s; at {hi:.0} rpm: linear {lin_hi:.3} /s, quasi-static {qs_hi:.3} /s; with history {nl_1:.3} /s at {h1:.0} rpm, {nl_2:.3} /s at {h2:.0} rpm; onset quasi-static {qs_onset:.0} rpm ({:+.2} %), with history {onset:.0} rpm ({:+.2} %)",
-        th.speed_rpm,
-        100.0 * (qs_onset / th.speed_rpm - 1.0),
-        100.0 * (onset / th.speed_rpm - 1.0)
-    );
-    assert!((qs_lo - lin_lo).abs() < GROWTH_RTOL * lin_lo.abs());
-    assert!((qs_hi - lin_hi).abs() < GROWTH_RTOL * lin_hi.abs());
-    assert!((qs_onset / th.speed_rpm - 1.0).abs() < QS_ONSET_RTOL);
-    // With the lubricant history the gas-laden two-phase film is compressible, which damps
-    // the whirl more than its quasi-static coefficients say: the onset moves up, measured
-    // +5.9 %, outside the 5 % the linear analysis is meant to reach. A linearisation with the
-    // storage term (frequency-dependent coefficients) is the fix; until then this bounds the
-    // shift and pins its sign.
-    assert!(nl_1 < 0.0 && nl_2 > 0.0);
+    let mut qs_case = case.clone();
+    qs_case.integration.film_history = false;
+    let report = |history: bool| {
+        let c = if history { &case } else { &qs_case };
+        let mut lin = RunUp::new(c, &rotor).unwrap();
+        let th = lin
+            .stability_threshold(2000.0, 12000.0, 21, THRESHOLD_TOL_RPM)
+            .unwrap()
+            .unwrap();
+        let (lo, hi) = (0.96 * th.speed_rpm, 1.04 * th.speed_rpm);
+        let lin_g = (
+            lin.stability(lo).unwrap().growth_rate(),
+            lin.stability(hi).unwrap().growth_rate(),
+        );
+        let grow = |rpm| nonlinear_growth_rate(rpm, th.frequency_hz, 1.2, history, 1e-4);
+        let nl_g = (grow(lo), grow(hi));
+        let onset = lo + (hi - lo) * nl_g.0 / (nl_g.0 - nl_g.1);
+        println!(
+            "{}: linear threshold {:.0} rpm ({:.2} Hz); growth at {lo:.0} rpm linear {:.3} /s, \
+             nonlinear {:.3} /s; at {hi:.0} rpm linear {:.3} /s, nonlinear {:.3} /s; \
+             nonlinear onset {onset:.0} rpm ({:+.2} %)",
+            if history {
+                "films with history"
+            } else {
+                "quasi-static films"
+            },
+            th.speed_rpm,
+            th.frequency_hz,
+            lin_g.0,
+            nl_g.0,
+            lin_g.1,
+            nl_g.1,
+            100.0 * (onset / th.speed_rpm - 1.0)
+        );
+        (th.speed_rpm, lin_g, nl_g, onset)
+    };
+    let (th_qs, lin_qs, nl_qs, onset_qs) = report(false);
+    assert!((nl_qs.0 - lin_qs.0).abs() < GROWTH_RTOL * lin_qs.0.abs());
+    assert!((nl_qs.1 - lin_qs.1).abs() < GROWTH_RTOL * lin_qs.1.abs());
+    assert!((onset_qs / th_qs - 1.0).abs() < QS_ONSET_RTOL);
+    let (th_h, lin_h, nl_h, onset_h) = report(true);
+    assert!(nl_h.0 < 0.0 && nl_h.1 > 0.0);
+    assert!((nl_h.0 - lin_h.0).abs() < GROWTH_RTOL_HISTORY * lin_h.0.abs());
+    assert!((nl_h.1 - lin_h.1).abs() < GROWTH_RTOL_HISTORY * lin_h.1.abs());
     assert!(
-        onset > th.speed_rpm && onset / th.speed_rpm - 1.0 < HISTORY_ONSET_RTOL,
-        "onset with film history {onset} rpm"
+        (onset_h / th_h - 1.0).abs() < ONSET_RTOL,
+        "onset {onset_h} vs {th_h}"
     );
+    // The lubricant history stabilises: its threshold lies above the quasi-static one.
+    assert!(th_h > th_qs);
 }
 
 /// Acceptance: below the onset, the steady response to a small unbalance agrees within 5 %
-/// with the linear unbalance response about the static equilibrium (measured: x 0.02 %,
-/// y 1.4 %, the film's nonlinearity over a 10 % eccentricity swing). Constant speed 3000 rpm
-/// (below the first critical, about 0.6 of the threshold), 10 g mm at the disk; the steady
-/// amplitude is half the peak-to-peak motion of the disk over the last 20 revolutions, after
-/// the start transient has decayed (decay rate well above 10 /s here).
+/// with the linear unbalance response about the static equilibrium, for both film models
+/// (quasi-static coefficients for quasi-static films; the frequency-dependent coefficients at
+/// the spin frequency for films with lubricant history). Measured: see the printout
+/// (quasi-static x 0.02 %, y 1.4 %: the film's nonlinearity over a 10 % eccentricity swing).
+/// Constant speed 3000 rpm (below the first critical, about 0.6 of the threshold), 10 g mm at
+/// the disk; the steady amplitude is half the peak-to-peak motion of the disk over the last 20
+/// revolutions, after the start transient has decayed (decay rate well above 10 /s here).
 #[test]
 fn jeffcott_unbalance_response_matches_the_linear_response() {
     /// Acceptance tolerance. Doubling the duration changes the amplitudes by < 1e-4: the
@@ -165,36 +190,37 @@ fn jeffcott_unbalance_response_matches_the_linear_response() {
     const RESPONSE_RTOL: f64 = 0.05;
     const RPM: f64 = 3000.0;
     const DURATION: f64 = 1.2;
-    let (mut case, rotor) = jeffcott();
-    // The linear response uses the films' quasi-static coefficients: compare like with like.
-    // (With the lubricant history the nonlinear response is 15-17 % larger at this speed:
-    // the gas-laden film is compressible, which quasi-static coefficients do not capture.)
-    case.integration.film_history = false;
-    case.speed.min_rpm = RPM;
-    case.speed.max_rpm = RPM;
-    case.speed.duration = DURATION;
-    let mut lin = RunUp::new(&case, &rotor).unwrap();
-    let [xh, yh] = lin.unbalance_response(RPM).unwrap();
-    let mut run = RunUp::new(&case, &rotor).unwrap();
-    let rev = 60.0 / RPM;
-    let (mut xr, mut yr) = ((f64::MAX, f64::MIN), (f64::MAX, f64::MIN));
-    while run.time() < run.end_time() * (1.0 - 1e-12) {
-        run.step().unwrap();
-        let s = run.sample();
-        if s.time > run.end_time() - 20.0 * rev {
-            xr = (xr.0.min(s.record[0]), xr.1.max(s.record[0]));
-            yr = (yr.0.min(s.record[1]), yr.1.max(s.record[1]));
+    for history in [false, true] {
+        let (mut case, rotor) = jeffcott();
+        case.integration.film_history = history;
+        case.speed.min_rpm = RPM;
+        case.speed.max_rpm = RPM;
+        case.speed.duration = DURATION;
+        let mut lin = RunUp::new(&case, &rotor).unwrap();
+        let [xh, yh] = lin.unbalance_response(RPM).unwrap();
+        let mut run = RunUp::new(&case, &rotor).unwrap();
+        let rev = 60.0 / RPM;
+        let (mut xr, mut yr) = ((f64::MAX, f64::MIN), (f64::MAX, f64::MIN));
+        while run.time() < run.end_time() * (1.0 - 1e-12) {
+            run.step().unwrap();
+            let s = run.sample();
+            if s.time > run.end_time() - 20.0 * rev {
+                xr = (xr.0.min(s.record[0]), xr.1.max(s.record[0]));
+                yr = (yr.0.min(s.record[1]), yr.1.max(s.record[1]));
+            }
         }
+        let (ax, ay) = (0.5 * (xr.1 - xr.0), 0.5 * (yr.1 - yr.0));
+        println!(
+            "unbalance response at {RPM} rpm, history {history}: x {ax:.4e} m (linear {:.4e}, \
+             {:+.2} %), y {ay:.4e} m (linear {:.4e}, {:+.2} %)",
+            xh.norm(),
+            100.0 * (ax / xh.norm() - 1.0),
+            yh.norm(),
+            100.0 * (ay / yh.norm() - 1.0),
+        );
+        assert!((ax / xh.norm() - 1.0).abs() < RESPONSE_RTOL);
+        assert!((ay / yh.norm() - 1.0).abs() < RESPONSE_RTOL);
     }
-    let (ax, ay) = (0.5 * (xr.1 - xr.0), 0.5 * (yr.1 - yr.0));
-    println!(
-        "unbalance response at {RPM} rpm: x {ax:.4e} m (linear {:.4e}), y {ay:.4e} m (linear {:.4e}); {:?}",
-        xh.norm(),
-        yh.norm(),
-        run.stats()
-    );
-    assert!((ax / xh.norm() - 1.0).abs() < RESPONSE_RTOL);
-    assert!((ay / yh.norm() - 1.0).abs() < RESPONSE_RTOL);
 }
 
 /// Acceptance: tightening rtol and atol tenfold moves the whip onset by less than 1 %. The

@@ -61,6 +61,9 @@ pub struct FilmLoad {
     pub iterations: u16,
 }
 
+/// Stiffness and damping in the film's generalised coordinates (as [`FilmLoad`]).
+pub type Matrices4 = ([[f64; 4]; 4], [[f64; 4]; 4]);
+
 /// A film bearing of the run-up.
 pub trait FilmBearing: Send {
     /// Solves the film at `motion`. `dt` is the time since the last accepted step (history
@@ -75,6 +78,14 @@ pub trait FilmBearing: Send {
     fn accept(&mut self);
     /// Keeps the accepted history but restores the accepted pressure field as warm start.
     fn reject(&mut self);
+    /// Frequency-dependent stiffness and damping at whirl frequency `whirl` (rad/s) about the
+    /// film's current (converged, quasi-static) solution at `motion`, with the lubricant
+    /// storage of the mass-conserving film ([`whirl_kernel::Journal::dynamic_coefficients`]).
+    fn dynamic_coefficients(
+        &mut self,
+        motion: &FilmMotion,
+        whirl: f64,
+    ) -> Result<Matrices4, SimError>;
     /// Film temperature used by the next solves, K.
     fn temperature(&self) -> f64;
     /// Sets the film temperature (viscosity, gas solubility) of the next solves, K.
@@ -90,16 +101,9 @@ struct KernelFilm<C: Cavitation<f64>, const NX: usize, const NY: usize> {
     name: String,
 }
 
-impl<C: Cavitation<f64> + Send, const NX: usize, const NY: usize> FilmBearing
-    for KernelFilm<C, NX, NY>
-{
-    fn evaluate(
-        &mut self,
-        m: &FilmMotion,
-        dt: Option<f64>,
-        linearise: bool,
-    ) -> Result<FilmLoad, SimError> {
-        let kin = Kinematics {
+impl<C: Cavitation<f64>, const NX: usize, const NY: usize> KernelFilm<C, NX, NY> {
+    fn kinematics(&self, m: &FilmMotion) -> Kinematics<f64> {
+        Kinematics {
             pose: Pose {
                 ex: m.pose[0],
                 ey: m.pose[1],
@@ -115,7 +119,45 @@ impl<C: Cavitation<f64> + Send, const NX: usize, const NY: usize> FilmBearing
             omega_journal: m.omega,
             omega_bushing: m.omega_bushing,
             temperature: self.temperature,
-        };
+        }
+    }
+}
+
+impl<C: Cavitation<f64> + Send, const NX: usize, const NY: usize> FilmBearing
+    for KernelFilm<C, NX, NY>
+{
+    fn dynamic_coefficients(
+        &mut self,
+        m: &FilmMotion,
+        whirl: f64,
+    ) -> Result<Matrices4, SimError> {
+        let kin = self.kinematics(m);
+        let c = self
+            .journal
+            .dynamic_coefficients(
+                &self.state,
+                &mut self.ws,
+                &kin,
+                &SolveOptions::default(),
+                whirl,
+            )
+            .map_err(|e| SimError::Film {
+                context: format!(
+                    "film {}: dynamic coefficients at {whirl:.1} rad/s",
+                    self.name
+                ),
+                source: e,
+            })?;
+        Ok((c.stiffness, c.damping))
+    }
+
+    fn evaluate(
+        &mut self,
+        m: &FilmMotion,
+        dt: Option<f64>,
+        linearise: bool,
+    ) -> Result<FilmLoad, SimError> {
+        let kin = self.kinematics(m);
         let opts = SolveOptions {
             transient: match dt {
                 Some(dt) => Transient::History { dt },

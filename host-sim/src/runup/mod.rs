@@ -55,6 +55,12 @@ use crate::rotor::{NodeId, ReducedRotor, Rotor, RotorConfig};
 /// then two orders below the local truncation error the step is accepted with.
 const NEWTON_FRACTION: f64 = 1e-2;
 
+/// Re-evaluations of the films' frequency-dependent coefficients at the least damped mode's
+/// frequency in a stability analysis with lubricant history.
+const DYNAMIC_FREQUENCY_SWEEPS: usize = 8;
+/// ... until that frequency moves by less than this fraction.
+const DYNAMIC_FREQUENCY_TOL: f64 = 1e-6;
+
 /// Alternations of joint equilibrium and ring-speed torque balance (full-floating rings).
 const RING_SPEED_SWEEPS: usize = 20;
 /// ... until the ring speeds change by less than this fraction.
@@ -930,30 +936,65 @@ impl RunUp {
     fn linearised_at(&mut self, rpm: f64) -> Result<(Mat<f64>, Mat<f64>), SimError> {
         let omega = rpm * core::f64::consts::TAU / 60.0;
         let (kf, cf) = self.equilibrium_at(omega)?;
+        self.system_matrices(omega, &kf, &cf)
+    }
+
+    /// `K + K_b + K_f` and `C_b + Ω G + C_f` for given film matrices.
+    fn system_matrices(
+        &self,
+        omega: f64,
+        kf: &Mat<f64>,
+        cf: &Mat<f64>,
+    ) -> Result<(Mat<f64>, Mat<f64>), SimError> {
         let (kb, cb) = self.linear_bearings(omega)?;
-        let k = &self.k_all + &kb + &kf;
-        let c = &cb + &self.g_all * omega + &cf;
+        let k = &self.k_all + &kb + kf;
+        let c = &cb + &self.g_all * omega + cf;
         Ok((k, c))
     }
 
-    /// Linear stability of the static equilibrium at the constant speed `rpm`: the
-    /// eigenvalues of the free motion linearised about it, with the films' stiffness and
-    /// damping from the kernel (quasi-static films), gyroscopic coupling at that speed and the
-    /// linear bearings. This is the classical oil-whip threshold analysis the nonlinear run-up
-    /// is checked against.
-    ///
-    /// Moves the run's state to that equilibrium: use a separate [`RunUp`] for the analysis.
-    pub fn stability(&mut self, rpm: f64) -> Result<Stability, SimError> {
-        let (k, c) = self.linearised_at(rpm)?;
+    /// The films' frequency-dependent stiffness and damping at whirl frequency `whirl`
+    /// (rad/s) about the current equilibrium (left by [`Self::equilibrium_at`] at spin
+    /// `omega`), in the model's coordinates; contacts and torque slopes as in the quasi-static
+    /// linearisation.
+    fn dynamic_film_matrices(
+        &mut self,
+        omega: f64,
+        whirl: f64,
+    ) -> Result<(Mat<f64>, Mat<f64>), SimError> {
         let n = self.z.len();
-        // The axial DOF is unsupported (a rigid-body pair of zero roots) and uncoupled from
-        // the lateral motion, and a full-floating ring's spin is a zero root of the lateral
-        // problem too: leave them out.
+        let mut kf = Mat::<f64>::zeros(n, n);
+        let mut cf = Mat::<f64>::zeros(n, n);
+        let mut dummy = vec![0.0; n];
+        let (z, v) = (self.z.clone(), self.v.clone());
+        for s in 0..self.sites.len() {
+            let m = self.motion(&self.sites[s], &z, &v, omega);
+            let site = &mut self.sites[s];
+            let (k, c) = site.film.dynamic_coefficients(&m, whirl)?;
+            let load = FilmLoad {
+                stiffness: k,
+                damping: c,
+                h_min: site.last.h_min,
+                ..FilmLoad::default()
+            };
+            Self::add_site_load(site, &m, &load, &mut dummy, Some((&mut kf, &mut cf)));
+        }
+        Ok((kf, cf))
+    }
+
+    /// Eigenvalues of the free motion with stiffness `k` and damping `c` (the axial DOF and
+    /// spin angles left out), upper half-plane, least damped first.
+    fn eigenvalues(
+        &self,
+        k: &Mat<f64>,
+        c: &Mat<f64>,
+        rpm: f64,
+    ) -> Result<Vec<crate::rotor::faer::c64>, SimError> {
+        let n = self.z.len();
         let held = self.held_dofs();
         let lat: Vec<usize> = (0..n).filter(|i| !held.contains(i)).collect();
         let nl = lat.len();
         let sub = |a: &Mat<f64>| Mat::from_fn(nl, nl, |i, j| a[(lat[i], lat[j])]);
-        let (m, k, c) = (sub(&self.m_all), sub(&k), sub(&c));
+        let (m, k, c) = (sub(&self.m_all), sub(k), sub(c));
         let lu = m.partial_piv_lu();
         let mk = lu.solve(&k);
         let mc = lu.solve(&c);
@@ -965,6 +1006,43 @@ impl RunUp {
         })?;
         let mut eigenvalues: Vec<_> = evd.into_iter().filter(|l| l.im >= 0.0).collect();
         eigenvalues.sort_by(|a, b| b.re.total_cmp(&a.re));
+        Ok(eigenvalues)
+    }
+
+    /// Linear stability of the static equilibrium at the constant speed `rpm`: the
+    /// eigenvalues of the free motion linearised about it, with the films' stiffness and
+    /// damping from the kernel, gyroscopic coupling at that speed and the linear bearings.
+    /// This is the classical oil-whip threshold analysis the nonlinear run-up is checked
+    /// against. The films are linearised as the run integrates them: quasi-static
+    /// coefficients for quasi-static films, frequency-dependent ones (lubricant storage) at
+    /// the least damped mode's frequency for films with history (`integration.film_history`).
+    ///
+    /// Moves the run's state to that equilibrium: use a separate [`RunUp`] for the analysis.
+    pub fn stability(&mut self, rpm: f64) -> Result<Stability, SimError> {
+        let (k, c) = self.linearised_at(rpm)?;
+        let mut eigenvalues = self.eigenvalues(&k, &c, rpm)?;
+        if self.opts.film_history {
+            // Films with lubricant history: their coefficients depend on the frequency.
+            // Evaluate them at the least damped mode's frequency and repeat until that
+            // frequency settles (exact at the threshold, where the mode is harmonic).
+            let omega = rpm * core::f64::consts::TAU / 60.0;
+            for _ in 0..DYNAMIC_FREQUENCY_SWEEPS {
+                let whirl = eigenvalues
+                    .iter()
+                    .find(|l| l.im > 0.0)
+                    .map_or(0.5 * omega, |l| l.im);
+                let (kf, cf) = self.dynamic_film_matrices(omega, whirl)?;
+                let (k, c) = self.system_matrices(omega, &kf, &cf)?;
+                eigenvalues = self.eigenvalues(&k, &c, rpm)?;
+                let next = eigenvalues
+                    .iter()
+                    .find(|l| l.im > 0.0)
+                    .map_or(whirl, |l| l.im);
+                if (next - whirl).abs() <= DYNAMIC_FREQUENCY_TOL * whirl {
+                    break;
+                }
+            }
+        }
         let eccentricity = self.sample().films.iter().map(|f| f.eccentricity).collect();
         Ok(Stability {
             speed_rpm: rpm,
@@ -976,7 +1054,8 @@ impl RunUp {
     /// Linear steady unbalance response at the constant speed `rpm`: the complex amplitudes
     /// (x̂, ŷ) in m of the record node, `x(t) = Re(x̂ e^{iΩt})` with the spin angle φ = Ω t,
     /// from `(K + K_f − Ω² M + iΩ (C + Ω G + C_f)) ẑ = F̂` about the static equilibrium with
-    /// the films' linearised coefficients (quasi-static). Moves the run's state to that
+    /// the films' linearised coefficients (quasi-static films) or their frequency-dependent
+    /// coefficients at the spin frequency (films with history). Moves the run's state to that
     /// equilibrium, as [`RunUp::stability`].
     pub fn unbalance_response(
         &mut self,
@@ -984,7 +1063,12 @@ impl RunUp {
     ) -> Result<[crate::rotor::faer::c64; 2], SimError> {
         use crate::rotor::faer::c64;
         let omega = rpm * core::f64::consts::TAU / 60.0;
-        let (k, c) = self.linearised_at(rpm)?;
+        let (mut k, mut c) = self.linearised_at(rpm)?;
+        if self.opts.film_history {
+            // Synchronous excitation: the films' coefficients at the spin frequency.
+            let (kf, cf) = self.dynamic_film_matrices(omega, omega)?;
+            (k, c) = self.system_matrices(omega, &kf, &cf)?;
+        }
         let n = self.z.len();
         let m = &*self.m_all;
         // F̂ = f(φ = 0) − i f(φ = π/2) for f(φ) = Re(F̂ e^{iφ}).
