@@ -52,3 +52,73 @@ fn short_ramp_integrates_and_stays_in_the_clearance() {
     assert!(st.steps > 10, "{st:?}");
     assert!(st.rejected_steps < st.steps, "{st:?}");
 }
+
+/// A speed table drives the run: the recorded speed follows the piecewise-linear table at
+/// every accepted step (the steps end on its breakpoints), and bad tables are refused with
+/// the key.
+#[test]
+fn speed_table_drives_the_run() {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../examples/jeffcott.toml");
+    let text = std::fs::read_to_string(&path).unwrap();
+    let a = text.find("[speed]").unwrap();
+    let b = a + text[a..].find("\n[").unwrap_or(text.len() - a);
+    let with = |speed: &str| {
+        let mut t = text.clone();
+        t.replace_range(a..b, speed);
+        let mut c = RunUpCase::from_toml(&t).unwrap();
+        c.rotor_file = c.rotor_file.map(|f| {
+            Path::new(env!("CARGO_MANIFEST_DIR"))
+                .join("../examples")
+                .join(f)
+        });
+        c
+    };
+    let case = with("[speed]\ntable = [[0.0, 2000.0], [0.02, 3000.0], [0.04, 3000.0]]\n");
+    assert_eq!(
+        (case.speed.min_rpm, case.speed.max_rpm, case.speed.duration),
+        (2000.0, 3000.0, 0.04)
+    );
+    let rotor = case.rotor(Path::new(".")).unwrap();
+    let mut run = RunUp::new(&case, &rotor).unwrap();
+    let mut last = 0.0;
+    while run.time() < run.end_time() * (1.0 - 1e-12) {
+        run.step().unwrap();
+        let s = run.sample();
+        let expected = if s.time <= 0.02 {
+            2000.0 + 1000.0 * s.time / 0.02
+        } else {
+            3000.0
+        };
+        assert!(
+            (s.speed_rpm - expected).abs() < 1e-9 * expected,
+            "{} at {}",
+            s.speed_rpm,
+            s.time
+        );
+        last = s.time;
+    }
+    assert!((last - 0.04).abs() < 1e-12);
+    for (speed, key) in [
+        ("[speed]\ntable = [[0.0, 2000.0]]\n", "speed.table"),
+        (
+            "[speed]\ntable = [[0.1, 2000.0], [0.2, 3000.0]]\n",
+            "speed.table",
+        ),
+        (
+            "[speed]\ntable = [[0.0, 2000.0], [0.0, 3000.0]]\n",
+            "speed.table[1]",
+        ),
+        (
+            "[speed]\ntable = [[0.0, 2000.0], [0.1, -3.0]]\n",
+            "speed.table[1]",
+        ),
+        (
+            "[speed]\nmax_rpm = 5.0\ntable = [[0.0, 2000.0], [0.1, 3000.0]]\n",
+            "speed.table",
+        ),
+    ] {
+        let c = with(speed);
+        let e = c.validate(100).unwrap_err().to_string();
+        assert!(e.contains(key), "{key}: {e}");
+    }
+}

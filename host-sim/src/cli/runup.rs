@@ -57,12 +57,13 @@ fn apply_preset(case: &mut RunUpCase, preset: Preset) {
     }
     match preset {
         Preset::Quick => {
-            case.speed.duration = case.speed.duration.min(2.0);
+            let d = case.speed.duration.min(2.0);
+            case.speed.set_duration(d);
             case.integration.rtol = 1e-3;
             case.integration.atol = 1e-3;
         }
         Preset::Seed => {
-            case.speed.duration = 10.0;
+            case.speed.set_duration(10.0);
             case.integration.rtol = 1e-4;
             case.integration.atol = 1e-4;
         }

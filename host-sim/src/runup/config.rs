@@ -41,6 +41,9 @@ pub struct RunUpCase {
     /// Recording.
     #[serde(default)]
     pub output: OutputConfig,
+    /// Set when a speed table came with ramp keys (an error reported by `validate`).
+    #[serde(skip)]
+    speed_table_with_ramp: bool,
 }
 
 /// `[[film]]`: a journal film at a rotor node.
@@ -85,16 +88,110 @@ fn default_ambient() -> f64 {
     1.0e5
 }
 
-/// `[speed]`: linear ramp Ω(t) from `min_rpm` to `max_rpm` over `duration`.
+/// `[speed]`: linear ramp Ω(t) from `min_rpm` to `max_rpm` over `duration`, or a table of
+/// (time, speed) points, piecewise linear (`table = [[0.0, 4000.0], [3.0, 20000.0], ...]`,
+/// s and rev/min, times from 0 and increasing). With a table the ramp keys are filled in from
+/// it (first speed, largest speed, last time) and must not be given.
 #[derive(Clone, Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct SpeedConfig {
     /// Speed at t = 0, rev/min (> 0: the films need speed to carry the rotor).
+    #[serde(default)]
     pub min_rpm: f64,
-    /// Speed at the end, rev/min.
+    /// Speed at the end, rev/min (the largest speed of a table).
+    #[serde(default)]
     pub max_rpm: f64,
     /// Ramp duration, s.
+    #[serde(default)]
     pub duration: f64,
+    /// Speed table [[t (s), speed (rev/min)], ...] instead of the ramp.
+    pub table: Option<Vec<[f64; 2]>>,
+}
+
+impl SpeedConfig {
+    /// The profile's points (t s, Ω rev/min): the table, or the ramp's two ends.
+    pub fn points(&self) -> Vec<[f64; 2]> {
+        match &self.table {
+            Some(t) => t.clone(),
+            None => vec![[0.0, self.min_rpm], [self.duration, self.max_rpm]],
+        }
+    }
+
+    /// Fills the ramp keys from a table (first speed, largest speed, last time).
+    fn resolve(&mut self) {
+        if let Some(t) = &self.table
+            && let (Some(first), Some(last)) = (t.first(), t.last())
+        {
+            self.min_rpm = first[1];
+            self.max_rpm = t.iter().map(|p| p[1]).fold(f64::MIN, f64::max);
+            self.duration = last[0];
+        }
+    }
+
+    /// Stretches the profile to `duration` s (presets), keeping its shape.
+    pub fn set_duration(&mut self, duration: f64) {
+        if let Some(t) = &mut self.table
+            && self.duration > 0.0
+        {
+            let k = duration / self.duration;
+            for p in t.iter_mut() {
+                p[0] *= k;
+            }
+        }
+        self.duration = duration;
+    }
+
+    fn validate(&self, table_given_with_ramp: bool) -> Result<(), SimError> {
+        if table_given_with_ramp {
+            return Err(SimError::config(
+                "speed.table",
+                "give either the table or min_rpm, max_rpm and duration, not both",
+            ));
+        }
+        if let Some(t) = &self.table {
+            if t.len() < 2 {
+                return Err(SimError::config(
+                    "speed.table",
+                    "needs at least two [time (s), speed (rev/min)] points",
+                ));
+            }
+            if t[0][0] != 0.0 {
+                return Err(SimError::config("speed.table", "must start at time 0 (s)"));
+            }
+            for (n, w) in t.windows(2).enumerate() {
+                if !(w[1][0].is_finite() && w[1][0] > w[0][0]) {
+                    return Err(SimError::config(
+                        format!("speed.table[{}]", n + 1),
+                        "times must increase (s)",
+                    ));
+                }
+            }
+            for (n, p) in t.iter().enumerate() {
+                if !(p[1].is_finite() && p[1] > 0.0) {
+                    return Err(SimError::config(
+                        format!("speed.table[{n}]"),
+                        format!("speed must be positive (rev/min), got {}", p[1]),
+                    ));
+                }
+            }
+        }
+        for (k, v) in [
+            ("speed.min_rpm", self.min_rpm),
+            ("speed.max_rpm", self.max_rpm),
+            ("speed.duration", self.duration),
+        ] {
+            if !(v.is_finite() && v > 0.0) {
+                return Err(SimError::config(
+                    k,
+                    format!(
+                        "must be positive ({}), got {v}",
+                        if k.ends_with("rpm") { "rev/min" } else { "s" }
+                    ),
+                ));
+            }
+        }
+        Ok(())
+    }
 }
 
 /// `[integration]`.
@@ -195,10 +292,15 @@ impl RunUpCase {
 
     /// Parses a case from TOML text.
     pub fn from_toml(text: &str) -> Result<Self, SimError> {
-        toml::from_str(text).map_err(|e| SimError::Parse {
+        let mut case: Self = toml::from_str(text).map_err(|e| SimError::Parse {
             path: "<text>".into(),
             reason: toml_reason(text, &e),
-        })
+        })?;
+        let s = &case.speed;
+        case.speed_table_with_ramp =
+            s.table.is_some() && (s.min_rpm != 0.0 || s.max_rpm != 0.0 || s.duration != 0.0);
+        case.speed.resolve();
+        Ok(case)
     }
 
     /// The rotor tables: from `rotor_file` (plus inline unbalances) or inline.
@@ -242,22 +344,7 @@ impl RunUpCase {
 
     /// Checks the run-up tables (the rotor validates itself when built).
     pub fn validate(&self, n_nodes: usize) -> Result<(), SimError> {
-        let s = &self.speed;
-        for (k, v) in [
-            ("speed.min_rpm", s.min_rpm),
-            ("speed.max_rpm", s.max_rpm),
-            ("speed.duration", s.duration),
-        ] {
-            if !(v.is_finite() && v > 0.0) {
-                return Err(SimError::config(
-                    k,
-                    format!(
-                        "must be positive ({}), got {v}",
-                        if k.ends_with("rpm") { "rev/min" } else { "s" }
-                    ),
-                ));
-            }
-        }
+        self.speed.validate(self.speed_table_with_ramp)?;
         let it = &self.integration;
         for (k, v) in [("integration.rtol", it.rtol), ("integration.atol", it.atol)] {
             if !(v.is_finite() && v > 0.0 && v < 1.0) {

@@ -126,11 +126,7 @@ impl<C: Cavitation<f64>, const NX: usize, const NY: usize> KernelFilm<C, NX, NY>
 impl<C: Cavitation<f64> + Send, const NX: usize, const NY: usize> FilmBearing
     for KernelFilm<C, NX, NY>
 {
-    fn dynamic_coefficients(
-        &mut self,
-        m: &FilmMotion,
-        whirl: f64,
-    ) -> Result<Matrices4, SimError> {
+    fn dynamic_coefficients(&mut self, m: &FilmMotion, whirl: f64) -> Result<Matrices4, SimError> {
         let kin = self.kinematics(m);
         let c = self
             .journal

@@ -74,29 +74,77 @@ const NEWTON_SLOW_CONTRACTION: f64 = 0.2;
 
 const FILM_MAP: [(usize, f64); 4] = [(0, 1.0), (1, 1.0), (3, 1.0), (2, -1.0)];
 
-/// Linear speed ramp.
-#[derive(Clone, Copy, Debug)]
+/// Speed profile: piecewise linear Ω(t) through points (a ramp has two).
+#[derive(Clone, Debug)]
 pub struct SpeedProfile {
-    /// Speed at t = 0, rad/s.
-    pub start: f64,
-    /// Speed at the end, rad/s.
-    pub end: f64,
-    /// Duration, s.
-    pub duration: f64,
+    /// (t s, Ω rad/s), times increasing from 0.
+    points: Vec<(f64, f64)>,
 }
 
 impl SpeedProfile {
+    /// A linear ramp from `start` to `end` (rad/s) over `duration` (s).
+    pub fn ramp(start: f64, end: f64, duration: f64) -> Self {
+        Self {
+            points: vec![(0.0, start), (duration, end)],
+        }
+    }
+    /// Through `points` (t s, Ω rad/s), times increasing from 0 (validated by the case).
+    pub fn table(points: Vec<(f64, f64)>) -> Self {
+        Self { points }
+    }
+    /// Segment index of time t (the segment starting at or before t; the last one beyond).
+    fn segment(&self, t: f64) -> usize {
+        let n = self.points.len();
+        match self.points.iter().rposition(|p| p.0 <= t) {
+            Some(i) => i.min(n - 2),
+            None => 0,
+        }
+    }
     /// Ω(t), rad/s.
     pub fn speed(&self, t: f64) -> f64 {
-        self.start + self.acceleration() * t
+        let i = self.segment(t);
+        let (t0, w0) = self.points[i];
+        w0 + self.slope(i) * (t - t0)
     }
-    /// Ω̇, rad/s².
-    pub fn acceleration(&self) -> f64 {
-        (self.end - self.start) / self.duration
+    fn slope(&self, i: usize) -> f64 {
+        let ((t0, w0), (t1, w1)) = (self.points[i], self.points[i + 1]);
+        (w1 - w0) / (t1 - t0)
     }
-    /// Spin angle φ(t), rad.
+    /// Ω̇ at time t, rad/s² (of the segment starting at or before t).
+    pub fn acceleration(&self, t: f64) -> f64 {
+        self.slope(self.segment(t))
+    }
+    /// Spin angle φ(t) = ∫₀ᵗ Ω, rad (exact for the piecewise-linear profile).
     pub fn angle(&self, t: f64) -> f64 {
-        self.start * t + 0.5 * self.acceleration() * t * t
+        let i = self.segment(t);
+        let mut phi = 0.0;
+        for k in 0..i {
+            let ((a, wa), (b, wb)) = (self.points[k], self.points[k + 1]);
+            phi += 0.5 * (wa + wb) * (b - a);
+        }
+        let (t0, w0) = self.points[i];
+        let d = t - t0;
+        phi + w0 * d + 0.5 * self.slope(i) * d * d
+    }
+    /// Speed at t = 0, rad/s.
+    pub fn start(&self) -> f64 {
+        self.points[0].1
+    }
+    /// Largest speed, rad/s.
+    pub fn max(&self) -> f64 {
+        self.points.iter().map(|p| p.1).fold(f64::MIN, f64::max)
+    }
+    /// End time, s.
+    pub fn duration(&self) -> f64 {
+        self.points[self.points.len() - 1].0
+    }
+    /// The first breakpoint after t, s (the end if none).
+    pub fn next_break(&self, t: f64) -> f64 {
+        self.points
+            .iter()
+            .map(|p| p.0)
+            .find(|&b| b > t * (1.0 + 1e-12) + 1e-15)
+            .unwrap_or_else(|| self.duration())
     }
 }
 
@@ -296,11 +344,14 @@ impl RunUp {
         }
         let red = ReducedRotor::craig_bampton(&rotor, &boundary, case.integration.interior_modes)?;
         let n = red.n_reduced();
-        let speed = SpeedProfile {
-            start: case.speed.min_rpm * core::f64::consts::TAU / 60.0,
-            end: case.speed.max_rpm * core::f64::consts::TAU / 60.0,
-            duration: case.speed.duration,
-        };
+        let rad = core::f64::consts::TAU / 60.0;
+        let speed = SpeedProfile::table(
+            case.speed
+                .points()
+                .iter()
+                .map(|p| (p[0], p[1] * rad))
+                .collect(),
+        );
         let mut sites = Vec::new();
         let mut rings = Vec::new();
         let mut n_all = n;
@@ -433,7 +484,7 @@ impl RunUp {
                 m_all[(d, d)] = f.polar_inertia.unwrap_or(0.0);
             }
         }
-        let rev = core::f64::consts::TAU / speed.end.max(speed.start);
+        let rev = core::f64::consts::TAU / speed.max();
         let max_step = case.integration.max_step.unwrap_or(rev / 20.0);
         let record_name = case
             .output
@@ -475,7 +526,7 @@ impl RunUp {
     }
     /// End of the ramp, s.
     pub fn end_time(&self) -> f64 {
-        self.speed.duration
+        self.speed.duration()
     }
     /// Counters.
     pub fn stats(&self) -> RunStats {
@@ -483,7 +534,7 @@ impl RunUp {
     }
     /// Speed profile.
     pub fn speed_profile(&self) -> SpeedProfile {
-        self.speed
+        self.speed.clone()
     }
     /// Names of the films, in order.
     pub fn film_names(&self) -> Vec<String> {
@@ -668,7 +719,7 @@ impl RunUp {
         jac: Option<(&mut Mat<f64>, &mut Mat<f64>)>,
     ) -> Result<(), SimError> {
         let omega = self.speed.speed(t);
-        let unb = self.unbalance(self.speed.angle(t), omega, self.speed.acceleration());
+        let unb = self.unbalance(self.speed.angle(t), omega, self.speed.acceleration(t));
         for (i, fi) in f.iter_mut().enumerate() {
             *fi = self.gravity[i] + unb[i];
         }
@@ -1159,7 +1210,7 @@ impl RunUp {
         }
         let (k_lin, c_lin) = self.linear_bearings(omega)?;
         let damping = &c_lin + &self.g_all * omega;
-        let stiffness = &self.k_all + &k_lin + &self.ka_all * self.speed.acceleration();
+        let stiffness = &self.k_all + &k_lin + &self.ka_all * self.speed.acceleration(t);
         let mut tmp = vec![0.0; n];
         matvec(&damping, &v, &mut tmp);
         let mut r: Vec<f64> = (0..n).map(|i| f[i] - tmp[i]).collect();
@@ -1181,7 +1232,7 @@ impl RunUp {
             let h = self
                 .h
                 .min(self.max_step)
-                .min(self.end_time() - self.t)
+                .min(self.speed.next_break(self.t) - self.t)
                 .max(1e-12);
             match self.attempt(h)? {
                 Some(err) => {
@@ -1239,7 +1290,8 @@ impl RunUp {
         let n = self.z.len();
         let t1 = self.t + h;
         let omega = self.speed.speed(t1);
-        let alpha = self.speed.acceleration();
+        // Steps end at the profile's breakpoints: one acceleration per step.
+        let alpha = self.speed.acceleration(0.5 * (self.t + t1));
         let zp: Vec<f64> = (0..n)
             .map(|i| self.z[i] + h * self.v[i] + 0.5 * h * h * self.a[i])
             .collect();
@@ -1379,5 +1431,48 @@ impl RunUp {
         self.v = v1;
         self.a = a1;
         Ok(Some(err))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::SpeedProfile;
+
+    /// The spin angle of a piecewise-linear profile against a fine midpoint quadrature of
+    /// Ω(t) (exact for linear segments up to rounding: 1e-9 relative), and the speed's
+    /// continuity and slopes at the breakpoints.
+    #[test]
+    fn table_profile_integrates_its_angle_exactly() {
+        let p = SpeedProfile::table(vec![
+            (0.0, 400.0),
+            (1.0, 1000.0),
+            (1.5, 1000.0),
+            (3.0, 200.0),
+        ]);
+        let n = 300_000;
+        let dt = 3.0 / n as f64;
+        let mut phi = 0.0;
+        for k in 0..n {
+            let t = (k as f64 + 0.5) * dt;
+            phi += p.speed(t) * dt;
+            if (k + 1) % 50_000 == 0 {
+                let t1 = (k + 1) as f64 * dt;
+                assert!(
+                    (p.angle(t1) - phi).abs() < 1e-9 * phi,
+                    "{t1}: {} vs {phi}",
+                    p.angle(t1)
+                );
+            }
+        }
+        assert_eq!(p.speed(1.0), 1000.0);
+        assert_eq!(p.acceleration(0.5), 600.0);
+        assert_eq!(p.acceleration(1.2), 0.0);
+        assert!((p.acceleration(2.0) + 800.0 / 1.5).abs() < 1e-12);
+        assert_eq!(p.next_break(0.2), 1.0);
+        assert_eq!(p.next_break(1.0), 1.5);
+        assert_eq!(p.next_break(2.9), 3.0);
+        assert_eq!((p.start(), p.max(), p.duration()), (400.0, 1000.0, 3.0));
+        let r = SpeedProfile::ramp(100.0, 300.0, 2.0);
+        assert!((r.angle(2.0) - 400.0).abs() < 1e-12);
     }
 }
