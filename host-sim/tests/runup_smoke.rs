@@ -122,3 +122,36 @@ fn speed_table_drives_the_run() {
         assert!(e.contains(key), "{key}: {e}");
     }
 }
+
+/// The speed-dependent axial load is carried by the rotor's axial support: at the static
+/// start the reference turbocharger (thrust bearing k_zz = 2e8 N/m in its rotor file) sits
+/// at z = F(min speed)/k_zz (the axial DOF is uncoupled from the lateral ones in the linear
+/// rotor, so this is exact up to the equilibrium's convergence).
+#[test]
+fn axial_load_table_is_carried_by_the_thrust_bearing() {
+    let examples = Path::new(env!("CARGO_MANIFEST_DIR")).join("../examples");
+    let mut text = std::fs::read_to_string(examples.join("turbocharger_journal.toml")).unwrap();
+    text.push_str("\n[axial_load]\ntable = [[2000.0, 100.0], [6000.0, 300.0], [40000.0, 900.0]]\n");
+    let mut case = RunUpCase::from_toml(&text).unwrap();
+    for f in &mut case.film {
+        (f.grid.nx, f.grid.ny) = (32, 8);
+    }
+    case.validate(100).unwrap();
+    let rotor = case.rotor(&examples).unwrap();
+    let a = case.axial_load.as_ref().unwrap();
+    // 4000 rpm lies halfway between the first two points.
+    assert_eq!(a.force(4000.0), 200.0);
+    assert_eq!(a.force(1000.0), 100.0);
+    assert_eq!(a.force(50000.0), 900.0);
+    let run = RunUp::new(&case, &rotor).unwrap();
+    let z = run.sample().axial;
+    println!(
+        "axial displacement at 4000 rpm: {z:.6e} m (F/k = {:.6e} m)",
+        200.0 / 2e8
+    );
+    assert!((z - 200.0 / 2e8).abs() < 1e-9 * 200.0 / 2e8);
+    let mut bad = case.clone();
+    bad.axial_load.as_mut().unwrap().table[1][0] = 1000.0;
+    let e = bad.validate(100).unwrap_err().to_string();
+    assert!(e.contains("axial_load.table[1]"), "{e}");
+}

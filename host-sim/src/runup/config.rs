@@ -35,6 +35,8 @@ pub struct RunUpCase {
     pub film: Vec<FilmConfig>,
     /// Speed ramp.
     pub speed: SpeedConfig,
+    /// Speed-dependent axial force on the rotor (`[axial_load]`).
+    pub axial_load: Option<AxialLoadConfig>,
     /// Time integration.
     #[serde(default)]
     pub integration: IntegrationConfig,
@@ -194,6 +196,30 @@ impl SpeedConfig {
     }
 }
 
+/// `[axial_load]`: axial force on the rotor (e.g. the gas forces on compressor and turbine
+/// wheels) as a function of speed, piecewise linear and constant beyond the table's ends.
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct AxialLoadConfig {
+    /// `[[speed (rev/min), force (N, along +Z)], ...]`, speeds increasing.
+    pub table: Vec<[f64; 2]>,
+}
+
+impl AxialLoadConfig {
+    /// Force at `rpm`, N.
+    pub fn force(&self, rpm: f64) -> f64 {
+        let t = &self.table;
+        match t.iter().position(|p| p[0] > rpm) {
+            Some(0) => t[0][1],
+            Some(i) => {
+                let (a, b) = (t[i - 1], t[i]);
+                a[1] + (b[1] - a[1]) * (rpm - a[0]) / (b[0] - a[0])
+            }
+            None => t[t.len() - 1][1],
+        }
+    }
+}
+
 /// `[integration]`.
 #[derive(Clone, Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -345,6 +371,28 @@ impl RunUpCase {
     /// Checks the run-up tables (the rotor validates itself when built).
     pub fn validate(&self, n_nodes: usize) -> Result<(), SimError> {
         self.speed.validate(self.speed_table_with_ramp)?;
+        if let Some(a) = &self.axial_load {
+            if a.table.is_empty() {
+                return Err(SimError::config(
+                    "axial_load.table",
+                    "needs at least one [speed (rev/min), force (N)] point",
+                ));
+            }
+            for (n, p) in a.table.iter().enumerate() {
+                if !(p[0].is_finite() && p[1].is_finite() && p[0] >= 0.0) {
+                    return Err(SimError::config(
+                        format!("axial_load.table[{n}]"),
+                        "needs a speed >= 0 (rev/min) and a finite force (N)",
+                    ));
+                }
+                if n > 0 && p[0] <= a.table[n - 1][0] {
+                    return Err(SimError::config(
+                        format!("axial_load.table[{n}]"),
+                        "speeds must increase (rev/min)",
+                    ));
+                }
+            }
+        }
         let it = &self.integration;
         for (k, v) in [("integration.rtol", it.rtol), ("integration.atol", it.atol)] {
             if !(v.is_finite() && v > 0.0 && v < 1.0) {

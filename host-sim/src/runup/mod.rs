@@ -38,7 +38,9 @@
 mod config;
 mod film;
 
-pub use config::{FilmConfig, IntegrationConfig, OutputConfig, RunUpCase, SpeedConfig};
+pub use config::{
+    AxialLoadConfig, FilmConfig, IntegrationConfig, OutputConfig, RunUpCase, SpeedConfig,
+};
 pub use film::{FilmBearing, FilmLoad, FilmMotion, build_film};
 
 use crate::SimError;
@@ -263,6 +265,8 @@ pub struct Sample {
     pub films: Vec<FilmSample>,
     /// Speed of each floating ring, rev/min (in the order of the films with rings).
     pub ring_speeds_rpm: Vec<f64>,
+    /// Axial displacement of the rotor, m.
+    pub axial: f64,
 }
 
 /// Per-film values of a [`Sample`].
@@ -306,6 +310,7 @@ pub struct RunUp {
     ka_all: Mat<f64>,
     sites: Vec<Site>,
     rings: Vec<Ring>,
+    axial_load: Option<AxialLoadConfig>,
     record_rows: [usize; 2],
     speed: SpeedProfile,
     opts: IntegrationConfig,
@@ -501,6 +506,7 @@ impl RunUp {
             ka_all,
             sites,
             rings,
+            axial_load: case.axial_load.clone(),
             record_rows: [rec[0], rec[1]],
             speed,
             opts: case.integration.clone(),
@@ -573,6 +579,7 @@ impl RunUp {
                     }
                 })
                 .collect(),
+            axial: self.z[self.red.axial_index()],
             ring_speeds_rpm: self
                 .rings
                 .iter()
@@ -607,6 +614,13 @@ impl RunUp {
         let mut f = self.red.project(&full);
         f.resize(self.z.len(), 0.0);
         f
+    }
+
+    /// The speed-dependent axial force at spin `omega` (rad/s), N.
+    fn axial_force(&self, omega: f64) -> f64 {
+        self.axial_load
+            .as_ref()
+            .map_or(0.0, |a| a.force(omega * 60.0 / core::f64::consts::TAU))
     }
 
     /// DOFs without static stiffness that the static problems hold: the rotor's axial DOF
@@ -723,6 +737,7 @@ impl RunUp {
         for (i, fi) in f.iter_mut().enumerate() {
             *fi = self.gravity[i] + unb[i];
         }
+        f[self.red.axial_index()] += self.axial_force(omega);
         let linearise = jac.is_some();
         let mut jac = jac;
         let (motions, loads) = self.evaluate_films(z, v, omega, dt, linearise)?;
@@ -922,10 +937,16 @@ impl RunUp {
         let (k_lin, _) = self.linear_bearings(omega)?;
         let ktot = &self.k_all + &k_lin;
         let v0 = self.v.clone();
+        let ax = self.red.axial_index();
         let mut hold = self.held_dofs();
+        if ktot[(ax, ax)] > 0.0 {
+            // An axial support (thrust bearing) carries the axial load: solve the axial DOF.
+            hold.retain(|&d| d != ax);
+        }
         hold.extend_from_slice(held);
         for it in 0..60 {
             let mut f = self.gravity.clone();
+            f[ax] += self.axial_force(omega);
             let mut kf = Mat::<f64>::zeros(n, n);
             let mut cf = Mat::<f64>::zeros(n, n);
             let z = self.z.clone();
