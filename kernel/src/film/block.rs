@@ -77,25 +77,23 @@ impl<T: Real, const NX: usize, const NY: usize> BlockCyclic<T, NX, NY> {
             let di = &mut rest[0];
             let li = &self.lower[i];
             let uprev = &self.upper[i - 1];
-            for k in 0..NY {
-                let mut col = [T::ZERO; NY];
-                col[k] = uprev[k];
-                lu_solve(dprev, pprev, &mut col);
-                for j in 0..NY {
-                    di[j][k] -= li[j] * col[j];
+            // All NY right-hand sides at once (row operations over contiguous rows; the same
+            // operations in the same order per entry as column-by-column solves).
+            set_diag(&mut x, uprev);
+            lu_solve_block(dprev, pprev, &mut x);
+            for j in 0..NY {
+                for k in 0..NY {
+                    di[j][k] -= li[j] * x[j][k];
                 }
             }
             let (fdone, frest) = self.fill.split_at_mut(i);
             let eprev = &fdone[i - 1];
             let ei = &mut frest[0];
-            for k in 0..NY {
-                let mut col = [T::ZERO; NY];
-                for j in 0..NY {
-                    col[j] = eprev[j][k];
-                }
-                lu_solve(dprev, pprev, &mut col);
-                for j in 0..NY {
-                    ei[j][k] = -li[j] * col[j];
+            x = *eprev;
+            lu_solve_block(dprev, pprev, &mut x);
+            for j in 0..NY {
+                for k in 0..NY {
+                    ei[j][k] = -li[j] * x[j][k];
                 }
             }
             if i == last - 1 {
@@ -105,19 +103,15 @@ impl<T: Real, const NX: usize, const NY: usize> BlockCyclic<T, NX, NY> {
         }
         // Z_{NX-2} = D^{-1} E_{NX-2}; Z_i = D_i^{-1} (E_i − diag(U_i) Z_{i+1}).
         for i in (0..last).rev() {
-            for k in 0..NY {
-                let mut col = [T::ZERO; NY];
+            x = self.fill[i];
+            if i + 1 < last {
                 for j in 0..NY {
-                    col[j] = self.fill[i][j][k];
-                    if i + 1 < last {
-                        col[j] -= self.upper[i][j] * self.fill[i + 1][j][k];
+                    for k in 0..NY {
+                        x[j][k] -= self.upper[i][j] * self.fill[i + 1][j][k];
                     }
                 }
-                lu_solve(&self.diag[i], &self.pivots[i], &mut col);
-                for j in 0..NY {
-                    x[j][k] = col[j];
-                }
             }
+            lu_solve_block(&self.diag[i], &self.pivots[i], &mut x);
             self.fill[i] = x;
         }
         // Schur complement of the last block.
@@ -257,6 +251,46 @@ fn lu_solve<T: Real, const NY: usize>(lu: &Block<T, NY>, piv: &[u8; NY], b: &mut
             s -= lu[r][c] * b[c];
         }
         b[r] = s / lu[r][r];
+    }
+}
+
+/// Solves `A X = B` for all `NY` columns of `B` (row-major, `B[row][rhs]`) with the factors
+/// of [`lu_factor`]; `B` is overwritten. Entry by entry the same operations in the same
+/// order as [`lu_solve`] on each column, done as row operations on contiguous rows.
+fn lu_solve_block<T: Real, const NY: usize>(
+    lu: &Block<T, NY>,
+    piv: &[u8; NY],
+    b: &mut Block<T, NY>,
+) {
+    for k in 0..NY {
+        let p = piv[k] as usize;
+        if p != k && p < NY {
+            b.swap(p, k);
+        }
+    }
+    for r in 1..NY {
+        let (done, rest) = b.split_at_mut(r);
+        let row = &mut rest[0];
+        for (c, bc) in done.iter().enumerate() {
+            let m = lu[r][c];
+            for (v, &w) in row.iter_mut().zip(bc.iter()) {
+                *v -= m * w;
+            }
+        }
+    }
+    for r in (0..NY).rev() {
+        let (head, tail) = b.split_at_mut(r + 1);
+        let row = &mut head[r];
+        for (c, bc) in tail.iter().enumerate() {
+            let m = lu[r][r + 1 + c];
+            for (v, &w) in row.iter_mut().zip(bc.iter()) {
+                *v -= m * w;
+            }
+        }
+        let d = lu[r][r];
+        for v in row.iter_mut() {
+            *v /= d;
+        }
     }
 }
 
