@@ -271,8 +271,8 @@ fn lu_solve_block<T: Real, const NY: usize>(
     for r in 1..NY {
         let (done, rest) = b.split_at_mut(r);
         let row = &mut rest[0];
-        for (c, bc) in done.iter().enumerate() {
-            let m = lu[r][c];
+        // Zipped, not indexed: no bounds-check panic path (the firmware's panic gate).
+        for (&m, bc) in lu[r].iter().zip(done.iter()) {
             for (v, &w) in row.iter_mut().zip(bc.iter()) {
                 *v -= m * w;
             }
@@ -281,13 +281,12 @@ fn lu_solve_block<T: Real, const NY: usize>(
     for r in (0..NY).rev() {
         let (head, tail) = b.split_at_mut(r + 1);
         let row = &mut head[r];
-        for (c, bc) in tail.iter().enumerate() {
-            let m = lu[r][r + 1 + c];
+        for (&m, bc) in lu[r].iter().skip(r + 1).zip(tail.iter()) {
             for (v, &w) in row.iter_mut().zip(bc.iter()) {
                 *v -= m * w;
             }
         }
-        let d = lu[r][r];
+        let d = lu[r].get(r).copied().unwrap_or(T::ONE);
         for v in row.iter_mut() {
             *v /= d;
         }
