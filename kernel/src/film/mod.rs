@@ -1332,11 +1332,9 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
     ) -> Result<[T; 4], SolveError> {
         let mut rhs = [[T::ZERO; NY]; NX];
         self.residual_derivative(state, ws, kin, opts, index, &mut rhs)?;
-        // J dp/dq = −dR/dq.
-        ws.r = rhs;
-        ws.sys.solve(&mut ws.r);
-        let dp = ws.r;
-        Ok(self.force_response(state, &dp))
+        // J dp/dq = −dR/dq, solved in place.
+        ws.sys.solve(&mut rhs);
+        Ok(self.force_response(state, &rhs))
     }
 
     /// `−dR/dq_index` of the flow rows (central differences of the residual), into `out`.
