@@ -19,7 +19,7 @@ use core::time::Duration;
 use criterion::{Criterion, criterion_group, criterion_main};
 use whirl::sim::bearing::{BearingCase, FilmSpec};
 use whirl::sim::ring::{FloatingRing, build_ring};
-use whirl::sim::runup::FilmMotion;
+use whirl::sim::runup::{FilmMotion, Linearise};
 
 fn case() -> BearingCase {
     let path = concat!(env!("CARGO_MANIFEST_DIR"), "/examples/floating_ring.toml");
@@ -65,8 +65,14 @@ fn bench(cr: &mut Criterion) {
     let states = [motions(1.0), motions(1.01)];
     for _ in 0..2 {
         for (a, b) in &states {
-            let li = r.inner.evaluate(a, None, false).expect("inner film");
-            let lo = r.outer.evaluate(b, None, false).expect("outer film");
+            let li = r
+                .inner
+                .evaluate(a, None, Linearise::No)
+                .expect("inner film");
+            let lo = r
+                .outer
+                .evaluate(b, None, Linearise::No)
+                .expect("outer film");
             eprintln!(
                 "ring: warm Newton iterations inner {}, outer {}",
                 li.iterations, lo.iterations
@@ -82,8 +88,8 @@ fn bench(cr: &mut Criterion) {
         b.iter(|| {
             k ^= 1;
             let (a, o) = &states[k];
-            let li = r.inner.evaluate(a, None, false).expect("inner");
-            let lo = r.outer.evaluate(o, None, false).expect("outer");
+            let li = r.inner.evaluate(a, None, Linearise::No).expect("inner");
+            let lo = r.outer.evaluate(o, None, Linearise::No).expect("outer");
             black_box((li.force, lo.force))
         })
     });

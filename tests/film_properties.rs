@@ -239,6 +239,139 @@ fn coefficients_match_finite_differences_two_phase_grooved() {
     assert!(ec < RTOL_COEFFICIENTS, "damping error {ec:e}");
 }
 
+/// All eight coefficient columns (journal displacement, tilt and their rates) of a tilted
+/// journal in the history transient (the run-up's linearisation) against central differences
+/// of re-solved generalised forces `(F_X, F_Y, ∬y dF_X, ∬y dF_Y)`, each 2×2 block judged
+/// against its largest entry. The tilt steps are the displacement steps over the width.
+/// The translational variant must give the same translational columns, bitwise, and zero
+/// tilt columns.
+#[test]
+fn coefficients_of_a_tilted_journal_with_history_match_finite_differences() {
+    let j = grooved_two_phase::<f64, 48, 10>();
+    let c = PLAIN_CLEARANCE;
+    let mut k0 = kin(0.05 * c, -0.25 * c, OMEGA);
+    k0.pose.gx = 0.1 * c / PLAIN_WIDTH;
+    k0.pose.gy = -0.15 * c / PLAIN_WIDTH;
+    k0.rate = PoseRate {
+        vx: 0.02 * c * OMEGA,
+        vy: -0.01 * c * OMEGA,
+        wx: 0.01 * c * OMEGA / PLAIN_WIDTH,
+        wy: 0.02 * c * OMEGA / PLAIN_WIDTH,
+    };
+    // History: the lubricant field of a solve at a nearby pose, accepted; dt of a run-up step.
+    let dt = 1e-4;
+    let history = SolveOptions {
+        transient: Transient::History { dt },
+        ..SolveOptions::default()
+    };
+    let (mut s, mut ws) = boxed::<f64, 48, 10>(AMBIENT);
+    let mut kp = k0;
+    kp.pose.ey += 0.01 * c;
+    j.solve(&mut s, &mut ws, &kp, &SolveOptions::default())
+        .unwrap();
+    j.accept(&mut s, T_FILM);
+    let o = j.solve(&mut s, &mut ws, &k0, &history).unwrap();
+    let full = j.coefficients(&s, &mut ws, &k0, &history).unwrap();
+    let trans = j
+        .coefficients_translational(&s, &mut ws, &k0, &history)
+        .unwrap();
+    let fd_opts = SolveOptions {
+        tolerance: FD_SOLVE_TOLERANCE,
+        ..history
+    };
+    let q_of = |o: &FilmOutput<f64>| [o.force[0], o.force[1], o.moment[1], -o.moment[0]];
+    let step_e = REL_STEP * c;
+    let steps = [
+        step_e,
+        step_e,
+        step_e / PLAIN_WIDTH,
+        step_e / PLAIN_WIDTH,
+        step_e * OMEGA,
+        step_e * OMEGA,
+        step_e * OMEGA / PLAIN_WIDTH,
+        step_e * OMEGA / PLAIN_WIDTH,
+    ];
+    let mut fd = [[0.0; 8]; 4];
+    let mut ws2 = Box::new(Workspace::new());
+    for (q, &h) in steps.iter().enumerate() {
+        let mut qf = [[0.0; 4]; 2];
+        for (n, sign) in [1.0, -1.0].into_iter().enumerate() {
+            let mut kq = k0;
+            let d = sign * h;
+            match q {
+                0 => kq.pose.ex += d,
+                1 => kq.pose.ey += d,
+                2 => kq.pose.gx += d,
+                3 => kq.pose.gy += d,
+                4 => kq.rate.vx += d,
+                5 => kq.rate.vy += d,
+                6 => kq.rate.wx += d,
+                _ => kq.rate.wy += d,
+            }
+            let mut sq = s.clone();
+            let oq = j.solve(&mut sq, &mut ws2, &kq, &fd_opts).unwrap();
+            assert_eq!(
+                (oq.info.cavitated_nodes, oq.info.draining_edges),
+                (o.info.cavitated_nodes, o.info.draining_edges),
+                "precondition: the step {q} must not move a node across a kink"
+            );
+            qf[n] = q_of(&oq);
+        }
+        for a in 0..4 {
+            fd[a][q] = -(qf[0][a] - qf[1][a]) / (2.0 * h);
+        }
+    }
+    let an = |a: usize, q: usize| {
+        if q < 4 {
+            full.stiffness[a][q]
+        } else {
+            full.damping[a][q - 4]
+        }
+    };
+    let mut worst: f64 = 0.0;
+    for (ra, qa) in [
+        (0, 0),
+        (0, 2),
+        (2, 0),
+        (2, 2),
+        (0, 4),
+        (0, 6),
+        (2, 4),
+        (2, 6),
+    ] {
+        let (mut scale, mut err) = (0.0f64, 0.0f64);
+        for (a, row) in fd.iter().enumerate().skip(ra).take(2) {
+            for (q, &v) in row.iter().enumerate().skip(qa).take(2) {
+                scale = scale.max(v.abs());
+                err = err.max((an(a, q) - v).abs());
+            }
+        }
+        println!(
+            "block rows {ra}.. cols {qa}..: relative error {:.2e}",
+            err / scale
+        );
+        worst = worst.max(err / scale);
+    }
+    assert!(
+        o.fraction_min < 0.9,
+        "precondition: a cavitated zone (the history terms act on F)"
+    );
+    assert!(worst < RTOL_COEFFICIENTS, "coefficient error {worst:e}");
+    for a in 0..4 {
+        for q in [0, 1] {
+            assert_eq!(
+                trans.stiffness[a][q].to_bits(),
+                full.stiffness[a][q].to_bits()
+            );
+            assert_eq!(trans.damping[a][q].to_bits(), full.damping[a][q].to_bits());
+        }
+        for q in [2, 3] {
+            assert_eq!(trans.stiffness[a][q], 0.0);
+            assert_eq!(trans.damping[a][q], 0.0);
+        }
+    }
+}
+
 /// Where a free-draining edge node is extrapolated below the floor of the two-phase model
 /// (p < 0, here one column at ε ≥ 0.3), `load()` clamps its load pressure to the floor, and
 /// the coefficient path (`load_slope`) must then give that node slope 0. (Without it K and C

@@ -32,7 +32,7 @@ pub use config::{ChannelConfig, ContactConfig, RingConfig, RingKind};
 
 use crate::SimError;
 use crate::bearing::{BearingCase, FilmSpec};
-use crate::runup::{FilmBearing, FilmLoad, FilmMotion, build_film};
+use crate::runup::{FilmBearing, FilmLoad, FilmMotion, Linearise, build_film};
 use serde::Serialize;
 
 /// The contact law of [`ContactConfig`], on the "journal" body of one film (the ring in the
@@ -236,7 +236,7 @@ pub fn film_equilibrium(
         omega_bushing,
     };
     let mut e = start;
-    let mut load = film.evaluate(&motion(e), None, true)?;
+    let mut load = film.evaluate(&motion(e), None, Linearise::Translation)?;
     for _ in 0..EQUILIBRIUM_ITERATIONS {
         let c = contact.load(e, [0.0; 2], load.h_min);
         let r = [
@@ -284,7 +284,7 @@ pub fn film_equilibrium(
         let mut trial_ok = None;
         for _ in 0..30 {
             let t = [e[0] + de[0], e[1] + de[1]];
-            match film.evaluate(&motion(t), None, true) {
+            match film.evaluate(&motion(t), None, Linearise::Translation) {
                 Ok(l) => {
                     trial_ok = Some((t, l));
                     break;

@@ -64,15 +64,28 @@ pub struct FilmLoad {
 /// Stiffness and damping in the film's generalised coordinates (as [`FilmLoad`]).
 pub type Matrices4 = ([[f64; 4]; 4], [[f64; 4]; 4]);
 
+/// Which linearised coefficients a film solve fills in.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Linearise {
+    /// None: forces and film figures only.
+    No,
+    /// The displacement and velocity columns (e_X, e_Y, v_X, v_Y) of all four rows: for a
+    /// journal without tilt coordinates (a ring's outer film, `tilt = false`). The tilt
+    /// columns are left zero; half the kernel's sensitivity work.
+    Translation,
+    /// All eight columns.
+    Full,
+}
+
 /// A film bearing of the run-up.
 pub trait FilmBearing: Send {
     /// Solves the film at `motion`. `dt` is the time since the last accepted step (history
-    /// transient) or `None` (quasi-static). With `linearise`, the coefficients are filled in.
+    /// transient) or `None` (quasi-static). `linearise` says which coefficients are filled in.
     fn evaluate(
         &mut self,
         motion: &FilmMotion,
         dt: Option<f64>,
-        linearise: bool,
+        linearise: Linearise,
     ) -> Result<FilmLoad, SimError>;
     /// Makes the last solution the accepted time step (lubricant history).
     fn accept(&mut self);
@@ -151,7 +164,7 @@ impl<C: Cavitation<f64> + Send, const NX: usize, const NY: usize> FilmBearing
         &mut self,
         m: &FilmMotion,
         dt: Option<f64>,
-        linearise: bool,
+        linearise: Linearise,
     ) -> Result<FilmLoad, SimError> {
         let kin = self.kinematics(m);
         let opts = SolveOptions {
@@ -196,14 +209,17 @@ impl<C: Cavitation<f64> + Send, const NX: usize, const NY: usize> FilmBearing
             iterations: out.info.iterations,
             ..FilmLoad::default()
         };
-        if linearise {
-            let c = self
-                .journal
-                .coefficients(&self.state, &mut self.ws, &kin, &opts)
-                .map_err(|e| SimError::Film {
-                    context: context(),
-                    source: e,
-                })?;
+        if linearise != Linearise::No {
+            let (j, st, ws) = (&self.journal, &self.state, &mut self.ws);
+            let c = if linearise == Linearise::Full {
+                j.coefficients(st, ws, &kin, &opts)
+            } else {
+                j.coefficients_translational(st, ws, &kin, &opts)
+            };
+            let c = c.map_err(|e| SimError::Film {
+                context: context(),
+                source: e,
+            })?;
             load.stiffness = c.stiffness;
             load.damping = c.damping;
         }

@@ -41,7 +41,7 @@ mod film;
 pub use config::{
     AxialLoadConfig, FilmConfig, IntegrationConfig, OutputConfig, RunUpCase, SpeedConfig,
 };
-pub use film::{FilmBearing, FilmLoad, FilmMotion, build_film};
+pub use film::{FilmBearing, FilmLoad, FilmMotion, Linearise, build_film};
 
 use crate::SimError;
 use crate::bearing::FilmSpec;
@@ -769,7 +769,15 @@ impl RunUp {
             .sites
             .par_iter_mut()
             .zip(motions.par_iter())
-            .map(|(site, m)| site.film.evaluate(m, dt, linearise))
+            .map(|(site, m)| {
+                // A site with translation coordinates only needs half the columns.
+                let lin = match (linearise, site.terms.len() > 2) {
+                    (false, _) => Linearise::No,
+                    (true, false) => Linearise::Translation,
+                    (true, true) => Linearise::Full,
+                };
+                site.film.evaluate(m, dt, lin)
+            })
             .collect::<Result<Vec<_>, _>>()?;
         self.stats.film_solves += loads.len() as u64;
         Ok((motions, loads))
@@ -836,8 +844,12 @@ impl RunUp {
                     let (mut a, mut b) = (mi, mo);
                     a.omega_bushing = w;
                     b.omega = w;
-                    let ti = self.sites[ring.inner_site].film.evaluate(&a, None, false)?;
-                    let to = self.sites[ring.outer_site].film.evaluate(&b, None, false)?;
+                    let ti = self.sites[ring.inner_site]
+                        .film
+                        .evaluate(&a, None, Linearise::No)?;
+                    let to = self.sites[ring.outer_site]
+                        .film
+                        .evaluate(&b, None, Linearise::No)?;
                     self.sites[ring.inner_site].film.reject();
                     self.sites[ring.outer_site].film.reject();
                     Ok(ti.torque_bushing + to.torque_journal)
@@ -865,7 +877,7 @@ impl RunUp {
                 let mut m = inner_motion;
                 m.omega_bushing = w;
                 let site = &mut run.sites[is];
-                let l = site.film.evaluate(&m, None, false)?;
+                let l = site.film.evaluate(&m, None, Linearise::No)?;
                 site.film.reject();
                 let c = site.contact.map_or([0.0; 2], |c| {
                     c.load([m.pose[0], m.pose[1]], [0.0; 2], l.h_min).force

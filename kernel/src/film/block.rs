@@ -168,6 +168,74 @@ impl<T: Real, const NX: usize, const NY: usize> BlockCyclic<T, NX, NY> {
     }
 }
 
+impl<T: Real, const NX: usize, const NY: usize> BlockCyclic<T, NX, NY> {
+    /// Solves the factored system for `K` right-hand sides at once, stored interleaved
+    /// (`b[i][j][k]`: block `i`, row `j`, right-hand side `k`); `b` is overwritten with the
+    /// solutions. Entry by entry the same operations in the same order as [`Self::solve`] on
+    /// each right-hand side (bitwise the same results), but each factor is read once for all
+    /// `K` and the `K` independent chains of the triangular solves run side by side (the
+    /// sensitivity solves of the linearised coefficients).
+    pub(crate) fn solve_many<const K: usize>(&self, b: &mut [[[T; K]; NY]; NX]) {
+        let last = NX - 1;
+        if let Some(b0) = b.first_mut() {
+            lu_solve_block(&self.diag[0], &self.pivots[0], b0);
+        }
+        for i in 1..last {
+            let (done, rest) = b.split_at_mut(i);
+            let (Some(prev), Some(bi)) = (done.last(), rest.first_mut()) else {
+                continue;
+            };
+            for ((row, prow), &l) in bi.iter_mut().zip(prev.iter()).zip(self.lower[i].iter()) {
+                for (v, &w) in row.iter_mut().zip(prow.iter()) {
+                    *v -= l * w;
+                }
+            }
+            lu_solve_block(&self.diag[i], &self.pivots[i], bi);
+        }
+        for i in (0..last.saturating_sub(1)).rev() {
+            let (head, tail) = b.split_at_mut(i + 1);
+            let (Some(bi), Some(next)) = (head.last_mut(), tail.first()) else {
+                continue;
+            };
+            let mut t = [[T::ZERO; K]; NY];
+            for ((trow, nrow), &u) in t.iter_mut().zip(next.iter()).zip(self.upper[i].iter()) {
+                for (v, &w) in trow.iter_mut().zip(nrow.iter()) {
+                    *v = u * w;
+                }
+            }
+            lu_solve_block(&self.diag[i], &self.pivots[i], &mut t);
+            for (row, trow) in bi.iter_mut().zip(t.iter()) {
+                for (v, &w) in row.iter_mut().zip(trow.iter()) {
+                    *v -= w;
+                }
+            }
+        }
+        let mut xl = [[T::ZERO; K]; NY];
+        for j in 0..NY {
+            for k in 0..K {
+                xl[j][k] = b[last][j][k]
+                    - self.lower[last][j] * b[last - 1][j][k]
+                    - self.upper[last][j] * b[0][j][k];
+            }
+        }
+        lu_solve_block(&self.diag[last], &self.pivots[last], &mut xl);
+        b[last] = xl;
+        for (bi, fi) in b.iter_mut().zip(self.fill.iter()).take(last) {
+            for (row, frow) in bi.iter_mut().zip(fi.iter()) {
+                let mut s = [T::ZERO; K];
+                for (&f, xrow) in frow.iter().zip(xl.iter()) {
+                    for (sv, &x) in s.iter_mut().zip(xrow.iter()) {
+                        *sv += f * x;
+                    }
+                }
+                for (v, sv) in row.iter_mut().zip(s.iter()) {
+                    *v -= *sv;
+                }
+            }
+        }
+    }
+}
+
 fn set_diag<T: Real, const NY: usize>(m: &mut Block<T, NY>, d: &[T; NY]) {
     for (j, row) in m.iter_mut().enumerate() {
         for (k, v) in row.iter_mut().enumerate() {
@@ -254,13 +322,13 @@ fn lu_solve<T: Real, const NY: usize>(lu: &Block<T, NY>, piv: &[u8; NY], b: &mut
     }
 }
 
-/// Solves `A X = B` for all `NY` columns of `B` (row-major, `B[row][rhs]`) with the factors
+/// Solves `A X = B` for the `K` columns of `B` (row-major, `B[row][rhs]`) with the factors
 /// of [`lu_factor`]; `B` is overwritten. Entry by entry the same operations in the same
 /// order as [`lu_solve`] on each column, done as row operations on contiguous rows.
-fn lu_solve_block<T: Real, const NY: usize>(
+fn lu_solve_block<T: Real, const NY: usize, const K: usize>(
     lu: &Block<T, NY>,
     piv: &[u8; NY],
-    b: &mut Block<T, NY>,
+    b: &mut [[T; K]; NY],
 ) {
     for k in 0..NY {
         let p = piv[k] as usize;
@@ -359,6 +427,61 @@ mod tests {
             worst <= REL_RESIDUAL * amax * xmax,
             "residual {worst} vs |A| {amax} |x| {xmax}"
         );
+    }
+
+    /// `solve_many` against `solve` column by column: bitwise the same.
+    fn check_many<const NX: usize, const NY: usize, const K: usize>(seed0: u64) {
+        let mut seed = seed0;
+        let mut s = BlockCyclic::<f64, NX, NY>::new();
+        for i in 0..NX {
+            for j in 0..NY {
+                for k in 0..NY {
+                    s.diag[i][j][k] = lcg(&mut seed) + if j == k { 6.0 } else { 0.0 };
+                }
+                s.lower[i][j] = lcg(&mut seed);
+                s.upper[i][j] = lcg(&mut seed);
+            }
+            s.diag[i][0][0] = 0.0;
+        }
+        s.factor().unwrap();
+        let mut many = [[[0.0; K]; NY]; NX];
+        for blk in many.iter_mut() {
+            for row in blk.iter_mut() {
+                for v in row.iter_mut() {
+                    *v = lcg(&mut seed);
+                }
+            }
+        }
+        let mut one: std::vec::Vec<[[f64; NY]; NX]> = std::vec::Vec::new();
+        for k in 0..K {
+            let mut b = [[0.0; NY]; NX];
+            for i in 0..NX {
+                for j in 0..NY {
+                    b[i][j] = many[i][j][k];
+                }
+            }
+            s.solve(&mut b);
+            one.push(b);
+        }
+        s.solve_many(&mut many);
+        for (k, b) in one.iter().enumerate() {
+            for i in 0..NX {
+                for j in 0..NY {
+                    assert_eq!(
+                        many[i][j][k].to_bits(),
+                        b[i][j].to_bits(),
+                        "rhs {k} at ({i}, {j})"
+                    );
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn solve_many_is_solve_per_column() {
+        check_many::<8, 3, 1>(5);
+        check_many::<12, 5, 4>(9);
+        check_many::<40, 13, 8>(11);
     }
 
     #[test]

@@ -1277,16 +1277,44 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
         kin: &Kinematics<T>,
         opts: &SolveOptions<T>,
     ) -> Result<Coefficients<T>, SolveError> {
+        self.coefficients_of(state, ws, kin, opts, [0, 1, 2, 3, 4, 5, 6, 7])
+    }
+
+    /// As [`Journal::coefficients`] for a journal that translates only (a parallel gap, or a
+    /// rotor model without the bearing's tilt): the columns of the displacement `e_X, e_Y`
+    /// and velocity `v_X, v_Y`, all four rows (forces and moments). The tilt columns are
+    /// returned as zero. Half the sensitivity solves.
+    pub fn coefficients_translational(
+        &self,
+        state: &FilmState<T, NX, NY>,
+        ws: &mut Workspace<T, NX, NY>,
+        kin: &Kinematics<T>,
+        opts: &SolveOptions<T>,
+    ) -> Result<Coefficients<T>, SolveError> {
+        self.coefficients_of(state, ws, kin, opts, [0, 1, 4, 5])
+    }
+
+    /// The coefficient columns `columns` (indices as [`Journal::residual_derivatives`]):
+    /// one factorisation, the analytic right-hand sides and one multi-right-hand-side solve.
+    /// Stack: `K` pressure fields.
+    fn coefficients_of<const K: usize>(
+        &self,
+        state: &FilmState<T, NX, NY>,
+        ws: &mut Workspace<T, NX, NY>,
+        kin: &Kinematics<T>,
+        opts: &SolveOptions<T>,
+        columns: [usize; K],
+    ) -> Result<Coefficients<T>, SolveError> {
         let mut k = [[T::ZERO; 4]; 4];
         let mut c = [[T::ZERO; 4]; 4];
         self.factor_at(state, ws, kin, opts)?;
-        for q in 0..8 {
-            let d = self.sensitivity(state, ws, kin, opts, q)?;
+        let d = self.sensitivities(state, ws, kin, &opts.transient, &columns)?;
+        for (dq, &q) in d.iter().zip(columns.iter()) {
             for a in 0..4 {
                 if q < 4 {
-                    k[a][q] = -d[a]
-                } else {
-                    c[a][q - 4] = -d[a]
+                    k[a][q] = -dq[a]
+                } else if q < 8 {
+                    c[a][q - 4] = -dq[a]
                 }
             }
         }
@@ -1319,77 +1347,121 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
         Ok(())
     }
 
-    /// dQ/dq_index of the generalised forces (index 0..4: e_X, e_Y, g_X, g_Y; 4..8 their
-    /// rates), by central differences of the residual in q and one solve with the factored
-    /// Jacobian. Leaves `ws` coefficients at `kin`.
-    fn sensitivity(
+    /// dQ/dq of the generalised forces for each coordinate of `columns` (indices as
+    /// [`Journal::residual_derivatives`]): `J dp/dq = −∂R/∂q` with the factored Jacobian,
+    /// all columns in one solve. Leaves `ws` as it is.
+    fn sensitivities<const K: usize>(
         &self,
         state: &FilmState<T, NX, NY>,
-        ws: &mut Workspace<T, NX, NY>,
+        ws: &Workspace<T, NX, NY>,
         kin: &Kinematics<T>,
-        opts: &SolveOptions<T>,
-        index: usize,
-    ) -> Result<[T; 4], SolveError> {
-        let mut rhs = [[T::ZERO; NY]; NX];
-        self.residual_derivative(state, ws, kin, opts, index, &mut rhs)?;
-        // J dp/dq = −dR/dq, solved in place.
-        ws.sys.solve(&mut rhs);
-        Ok(self.force_response(state, &rhs))
+        transient: &Transient<T>,
+        columns: &[usize; K],
+    ) -> Result<[[T; 4]; K], SolveError> {
+        let mut rhs = [[[T::ZERO; K]; NY]; NX];
+        self.residual_derivatives(state, ws, kin, transient, columns, &mut rhs)?;
+        ws.sys.solve_many(&mut rhs);
+        Ok(self.force_responses(state, &rhs))
     }
 
-    /// `−dR/dq_index` of the flow rows (central differences of the residual), into `out`.
-    /// Leaves `ws` coefficients at `kin`.
-    fn residual_derivative(
+    /// `−∂R/∂q` of the flow rows for each coordinate of `columns` into `out[i][j][k]`
+    /// (index 0..4: e_X, e_Y, g_X, g_Y; 4..8 their rates v_X, v_Y, w_X, w_Y), at the state's
+    /// pressure with the fractions and row kinds in `ws` (as left by `factor_at`).
+    ///
+    /// Analytic: the gap is linear in the pose and its rate,
+    /// `h = c − (e_X + g_X y) cos θ − (e_Y + g_Y y) sin θ` and `ḣ` the same in the rates, so
+    /// with `s = ∂h/∂q` (or `∂ḣ/∂q̇`) the face coefficients change by
+    /// `∂(k h³) = 3 k h² s` (Poiseuille), `∂(u h Δy) = u Δy s` (Couette) and the storage
+    /// `ΔA (h F − (h − ḣΔt) F_prev)/Δt` (history) or `ΔA F ḣ` (quasi-static) by its linear
+    /// terms. (Central differences of the residual cost two coefficient passes per column
+    /// and carry a truncation error of ~1e-10.)
+    fn residual_derivatives<const K: usize>(
         &self,
         state: &FilmState<T, NX, NY>,
-        ws: &mut Workspace<T, NX, NY>,
+        ws: &Workspace<T, NX, NY>,
         kin: &Kinematics<T>,
-        opts: &SolveOptions<T>,
-        index: usize,
-        out: &mut Field<T, NX, NY>,
+        transient: &Transient<T>,
+        columns: &[usize; K],
+        out: &mut [[[T; K]; NY]; NX],
     ) -> Result<(), SolveError> {
-        let c = self.geometry.c_mean;
-        let b = self.grid.width;
-        let omega = (kin.omega_journal.abs() + kin.omega_bushing.abs()).max(T::ONE);
-        let rel = T::EPSILON.sqrt() * T::from_f64(4.0);
-        let step = match index {
-            0 | 1 => rel * c,
-            2 | 3 => rel * c / b,
-            4 | 5 => rel * c * omega,
-            _ => rel * c * omega / b,
-        };
-        let mut rp = [[T::ZERO; NY]; NX];
-        let mut rm = [[T::ZERO; NY]; NX];
-        for (sign, field) in [(T::ONE, &mut rp), (-T::ONE, &mut rm)] {
-            let mut kq = *kin;
-            let d = sign * step;
-            match index {
-                0 => kq.pose.ex += d,
-                1 => kq.pose.ey += d,
-                2 => kq.pose.gx += d,
-                3 => kq.pose.gy += d,
-                4 => kq.rate.vx += d,
-                5 => kq.rate.vy += d,
-                6 => kq.rate.wx += d,
-                _ => kq.rate.wy += d,
+        let eta = self.viscosity(kin.temperature)?;
+        let g = &self.geometry;
+        let r = self.grid.radius;
+        let dx = r * self.grid.dtheta();
+        let dy = self.grid.dy();
+        let three = T::from_f64(3.0);
+        let kx3 = three * dy / (T::from_f64(12.0) * eta * dx);
+        // The half of the mean gap's derivative (s_j + s_n)/2 is folded in here.
+        let ky3h = three * dx / (T::from_f64(12.0) * eta * dy) * T::HALF;
+        let u_dy = (kin.omega_journal + kin.omega_bushing) * r * T::HALF * dy;
+        let vol = dx * dy;
+        let inv_dt = match *transient {
+            Transient::QuasiStatic => T::ZERO,
+            Transient::History { dt } => {
+                if !(dt.is_finite() && dt > T::ZERO) {
+                    return Err(SolveError::NonFinite);
+                }
+                T::ONE / dt
             }
-            self.prepare(ws, state, &kq, &opts.transient)?;
-            for i in 0..NX {
-                for j in 0..NY {
-                    field[i][j] = if ws.rows[i][j] == Row::Flow {
-                        self.flow_residual(ws, &state.pressure, i, j).0
+        };
+        let history = inv_dt > T::ZERO;
+        let pose = &kin.pose;
+        let p = &state.pressure;
+        for (i, oi) in out.iter_mut().enumerate() {
+            let (ie, iw) = (east::<NX>(i), west::<NX>(i));
+            for (j, oij) in oi.iter_mut().enumerate() {
+                if ws.rows[i][j] != Row::Flow {
+                    *oij = [T::ZERO; K];
+                    continue;
+                }
+                // Flow rows are interior (1 <= j <= NY - 2); the clamps keep every index
+                // provably in range.
+                let (jn, js) = ((j + 1).min(NY - 1), j.saturating_sub(1));
+                let pc = p[i][j];
+                let hf_e = self.h_face(pose, i, j);
+                let hf_w = self.h_face(pose, iw, j);
+                let hc = self.h_node(pose, i, j);
+                let hm_n = (hc + self.h_node(pose, i, jn)) * T::HALF;
+                let hm_s = (self.h_node(pose, i, js) + hc) * T::HALF;
+                let (fe, fw) = if ws.forward {
+                    (ws.f[i][j], ws.f[iw][j])
+                } else {
+                    (ws.f[ie][j], ws.f[i][j])
+                };
+                let f = ws.f[i][j];
+                let fp = state.fraction_prev[i][j];
+                // ∂R = a_e s_e + a_w s_w + b_c s_c + b_n s_n + b_s s_s (pose columns) with
+                // s at the east/west faces and the node and its north/south neighbours.
+                let a_e = kx3 * hf_e.sq() * (pc - p[ie][j]) + u_dy * fe;
+                let a_w = kx3 * hf_w.sq() * (pc - p[iw][j]) - u_dy * fw;
+                let b_n = ky3h * hm_n.sq() * (pc - p[i][jn]);
+                let b_s = ky3h * hm_s.sq() * (pc - p[i][js]);
+                let b_c = b_n + b_s + vol * inv_dt * (f - fp);
+                // Rate columns: ∂(storage)/∂ḣ.
+                let e_c = vol * if history { fp } else { f };
+                let (yc, yn, ys) = (g.y[j], g.y[jn], g.y[js]);
+                for (o, &q) in oij.iter_mut().zip(columns.iter()) {
+                    let tilt = q % 4 >= 2;
+                    let (wc, wn, ws_) = if tilt {
+                        (yc, yn, ys)
                     } else {
-                        T::ZERO
+                        (T::ONE, T::ONE, T::ONE)
+                    };
+                    let (tf_e, tf_w, tc) = if q % 2 == 0 {
+                        (g.cos_f[i], g.cos_f[iw], g.cos_c[i])
+                    } else {
+                        (g.sin_f[i], g.sin_f[iw], g.sin_c[i])
+                    };
+                    // s = −w·trig, so −∂R = w·trig·(…).
+                    *o = if q < 4 {
+                        wc * (a_e * tf_e + a_w * tf_w + b_c * tc) + (wn * b_n + ws_ * b_s) * tc
+                    } else {
+                        wc * e_c * tc
                     };
                 }
             }
         }
-        for i in 0..NX {
-            for j in 0..NY {
-                out[i][j] = -(rp[i][j] - rm[i][j]) / (T::TWO * step);
-            }
-        }
-        self.prepare(ws, state, kin, &opts.transient)
+        Ok(())
     }
 
     /// Solves `(J + i W) x = b_r + i b_i` (W = diag(`w`), J factored in `ws.sys`) by
@@ -1579,6 +1651,34 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
 
     /// Generalised force change `Σ ∂Q/∂p_k dp_k` of a pressure change `dp` (the force depends
     /// on q only through p).
+    /// [`Journal::force_response`] of each of `K` interleaved pressure perturbations.
+    fn force_responses<const K: usize>(
+        &self,
+        state: &FilmState<T, NX, NY>,
+        dp: &[[[T; K]; NY]; NX],
+    ) -> [[T; 4]; K] {
+        let g = &self.geometry;
+        let r = self.grid.radius;
+        let dth = self.grid.dtheta();
+        let mut dq = [[T::ZERO; 4]; K];
+        let p_amb = self.boundary.ambient_pressure;
+        for (i, dpi) in dp.iter().enumerate() {
+            for (j, dpij) in dpi.iter().enumerate() {
+                let w = r * dth * self.grid.y_weight(j) * self.load_slope(state, i, j, p_amb);
+                for (d, &v) in dq.iter_mut().zip(dpij.iter()) {
+                    let da = w * v;
+                    let dfx = -g.cos_c[i] * da;
+                    let dfy = -g.sin_c[i] * da;
+                    d[0] += dfx;
+                    d[1] += dfy;
+                    d[2] += g.y[j] * dfx;
+                    d[3] += g.y[j] * dfy;
+                }
+            }
+        }
+        dq
+    }
+
     fn force_response(&self, state: &FilmState<T, NX, NY>, dp: &Field<T, NX, NY>) -> [T; 4] {
         let g = &self.geometry;
         let r = self.grid.radius;
@@ -1647,12 +1747,13 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
         let mut c = [[T::ZERO; 4]; 4];
         let mut br = [[T::ZERO; NY]; NX];
         let mut bi = [[T::ZERO; NY]; NX];
+        let mut both = [[[T::ZERO; 2]; NY]; NX];
         for q in 0..4 {
-            self.residual_derivative(state, ws, kin, &qs, q, &mut br)?;
-            self.residual_derivative(state, ws, kin, &qs, q + 4, &mut bi)?;
-            for row in bi.iter_mut() {
-                for v in row.iter_mut() {
-                    *v *= whirl;
+            self.residual_derivatives(state, ws, kin, &qs.transient, &[q, q + 4], &mut both)?;
+            for ((r, i), b) in br.iter_mut().zip(bi.iter_mut()).zip(both.iter()) {
+                for ((vr, vi), &[dq, dv]) in r.iter_mut().zip(i.iter_mut()).zip(b.iter()) {
+                    *vr = dq;
+                    *vi = whirl * dv;
                 }
             }
             let (xr, xi) = self.complex_solve(ws, &s, &br, &bi)?;
@@ -1732,8 +1833,7 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
                 return Ok((k, out));
             }
             self.factor_at(state, ws, &k, opts)?;
-            let dx = self.sensitivity(state, ws, &k, opts, 0)?;
-            let dy = self.sensitivity(state, ws, &k, opts, 1)?;
+            let [dx, dy] = self.sensitivities(state, ws, &k, &opts.transient, &[0, 1])?;
             // F(e + δ) ≈ F + J δ with J = dF/de; solve J δ = −(F + W).
             let (a, b2, c2, d) = (dx[0], dy[0], dx[1], dy[1]);
             let det = a * d - b2 * c2;
