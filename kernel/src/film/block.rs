@@ -29,7 +29,7 @@ pub(crate) type Block<T, const NY: usize> = [[T; NY]; NY];
 /// Storage of the factorisation. Lives inside the film `Workspace`.
 pub(crate) struct BlockCyclic<T, const NX: usize, const NY: usize> {
     /// On input: diagonal blocks `A_i`. After `factor`: LU factors of `D_i` (i < NX-1) and
-    /// of the Schur complement (i = NX-1).
+    /// of the Schur complement (i = NX-1), `U`'s diagonal as reciprocals ([`lu_factor`]).
     pub(crate) diag: [Block<T, NY>; NX],
     /// Sub-diagonal `L_i` (coefficient of `x_{i-1}` in row block i).
     pub(crate) lower: Field<T, NX, NY>,
@@ -250,17 +250,25 @@ fn add_diag<T: Real, const NY: usize>(m: &mut Block<T, NY>, d: &[T; NY]) {
     }
 }
 
-/// In-place LU with partial pivoting (Doolittle, unit lower triangle).
+/// In-place LU with partial pivoting (Doolittle, unit lower triangle). The diagonal of `U`
+/// is stored as its reciprocal: the solves multiply instead of dividing (a division is an
+/// order of magnitude slower than a multiplication, and the solves are the hot path).
 fn lu_factor<T: Real, const NY: usize>(
     a: &mut Block<T, NY>,
     piv: &mut [u8; NY],
 ) -> Result<(), SolveError> {
-    // Scale for the singularity test: largest entry of the block.
-    let mut scale = T::ZERO;
+    // Scale for the singularity test: the entry-wise 1-norm of the block, summed in one lane
+    // per column (vectorises; a NaN or infinity anywhere carries through to the sum). It is
+    // at most NY² times the largest entry, which the ε² margin below does not notice.
+    let mut lanes = [T::ZERO; NY];
     for row in a.iter() {
-        for v in row.iter() {
-            scale = scale.max(v.abs());
+        for (l, v) in lanes.iter_mut().zip(row.iter()) {
+            *l += v.abs();
         }
+    }
+    let mut scale = T::ZERO;
+    for l in lanes {
+        scale += l;
     }
     if !scale.is_finite() {
         return Err(SolveError::NonFinite);
@@ -294,11 +302,13 @@ fn lu_factor<T: Real, const NY: usize>(
                 }
             }
         }
+        a[k][k] = inv;
     }
     Ok(())
 }
 
-/// Solves `A x = b` with the factors of [`lu_factor`]; `b` is overwritten.
+/// Solves `A x = b` with the factors of [`lu_factor`] (reciprocal diagonal); `b` is
+/// overwritten.
 fn lu_solve<T: Real, const NY: usize>(lu: &Block<T, NY>, piv: &[u8; NY], b: &mut [T; NY]) {
     for k in 0..NY {
         let p = piv[k] as usize;
@@ -318,7 +328,7 @@ fn lu_solve<T: Real, const NY: usize>(lu: &Block<T, NY>, piv: &[u8; NY], b: &mut
         for c in (r + 1)..NY {
             s -= lu[r][c] * b[c];
         }
-        b[r] = s / lu[r][r];
+        b[r] = s * lu[r][r];
     }
 }
 
@@ -354,9 +364,10 @@ fn lu_solve_block<T: Real, const NY: usize, const K: usize>(
                 *v -= m * w;
             }
         }
+        // The factor holds the reciprocal of U's diagonal.
         let d = lu[r].get(r).copied().unwrap_or(T::ONE);
         for v in row.iter_mut() {
-            *v /= d;
+            *v *= d;
         }
     }
 }
