@@ -41,8 +41,6 @@ pub fn run(args: &BearingArgs) -> Result<String, SimError> {
 }
 
 fn table(r: &BearingResult) -> String {
-    let k = r.stiffness_N_per_m;
-    let c = r.damping_N_s_per_m;
     format!(
         "whirl bearing: {model} film on a {nx} x {ny} grid ({it} Newton iterations)\n\
          eccentricity ratio       {e:>12.4}\n\
@@ -58,10 +56,7 @@ fn table(r: &BearingResult) -> String {
          side flow                {q:>12.4e} m^3/s\n\
          supply flow              {qs:>12.4e} m^3/s\n\
          mass balance error       {mb:>12.2e}\n\
-         stiffness  kxx kxy       {k00:>12.4e} {k01:>12.4e} N/m\n\
-         \u{20}          kyx kyy       {k10:>12.4e} {k11:>12.4e} N/m\n\
-         damping    cxx cxy       {c00:>12.4e} {c01:>12.4e} N s/m\n\
-         \u{20}          cyx cyy       {c10:>12.4e} {c11:>12.4e} N s/m",
+         {coef}",
         model = r.model,
         nx = r.grid[0],
         ny = r.grid[1],
@@ -81,15 +76,27 @@ fn table(r: &BearingResult) -> String {
         q = r.side_flow_m3_s,
         qs = r.supply_flow_m3_s,
         mb = r.mass_balance_rel_error,
-        k00 = k[0][0],
-        k01 = k[0][1],
-        k10 = k[1][0],
-        k11 = k[1][1],
-        c00 = c[0][0],
-        c01 = c[0][1],
-        c10 = c[1][0],
-        c11 = c[1][1],
+        coef = coefficient_rows(&r.stiffness_N_per_m, &r.damping_N_s_per_m, "").trim_end(),
     )
+}
+
+/// The four table rows of a film's 2×2 stiffness (N/m) and damping (N s/m), values from
+/// column 26 on, each line starting with `indent` and ending with a newline.
+fn coefficient_rows(k: &[[f64; 2]; 2], c: &[[f64; 2]; 2], indent: &str) -> String {
+    let w = 25 - indent.len();
+    let mut t = String::new();
+    for (label, m, unit) in [
+        (["stiffness kxx kxy", "          kyx kyy"], k, "N/m"),
+        (["damping   cxx cxy", "          cyx cyy"], c, "N s/m"),
+    ] {
+        for (l, row) in label.iter().zip(m.iter()) {
+            t += &format!(
+                "{indent}{l:<w$}{:>12.4e} {:>12.4e} {unit}\n",
+                row[0], row[1]
+            );
+        }
+    }
+    t
 }
 
 fn ring_table(r: &crate::ring::RingResult) -> String {
@@ -112,8 +119,6 @@ fn ring_table(r: &crate::ring::RingResult) -> String {
         sy = r.shaft_position_m[1],
     );
     for (name, f) in [("inner", &r.inner), ("outer", &r.outer)] {
-        let k = f.stiffness_N_per_m;
-        let c = f.damping_N_s_per_m;
         let _ = write!(
             t,
             "{name} film\n\
@@ -127,10 +132,7 @@ fn ring_table(r: &crate::ring::RingResult) -> String {
              \u{20} power loss             {pl:>12.4e} W\n\
              \u{20} side flow              {q:>12.4e} m^3/s\n\
              \u{20} groove / channel flow  {qs:>12.4e} {qc:>12.4e} m^3/s\n\
-             \u{20} stiffness kxx kxy      {k00:>12.4e} {k01:>12.4e} N/m\n\
-             \u{20}           kyx kyy      {k10:>12.4e} {k11:>12.4e} N/m\n\
-             \u{20} damping   cxx cxy      {c00:>12.4e} {c01:>12.4e} N s/m\n\
-             \u{20}           cyx cyy      {c10:>12.4e} {c11:>12.4e} N s/m\n",
+             {coef}",
             e = f.eccentricity_ratio,
             px = f.position_m[0],
             py = f.position_m[1],
@@ -141,18 +143,11 @@ fn ring_table(r: &crate::ring::RingResult) -> String {
             h = f.min_film_m,
             p = f.max_pressure_Pa,
             fm = f.min_fraction,
-            pl = f.power_loss_W,
+            pl = f.power_loss_W + 0.0, // a ring at rest: print 0, not -0
             q = f.side_flow_m3_s,
             qs = f.supply_flow_m3_s,
             qc = f.channel_flow_m3_s,
-            k00 = k[0][0],
-            k01 = k[0][1],
-            k10 = k[1][0],
-            k11 = k[1][1],
-            c00 = c[0][0],
-            c01 = c[0][1],
-            c10 = c[1][0],
-            c11 = c[1][1],
+            coef = coefficient_rows(&f.stiffness_N_per_m, &f.damping_N_s_per_m, "  "),
         );
     }
     let _ = write!(

@@ -213,6 +213,42 @@ const EQUILIBRIUM_STEP_TOL: f64 = 1e-10;
 /// Largest Newton step, fraction of the clearance.
 const EQUILIBRIUM_MAX_STEP: f64 = 0.2;
 
+/// A start for [`film_equilibrium`]: 0.3 of the clearance `c` (m) along the force `f`.
+fn start_along(c: f64, f: [f64; 2]) -> [f64; 2] {
+    let fr = (f[0] * f[0] + f[1] * f[1]).sqrt().max(1e-300);
+    [0.3 * c * f[0] / fr, 0.3 * c * f[1] / fr]
+}
+
+/// The ring in equilibrium on its outer film (and contact, `clearance` m) under the push of
+/// the inner film: `inner_force` and `inner_contact` are the inner film's and its contact's
+/// forces on the shaft journal (N; the ring feels their opposite), `weight` the ring's
+/// weight (N); the ring spins at `ring_speed` (rad/s) in the fixed housing. Shared by
+/// `whirl bearing` and the run-up's static start.
+pub(crate) fn ring_on_outer_film(
+    outer: &mut dyn FilmBearing,
+    contact: &Contact,
+    clearance: f64,
+    inner_force: [f64; 2],
+    inner_contact: [f64; 2],
+    weight: [f64; 2],
+    ring_speed: f64,
+) -> Result<FilmEquilibrium, SimError> {
+    let push = [
+        -inner_force[0] - inner_contact[0] + weight[0],
+        -inner_force[1] - inner_contact[1] + weight[1],
+    ];
+    film_equilibrium(
+        outer,
+        contact,
+        clearance,
+        push,
+        ring_speed,
+        0.0,
+        [0.0; 2],
+        start_along(clearance, push),
+    )
+}
+
 /// Static equilibrium of the journal of `film` (with the contact law) under the external
 /// force `external` (N, on the journal) at spins `omega`, `omega_bushing` (rad/s): Newton on
 /// the position with the film's and the contact's stiffness, steps limited to a fifth of the
@@ -465,10 +501,6 @@ impl FloatingRing {
         omega: f64,
         ring_speed: f64,
     ) -> Result<RingState, SimError> {
-        let start = |c: f64, f: [f64; 2]| {
-            let fr = (f[0] * f[0] + f[1] * f[1]).sqrt().max(1e-300);
-            [0.3 * c * f[0] / fr, 0.3 * c * f[1] / fr]
-        };
         let inner = film_equilibrium(
             self.inner.as_mut(),
             &self.contact,
@@ -477,23 +509,18 @@ impl FloatingRing {
             omega,
             ring_speed,
             [0.0; 2],
-            start(self.inner_clearance, load),
+            start_along(self.inner_clearance, load),
         )?;
         // The inner film pushes the ring with −(film force on the journal) = the journal's
         // load; gravity adds the ring's weight.
-        let on_ring = [
-            -inner.load.force[0] - inner.contact[0] + self.mass * g[0],
-            -inner.load.force[1] - inner.contact[1] + self.mass * g[1],
-        ];
-        let outer = film_equilibrium(
+        let outer = ring_on_outer_film(
             self.outer.as_mut(),
             &self.contact,
             self.outer_clearance,
-            on_ring,
+            [inner.load.force[0], inner.load.force[1]],
+            inner.contact,
+            [self.mass * g[0], self.mass * g[1]],
             ring_speed,
-            0.0,
-            [0.0; 2],
-            start(self.outer_clearance, on_ring),
         )?;
         Ok(RingState {
             ring_speed,

@@ -45,7 +45,7 @@ pub use film::{FilmBearing, FilmLoad, FilmMotion, Linearise, build_film};
 
 use crate::SimError;
 use crate::bearing::FilmSpec;
-use crate::ring::{Contact, RingKind, build_ring, film_equilibrium, illinois};
+use crate::ring::{Contact, RingKind, build_ring, illinois, ring_on_outer_film};
 use crate::rotor::faer::Mat;
 use crate::rotor::faer::linalg::solvers::Solve;
 use crate::rotor::{NodeId, ReducedRotor, Rotor, RotorConfig};
@@ -882,28 +882,20 @@ impl RunUp {
                 let c = site.contact.map_or([0.0; 2], |c| {
                     c.load([m.pose[0], m.pose[1]], [0.0; 2], l.h_min).force
                 });
-                let push = [
-                    -l.force[0] - c[0] + weight[0],
-                    -l.force[1] - c[1] + weight[1],
-                ];
                 let site = &mut run.sites[os];
-                let c_o = site.clearance;
-                let fr = (push[0] * push[0] + push[1] * push[1]).sqrt().max(1e-300);
-                let start = [0.3 * c_o * push[0] / fr, 0.3 * c_o * push[1] / fr];
                 let contact = site.contact.unwrap_or(Contact {
                     onset_film: 0.0,
                     stiffness: 0.0,
                     damping: 0.0,
                 });
-                let eq = film_equilibrium(
+                let eq = ring_on_outer_film(
                     site.film.as_mut(),
                     &contact,
-                    c_o,
-                    push,
+                    site.clearance,
+                    [l.force[0], l.force[1]],
+                    c,
+                    weight,
                     w,
-                    0.0,
-                    [0.0; 2],
-                    start,
                 )?;
                 Ok((l.torque_bushing + eq.load.torque_journal, eq.position))
             };
