@@ -275,6 +275,7 @@ fn turbocharger_whip_onset_converges_with_the_tolerance() {
             out: out.clone(),
             preset: None,
             quiet: true,
+            json: false,
         })
         .unwrap();
         let summary: serde_json::Value =

@@ -33,6 +33,9 @@ pub struct RunUpArgs {
     /// No progress bar.
     #[arg(long)]
     pub quiet: bool,
+    /// Print summary.json on stdout instead of the summary table.
+    #[arg(long)]
+    pub json: bool,
 }
 
 /// Resolution presets.
@@ -255,9 +258,16 @@ pub fn run(args: &RunUpArgs) -> Result<String, SimError> {
     )
     .map_err(io(&run_json))?;
     let summary = crate::post::report(&args.out, &crate::post::ReportOptions::default())?;
-    let merit = serde_json::to_string_pretty(&summary).unwrap_or_default();
-    Ok(format!(
-        "whirl runup: {name}\n  simulated {:.2} s ({:.0} -> {:.0} rpm) in {:.1} s wall\n  {} steps ({} rejected), {} film solves\n  results in {}\n{merit}",
+    if args.json {
+        return serde_json::to_string_pretty(&summary)
+            .map_err(|e| SimError::Numerics(format!("summary: {e}")));
+    }
+    let head = format!(
+        "whirl runup: {name}{}\n  simulated {:.2} s ({:.0} -> {:.0} rpm) in {:.1} s wall\n  {} steps ({} rejected), {} film solves\n",
+        preset.map_or(String::new(), |p| format!(
+            " (preset {})",
+            format!("{p:?}").to_lowercase()
+        )),
         case.speed.duration,
         case.speed.min_rpm,
         case.speed.max_rpm,
@@ -265,6 +275,62 @@ pub fn run(args: &RunUpArgs) -> Result<String, SimError> {
         st.steps,
         st.rejected_steps,
         st.film_solves,
-        args.out.display()
-    ))
+    );
+    Ok(head + &summary_table(&summary, &args.out))
+}
+
+/// The seed's Table 1 figures and each film's extremes, for the terminal (`f_Rot` = speed /
+/// max speed, `f` = frequency / max speed).
+fn summary_table(s: &crate::post::Summary, out: &Path) -> String {
+    use std::fmt::Write;
+    let fig = &s.figures;
+    let opt = |v: Option<f64>| v.map_or("-".to_string(), |v| format!("{v:.3}"));
+    let mut t = String::new();
+    let _ = writeln!(
+        t,
+        "\n  synchronous resonance   f_Rot {:>7}   1x amplitude {} m",
+        opt(fig.synchronous_resonance_f_rot),
+        fig.synchronous_resonance_amplitude
+            .map_or("-".to_string(), |a| format!("{a:.3e}"))
+    );
+    let _ = writeln!(
+        t,
+        "  whip onset              f_Rot {:>7}   threshold {:.3e} m",
+        opt(fig.whip_onset_f_rot),
+        fig.whip_threshold
+    );
+    let _ = writeln!(
+        t,
+        "  whip frequency          f     {:>7}",
+        opt(fig.whip_frequency_f)
+    );
+    let _ = writeln!(
+        t,
+        "  max amplitude s_x       {:.3e} m at f_Rot {}",
+        fig.max_amplitude,
+        opt(fig.max_amplitude_f_rot)
+    );
+    if !s.film_extremes.is_empty() {
+        let w = s
+            .film_extremes
+            .keys()
+            .map(|k| k.len())
+            .max()
+            .unwrap_or(4)
+            .max(4);
+        let _ = writeln!(t, "\n  {:<w$}   eps max (f_Rot)    F_min (f_Rot)", "film");
+        for (name, e) in &s.film_extremes {
+            let _ = writeln!(
+                t,
+                "  {name:<w$}   {:.3} ({:.3})      {:.3} ({:.3})",
+                e.eps_max, e.eps_max_f_rot, e.fmin_min, e.fmin_min_f_rot
+            );
+        }
+    }
+    let _ = write!(
+        t,
+        "\n  results in {}: summary.json (all figures), spectrogram.png, envelope.png,\n  eccentricity.png, fmin.png, orbit_*.png, timeseries.csv / .npy (docs/output.md)",
+        out.display()
+    );
+    t
 }
