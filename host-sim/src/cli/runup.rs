@@ -41,9 +41,11 @@ pub struct RunUpArgs {
 /// Resolution presets.
 #[derive(Clone, Copy, Debug, ValueEnum, PartialEq, Eq)]
 pub enum Preset {
-    /// Coarse and short: minutes, for a first look.
+    /// Coarse and short, for a first look (the built-in turbocharger: about a minute on 2
+    /// cores).
     Quick,
-    /// The seed paper's discretisation and tolerances.
+    /// The seed paper's discretisation and tolerances (the built-in turbocharger: about 35
+    /// minutes on 2 cores).
     Seed,
 }
 
