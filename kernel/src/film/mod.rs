@@ -310,6 +310,25 @@ enum Row {
     Cavitated,
 }
 
+/// Per-solve constants of the face coefficients ([`Journal::face_constants`]).
+#[derive(Clone, Copy)]
+struct FaceConstants<T> {
+    /// Circumferential Poiseuille factor Δy/(12 η Δx), 1/(Pa·s) (times h³: m³/(Pa·s)).
+    kx: T,
+    /// Axial Poiseuille factor Δx/(12 η Δy), same unit.
+    ky: T,
+    /// Mean surface speed (ω_J + ω_B) R/2, m/s.
+    u_half: T,
+    /// Axial cell size, m.
+    dy: T,
+    /// Cell area Δx Δy, m².
+    vol: T,
+    /// 1/Δt of the history transient, 1/s; zero when quasi-static.
+    inv_dt: T,
+    /// Viscosity at the film temperature, Pa·s.
+    eta: T,
+}
+
 /// Per-solve sampled geometry of a journal (independent of the pose).
 #[derive(Clone, Copy, Debug)]
 struct Geometry<T, const NX: usize, const NY: usize> {
@@ -627,22 +646,18 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
         }
     }
 
-    /// Fills the pose-dependent face coefficients of the workspace.
-    fn prepare(
+    /// The grid's conductance and flux factors at the film temperature and spins, and the
+    /// transient's `1/Δt` (zero when quasi-static), checked. Shared by the face coefficients
+    /// ([`Journal::prepare`]) and their derivatives ([`Journal::residual_derivatives`]).
+    fn face_constants(
         &self,
-        ws: &mut Workspace<T, NX, NY>,
-        state: &FilmState<T, NX, NY>,
         kin: &Kinematics<T>,
         transient: &Transient<T>,
-    ) -> Result<(), SolveError> {
+    ) -> Result<FaceConstants<T>, SolveError> {
         let eta = self.viscosity(kin.temperature)?;
         let r = self.grid.radius;
         let dx = r * self.grid.dtheta();
         let dy = self.grid.dy();
-        let kx = dy / (T::from_f64(12.0) * eta * dx);
-        let ky = dx / (T::from_f64(12.0) * eta * dy);
-        let u_half = (kin.omega_journal + kin.omega_bushing) * r * T::HALF;
-        let vol = dx * dy;
         let inv_dt = match *transient {
             Transient::QuasiStatic => T::ZERO,
             Transient::History { dt } => {
@@ -652,6 +667,34 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
                 T::ONE / dt
             }
         };
+        Ok(FaceConstants {
+            kx: dy / (T::from_f64(12.0) * eta * dx),
+            ky: dx / (T::from_f64(12.0) * eta * dy),
+            u_half: (kin.omega_journal + kin.omega_bushing) * r * T::HALF,
+            dy,
+            vol: dx * dy,
+            inv_dt,
+            eta,
+        })
+    }
+
+    /// Fills the pose-dependent face coefficients of the workspace.
+    fn prepare(
+        &self,
+        ws: &mut Workspace<T, NX, NY>,
+        state: &FilmState<T, NX, NY>,
+        kin: &Kinematics<T>,
+        transient: &Transient<T>,
+    ) -> Result<(), SolveError> {
+        let FaceConstants {
+            kx,
+            ky,
+            u_half,
+            dy,
+            vol,
+            inv_dt,
+            eta,
+        } = self.face_constants(kin, transient)?;
         let pose = &kin.pose;
         for i in 0..NX {
             for j in 0..NY {
@@ -1384,26 +1427,14 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
         columns: &[usize; K],
         out: &mut [[[T; K]; NY]; NX],
     ) -> Result<(), SolveError> {
-        let eta = self.viscosity(kin.temperature)?;
+        let fc = self.face_constants(kin, transient)?;
+        let (vol, inv_dt) = (fc.vol, fc.inv_dt);
         let g = &self.geometry;
-        let r = self.grid.radius;
-        let dx = r * self.grid.dtheta();
-        let dy = self.grid.dy();
         let three = T::from_f64(3.0);
-        let kx3 = three * dy / (T::from_f64(12.0) * eta * dx);
+        let kx3 = three * fc.kx;
         // The half of the mean gap's derivative (s_j + s_n)/2 is folded in here.
-        let ky3h = three * dx / (T::from_f64(12.0) * eta * dy) * T::HALF;
-        let u_dy = (kin.omega_journal + kin.omega_bushing) * r * T::HALF * dy;
-        let vol = dx * dy;
-        let inv_dt = match *transient {
-            Transient::QuasiStatic => T::ZERO,
-            Transient::History { dt } => {
-                if !(dt.is_finite() && dt > T::ZERO) {
-                    return Err(SolveError::NonFinite);
-                }
-                T::ONE / dt
-            }
-        };
+        let ky3h = three * fc.ky * T::HALF;
+        let u_dy = fc.u_half * fc.dy;
         let history = inv_dt > T::ZERO;
         let pose = &kin.pose;
         let p = &state.pressure;
