@@ -17,9 +17,9 @@
 use core::hint::black_box;
 use core::time::Duration;
 use criterion::{Criterion, criterion_group, criterion_main};
-use whirl::sim::bearing::{BearingCase, FilmSpec};
+use whirl::sim::config::BearingCase;
+use whirl::sim::film::{FilmMotion, FilmSpec, Linearise};
 use whirl::sim::ring::{FloatingRing, build_ring};
-use whirl::sim::runup::{FilmMotion, Linearise};
 
 fn case() -> BearingCase {
     let path = concat!(env!("CARGO_MANIFEST_DIR"), "/examples/floating_ring.toml");
@@ -28,21 +28,13 @@ fn case() -> BearingCase {
 
 fn ring(c: &BearingCase) -> FloatingRing {
     let ring = c.ring.as_ref().expect("a [ring] table");
-    let op = &c.operating;
-    let spec = FilmSpec {
-        geometry: &c.geometry,
-        fluid: &c.fluid,
-        cavitation: &c.cavitation,
-        ambient_pressure: op.ambient_pressure,
-        supply_pressure: op.supply_pressure(),
-        channels: &[],
-    };
+    let spec = FilmSpec::of_case(c);
     build_ring(&spec, ring, (c.grid.nx, c.grid.ny), "bench", "").expect("ring films")
 }
 
 fn bench(cr: &mut Criterion) {
     let c = case();
-    let omega = c.operating.speed_rpm * core::f64::consts::TAU / 60.0;
+    let omega = whirl::sim::units::rad_per_s(c.operating.speed_rpm);
     // Inner film: journal 0.3 of its smallest clearance below centre; outer film: ring at
     // 0.5 of its clearance, squeezing downwards at 1 mm/s.
     let ci = 4.0e-5 * 0.7;

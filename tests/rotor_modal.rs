@@ -4,7 +4,7 @@
 
 use std::path::PathBuf;
 
-use whirl::sim::rotor::config::ModesCase;
+use whirl::sim::config::ModesCase;
 use whirl::sim::rotor::{
     LinearBearing, ModalOptions, NodeId, RAD_PER_S_PER_RPM, ReducedRotor, Reduction, Rotor, Whirl,
     campbell, modal,

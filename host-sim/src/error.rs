@@ -33,9 +33,23 @@ pub enum SimError {
         #[source]
         source: whirl_kernel::SolveError,
     },
-    /// A numerical procedure of the host failed (eigen-solution, integration, equilibrium).
+    /// A numerical procedure of the host failed (eigen-solution, equilibrium).
     #[error("{0}")]
     Numerics(String),
+    /// The run-up's step size fell below its floor: the motion cannot be integrated on.
+    #[error(
+        "step size collapsed below 1e-10 s (to {step:.1e} s) at t = {time:.6} s ({speed_rpm:.0} rpm); last rejection: {reason}"
+    )]
+    StepTooSmall {
+        /// Time of the last accepted step, s.
+        time: f64,
+        /// Speed there, rev/min.
+        speed_rpm: f64,
+        /// The step size that was left, s.
+        step: f64,
+        /// Why the last steps were rejected (a film failure, the corrector, the local error).
+        reason: String,
+    },
     /// A data file (e.g. a run's `timeseries.csv` or `run.json`) is missing, malformed or
     /// lacks a column that is needed. `reason` names the line or column; regenerate or fix
     /// the file.
@@ -46,7 +60,7 @@ pub enum SimError {
         /// What is wrong (line, column, value).
         reason: String,
     },
-    /// Writing an output file failed.
+    /// Writing an output file (or the JSON on stdout) failed.
     #[error("cannot write {path}: {reason}")]
     Output {
         /// Path of the file.
@@ -57,6 +71,14 @@ pub enum SimError {
 }
 
 impl SimError {
+    /// Shorthand for a [`SimError::Output`]: writing `path` failed with `reason`.
+    pub fn output(path: impl std::fmt::Display, reason: impl std::fmt::Display) -> Self {
+        Self::Output {
+            path: path.to_string(),
+            reason: reason.to_string(),
+        }
+    }
+
     /// Shorthand for a [`SimError::Config`].
     pub fn config(key: impl Into<String>, reason: impl Into<String>) -> Self {
         Self::Config {

@@ -105,10 +105,7 @@ pub fn tick_label(v: f64) -> String {
 /// Draws `chart` into a PNG of `size` pixels (width, height) at `path`.
 pub fn write_png(chart: &LineChart, path: &Path, size: (u32, u32)) -> Result<(), SimError> {
     register_font();
-    let err = |e: &dyn std::fmt::Display| SimError::Output {
-        path: path.display().to_string(),
-        reason: e.to_string(),
-    };
+    let err = |e: &dyn std::fmt::Display| SimError::output(path.display(), e);
     let root = BitMapBackend::new(path, size).into_drawing_area();
     root.fill(&WHITE).map_err(|e| err(&e))?;
     let (x0, x1) = chart.x_range.unwrap_or_else(|| data_range(chart, |p| p.0));

@@ -109,28 +109,28 @@ fn with_the_channels_closed_the_inner_film_is_the_journal_film() {
     plain.ring = None;
     let b = bearing::run(&plain).unwrap();
     let rel = |a: f64, b: f64| (a - b).abs() / b.abs().max(1e-300);
-    let ep = ((r.inner.position_m[0] - b.position_m[0]).abs()
-        + (r.inner.position_m[1] - b.position_m[1]).abs())
+    let ep = ((r.inner.position_m[0] - b.film.position_m[0]).abs()
+        + (r.inner.position_m[1] - b.film.position_m[1]).abs())
         / plain.geometry.clearance;
     let ek = (0..2)
         .flat_map(|i| (0..2).map(move |j| (i, j)))
         .map(|(i, j)| {
-            (r.inner.stiffness_N_per_m[i][j] - b.stiffness_N_per_m[i][j]).abs()
-                / b.stiffness_N_per_m[0][0].abs()
+            (r.inner.stiffness_N_per_m[i][j] - b.film.stiffness_N_per_m[i][j]).abs()
+                / b.film.stiffness_N_per_m[0][0].abs()
         })
         .fold(0.0, f64::max);
     println!(
         "closed channels: inner position {:?} m vs journal {:?} m; error {ep:.1e} c; \
          stiffness error {ek:.1e}; channel flow {:.1e} m^3/s; power {:.6e} vs {:.6e} W",
         r.inner.position_m,
-        b.position_m,
+        b.film.position_m,
         r.inner.channel_flow_m3_s,
         r.inner.power_loss_W,
-        b.power_loss_W
+        b.film.power_loss_W
     );
     assert!(ep < RTOL_DECOUPLED, "position {ep:e}");
     assert!(ek < RTOL_DECOUPLED, "stiffness {ek:e}");
-    assert!(rel(r.inner.power_loss_W, b.power_loss_W) < RTOL_DECOUPLED);
+    assert!(rel(r.inner.power_loss_W, b.film.power_loss_W) < RTOL_DECOUPLED);
     // 1 µm channels pass ~1e-12 of the 1 mm channels' ~1e-6 m³/s.
     assert!(
         r.inner.channel_flow_m3_s.abs() < 1e-14,

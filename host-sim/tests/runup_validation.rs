@@ -19,7 +19,7 @@ const THRESHOLD_TOL_RPM: f64 = 5.0;
 #[test]
 fn jeffcott_linear_threshold_is_a_subsynchronous_whirl() {
     let (case, rotor) = jeffcott();
-    let mut run = RunUp::new(&case, &rotor).unwrap();
+    let run = RunUp::new(&case, &rotor).unwrap();
     let th = run
         .stability_threshold(2000.0, 12000.0, 21, THRESHOLD_TOL_RPM)
         .unwrap()
@@ -127,7 +127,7 @@ fn jeffcott_whip_onset_matches_the_linear_threshold() {
     qs_case.integration.film_history = false;
     let report = |history: bool| {
         let c = if history { &case } else { &qs_case };
-        let mut lin = RunUp::new(c, &rotor).unwrap();
+        let lin = RunUp::new(c, &rotor).unwrap();
         let th = lin
             .stability_threshold(2000.0, 12000.0, 21, THRESHOLD_TOL_RPM)
             .unwrap()
@@ -196,7 +196,7 @@ fn jeffcott_unbalance_response_matches_the_linear_response() {
         case.speed.min_rpm = RPM;
         case.speed.max_rpm = RPM;
         case.speed.duration = DURATION;
-        let mut lin = RunUp::new(&case, &rotor).unwrap();
+        let lin = RunUp::new(&case, &rotor).unwrap();
         let [xh, yh] = lin.unbalance_response(RPM).unwrap();
         let mut run = RunUp::new(&case, &rotor).unwrap();
         let rev = 60.0 / RPM;

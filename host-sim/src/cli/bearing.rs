@@ -2,6 +2,8 @@
 
 use crate::SimError;
 use crate::bearing::{self, BearingCase, BearingResult};
+use crate::film::FilmReport;
+use crate::ring::RingResult;
 use clap::Args;
 use std::path::PathBuf;
 
@@ -27,146 +29,189 @@ pub fn run(args: &BearingArgs) -> Result<String, SimError> {
         case.validate()?;
         let r = crate::ring::run(&case)?;
         return if args.json {
-            serde_json::to_string_pretty(&r).map_err(|e| SimError::Numerics(e.to_string()))
+            json(&r)
         } else {
             Ok(ring_table(&r))
         };
     }
     let r = bearing::run(&case)?;
-    if args.json {
-        serde_json::to_string_pretty(&r).map_err(|e| SimError::Numerics(e.to_string()))
-    } else {
-        Ok(table(&r))
-    }
+    if args.json { json(&r) } else { Ok(table(&r)) }
 }
 
-fn table(r: &BearingResult) -> String {
-    format!(
-        "whirl bearing: {model} film on a {nx} x {ny} grid ({it} Newton iterations)\n\
-         eccentricity ratio       {e:>12.4}\n\
-         attitude angle           {att:>12.2} deg\n\
-         position (x, y)          {px:>12.4e} {py:>12.4e} m\n\
-         film force (x, y)        {fx:>12.4e} {fy:>12.4e} N\n\
-         Sommerfeld number        {s:>12.4e}\n\
-         minimum film             {h:>12.4e} m\n\
-         maximum pressure         {p:>12.4e} Pa (absolute)\n\
-         minimum fraction         {f:>12.4}\n\
-         friction torque          {t:>12.4e} N m\n\
-         power loss               {pl:>12.4e} W\n\
-         side flow                {q:>12.4e} m^3/s\n\
-         supply flow              {qs:>12.4e} m^3/s\n\
-         mass balance error       {mb:>12.2e}\n\
-         {coef}",
-        model = r.model,
-        nx = r.grid[0],
-        ny = r.grid[1],
-        it = r.iterations,
-        e = r.eccentricity_ratio,
-        att = r.attitude_angle_deg,
-        px = r.position_m[0],
-        py = r.position_m[1],
-        fx = r.force_N[0],
-        fy = r.force_N[1],
-        s = r.sommerfeld,
-        h = r.min_film_m,
-        p = r.max_pressure_Pa,
-        f = r.min_fraction,
-        t = r.friction_torque_Nm,
-        pl = r.power_loss_W,
-        q = r.side_flow_m3_s,
-        qs = r.supply_flow_m3_s,
-        mb = r.mass_balance_rel_error,
-        coef = coefficient_rows(&r.stiffness_N_per_m, &r.damping_N_s_per_m, "").trim_end(),
-    )
+/// A result as pretty JSON for stdout.
+fn json(r: &impl serde::Serialize) -> Result<String, SimError> {
+    serde_json::to_string_pretty(r).map_err(|e| SimError::output("stdout (JSON)", e))
 }
 
-/// The four table rows of a film's 2×2 stiffness (N/m) and damping (N s/m), values from
-/// column 26 on, each line starting with `indent` and ending with a newline.
-fn coefficient_rows(k: &[[f64; 2]; 2], c: &[[f64; 2]; 2], indent: &str) -> String {
-    let w = 25 - indent.len();
-    let mut t = String::new();
+/// Label column width of the tables: values start at column 26.
+const LABEL_WIDTH: usize = 25;
+
+/// One table row: `indent`, the label padded to the label column, the values, the unit
+/// (none when empty), a newline.
+fn row(t: &mut String, indent: &str, label: &str, values: &str, unit: &str) {
+    let w = LABEL_WIDTH - indent.len();
+    let line = format!("{indent}{label:<w$}{values} {unit}");
+    t.push_str(line.trim_end());
+    t.push('\n');
+}
+
+/// Two values of a row in the tables' scientific format.
+fn pair(v: [f64; 2]) -> String {
+    format!("{:>12.4e} {:>12.4e}", v[0], v[1])
+}
+
+/// One value of a row in the tables' scientific format.
+fn sci(v: f64) -> String {
+    format!("{v:>12.4e}")
+}
+
+/// The rows of a film's 2x2 stiffness (N/m) and damping (N s/m).
+fn coefficient_rows(t: &mut String, f: &FilmReport, indent: &str) {
+    let (k, c) = (&f.stiffness_N_per_m, &f.damping_N_s_per_m);
     for (label, m, unit) in [
         (["stiffness kxx kxy", "          kyx kyy"], k, "N/m"),
         (["damping   cxx cxy", "          cyx cyy"], c, "N s/m"),
     ] {
-        for (l, row) in label.iter().zip(m.iter()) {
-            t += &format!(
-                "{indent}{l:<w$}{:>12.4e} {:>12.4e} {unit}\n",
-                row[0], row[1]
-            );
+        for (l, r) in label.iter().zip(m.iter()) {
+            row(t, indent, l, &pair(*r), unit);
         }
     }
-    t
 }
 
-fn ring_table(r: &crate::ring::RingResult) -> String {
-    use std::fmt::Write;
+fn table(r: &BearingResult) -> String {
+    let f = &r.film;
     let mut t = format!(
-        "whirl bearing: {kind} ring, {model} films, {rpm:.0} rpm, load ({lx:.4e}, {ly:.4e}) N\n\
-         ring speed               {rs:>12.1} rpm (ratio {ratio:.4})\n\
-         film temperatures        {ti:>12.2} {to:>12.2} K (inner, outer)\n\
-         shaft position (x, y)    {sx:>12.4e} {sy:>12.4e} m (from the housing centre)\n",
-        kind = r.kind,
-        model = r.model,
-        rpm = r.speed_rpm,
-        lx = r.load_N[0],
-        ly = r.load_N[1],
-        rs = r.ring_speed_rpm,
-        ratio = r.ring_speed_ratio,
-        ti = r.film_temperatures_K[0],
-        to = r.film_temperatures_K[1],
-        sx = r.shaft_position_m[0],
-        sy = r.shaft_position_m[1],
+        "whirl bearing: {} film on a {} x {} grid ({} Newton iterations)\n",
+        r.model, r.grid[0], r.grid[1], r.iterations
+    );
+    let t = &mut t;
+    row(
+        t,
+        "",
+        "eccentricity ratio",
+        &format!("{:>12.4}", f.eccentricity_ratio),
+        "",
+    );
+    row(
+        t,
+        "",
+        "attitude angle",
+        &format!("{:>12.2}", r.attitude_angle_deg),
+        "deg",
+    );
+    row(t, "", "position (x, y)", &pair(f.position_m), "m");
+    row(t, "", "film force (x, y)", &pair(f.force_N), "N");
+    row(t, "", "Sommerfeld number", &sci(r.sommerfeld), "");
+    film_extremes(t, f, "");
+    row(t, "", "friction torque", &sci(r.friction_torque_Nm), "N m");
+    row(t, "", "power loss", &sci(f.power_loss_W), "W");
+    row(t, "", "side flow", &sci(f.side_flow_m3_s), "m^3/s");
+    row(t, "", "supply flow", &sci(f.supply_flow_m3_s), "m^3/s");
+    row(
+        t,
+        "",
+        "mass balance error",
+        &format!("{:>12.2e}", f.mass_balance_rel_error),
+        "",
+    );
+    coefficient_rows(t, f, "");
+    t.trim_end().to_string()
+}
+
+/// The rows of a film's minimum film, maximum pressure and minimum fraction.
+fn film_extremes(t: &mut String, f: &FilmReport, indent: &str) {
+    row(t, indent, "minimum film", &sci(f.min_film_m), "m");
+    row(
+        t,
+        indent,
+        "maximum pressure",
+        &sci(f.max_pressure_Pa),
+        "Pa (absolute)",
+    );
+    row(
+        t,
+        indent,
+        "minimum fraction",
+        &format!("{:>12.4}", f.min_fraction),
+        "",
+    );
+}
+
+fn ring_table(r: &RingResult) -> String {
+    let mut t = format!(
+        "whirl bearing: {} ring, {} films, {:.0} rpm, load ({:.4e}, {:.4e}) N\n",
+        r.kind, r.model, r.speed_rpm, r.load_N[0], r.load_N[1]
+    );
+    let t = &mut t;
+    let ratio = format!("{:>12.1}", r.ring_speed_rpm);
+    row(
+        t,
+        "",
+        "ring speed",
+        &ratio,
+        &format!("rpm (ratio {:.4})", r.ring_speed_ratio),
+    );
+    let temps = format!(
+        "{:>12.2} {:>12.2}",
+        r.film_temperatures_K[0], r.film_temperatures_K[1]
+    );
+    row(t, "", "film temperatures", &temps, "K (inner, outer)");
+    let shaft = pair(r.shaft_position_m);
+    row(
+        t,
+        "",
+        "shaft position (x, y)",
+        &shaft,
+        "m (from the housing centre)",
     );
     for (name, f) in [("inner", &r.inner), ("outer", &r.outer)] {
-        let _ = write!(
+        t.push_str(&format!("{name} film\n"));
+        let i = "  ";
+        row(
             t,
-            "{name} film\n\
-             \u{20} eccentricity ratio     {e:>12.4}\n\
-             \u{20} position (x, y)        {px:>12.4e} {py:>12.4e} m\n\
-             \u{20} film force (x, y)      {fx:>12.4e} {fy:>12.4e} N\n\
-             \u{20} contact force (x, y)   {cx:>12.4e} {cy:>12.4e} N\n\
-             \u{20} minimum film           {h:>12.4e} m\n\
-             \u{20} maximum pressure       {p:>12.4e} Pa (absolute)\n\
-             \u{20} minimum fraction       {fm:>12.4}\n\
-             \u{20} power loss             {pl:>12.4e} W\n\
-             \u{20} side flow              {q:>12.4e} m^3/s\n\
-             \u{20} groove / channel flow  {qs:>12.4e} {qc:>12.4e} m^3/s\n\
-             {coef}",
-            e = f.eccentricity_ratio,
-            px = f.position_m[0],
-            py = f.position_m[1],
-            fx = f.force_N[0],
-            fy = f.force_N[1],
-            cx = f.contact_force_N[0],
-            cy = f.contact_force_N[1],
-            h = f.min_film_m,
-            p = f.max_pressure_Pa,
-            fm = f.min_fraction,
-            pl = f.power_loss_W + 0.0, // a ring at rest: print 0, not -0
-            q = f.side_flow_m3_s,
-            qs = f.supply_flow_m3_s,
-            qc = f.channel_flow_m3_s,
-            coef = coefficient_rows(&f.stiffness_N_per_m, &f.damping_N_s_per_m, "  "),
+            i,
+            "eccentricity ratio",
+            &format!("{:>12.4}", f.eccentricity_ratio),
+            "",
         );
+        row(t, i, "position (x, y)", &pair(f.position_m), "m");
+        row(t, i, "film force (x, y)", &pair(f.force_N), "N");
+        row(t, i, "contact force (x, y)", &pair(f.contact_force_N), "N");
+        film_extremes(t, f, i);
+        // A ring at rest: print 0, not -0.
+        row(t, i, "power loss", &sci(f.power_loss_W + 0.0), "W");
+        row(t, i, "side flow", &sci(f.side_flow_m3_s), "m^3/s");
+        let flows = pair([f.supply_flow_m3_s, f.channel_flow_m3_s]);
+        row(t, i, "groove / channel flow", &flows, "m^3/s");
+        coefficient_rows(t, f, i);
     }
-    let _ = write!(
+    let channels: Vec<String> = r
+        .channel_flows_m3_s
+        .iter()
+        .map(|q| format!("{q:.4e}"))
+        .collect();
+    row(t, "", "channel flows", &channels.join(" "), "m^3/s");
+    row(
         t,
-        "channel flows            {ch} m^3/s\n\
-         oil supplied             {qs:>12.4e} m^3/s (outer groove + channels)\n\
-         side flow, both films    {q:>12.4e} m^3/s\n\
-         oil balance error        {mb:>12.2e}\n\
-         power loss, both films   {pl:>12.4e} W",
-        ch = r
-            .channel_flows_m3_s
-            .iter()
-            .map(|q| format!("{q:.4e}"))
-            .collect::<Vec<_>>()
-            .join(" "),
-        qs = r.supply_flow_m3_s,
-        q = r.side_flow_m3_s,
-        mb = r.oil_balance_rel_error,
-        pl = r.power_loss_W,
+        "",
+        "oil supplied",
+        &sci(r.supply_flow_m3_s),
+        "m^3/s (outer groove + channels)",
     );
-    t
+    row(
+        t,
+        "",
+        "side flow, both films",
+        &sci(r.side_flow_m3_s),
+        "m^3/s",
+    );
+    row(
+        t,
+        "",
+        "oil balance error",
+        &format!("{:>12.2e}", r.oil_balance_rel_error),
+        "",
+    );
+    row(t, "", "power loss, both films", &sci(r.power_loss_W), "W");
+    t.trim_end().to_string()
 }

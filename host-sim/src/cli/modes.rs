@@ -7,7 +7,7 @@ use std::path::PathBuf;
 use serde::Serialize;
 
 use crate::SimError;
-use crate::rotor::config::ModesCase;
+use crate::config::ModesCase;
 use crate::rotor::{Campbell, ModalOptions, RAD_PER_S_PER_RPM, Reduction, campbell};
 
 /// Arguments of `whirl modes`.
@@ -100,14 +100,11 @@ pub fn run(args: &ModesArgs) -> Result<(), SimError> {
     }
     let diagram = campbell(&rotor, &speeds, &options)?;
     let report = ModesReport::new(&diagram);
-    let out_err = |e: std::io::Error| SimError::Output {
-        path: "stdout".into(),
-        reason: e.to_string(),
-    };
+    let out_err = |e: std::io::Error| SimError::output("stdout", e);
     let mut out = std::io::stdout().lock();
     if args.json {
-        let json =
-            serde_json::to_string_pretty(&report).map_err(|e| SimError::Numerics(e.to_string()))?;
+        let json = serde_json::to_string_pretty(&report)
+            .map_err(|e| SimError::output("stdout (JSON)", e))?;
         writeln!(out, "{json}").map_err(out_err)?;
     } else {
         write_table(&mut out, &report, rotor.n_nodes(), rotor.total_mass()).map_err(out_err)?;

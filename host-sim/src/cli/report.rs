@@ -91,8 +91,8 @@ impl ReportArgs {
 /// and the files written on stderr.
 pub fn run(args: &ReportArgs) -> Result<(), SimError> {
     let summary = crate::post::report(&args.dir, &args.options()?)?;
-    let json = serde_json::to_string_pretty(&summary)
-        .map_err(|e| SimError::Numerics(format!("summary: {e}")))?;
+    let json =
+        serde_json::to_string_pretty(&summary).map_err(|e| SimError::output("stdout (JSON)", e))?;
     println!("{json}");
     for f in &summary.files {
         eprintln!("wrote {}", args.dir.join(f).display());

@@ -1,7 +1,8 @@
 //! `whirl runup [CASE.toml] [--out DIR] [--preset quick|seed]`: the nonlinear run-up.
 
 use crate::SimError;
-use crate::rotor::{ModesCase, RotorConfig};
+use crate::config::{ModesCase, RotorConfig};
+use crate::post::{RunInfo, column};
 use crate::runup::{RunUp, RunUpCase, Sample};
 use clap::{Args, ValueEnum};
 use std::io::Write;
@@ -57,7 +58,7 @@ fn apply_preset(case: &mut RunUpCase, preset: Preset) {
     for f in &mut case.film {
         (f.grid.nx, f.grid.ny) = (nx, ny);
         if let Some(r) = &mut f.ring {
-            r.outer_grid = Some(crate::bearing::GridConfig { nx, ny });
+            r.outer_grid = Some(crate::config::GridConfig { nx, ny });
         }
     }
     match preset {
@@ -87,21 +88,19 @@ struct Recorder {
 
 impl Recorder {
     fn new(path: &Path, dt: f64, record: &str, films: &[String]) -> Result<Self, SimError> {
-        let file = std::fs::File::create(path).map_err(|e| SimError::Output {
-            path: path.display().to_string(),
-            reason: e.to_string(),
-        })?;
+        let err = |e: std::io::Error| SimError::output(path.display(), e);
+        let file = std::fs::File::create(path).map_err(err)?;
         let mut out = std::io::BufWriter::new(file);
-        let mut header = format!("time_s,speed_rpm,x_{record}_m,y_{record}_m");
+        let mut header = vec![
+            column::TIME.to_string(),
+            column::SPEED.to_string(),
+            column::x(record),
+            column::y(record),
+        ];
         for f in films {
-            header += &format!(
-                ",ex_{f}_m,ey_{f}_m,eps_{f},fmin_{f},fx_{f}_N,fy_{f}_N,hmin_{f}_m,power_{f}_W,qside_{f}_m3_s"
-            );
+            header.extend(column::film(f));
         }
-        writeln!(out, "{header}").map_err(|e| SimError::Output {
-            path: path.display().to_string(),
-            reason: e.to_string(),
-        })?;
+        writeln!(out, "{}", header.join(",")).map_err(err)?;
         Ok(Self {
             out,
             dt,
@@ -192,10 +191,7 @@ pub fn run(args: &RunUpArgs) -> Result<String, SimError> {
     }
     let io = |p: &Path| {
         let p = p.display().to_string();
-        move |e: std::io::Error| SimError::Output {
-            path: p.clone(),
-            reason: e.to_string(),
-        }
+        move |e: std::io::Error| SimError::output(&p, e)
     };
     std::fs::create_dir_all(&args.out).map_err(io(&args.out))?;
     let start = std::time::Instant::now();
@@ -239,30 +235,29 @@ pub fn run(args: &RunUpArgs) -> Result<String, SimError> {
     rec.out.flush().map_err(io(&csv))?;
     let wall = start.elapsed().as_secs_f64();
     let st = run.stats();
-    let info = serde_json::json!({
-        "case": name,
-        "max_speed_rpm": case.speed.max_rpm,
-        "min_speed_rpm": case.speed.min_rpm,
-        "duration_s": case.speed.duration,
-        "record_node": run.record_name(),
-        "films": films,
-        "wall_time_s": wall,
-        "steps": st.steps,
-        "rejected_steps": st.rejected_steps,
-        "film_solves": st.film_solves,
-        "newton_iterations": st.newton_iterations,
-        "preset": preset.map(|p| format!("{p:?}").to_lowercase()),
-    });
+    let info = RunInfo {
+        case: Some(name.clone()),
+        max_speed_rpm: Some(case.speed.max_rpm),
+        min_speed_rpm: Some(case.speed.min_rpm),
+        duration_s: Some(case.speed.duration),
+        record_node: Some(run.record_name().to_string()),
+        films: Some(films),
+        wall_time_s: Some(wall),
+        steps: Some(st.steps),
+        rejected_steps: Some(st.rejected_steps),
+        film_solves: Some(st.film_solves),
+        newton_iterations: Some(st.newton_iterations),
+        preset: preset.map(|p| format!("{p:?}").to_lowercase()),
+        extra: Default::default(),
+    };
     let run_json = args.out.join("run.json");
-    std::fs::write(
-        &run_json,
-        serde_json::to_string_pretty(&info).unwrap_or_default(),
-    )
-    .map_err(io(&run_json))?;
+    let text =
+        serde_json::to_string_pretty(&info).map_err(|e| SimError::output(run_json.display(), e))?;
+    std::fs::write(&run_json, text).map_err(io(&run_json))?;
     let summary = crate::post::report(&args.out, &crate::post::ReportOptions::default())?;
     if args.json {
         return serde_json::to_string_pretty(&summary)
-            .map_err(|e| SimError::Numerics(format!("summary: {e}")));
+            .map_err(|e| SimError::output("stdout (JSON)", e));
     }
     let head = format!(
         "whirl runup: {name}{}\n  simulated {:.2} s ({:.0} -> {:.0} rpm) in {:.1} s wall\n  {} steps ({} rejected), {} film solves\n",

@@ -439,7 +439,7 @@ pub fn report_recording(
         files,
     };
     let json = serde_json::to_string_pretty(&summary)
-        .map_err(|e| SimError::Numerics(format!("summary: {e}")))?;
+        .map_err(|e| SimError::output(dir.join(SUMMARY_FILE).display(), e))?;
     write_text(&dir.join(SUMMARY_FILE), &(json + "\n"))?;
     match first_error {
         Some(e) => Err(e),
@@ -592,17 +592,11 @@ fn envelope_chart(node: &str, s: &FrameSeries, threshold: f64) -> Result<LineCha
 }
 
 fn write_text(path: &Path, text: &str) -> Result<(), SimError> {
-    std::fs::write(path, text).map_err(|e| SimError::Output {
-        path: path.display().to_string(),
-        reason: e.to_string(),
-    })
+    std::fs::write(path, text).map_err(|e| SimError::output(path.display(), e))
 }
 
 fn write_frames_csv(path: &Path, s: &FrameSeries, spec: &Spectrogram) -> Result<(), SimError> {
-    let err = |e: std::io::Error| SimError::Output {
-        path: path.display().to_string(),
-        reason: e.to_string(),
-    };
+    let err = |e: std::io::Error| SimError::output(path.display(), e);
     let file = std::fs::File::create(path).map_err(err)?;
     let mut w = std::io::BufWriter::new(file);
     writeln!(

@@ -44,19 +44,16 @@ pub fn header(shape: &[usize]) -> Vec<u8> {
 
 /// Writes `data` (row-major, `shape.iter().product()` values) as a float64 `.npy` file.
 pub fn write(path: &Path, shape: &[usize], data: &[f64]) -> Result<(), SimError> {
-    let err = |e: std::io::Error| SimError::Output {
-        path: path.display().to_string(),
-        reason: e.to_string(),
-    };
+    let err = |e: std::io::Error| SimError::output(path.display(), e);
     let expected: usize = shape.iter().product();
     if expected != data.len() {
-        return Err(SimError::Output {
-            path: path.display().to_string(),
-            reason: format!(
+        return Err(SimError::output(
+            path.display(),
+            format!(
                 "shape {shape:?} needs {expected} values, got {}",
                 data.len()
             ),
-        });
+        ));
     }
     let file = std::fs::File::create(path).map_err(err)?;
     let mut w = std::io::BufWriter::new(file);

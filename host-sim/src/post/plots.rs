@@ -10,10 +10,7 @@ use crate::SimError;
 use crate::plot::{FONT_FAMILY, register_font, tick_label};
 
 fn output_error(path: &Path) -> impl Fn(&dyn std::fmt::Display) -> SimError + '_ {
-    move |e| SimError::Output {
-        path: path.display().to_string(),
-        reason: e.to_string(),
-    }
+    move |e| SimError::output(path.display(), e)
 }
 
 /// A labelled vertical marker line on the spectrogram (e.g. the detected resonance).

@@ -47,6 +47,33 @@ pub mod column {
     pub fn fy(film: &str) -> String {
         format!("fy_{film}_N")
     }
+    /// Minimum film thickness of film `film`, m.
+    pub fn hmin(film: &str) -> String {
+        format!("hmin_{film}_m")
+    }
+    /// Power dissipated in film `film`, W.
+    pub fn power(film: &str) -> String {
+        format!("power_{film}_W")
+    }
+    /// Net side leakage of film `film` over both edges, m³/s.
+    pub fn qside(film: &str) -> String {
+        format!("qside_{film}_m3_s")
+    }
+
+    /// The columns of film `film`, in the order the run-up writes them.
+    pub fn film(film: &str) -> [String; 9] {
+        [
+            ex(film),
+            ey(film),
+            eps(film),
+            fmin(film),
+            fx(film),
+            fy(film),
+            hmin(film),
+            power(film),
+            qside(film),
+        ]
+    }
 }
 
 /// Relative deviation of one time step from the mean step that still counts as uniform
@@ -316,6 +343,15 @@ pub struct RunInfo {
     /// Rejected integrator steps.
     #[serde(default)]
     pub rejected_steps: Option<u64>,
+    /// The case that was run (a file path, or the built-in case's name).
+    #[serde(default)]
+    pub case: Option<String>,
+    /// Newton iterations of the step equations.
+    #[serde(default)]
+    pub newton_iterations: Option<u64>,
+    /// Resolution preset (`quick`, `seed`), if one was applied.
+    #[serde(default)]
+    pub preset: Option<String>,
     /// Keys this version does not know, kept as they are.
     #[serde(flatten)]
     pub extra: serde_json::Map<String, serde_json::Value>,

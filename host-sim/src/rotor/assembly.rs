@@ -4,12 +4,11 @@ use faer::{Mat, MatMut};
 
 use super::bearing::LinearBearing;
 use super::disk::{Disk, Unbalance};
-use super::material::{finite, non_negative, positive};
 use super::shaft::{Planar, ShaftElement};
 use crate::SimError;
+use crate::config::check::{finite, non_negative, positive};
 
-/// Standard gravity g_n = 9.80665 m/s^2 (acts along -y).
-pub const STANDARD_GRAVITY: f64 = 9.80665;
+pub use crate::units::STANDARD_GRAVITY;
 
 /// Number of lateral DOF per node: `x, y, theta_x, theta_y`.
 pub const DOF_PER_NODE: usize = 4;

@@ -20,8 +20,7 @@ use crate::plot::{LineChart, Rgb, Series, SeriesStyle};
 /// A degenerate pair at zero speed against its split forward/backward modes gives 0.5.
 const MAC_MATCH: f64 = 0.3;
 
-/// rad/s per rpm.
-pub const RAD_PER_S_PER_RPM: f64 = core::f64::consts::TAU / 60.0;
+pub use crate::units::RAD_PER_S_PER_RPM;
 
 /// One line of the Campbell diagram: a mode followed over speed.
 #[derive(Clone, Debug, PartialEq)]

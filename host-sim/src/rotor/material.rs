@@ -1,6 +1,7 @@
 //! Shaft material and the shear coefficient of circular sections.
 
 use crate::SimError;
+use crate::config::check::positive;
 
 /// Isotropic, linear-elastic shaft material.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -92,42 +93,6 @@ pub fn cowper_shear_coefficient(
     let m2 = m * m;
     let a = (1.0 + m2) * (1.0 + m2);
     6.0 * (1.0 + nu) * a / ((7.0 + 6.0 * nu) * a + (20.0 + 12.0 * nu) * m2)
-}
-
-/// Checks that `value` is finite and strictly positive; the error names `key` and `unit`.
-pub(crate) fn positive(key: &str, value: f64, unit: &str) -> Result<(), SimError> {
-    if value.is_finite() && value > 0.0 {
-        Ok(())
-    } else {
-        Err(SimError::config(
-            key,
-            format!("must be positive and finite, in {unit}; got {value}"),
-        ))
-    }
-}
-
-/// Checks that `value` is finite and not negative; the error names `key` and `unit`.
-pub(crate) fn non_negative(key: &str, value: f64, unit: &str) -> Result<(), SimError> {
-    if value.is_finite() && value >= 0.0 {
-        Ok(())
-    } else {
-        Err(SimError::config(
-            key,
-            format!("must be finite and >= 0, in {unit}; got {value}"),
-        ))
-    }
-}
-
-/// Checks that `value` is finite (any sign); the error names `key` and `unit`.
-pub(crate) fn finite(key: &str, value: f64, unit: &str) -> Result<(), SimError> {
-    if value.is_finite() {
-        Ok(())
-    } else {
-        Err(SimError::config(
-            key,
-            format!("must be finite, in {unit}; got {value}"),
-        ))
-    }
 }
 
 #[cfg(test)]

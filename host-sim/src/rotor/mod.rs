@@ -1,6 +1,9 @@
 //! Finite-element rotor: Timoshenko shaft elements, rigid disks, linear bearings, unbalance
 //! and gravity loads, Craig-Bampton reduction, damped modal analysis and Campbell diagrams.
 //!
+//! Layer: uses [`crate::config`] (its tables are built into a [`Rotor`] in `build.rs`);
+//! used by [`crate::runup`] and the CLI.
+//!
 //! # Frame and sign conventions
 //! - Inertial frame (physics.md §1): `x` horizontal, `y` vertical up (gravity along `-y`),
 //!   `z` along the rotor axis from the compressor (node 0) to the turbine. Node `i` sits at
@@ -48,18 +51,18 @@
 
 pub mod assembly;
 pub mod bearing;
+mod build;
 pub mod campbell;
-pub mod config;
 pub mod disk;
 pub mod material;
 pub mod modal;
 pub mod reduction;
 pub mod shaft;
 
+pub use crate::config::{ModesCase, RotorConfig};
 pub use assembly::{DOF_PER_NODE, Direction, Dof, NodeId, Rotor, STANDARD_GRAVITY, SystemMatrices};
 pub use bearing::LinearBearing;
 pub use campbell::{Campbell, CriticalSpeed, RAD_PER_S_PER_RPM, Track, campbell};
-pub use config::{ModesCase, RotorConfig};
 pub use disk::{Disk, Unbalance};
 pub use material::{Material, cowper_shear_coefficient};
 pub use modal::{

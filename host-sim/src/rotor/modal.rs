@@ -259,7 +259,7 @@ impl<'r> ModalSolver<'r> {
         let s = eigenvalues_sequential(a.as_ref()).map_err(|e| {
             SimError::Numerics(format!(
                 "damped eigen-solution failed at {:.1} rpm: {e:?}",
-                speed * 60.0 / core::f64::consts::TAU
+                crate::units::rpm(speed)
             ))
         })?;
         let rigid = rigid_body_modes(self.rotor, speed)?;

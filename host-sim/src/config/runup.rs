@@ -1,12 +1,12 @@
 //! The run-up case file (TOML): rotor tables, film bearings, speed ramp, integration and
 //! output. SI units unless a key says otherwise. See `docs/runup.md`.
 
-use crate::SimError;
-use crate::bearing::{CavitationConfig, FluidConfig, GeometryConfig, GridConfig, toml_reason};
-use crate::rotor::config::{
-    BearingConfig, DiskConfig, MaterialConfig, ShaftConfig, UnbalanceConfig,
+use super::check::{non_negative, positive};
+use super::{
+    BearingConfig, CavitationConfig, DiskConfig, FluidConfig, GeometryConfig, GridConfig,
+    MaterialConfig, ModesCase, RotorConfig, ShaftConfig, UnbalanceConfig, parse_error, read_case,
 };
-use crate::rotor::{ModesCase, RotorConfig};
+use crate::SimError;
 use serde::Deserialize;
 use std::path::{Path, PathBuf};
 
@@ -77,7 +77,7 @@ pub struct FilmConfig {
     #[serde(default = "default_tilt")]
     pub tilt: bool,
     /// A floating ring between this journal film and the housing (`[film.ring]`).
-    pub ring: Option<crate::ring::RingConfig>,
+    pub ring: Option<super::RingConfig>,
 }
 
 fn default_film_grid() -> GridConfig {
@@ -169,12 +169,7 @@ impl SpeedConfig {
                 }
             }
             for (n, p) in t.iter().enumerate() {
-                if !(p[1].is_finite() && p[1] > 0.0) {
-                    return Err(SimError::config(
-                        format!("speed.table[{n}]"),
-                        format!("speed must be positive (rev/min), got {}", p[1]),
-                    ));
-                }
+                positive(&format!("speed.table[{n}]"), p[1], "rev/min")?;
             }
         }
         for (k, v) in [
@@ -182,15 +177,7 @@ impl SpeedConfig {
             ("speed.max_rpm", self.max_rpm),
             ("speed.duration", self.duration),
         ] {
-            if !(v.is_finite() && v > 0.0) {
-                return Err(SimError::config(
-                    k,
-                    format!(
-                        "must be positive ({}), got {v}",
-                        if k.ends_with("rpm") { "rev/min" } else { "s" }
-                    ),
-                ));
-            }
+            positive(k, v, if k.ends_with("rpm") { "rev/min" } else { "s" })?;
         }
         Ok(())
     }
@@ -252,7 +239,7 @@ fn default_modes() -> usize {
     6
 }
 fn default_gravity() -> f64 {
-    crate::rotor::STANDARD_GRAVITY
+    crate::units::STANDARD_GRAVITY
 }
 fn default_true() -> bool {
     true
@@ -301,27 +288,19 @@ impl Default for OutputConfig {
 impl RunUpCase {
     /// Parses a case file; a `rotor_file` is resolved relative to it.
     pub fn from_file(path: &Path) -> Result<(Self, RotorConfig), SimError> {
-        let text = std::fs::read_to_string(path).map_err(|e| SimError::Parse {
-            path: path.display().to_string(),
-            reason: e.to_string(),
-        })?;
-        let case = Self::from_toml(&text).map_err(|e| match e {
-            SimError::Parse { reason, .. } => SimError::Parse {
-                path: path.display().to_string(),
-                reason,
-            },
-            o => o,
-        })?;
+        let text = read_case(path)?;
+        let case = Self::parse(&path.display().to_string(), &text)?;
         let rotor = case.rotor(path.parent().unwrap_or(Path::new(".")))?;
         Ok((case, rotor))
     }
 
     /// Parses a case from TOML text.
     pub fn from_toml(text: &str) -> Result<Self, SimError> {
-        let mut case: Self = toml::from_str(text).map_err(|e| SimError::Parse {
-            path: "<text>".into(),
-            reason: toml_reason(text, &e),
-        })?;
+        Self::parse("<text>", text)
+    }
+
+    fn parse(path: &str, text: &str) -> Result<Self, SimError> {
+        let mut case: Self = toml::from_str(text).map_err(|e| parse_error(path, text, &e))?;
         let s = &case.speed;
         case.speed_table_with_ramp =
             s.table.is_some() && (s.min_rpm != 0.0 || s.max_rpm != 0.0 || s.duration != 0.0);
@@ -340,10 +319,7 @@ impl RunUpCase {
                     ));
                 }
                 let p = base.join(file);
-                let text = std::fs::read_to_string(&p).map_err(|e| SimError::Parse {
-                    path: p.display().to_string(),
-                    reason: e.to_string(),
-                })?;
+                let text = read_case(&p)?;
                 let modes = ModesCase::from_toml(&p.display().to_string(), &text)?;
                 let mut r = modes.rotor();
                 self.replace_film_bearings(&mut r);
@@ -399,20 +375,10 @@ impl RunUpCase {
                 return Err(SimError::config(k, "must be in (0, 1) (dimensionless)"));
             }
         }
-        if let Some(h) = it.max_step
-            && !(h.is_finite() && h > 0.0)
-        {
-            return Err(SimError::config(
-                "integration.max_step",
-                "must be positive (s)",
-            ));
+        if let Some(h) = it.max_step {
+            positive("integration.max_step", h, "s")?;
         }
-        if !(it.gravity.is_finite() && it.gravity >= 0.0) {
-            return Err(SimError::config(
-                "integration.gravity",
-                "must be >= 0 (m/s^2)",
-            ));
-        }
+        non_negative("integration.gravity", it.gravity, "m/s^2")?;
         if self.film.is_empty() {
             return Err(SimError::config(
                 "film",
@@ -445,12 +411,11 @@ impl RunUpCase {
             }
             f.cavitation
                 .validate(&prefix, f.geometry.has_supply() || f.ring.is_some())?;
-            if !(f.ambient_pressure.is_finite() && f.ambient_pressure > 0.0) {
-                return Err(SimError::config(
-                    format!("{prefix}ambient_pressure"),
-                    "must be positive (Pa absolute)",
-                ));
-            }
+            positive(
+                &format!("{prefix}ambient_pressure"),
+                f.ambient_pressure,
+                "Pa absolute",
+            )?;
         }
         if let Some(n) = self.output.record_node
             && usize::from(n) >= n_nodes

@@ -1,8 +1,9 @@
 //! `[ring]` (in `whirl bearing`) and `[film.ring]` (in a run-up): the floating ring between
 //! the journal film and the housing. SI units. See `docs/floating-ring.md`.
 
+use super::check::{finite, non_negative, positive};
+use super::{GeometryConfig, GridConfig};
 use crate::SimError;
-use crate::bearing::{GeometryConfig, GridConfig};
 use serde::Deserialize;
 
 /// Whether the ring spins.
@@ -102,17 +103,6 @@ impl Default for ContactConfig {
     }
 }
 
-fn positive(key: &str, v: f64, unit: &str) -> Result<(), SimError> {
-    if v.is_finite() && v > 0.0 {
-        Ok(())
-    } else {
-        Err(SimError::config(
-            key,
-            format!("must be a positive finite number ({unit}), got {v}"),
-        ))
-    }
-}
-
 impl RingConfig {
     /// Checks the ring against its inner film `inner`; `prefix` is the key path of the
     /// table (`"ring."` or `"film[0].ring."`).
@@ -146,12 +136,7 @@ impl RingConfig {
         }
         for (n, c) in self.channel.iter().enumerate() {
             let key = |f: &str| format!("{prefix}channel[{n}].{f}");
-            if !c.angle_deg.is_finite() {
-                return Err(SimError::config(
-                    key("angle_deg"),
-                    "must be a finite number (degrees)",
-                ));
-            }
+            finite(&key("angle_deg"), c.angle_deg, "degrees")?;
             positive(&key("radius"), c.radius, "m")?;
             if let Some(l) = c.length {
                 positive(&key("length"), l, "m")?;
@@ -166,9 +151,7 @@ impl RingConfig {
         let c = &self.contact;
         positive(&k("contact.onset_film"), c.onset_film, "m")?;
         positive(&k("contact.stiffness"), c.stiffness, "N/m^1.5")?;
-        if !(c.damping.is_finite() && c.damping >= 0.0) {
-            return Err(SimError::config(k("contact.damping"), "must be >= 0 (s/m)"));
-        }
+        non_negative(&k("contact.damping"), c.damping, "s/m")?;
         let c_min = inner.min_clearance().min(self.outer.clearance);
         if c.onset_film >= 0.5 * c_min {
             return Err(SimError::config(

@@ -1,6 +1,8 @@
 //! The `whirl bearing` case file (TOML). Every quantity is SI unless its key says otherwise
 //! (`speed_rpm`, `*_deg`). Unknown keys are errors. See `docs/bearing-case.md`.
 
+use super::check::{finite, non_negative, positive};
+use super::{parse_error, read_case};
 use crate::SimError;
 use serde::Deserialize;
 
@@ -22,7 +24,7 @@ pub struct BearingCase {
     pub grid: GridConfig,
     /// A floating ring around the journal (`[ring]`): the film above becomes the ring's
     /// inner film, and the shaft and ring are put in equilibrium together.
-    pub ring: Option<crate::ring::RingConfig>,
+    pub ring: Option<super::RingConfig>,
     /// Lumped film energy balance (`[thermal]`): each film's temperature from its power
     /// loss and through-flow instead of the fixed `fluid.temperature` (which becomes the
     /// supply temperature). Floating-ring cases only.
@@ -210,6 +212,17 @@ pub enum CavitationModel {
     SwiftStieber,
 }
 
+impl CavitationModel {
+    /// The model's name as the case file spells it.
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::TwoPhase => "two-phase",
+            Self::HalfSommerfeld => "half-sommerfeld",
+            Self::SwiftStieber => "swift-stieber",
+        }
+    }
+}
+
 /// Edge condition names.
 #[derive(Clone, Copy, Debug, Deserialize, PartialEq, Eq)]
 #[serde(rename_all = "kebab-case")]
@@ -298,68 +311,16 @@ impl Default for GridConfig {
     }
 }
 
-/// One-line parse error: line number, the offending line (which names the key) and the
-/// parser's message.
-pub(crate) fn toml_reason(text: &str, e: &toml::de::Error) -> String {
-    match e.span() {
-        Some(span) => {
-            let line_no = text[..span.start.min(text.len())].matches('\n').count() + 1;
-            let line = text.lines().nth(line_no - 1).unwrap_or("").trim();
-            format!("line {line_no} `{line}`: {}", e.message().trim())
-        }
-        None => e.message().trim().to_string(),
-    }
-}
-
-fn positive(key: &str, v: f64, unit: &str) -> Result<(), SimError> {
-    if !v.is_finite() {
-        Err(SimError::config(
-            key,
-            format!("must be a finite number ({unit})"),
-        ))
-    } else if v <= 0.0 {
-        Err(SimError::config(
-            key,
-            format!("must be positive ({unit}), got {v}"),
-        ))
-    } else {
-        Ok(())
-    }
-}
-
-fn finite(key: &str, v: f64, unit: &str) -> Result<(), SimError> {
-    if v.is_finite() {
-        Ok(())
-    } else {
-        Err(SimError::config(
-            key,
-            format!("must be a finite number ({unit})"),
-        ))
-    }
-}
-
 impl BearingCase {
     /// Reads and parses a case file.
     pub fn from_file(path: &std::path::Path) -> Result<Self, SimError> {
-        let text = std::fs::read_to_string(path).map_err(|e| SimError::Parse {
-            path: path.display().to_string(),
-            reason: e.to_string(),
-        })?;
-        Self::from_toml(&text).map_err(|e| match e {
-            SimError::Parse { reason, .. } => SimError::Parse {
-                path: path.display().to_string(),
-                reason,
-            },
-            other => other,
-        })
+        let text = read_case(path)?;
+        toml::from_str(&text).map_err(|e| parse_error(&path.display().to_string(), &text, &e))
     }
 
     /// Parses a case from TOML text.
     pub fn from_toml(text: &str) -> Result<Self, SimError> {
-        toml::from_str(text).map_err(|e| SimError::Parse {
-            path: "<text>".into(),
-            reason: toml_reason(text, &e),
-        })
+        toml::from_str(text).map_err(|e| parse_error("<text>", text, &e))
     }
 
     /// Checks every value, naming the key and its unit.
@@ -490,12 +451,7 @@ impl GeometryConfig {
                     format!("must be narrower than {prefix}width (m)"),
                 ));
             }
-            if !(cg.depth.is_finite() && cg.depth >= 0.0) {
-                return Err(SimError::config(
-                    k("circumferential_groove.depth"),
-                    "must be >= 0 (m)",
-                ));
-            }
+            non_negative(&k("circumferential_groove.depth"), cg.depth, "m")?;
         }
         for (n, gr) in g.axial_groove.iter().enumerate() {
             let key = |f: &str| format!("{prefix}axial_groove[{n}].{f}");
@@ -510,9 +466,7 @@ impl GeometryConfig {
             if let Some(l) = gr.length {
                 positive(&key("length"), l, "m")?;
             }
-            if !(gr.depth.is_finite() && gr.depth >= 0.0) {
-                return Err(SimError::config(key("depth"), "must be >= 0 (m)"));
-            }
+            non_negative(&key("depth"), gr.depth, "m")?;
         }
         Ok(())
     }

@@ -1,0 +1,411 @@
+//! The kernel-backed journal film (also the squeeze film of a floating ring's outer land):
+//! case tables -> kernel [`Journal`], its state and workspace behind [`FilmBearing`], and the
+//! crate's one grid x cavitation dispatch ([`build_film`]).
+//!
+//! Grids offered: 32x8, 48x10, 80x13, 160x26 (`NX x NY`: cells around x nodes across).
+
+use super::{FilmBearing, FilmLoad, FilmMotion, Linearise, Matrices4};
+use crate::SimError;
+use crate::config::{
+    BearingCase, CavitationConfig, CavitationModel, EdgeConfig, FluidConfig, GeometryConfig,
+};
+use whirl_kernel::{
+    AxialGroove, Boundary, Cavitation, Channel, CircumferentialGroove, Edges, FilmOutput,
+    FilmState, Gap, Grid, Grooved, HalfSommerfeld, Journal, Kinematics, Multilobe, NotFed,
+    ParamError, PlainBore, Pose, PoseRate, SolveOptions, SwiftStieber, Transient, TwoPhase,
+    Workspace,
+};
+
+/// Bore profile chosen at run time.
+#[derive(Clone, Copy, Debug)]
+enum Bore {
+    Plain(PlainBore<f64>),
+    Lobed(Multilobe<f64>),
+}
+
+impl Gap<f64> for Bore {
+    fn clearance(&self, theta: f64, y: f64) -> f64 {
+        match self {
+            Self::Plain(b) => b.clearance(theta, y),
+            Self::Lobed(b) => b.clearance(theta, y),
+        }
+    }
+}
+
+/// The keys that define one journal film, shared by `whirl bearing` and the run-up's films.
+#[derive(Clone, Copy, Debug)]
+pub struct FilmSpec<'a> {
+    /// Geometry tables.
+    pub geometry: &'a GeometryConfig,
+    /// Lubricant.
+    pub fluid: &'a FluidConfig,
+    /// Cavitation model and edges.
+    pub cavitation: &'a CavitationConfig,
+    /// Ambient pressure, Pa absolute.
+    pub ambient_pressure: f64,
+    /// Supply pressure in the grooves, Pa absolute.
+    pub supply_pressure: f64,
+    /// Connecting channels into this film (a floating ring's inner film), fed from a groove
+    /// at `supply_pressure`. With channels, the axial grooves are the channels' mouths:
+    /// they deepen the gap but are not held at supply pressure.
+    pub channels: &'a [Channel<f64>],
+}
+
+impl<'a> FilmSpec<'a> {
+    /// The journal film of a `whirl bearing` case (no channels: a ring adds its own).
+    pub fn of_case(case: &'a BearingCase) -> Self {
+        let op = &case.operating;
+        Self {
+            geometry: &case.geometry,
+            fluid: &case.fluid,
+            cavitation: &case.cavitation,
+            ambient_pressure: op.ambient_pressure,
+            supply_pressure: op.supply_pressure(),
+            channels: &[],
+        }
+    }
+}
+
+/// Builds the kernel film of `spec` with the cavitation model `cav` at grid `NX × NY`.
+/// `prefix` is the key path of the film's tables in the case file (for error messages, e.g.
+/// `"film[0]."`; empty for `whirl bearing`).
+fn build_journal<C: Cavitation<f64>, const NX: usize, const NY: usize>(
+    spec: &FilmSpec<'_>,
+    cav: C,
+    prefix: &str,
+) -> Result<Journal<f64, C, NX, NY>, SimError> {
+    let geo = spec.geometry;
+    let key = |k: &str| format!("{prefix}{k}");
+    let grid = Grid::<f64, NX, NY>::new(geo.radius, geo.width)
+        .map_err(|e| SimError::config(key("geometry"), e.to_string()))?;
+    let deg = std::f64::consts::PI / 180.0;
+    let bore = match &geo.multilobe {
+        None => Bore::Plain(
+            PlainBore::new(geo.clearance)
+                .map_err(|e| SimError::config(key("geometry.clearance"), e.to_string()))?,
+        ),
+        Some(m) => Bore::Lobed(
+            Multilobe::new(m.lobes, geo.clearance, m.preload, m.first_lobe_deg * deg)
+                .map_err(|e| SimError::config(key("geometry.multilobe"), e.to_string()))?,
+        ),
+    };
+    let grooves: Vec<AxialGroove<f64>> = geo
+        .axial_groove
+        .iter()
+        .map(|g| AxialGroove {
+            centre: g.center_deg * deg,
+            span: g.span_deg * deg,
+            length: g.length.unwrap_or(geo.width),
+            depth: g.depth,
+        })
+        .collect();
+    let gap = Grooved {
+        bore,
+        grooves: &grooves,
+    };
+    let edges = match spec.cavitation.edges() {
+        EdgeConfig::Ambient => Edges::Ambient,
+        EdgeConfig::FreeDraining => Edges::FreeDraining,
+    };
+    let boundary = Boundary {
+        ambient_pressure: spec.ambient_pressure,
+        supply_pressure: spec.supply_pressure,
+        edges,
+    };
+    let fluid = spec.fluid.kernel();
+    let made = match (&geo.circumferential_groove, spec.channels.is_empty()) {
+        (None, true) => Journal::<f64, C, NX, NY>::new(grid, &gap, cav, fluid, boundary),
+        (None, false) => {
+            Journal::with_channels(grid, &NotFed(gap), cav, fluid, boundary, spec.channels)
+        }
+        (Some(cg), _) => {
+            let gap = CircumferentialGroove {
+                bore: gap,
+                width: cg.width,
+                depth: cg.depth,
+            };
+            Journal::with_channels(grid, &gap, cav, fluid, boundary, spec.channels)
+        }
+    };
+    made.map_err(|e| {
+        SimError::config(
+            key(journal_key(&e, !spec.channels.is_empty())),
+            e.to_string(),
+        )
+    })
+}
+
+/// The case-file key (relative to the film's tables) of a film the kernel's [`Journal`]
+/// constructor rejected. Every value it checks is validated with its own key before a film
+/// is built (pressures, fluid, edges, geometry: [`crate::config`]); what only the kernel can
+/// judge is how the channels sit on the grid (a mouth in a supply groove, two mouths on one
+/// node) and how the grooves fit the bore, so the key is the table that fed it.
+fn journal_key(_e: &ParamError, has_channels: bool) -> &'static str {
+    if has_channels {
+        "ring.channel"
+    } else {
+        "geometry"
+    }
+}
+
+struct KernelFilm<C: Cavitation<f64>, const NX: usize, const NY: usize> {
+    journal: Journal<f64, C, NX, NY>,
+    state: Box<FilmState<f64, NX, NY>>,
+    accepted: Box<FilmState<f64, NX, NY>>,
+    ws: Box<Workspace<f64, NX, NY>>,
+    temperature: f64,
+    name: String,
+}
+
+impl<C: Cavitation<f64>, const NX: usize, const NY: usize> KernelFilm<C, NX, NY> {
+    /// Fills in the coefficients `linearise` asks for, about the film's current solution.
+    fn linearise(
+        &mut self,
+        kin: &Kinematics<f64>,
+        opts: &SolveOptions<f64>,
+        linearise: Linearise,
+        load: &mut FilmLoad,
+    ) -> Result<(), whirl_kernel::SolveError> {
+        let (j, st, ws) = (&self.journal, &self.state, &mut self.ws);
+        let c = match linearise {
+            Linearise::No => return Ok(()),
+            Linearise::Full => j.coefficients(st, ws, kin, opts)?,
+            Linearise::Translation => j.coefficients_translational(st, ws, kin, opts)?,
+        };
+        load.stiffness = c.stiffness;
+        load.damping = c.damping;
+        Ok(())
+    }
+
+    fn kinematics(&self, m: &FilmMotion) -> Kinematics<f64> {
+        Kinematics {
+            pose: Pose {
+                ex: m.pose[0],
+                ey: m.pose[1],
+                gx: m.pose[2],
+                gy: m.pose[3],
+            },
+            rate: PoseRate {
+                vx: m.rate[0],
+                vy: m.rate[1],
+                wx: m.rate[2],
+                wy: m.rate[3],
+            },
+            omega_journal: m.omega,
+            omega_bushing: m.omega_bushing,
+            temperature: self.temperature,
+        }
+    }
+}
+
+impl<C: Cavitation<f64> + Send + Copy + 'static, const NX: usize, const NY: usize> FilmBearing
+    for KernelFilm<C, NX, NY>
+{
+    fn dynamic_coefficients(&mut self, m: &FilmMotion, whirl: f64) -> Result<Matrices4, SimError> {
+        let kin = self.kinematics(m);
+        let c = self
+            .journal
+            .dynamic_coefficients(
+                &self.state,
+                &mut self.ws,
+                &kin,
+                &SolveOptions::default(),
+                whirl,
+            )
+            .map_err(|e| SimError::Film {
+                context: format!(
+                    "film {}: dynamic coefficients at {whirl:.1} rad/s",
+                    self.name
+                ),
+                source: e,
+            })?;
+        Ok((c.stiffness, c.damping))
+    }
+
+    fn evaluate(
+        &mut self,
+        m: &FilmMotion,
+        dt: Option<f64>,
+        linearise: Linearise,
+    ) -> Result<FilmLoad, SimError> {
+        let kin = self.kinematics(m);
+        let opts = SolveOptions {
+            transient: match dt {
+                Some(dt) => Transient::History { dt },
+                None => Transient::QuasiStatic,
+            },
+            ..SolveOptions::default()
+        };
+        let name = self.name.clone();
+        let context = || format!("film {name} at pose {:?} m", m.pose);
+        let out = match self
+            .journal
+            .solve(&mut self.state, &mut self.ws, &kin, &opts)
+        {
+            Ok(o) => o,
+            Err(_) => {
+                // Retry once from a cold start (a large step can leave the warm start poor).
+                self.state.reset();
+                self.journal
+                    .solve(&mut self.state, &mut self.ws, &kin, &opts)
+                    .map_err(|e| SimError::Film {
+                        context: context(),
+                        source: e,
+                    })?
+            }
+        };
+        let mut load = load_of(&out);
+        self.linearise(&kin, &opts, linearise, &mut load)
+            .map_err(|e| SimError::Film {
+                context: context(),
+                source: e,
+            })?;
+        Ok(load)
+    }
+
+    fn equilibrium(
+        &mut self,
+        load: [f64; 2],
+        m: &FilmMotion,
+        linearise: Linearise,
+    ) -> Result<(FilmMotion, FilmLoad), SimError> {
+        let opts = SolveOptions::default();
+        let start = self.kinematics(m);
+        let (kin, out) = self
+            .journal
+            .equilibrium(&mut self.state, &mut self.ws, load, &start, &opts)
+            .map_err(|e| SimError::Film {
+                context: format!("film {}: equilibrium under load {load:?} N", self.name),
+                source: e,
+            })?;
+        let mut film_load = load_of(&out);
+        self.linearise(&kin, &opts, linearise, &mut film_load)
+            .map_err(|e| SimError::Film {
+                context: format!("film {}: linearised coefficients", self.name),
+                source: e,
+            })?;
+        let p = kin.pose;
+        let motion = FilmMotion {
+            pose: [p.ex, p.ey, p.gx, p.gy],
+            rate: [0.0; 4],
+            ..*m
+        };
+        Ok((motion, film_load))
+    }
+
+    fn mean_clearance(&self) -> f64 {
+        self.journal.mean_clearance()
+    }
+
+    fn boxed_clone(&self) -> Box<dyn FilmBearing> {
+        Box::new(Self {
+            journal: self.journal,
+            state: self.state.clone(),
+            accepted: self.accepted.clone(),
+            ws: Box::new(Workspace::new()),
+            temperature: self.temperature,
+            name: self.name.clone(),
+        })
+    }
+
+    fn accept(&mut self) {
+        self.journal.accept(&mut self.state, self.temperature);
+        *self.accepted = *self.state;
+    }
+
+    fn reject(&mut self) {
+        *self.state = *self.accepted;
+    }
+
+    fn temperature(&self) -> f64 {
+        self.temperature
+    }
+
+    fn set_temperature(&mut self, kelvin: f64) {
+        self.temperature = kelvin;
+    }
+}
+
+/// The film's load in the journal's generalised coordinates: forces (F_X, F_Y) and the
+/// moments conjugate to the slopes, `∬y dF_X = M_Y`, `∬y dF_Y = −M_X`.
+fn load_of(out: &FilmOutput<f64>) -> FilmLoad {
+    FilmLoad {
+        force: [out.force[0], out.force[1], out.moment[1], -out.moment[0]],
+        fraction_min: out.fraction_min,
+        h_min: out.h_min,
+        p_max: out.p_max,
+        torque_journal: out.torque_journal,
+        torque_bushing: out.torque_bushing,
+        power_loss: out.power_loss,
+        side_flow: out.side_flow,
+        supply_flow: out.supply_flow,
+        channel_flow: out.channel_flow,
+        channel_flows: out.channel_flows,
+        storage_flow: out.storage_flow,
+        mass_balance_error: out.mass_balance_error,
+        iterations: out.info.iterations,
+        ..FilmLoad::default()
+    }
+}
+
+/// Builds the film of `spec` at the grid `(nx, ny)` with the configured model.
+pub fn build_film(
+    spec: &FilmSpec<'_>,
+    grid: (usize, usize),
+    name: &str,
+    prefix: &str,
+) -> Result<Box<dyn FilmBearing>, SimError> {
+    fn make<C: Cavitation<f64> + Send + Copy + 'static, const NX: usize, const NY: usize>(
+        spec: &FilmSpec<'_>,
+        cav: C,
+        name: &str,
+        prefix: &str,
+    ) -> Result<Box<dyn FilmBearing>, SimError> {
+        let journal = build_journal::<C, NX, NY>(spec, cav, prefix)?;
+        let state = Box::new(FilmState::new(spec.ambient_pressure));
+        Ok(Box::new(KernelFilm {
+            journal,
+            accepted: state.clone(),
+            state,
+            ws: Box::new(Workspace::new()),
+            temperature: spec.fluid.temperature,
+            name: name.to_string(),
+        }))
+    }
+    fn with_grid<const NX: usize, const NY: usize>(
+        spec: &FilmSpec<'_>,
+        name: &str,
+        prefix: &str,
+    ) -> Result<Box<dyn FilmBearing>, SimError> {
+        let c = spec.cavitation;
+        match c.model {
+            CavitationModel::TwoPhase => {
+                let m = TwoPhase::new(
+                    c.reference_pressure,
+                    c.reference_temperature,
+                    c.bubble_content,
+                    c.bunsen,
+                )
+                .map_err(|e| SimError::config(format!("{prefix}cavitation"), e.to_string()))?;
+                make::<_, NX, NY>(spec, m, name, prefix)
+            }
+            CavitationModel::HalfSommerfeld => {
+                make::<_, NX, NY>(spec, HalfSommerfeld, name, prefix)
+            }
+            CavitationModel::SwiftStieber => {
+                let p_cav = c.cavitation_pressure.unwrap_or(spec.ambient_pressure);
+                make::<_, NX, NY>(spec, SwiftStieber { p_cav }, name, prefix)
+            }
+        }
+    }
+    match grid {
+        (32, 8) => with_grid::<32, 8>(spec, name, prefix),
+        (48, 10) => with_grid::<48, 10>(spec, name, prefix),
+        (80, 13) => with_grid::<80, 13>(spec, name, prefix),
+        (160, 26) => with_grid::<160, 26>(spec, name, prefix),
+        (nx, ny) => Err(SimError::config(
+            format!("{prefix}grid"),
+            format!("{nx} x {ny} is not offered; use nx, ny = 32, 8 | 48, 10 | 80, 13 | 160, 26"),
+        )),
+    }
+}

@@ -1,0 +1,144 @@
+//! The film layer: one abstraction of an oil film for everything above it.
+//!
+//! A film is a kernel film ([`whirl_kernel::Journal`]) with its state (warm start, lubricant
+//! history) and workspace, behind the object-safe trait [`FilmBearing`]: motion in
+//! ([`FilmMotion`]), loads and their linearisation out ([`FilmLoad`]), history accepted or
+//! rejected, temperature set. `whirl bearing`, floating rings and the run-up all call films
+//! through this trait only; the grid size and the cavitation model are chosen once, in
+//! [`build_film`] (the one grid x cavitation dispatch of the crate).
+//!
+//! | file | owns |
+//! |---|---|
+//! | `mod.rs` | the trait and its value types |
+//! | `journal.rs` | the kernel-backed journal / squeeze film: case tables -> kernel film, the grid x cavitation dispatch |
+//! | `contact.rs` | the contact law of a film's surfaces (floating rings) |
+//! | `equilibrium.rs` | the static equilibrium of one film's journal under a load (the host's one Newton-equilibrium helper) |
+//! | `report.rs` | the engineering figures of one film at equilibrium ([`FilmReport`]) |
+//!
+//! Layer: uses [`crate::config`] and the kernel; used by [`crate::bearing`], [`crate::ring`],
+//! [`crate::runup`] and the CLI.
+
+mod contact;
+mod equilibrium;
+mod journal;
+mod report;
+
+pub use contact::{Contact, ContactLoad};
+pub use equilibrium::{
+    EQUILIBRIUM_MAX_STEP, FilmEquilibrium, cap_step, film_equilibrium, start_along,
+};
+pub use journal::{FilmSpec, build_film};
+pub use report::FilmReport;
+
+use crate::SimError;
+
+/// Journal kinematics in the film's frame (physics notes §1).
+#[derive(Clone, Copy, Debug, Default)]
+pub struct FilmMotion {
+    /// Journal pose relative to the bore: (e_X, e_Y, g_X, g_Y), m and m/m.
+    pub pose: [f64; 4],
+    /// Its time derivative, m/s and 1/s.
+    pub rate: [f64; 4],
+    /// Journal spin, rad/s.
+    pub omega: f64,
+    /// Bore (bushing) spin, rad/s: a full-floating ring's speed in its outer film's bore
+    /// and in the inner film, 0 for a fixed bore.
+    pub omega_bushing: f64,
+}
+
+/// Film forces and their linearisation at one state.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct FilmLoad {
+    /// Generalised forces on the journal conjugate to the pose: (F_X, F_Y, ∬y dF_X, ∬y dF_Y),
+    /// N and N·m.
+    pub force: [f64; 4],
+    /// Stiffness −∂Q/∂q in the same generalised coordinates (only when requested).
+    pub stiffness: [[f64; 4]; 4],
+    /// Damping −∂Q/∂q̇.
+    pub damping: [[f64; 4]; 4],
+    /// Minimum lubricant fraction.
+    pub fraction_min: f64,
+    /// Minimum film thickness, m.
+    pub h_min: f64,
+    /// Maximum absolute pressure, Pa.
+    pub p_max: f64,
+    /// Torque of the film on the journal about +Z, N·m.
+    pub torque_journal: f64,
+    /// Torque of the film on the bore about +Z, N·m.
+    pub torque_bushing: f64,
+    /// Power dissipated in the film, W.
+    pub power_loss: f64,
+    /// Net volume flow out over both edges, m³/s.
+    pub side_flow: f64,
+    /// Volume flow from the grooves held at supply pressure, m³/s.
+    pub supply_flow: f64,
+    /// Volume flow in through the connecting channels, m³/s.
+    pub channel_flow: f64,
+    /// Flow of each channel into the film, m³/s (unused entries zero).
+    pub channel_flows: [f64; whirl_kernel::MAX_CHANNELS],
+    /// Rate of change of the film's lubricant volume, m³/s.
+    pub storage_flow: f64,
+    /// Relative closure error of the film's oil balance.
+    pub mass_balance_error: f64,
+    /// Kernel Newton iterations of this solve.
+    pub iterations: u16,
+}
+
+/// Stiffness and damping in the film's generalised coordinates (as [`FilmLoad`]).
+pub type Matrices4 = ([[f64; 4]; 4], [[f64; 4]; 4]);
+
+/// Which linearised coefficients a film solve fills in.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Linearise {
+    /// None: forces and film figures only.
+    No,
+    /// The displacement and velocity columns (e_X, e_Y, v_X, v_Y) of all four rows: for a
+    /// journal without tilt coordinates (a ring's outer film, `tilt = false`). The tilt
+    /// columns are left zero; half the kernel's sensitivity work.
+    Translation,
+    /// All eight columns.
+    Full,
+}
+
+/// A film bearing of the run-up.
+pub trait FilmBearing: Send {
+    /// Solves the film at `motion`. `dt` is the time since the last accepted step (history
+    /// transient) or `None` (quasi-static). `linearise` says which coefficients are filled in.
+    fn evaluate(
+        &mut self,
+        motion: &FilmMotion,
+        dt: Option<f64>,
+        linearise: Linearise,
+    ) -> Result<FilmLoad, SimError>;
+    /// Makes the last solution the accepted time step (lubricant history).
+    fn accept(&mut self);
+    /// Keeps the accepted history but restores the accepted pressure field as warm start.
+    fn reject(&mut self);
+    /// Frequency-dependent stiffness and damping at whirl frequency `whirl` (rad/s) about the
+    /// film's current (converged, quasi-static) solution at `motion`, with the lubricant
+    /// storage of the mass-conserving film ([`whirl_kernel::Journal::dynamic_coefficients`]).
+    fn dynamic_coefficients(
+        &mut self,
+        motion: &FilmMotion,
+        whirl: f64,
+    ) -> Result<Matrices4, SimError>;
+    /// Static equilibrium of the journal under the external `load` (N, on the journal) by the
+    /// kernel's Newton ([`whirl_kernel::Journal::equilibrium`]) from the start `motion`
+    /// (zero rates, quasi-static); returns the equilibrium motion and the film's load there,
+    /// linearised as `linearise` says (coefficients of the converged solution, no re-solve).
+    fn equilibrium(
+        &mut self,
+        load: [f64; 2],
+        motion: &FilmMotion,
+        linearise: Linearise,
+    ) -> Result<(FilmMotion, FilmLoad), SimError>;
+    /// Mean clearance of the bore, m.
+    fn mean_clearance(&self) -> f64;
+    /// A copy of this film with the same kernel state and accepted history and a fresh
+    /// workspace (for an analysis that must leave this film as it is).
+    fn boxed_clone(&self) -> Box<dyn FilmBearing>;
+    /// Film temperature used by the next solves, K.
+    fn temperature(&self) -> f64;
+    /// Sets the film temperature (viscosity, gas solubility) of the next solves, K.
+    fn set_temperature(&mut self, kelvin: f64);
+}

@@ -1,0 +1,110 @@
+//! `whirl bearing` on a case with a `[ring]` table: shaft and ring at equilibrium, and the
+//! figures of both films and of the whole bearing.
+
+use super::{RingKind, Thermal, build_ring};
+use crate::SimError;
+use crate::config::BearingCase;
+use crate::film::{FilmReport, FilmSpec};
+use crate::units::{RPM_PER_RAD_S, rad_per_s};
+use serde::Serialize;
+
+/// Result of `whirl bearing` for a floating-ring case, SI; speeds in rev/min.
+#[derive(Clone, Debug, Serialize)]
+#[allow(non_snake_case)]
+pub struct RingResult {
+    /// `"semi-floating"` or `"full-floating"`.
+    pub kind: String,
+    /// Cavitation model of both films.
+    pub model: String,
+    /// Shaft speed, rev/min.
+    pub speed_rpm: f64,
+    /// Ring speed, rev/min.
+    pub ring_speed_rpm: f64,
+    /// Ring speed / shaft speed, dimensionless.
+    pub ring_speed_ratio: f64,
+    /// Load on the journal, N.
+    pub load_N: [f64; 2],
+    /// Journal position relative to the housing (inner + outer), m.
+    pub shaft_position_m: [f64; 2],
+    /// Inner film (journal in the ring).
+    pub inner: FilmReport,
+    /// Outer film (ring in the housing).
+    pub outer: FilmReport,
+    /// Oil supplied to the bearing: the outer groove's flow into the outer film plus the
+    /// channels' flow into the inner film, m³/s.
+    pub supply_flow_m3_s: f64,
+    /// Flow of each channel from the outer groove into the inner film, m³/s (negative: oil
+    /// returning to the groove), in the order of `[[ring.channel]]`.
+    pub channel_flows_m3_s: Vec<f64>,
+    /// Side leakage of both films, m³/s.
+    pub side_flow_m3_s: f64,
+    /// |supply − side| / supply of the whole bearing, dimensionless.
+    pub oil_balance_rel_error: f64,
+    /// Total power loss, W.
+    pub power_loss_W: f64,
+    /// Film temperatures (inner, outer), K: the fluid temperature, or the lumped energy
+    /// balance's with `[thermal]`.
+    pub film_temperatures_K: [f64; 2],
+}
+
+/// Solves a `whirl bearing` case with a `[ring]` table: equilibrium of shaft and ring under
+/// `operating.load` (gravity on the ring along −Y).
+pub fn run(case: &BearingCase) -> Result<RingResult, SimError> {
+    let ring = case
+        .ring
+        .as_ref()
+        .ok_or_else(|| SimError::config("ring", "missing"))?;
+    let op = &case.operating;
+    let load = op.load.ok_or_else(|| {
+        SimError::config(
+            "operating.load",
+            "a floating-ring case needs load = [Fx, Fy] (N): shaft and ring positions follow from it",
+        )
+    })?;
+    let spec = FilmSpec::of_case(case);
+    case.validate()?;
+    let mut fr = build_ring(&spec, ring, (case.grid.nx, case.grid.ny), "bearing", "")?;
+    fr.thermal = case.thermal.map(|t| Thermal {
+        model: whirl_kernel::LumpedFilm {
+            heat_fraction: t.heat_fraction,
+        },
+        supply_temperature: case.fluid.temperature,
+        density: case.fluid.density,
+        specific_heat: case.fluid.specific_heat,
+    });
+    let omega = rad_per_s(op.speed_rpm);
+    let g = [0.0, -crate::units::STANDARD_GRAVITY];
+    let st = fr.equilibrium(load, g, omega)?;
+    let inner = FilmReport::new(&st.inner, fr.inner_clearance);
+    let outer = FilmReport::new(&st.outer, fr.outer_clearance);
+    let supply = st.outer.load.supply_flow + st.inner.load.channel_flow;
+    let side = st.outer.load.side_flow + st.inner.load.side_flow;
+    Ok(RingResult {
+        kind: match ring.kind {
+            RingKind::SemiFloating => "semi-floating",
+            RingKind::FullFloating => "full-floating",
+        }
+        .into(),
+        model: case.cavitation.model.name().into(),
+        speed_rpm: op.speed_rpm,
+        ring_speed_rpm: st.ring_speed * RPM_PER_RAD_S,
+        ring_speed_ratio: if omega != 0.0 {
+            st.ring_speed / omega
+        } else {
+            0.0
+        },
+        load_N: load,
+        shaft_position_m: [
+            st.inner.position[0] + st.outer.position[0],
+            st.inner.position[1] + st.outer.position[1],
+        ],
+        oil_balance_rel_error: (supply - side).abs() / supply.abs().max(side.abs()),
+        supply_flow_m3_s: supply,
+        channel_flows_m3_s: st.inner.load.channel_flows[..fr.channels].to_vec(),
+        side_flow_m3_s: side,
+        power_loss_W: st.inner.load.power_loss + st.outer.load.power_loss,
+        film_temperatures_K: st.temperatures,
+        inner,
+        outer,
+    })
+}

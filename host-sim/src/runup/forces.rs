@@ -1,0 +1,91 @@
+//! The forces on the model at a state: gravity, unbalance, the axial load and every film
+//! (solved in parallel), with the films' linearisation when the integrator or a static
+//! problem asks for it.
+
+use super::Model;
+use super::state::Films;
+use crate::SimError;
+use crate::film::{FilmLoad, FilmMotion, Linearise};
+use crate::rotor::faer::Mat;
+
+impl Model {
+    /// External and film forces at (t, z, v) into `f`; with `jac`, the films' stiffness and
+    /// damping are added into `kf`, `cf`.
+    #[allow(clippy::too_many_arguments)]
+    pub(crate) fn forces(
+        &self,
+        films: &mut Films,
+        t: f64,
+        z: &[f64],
+        v: &[f64],
+        dt: Option<f64>,
+        f: &mut [f64],
+        jac: Option<(&mut Mat<f64>, &mut Mat<f64>)>,
+    ) -> Result<(), SimError> {
+        let omega = self.speed.speed(t);
+        let unb = self.unbalance(self.speed.angle(t), omega, self.speed.acceleration(t));
+        for (i, fi) in f.iter_mut().enumerate() {
+            *fi = self.gravity[i] + unb[i];
+        }
+        f[self.red.axial_index()] += self.axial_force(omega);
+        self.film_forces(films, z, v, omega, dt, f, jac)
+    }
+
+    /// Solves every film at (z, v) and adds its forces (and with `jac` its linearisation)
+    /// into `f`; the loads are kept as the films' last.
+    #[allow(clippy::too_many_arguments)]
+    pub(crate) fn film_forces(
+        &self,
+        films: &mut Films,
+        z: &[f64],
+        v: &[f64],
+        omega: f64,
+        dt: Option<f64>,
+        f: &mut [f64],
+        jac: Option<(&mut Mat<f64>, &mut Mat<f64>)>,
+    ) -> Result<(), SimError> {
+        let linearise = jac.is_some();
+        let mut jac = jac;
+        let (motions, loads) = self.evaluate_films(films, z, v, omega, dt, linearise)?;
+        for (s, (m, load)) in motions.iter().zip(loads).enumerate() {
+            let j = jac.as_mut().map(|(k, c)| (&mut **k, &mut **c));
+            films.last_contact[s] = self.add_site_load(s, m, &load, f, j);
+            films.last[s] = load;
+        }
+        Ok(())
+    }
+
+    /// Solves every film at (z, v) — in parallel on the machine's cores (the films are
+    /// independent given the state) — and returns their motions and loads in site order.
+    pub(crate) fn evaluate_films(
+        &self,
+        films: &mut Films,
+        z: &[f64],
+        v: &[f64],
+        omega: f64,
+        dt: Option<f64>,
+        linearise: bool,
+    ) -> Result<(Vec<FilmMotion>, Vec<FilmLoad>), SimError> {
+        use rayon::prelude::*;
+        let motions: Vec<FilmMotion> = (0..self.sites.len())
+            .map(|s| self.motion(s, z, v, omega))
+            .collect();
+        let loads = films
+            .films
+            .par_iter_mut()
+            .zip(self.sites.par_iter())
+            .zip(motions.par_iter())
+            .map(|((film, site), m)| {
+                // A site with translation coordinates only needs half the columns.
+                let lin = match (linearise, site.terms.len() > 2) {
+                    (false, _) => Linearise::No,
+                    (true, false) => Linearise::Translation,
+                    (true, true) => Linearise::Full,
+                };
+                film.evaluate(m, dt, lin)
+            })
+            .collect::<Result<Vec<_>, _>>()?;
+        films.solves += loads.len() as u64;
+        Ok((motions, loads))
+    }
+}
