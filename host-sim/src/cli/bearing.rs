@@ -46,13 +46,15 @@ fn json(r: &impl serde::Serialize) -> Result<String, SimError> {
 /// Label column width of the tables: values start at column 26.
 const LABEL_WIDTH: usize = 25;
 
-/// One table row: `indent`, the label padded to the label column, the values, the unit
-/// (none when empty), a newline.
-fn row(t: &mut String, indent: &str, label: &str, values: &str, unit: &str) {
+/// Table rows `(label, values, unit)`: each line is `indent`, the label padded to the label
+/// column, the values and the unit (none when empty).
+fn rows(t: &mut String, indent: &str, rows: &[(&str, String, &str)]) {
     let w = LABEL_WIDTH - indent.len();
-    let line = format!("{indent}{label:<w$}{values} {unit}");
-    t.push_str(line.trim_end());
-    t.push('\n');
+    for (label, values, unit) in rows {
+        let line = format!("{indent}{label:<w$}{values} {unit}");
+        t.push_str(line.trim_end());
+        t.push('\n');
+    }
 }
 
 /// Two values of a row in the tables' scientific format.
@@ -65,17 +67,29 @@ fn sci(v: f64) -> String {
     format!("{v:>12.4e}")
 }
 
+/// One value with `d` decimals, right-aligned in the value column.
+fn fixed(v: f64, d: usize) -> String {
+    format!("{v:>12.d$}")
+}
+
 /// The rows of a film's 2x2 stiffness (N/m) and damping (N s/m).
-fn coefficient_rows(t: &mut String, f: &FilmReport, indent: &str) {
+fn coefficient_rows(f: &FilmReport) -> [(&'static str, String, &'static str); 4] {
     let (k, c) = (&f.stiffness_N_per_m, &f.damping_N_s_per_m);
-    for (label, m, unit) in [
-        (["stiffness kxx kxy", "          kyx kyy"], k, "N/m"),
-        (["damping   cxx cxy", "          cyx cyy"], c, "N s/m"),
-    ] {
-        for (l, r) in label.iter().zip(m.iter()) {
-            row(t, indent, l, &pair(*r), unit);
-        }
-    }
+    [
+        ("stiffness kxx kxy", pair(k[0]), "N/m"),
+        ("          kyx kyy", pair(k[1]), "N/m"),
+        ("damping   cxx cxy", pair(c[0]), "N s/m"),
+        ("          cyx cyy", pair(c[1]), "N s/m"),
+    ]
+}
+
+/// The rows of a film's minimum film, maximum pressure and minimum fraction.
+fn extreme_rows(f: &FilmReport) -> [(&'static str, String, &'static str); 3] {
+    [
+        ("minimum film", sci(f.min_film_m), "m"),
+        ("maximum pressure", sci(f.max_pressure_Pa), "Pa (absolute)"),
+        ("minimum fraction", fixed(f.min_fraction, 4), ""),
+    ]
 }
 
 fn table(r: &BearingResult) -> String {
@@ -84,57 +98,35 @@ fn table(r: &BearingResult) -> String {
         "whirl bearing: {} film on a {} x {} grid ({} Newton iterations)\n",
         r.model, r.grid[0], r.grid[1], r.iterations
     );
-    let t = &mut t;
-    row(
-        t,
+    rows(
+        &mut t,
         "",
-        "eccentricity ratio",
-        &format!("{:>12.4}", f.eccentricity_ratio),
-        "",
+        &[
+            ("eccentricity ratio", fixed(f.eccentricity_ratio, 4), ""),
+            ("attitude angle", fixed(r.attitude_angle_deg, 2), "deg"),
+            ("position (x, y)", pair(f.position_m), "m"),
+            ("film force (x, y)", pair(f.force_N), "N"),
+            ("Sommerfeld number", sci(r.sommerfeld), ""),
+        ],
     );
-    row(
-        t,
+    rows(&mut t, "", &extreme_rows(f));
+    rows(
+        &mut t,
         "",
-        "attitude angle",
-        &format!("{:>12.2}", r.attitude_angle_deg),
-        "deg",
+        &[
+            ("friction torque", sci(r.friction_torque_Nm), "N m"),
+            ("power loss", sci(f.power_loss_W), "W"),
+            ("side flow", sci(f.side_flow_m3_s), "m^3/s"),
+            ("supply flow", sci(f.supply_flow_m3_s), "m^3/s"),
+            (
+                "mass balance error",
+                format!("{:>12.2e}", f.mass_balance_rel_error),
+                "",
+            ),
+        ],
     );
-    row(t, "", "position (x, y)", &pair(f.position_m), "m");
-    row(t, "", "film force (x, y)", &pair(f.force_N), "N");
-    row(t, "", "Sommerfeld number", &sci(r.sommerfeld), "");
-    film_extremes(t, f, "");
-    row(t, "", "friction torque", &sci(r.friction_torque_Nm), "N m");
-    row(t, "", "power loss", &sci(f.power_loss_W), "W");
-    row(t, "", "side flow", &sci(f.side_flow_m3_s), "m^3/s");
-    row(t, "", "supply flow", &sci(f.supply_flow_m3_s), "m^3/s");
-    row(
-        t,
-        "",
-        "mass balance error",
-        &format!("{:>12.2e}", f.mass_balance_rel_error),
-        "",
-    );
-    coefficient_rows(t, f, "");
+    rows(&mut t, "", &coefficient_rows(f));
     t.trim_end().to_string()
-}
-
-/// The rows of a film's minimum film, maximum pressure and minimum fraction.
-fn film_extremes(t: &mut String, f: &FilmReport, indent: &str) {
-    row(t, indent, "minimum film", &sci(f.min_film_m), "m");
-    row(
-        t,
-        indent,
-        "maximum pressure",
-        &sci(f.max_pressure_Pa),
-        "Pa (absolute)",
-    );
-    row(
-        t,
-        indent,
-        "minimum fraction",
-        &format!("{:>12.4}", f.min_fraction),
-        "",
-    );
 }
 
 fn ring_table(r: &RingResult) -> String {
@@ -142,76 +134,75 @@ fn ring_table(r: &RingResult) -> String {
         "whirl bearing: {} ring, {} films, {:.0} rpm, load ({:.4e}, {:.4e}) N\n",
         r.kind, r.model, r.speed_rpm, r.load_N[0], r.load_N[1]
     );
-    let t = &mut t;
-    let ratio = format!("{:>12.1}", r.ring_speed_rpm);
-    row(
-        t,
+    let ratio = format!("rpm (ratio {:.4})", r.ring_speed_ratio);
+    let [ti, to] = r.film_temperatures_K;
+    rows(
+        &mut t,
         "",
-        "ring speed",
-        &ratio,
-        &format!("rpm (ratio {:.4})", r.ring_speed_ratio),
-    );
-    let temps = format!(
-        "{:>12.2} {:>12.2}",
-        r.film_temperatures_K[0], r.film_temperatures_K[1]
-    );
-    row(t, "", "film temperatures", &temps, "K (inner, outer)");
-    let shaft = pair(r.shaft_position_m);
-    row(
-        t,
-        "",
-        "shaft position (x, y)",
-        &shaft,
-        "m (from the housing centre)",
+        &[
+            ("ring speed", fixed(r.ring_speed_rpm, 1), &ratio),
+            (
+                "film temperatures",
+                format!("{ti:>12.2} {to:>12.2}"),
+                "K (inner, outer)",
+            ),
+            (
+                "shaft position (x, y)",
+                pair(r.shaft_position_m),
+                "m (from the housing centre)",
+            ),
+        ],
     );
     for (name, f) in [("inner", &r.inner), ("outer", &r.outer)] {
         t.push_str(&format!("{name} film\n"));
         let i = "  ";
-        row(
-            t,
+        rows(
+            &mut t,
             i,
-            "eccentricity ratio",
-            &format!("{:>12.4}", f.eccentricity_ratio),
-            "",
+            &[
+                ("eccentricity ratio", fixed(f.eccentricity_ratio, 4), ""),
+                ("position (x, y)", pair(f.position_m), "m"),
+                ("film force (x, y)", pair(f.force_N), "N"),
+                ("contact force (x, y)", pair(f.contact_force_N), "N"),
+            ],
         );
-        row(t, i, "position (x, y)", &pair(f.position_m), "m");
-        row(t, i, "film force (x, y)", &pair(f.force_N), "N");
-        row(t, i, "contact force (x, y)", &pair(f.contact_force_N), "N");
-        film_extremes(t, f, i);
-        // A ring at rest: print 0, not -0.
-        row(t, i, "power loss", &sci(f.power_loss_W + 0.0), "W");
-        row(t, i, "side flow", &sci(f.side_flow_m3_s), "m^3/s");
+        rows(&mut t, i, &extreme_rows(f));
         let flows = pair([f.supply_flow_m3_s, f.channel_flow_m3_s]);
-        row(t, i, "groove / channel flow", &flows, "m^3/s");
-        coefficient_rows(t, f, i);
+        rows(
+            &mut t,
+            i,
+            &[
+                // A ring at rest: print 0, not -0.
+                ("power loss", sci(f.power_loss_W + 0.0), "W"),
+                ("side flow", sci(f.side_flow_m3_s), "m^3/s"),
+                ("groove / channel flow", flows, "m^3/s"),
+            ],
+        );
+        rows(&mut t, i, &coefficient_rows(f));
     }
     let channels: Vec<String> = r
         .channel_flows_m3_s
         .iter()
         .map(|q| format!("{q:.4e}"))
         .collect();
-    row(t, "", "channel flows", &channels.join(" "), "m^3/s");
-    row(
-        t,
+    rows(
+        &mut t,
         "",
-        "oil supplied",
-        &sci(r.supply_flow_m3_s),
-        "m^3/s (outer groove + channels)",
+        &[
+            ("channel flows", channels.join(" "), "m^3/s"),
+            (
+                "oil supplied",
+                sci(r.supply_flow_m3_s),
+                "m^3/s (outer groove + channels)",
+            ),
+            ("side flow, both films", sci(r.side_flow_m3_s), "m^3/s"),
+            (
+                "oil balance error",
+                format!("{:>12.2e}", r.oil_balance_rel_error),
+                "",
+            ),
+            ("power loss, both films", sci(r.power_loss_W), "W"),
+        ],
     );
-    row(
-        t,
-        "",
-        "side flow, both films",
-        &sci(r.side_flow_m3_s),
-        "m^3/s",
-    );
-    row(
-        t,
-        "",
-        "oil balance error",
-        &format!("{:>12.2e}", r.oil_balance_rel_error),
-        "",
-    );
-    row(t, "", "power loss, both films", &sci(r.power_loss_W), "W");
     t.trim_end().to_string()
 }
