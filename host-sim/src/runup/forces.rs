@@ -56,7 +56,8 @@ impl Model {
     }
 
     /// Solves every film at (z, v) — in parallel on the machine's cores (the films are
-    /// independent given the state) — and returns their motions and loads in site order.
+    /// independent given the state) — and returns their motions and loads in site order,
+    /// or the first film's error in site order.
     pub(crate) fn evaluate_films(
         &self,
         films: &mut Films,
@@ -84,8 +85,12 @@ impl Model {
                 };
                 film.evaluate(m, dt, lin)
             })
-            .collect::<Result<Vec<_>, _>>()?;
+            .collect::<Vec<_>>();
+        // Every film is solved even when one fails, so the films' warm starts and cached
+        // factorisations never depend on which task the thread pool ran first: the first
+        // failure in site order is reported, and the run stays reproducible to the bit.
         films.solves += loads.len() as u64;
+        let loads = loads.into_iter().collect::<Result<Vec<_>, _>>()?;
         Ok((motions, loads))
     }
 }
