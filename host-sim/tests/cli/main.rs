@@ -1,0 +1,7 @@
+//! CLI tests: the `whirl` binary end to end (case files in, JSON, tables, plots and one-line
+//! errors out), one module per subcommand.
+//!
+//! One test binary: `cargo test -p whirl-sim --test cli`.
+
+mod bearing;
+mod modes;

@@ -1,0 +1,9 @@
+//! Kernel tests: properties and internal consistency of the film solver (whirl-kernel), one
+//! module per subject. Comparisons with published results are in `tests/validation/`.
+//!
+//! One test binary: `cargo test --test kernel`, one module with
+//! `cargo test --test kernel film_channels`.
+
+mod film_channels;
+mod film_dynamic;
+mod film_properties;
