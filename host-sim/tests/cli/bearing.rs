@@ -1,21 +1,15 @@
 //! `whirl bearing` end to end: the example case, JSON keys, and one-line errors on bad input.
 
-use std::process::Command;
-
-fn whirl(args: &[&str]) -> std::process::Output {
-    Command::new(env!("CARGO_BIN_EXE_whirl"))
-        .args(args)
-        .output()
-        .unwrap()
-}
-
-fn example() -> String {
-    format!("{}/../examples/bearing.toml", env!("CARGO_MANIFEST_DIR"))
-}
+use crate::support::{example, example_text, run, temp_dir, whirl};
 
 #[test]
 fn example_case_json_has_every_key_and_carries_the_load() {
-    let out = whirl(&["bearing", &example(), "--json"]);
+    let out = whirl()
+        .arg("bearing")
+        .arg(example("bearing.toml"))
+        .arg("--json")
+        .output()
+        .unwrap();
     assert!(
         out.status.success(),
         "{}",
@@ -63,16 +57,14 @@ fn example_case_json_has_every_key_and_carries_the_load() {
 }
 
 fn run_case(text: &str) -> std::process::Output {
-    let dir = std::env::temp_dir().join(format!("whirl-bearing-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    let path = dir.join(format!("case-{}.toml", text.len()));
+    let path = temp_dir("bearing").join(format!("case-{}.toml", text.len()));
     std::fs::write(&path, text).unwrap();
-    whirl(&["bearing", path.to_str().unwrap()])
+    run(["bearing", path.to_str().unwrap()])
 }
 
 #[test]
 fn bad_input_exits_non_zero_with_one_line_naming_the_key() {
-    let base = std::fs::read_to_string(example()).unwrap();
+    let base = example_text("bearing.toml");
     let cases = [
         (
             base.replace("clearance = 5.0e-5", "clearance = -5.0e-5"),

@@ -3,5 +3,8 @@
 //!
 //! One test binary: `cargo test -p whirl-sim --test cli`.
 
+#[path = "../support/mod.rs"]
+mod support;
+
 mod bearing;
 mod modes;

@@ -1,23 +1,7 @@
 //! `whirl modes` end to end: the example rotors give JSON with the documented keys, the table
 //! output works, and bad input exits non-zero with one line naming the key.
 
-use std::path::PathBuf;
-use std::process::Command;
-
-fn example(name: &str) -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-        .join("..")
-        .join("examples")
-        .join(name)
-}
-
-fn whirl() -> Command {
-    let mut c = Command::new(env!("CARGO_BIN_EXE_whirl"));
-    // A backtrace request in the caller's environment would append lines to the error.
-    c.env_remove("RUST_BACKTRACE")
-        .env_remove("RUST_LIB_BACKTRACE");
-    c
-}
+use crate::support::{example, example_text, temp_dir, whirl};
 
 #[test]
 fn examples_give_json_with_documented_keys() {
@@ -100,9 +84,8 @@ fn table_and_plot() {
 
 #[test]
 fn bad_input_exits_non_zero_with_one_line_naming_the_key() {
-    let base = std::fs::read_to_string(example("jeffcott_rotor.toml")).unwrap();
-    let dir = std::env::temp_dir().join(format!("whirl-modes-bad-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let base = example_text("jeffcott_rotor.toml");
+    let dir = temp_dir("modes-bad");
     let cases = [
         (
             "negative length",

@@ -6,21 +6,15 @@
 //! Measured values are printed (`cargo test -p whirl-sim --test floating_ring -- --nocapture`).
 
 use std::process::Command;
+
+use crate::support::{edited_example, example_text};
 use whirl_sim::bearing::{self, BearingCase};
 use whirl_sim::ring::{self, RingResult};
 
 /// The example case (examples/floating_ring.toml) with `edits` applied as (old, new) line
 /// replacements.
 fn case(edits: &[(&str, &str)]) -> BearingCase {
-    let path = format!(
-        "{}/../examples/floating_ring.toml",
-        env!("CARGO_MANIFEST_DIR")
-    );
-    let mut text = std::fs::read_to_string(path).unwrap();
-    for (old, new) in edits {
-        assert!(text.contains(old), "example lacks `{old}`");
-        text = text.replacen(old, new, 1);
-    }
+    let text = edited_example("floating_ring.toml", edits);
     let c = BearingCase::from_toml(&text).unwrap();
     c.validate().unwrap();
     c
@@ -87,11 +81,7 @@ fn with_the_channels_closed_the_inner_film_is_the_journal_film() {
         ("radius = 1.0e-3\n", "radius = 1.0e-6\n"),
     ];
     let text_case = |drop_grooves: bool| {
-        let path = format!(
-            "{}/../examples/floating_ring.toml",
-            env!("CARGO_MANIFEST_DIR")
-        );
-        let mut text = std::fs::read_to_string(path).unwrap();
+        let mut text = example_text("floating_ring.toml");
         for (old, new) in &edits {
             text = text.replacen(old, new, 1);
         }
@@ -168,11 +158,7 @@ fn plain_bores(text: &str) -> String {
 
 #[test]
 fn full_floating_ring_speed_follows_the_petroff_torque_balance_at_light_load() {
-    let path = format!(
-        "{}/../examples/floating_ring.toml",
-        env!("CARGO_MANIFEST_DIR")
-    );
-    let mut text = plain_bores(&std::fs::read_to_string(path).unwrap());
+    let mut text = plain_bores(&example_text("floating_ring.toml"));
     for (old, new) in [
         ("kind = \"semi-floating\"", "kind = \"full-floating\""),
         ("model = \"two-phase\"", "model = \"half-sommerfeld\""),
@@ -213,22 +199,17 @@ const RING_RATIO_RANGE: (f64, f64) = (0.2, 0.5);
 
 /// The example as a full-floating ring on a Vogel oil (8 mPa·s at 90 °C supply).
 fn full_floating(rpm: &str, thermal: bool) -> RingResult {
-    let path = format!(
-        "{}/../examples/floating_ring.toml",
-        env!("CARGO_MANIFEST_DIR")
+    let mut text = edited_example(
+        "floating_ring.toml",
+        &[
+            ("kind = \"semi-floating\"", "kind = \"full-floating\""),
+            ("speed_rpm = 20000.0", &format!("speed_rpm = {rpm}")),
+            (
+                "viscosity = 0.008 ",
+                "vogel = { a = 5.0e-5, b = 1100.0, c = -140.0 } ",
+            ),
+        ],
     );
-    let mut text = std::fs::read_to_string(path).unwrap();
-    for (old, new) in [
-        ("kind = \"semi-floating\"", "kind = \"full-floating\""),
-        ("speed_rpm = 20000.0", &format!("speed_rpm = {rpm}")),
-        (
-            "viscosity = 0.008 ",
-            "vogel = { a = 5.0e-5, b = 1100.0, c = -140.0 } ",
-        ),
-    ] {
-        assert!(text.contains(old));
-        text = text.replacen(old, new, 1);
-    }
     if thermal {
         text.push_str("\n[thermal]\nheat_fraction = 0.5\n");
     }

@@ -4,6 +4,9 @@
 //! One test binary: `cargo test -p whirl-sim --test host`, one module with
 //! `cargo test -p whirl-sim --test host floating_ring`.
 
+#[path = "../support/mod.rs"]
+mod support;
+
 mod floating_ring;
 mod post_report;
 mod post_spectrum;

@@ -11,6 +11,7 @@ use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
+use crate::support::temp_dir;
 use whirl_sim::post::{self, ReportOptions, column};
 
 const MAX_RPM: f64 = 12_000.0;
@@ -32,8 +33,7 @@ fn max_speed_hz() -> f64 {
 
 /// Writes the synthetic run folder and returns its path.
 fn synthetic_run(tag: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("whirl-post-{tag}-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = temp_dir(&format!("post-{tag}"));
     let mut header = vec![
         column::TIME.to_string(),
         column::SPEED.to_string(),

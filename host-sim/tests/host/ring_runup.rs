@@ -7,7 +7,7 @@
 //! full-floating ring keeps the speed of its torque balance when the shaft speed is constant.
 //! Measured values are printed (`cargo test -p whirl-sim --test ring_runup -- --nocapture`).
 
-use std::path::Path;
+use crate::support::{example_text, examples_dir};
 use whirl_sim::runup::{RunUp, RunUpCase};
 
 /// The reference case with `edits` (old, new) applied, at 32 × 8, from `min_rpm` to
@@ -18,8 +18,8 @@ fn case(
     max_rpm: f64,
     duration: f64,
 ) -> (RunUpCase, whirl_sim::rotor::RotorConfig) {
-    let examples = Path::new(env!("CARGO_MANIFEST_DIR")).join("../examples");
-    let mut text = std::fs::read_to_string(examples.join("turbocharger.toml")).unwrap();
+    let examples = examples_dir();
+    let mut text = example_text("turbocharger.toml");
     for (old, new) in edits {
         assert!(text.contains(old), "example lacks `{old}`");
         text = text.replace(old, new);

@@ -2,10 +2,12 @@
 //! advances without step collapse, and the recorded motion stays inside the clearance.
 
 use std::path::Path;
+
+use crate::support::{example, example_text, examples_dir};
 use whirl_sim::runup::{RunUp, RunUpCase};
 
 fn jeffcott(duration: f64) -> (RunUpCase, whirl_sim::rotor::RotorConfig) {
-    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../examples/jeffcott.toml");
+    let path = example("jeffcott.toml");
     let (mut case, rotor) = RunUpCase::from_file(&path).unwrap();
     case.speed.duration = duration;
     (case, rotor)
@@ -58,19 +60,14 @@ fn short_ramp_integrates_and_stays_in_the_clearance() {
 /// the key.
 #[test]
 fn speed_table_drives_the_run() {
-    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../examples/jeffcott.toml");
-    let text = std::fs::read_to_string(&path).unwrap();
+    let text = example_text("jeffcott.toml");
     let a = text.find("[speed]").unwrap();
     let b = a + text[a..].find("\n[").unwrap_or(text.len() - a);
     let with = |speed: &str| {
         let mut t = text.clone();
         t.replace_range(a..b, speed);
         let mut c = RunUpCase::from_toml(&t).unwrap();
-        c.rotor_file = c.rotor_file.map(|f| {
-            Path::new(env!("CARGO_MANIFEST_DIR"))
-                .join("../examples")
-                .join(f)
-        });
+        c.rotor_file = c.rotor_file.map(|f| examples_dir().join(f));
         c
     };
     let case = with("[speed]\ntable = [[0.0, 2000.0], [0.02, 3000.0], [0.04, 3000.0]]\n");
@@ -129,8 +126,8 @@ fn speed_table_drives_the_run() {
 /// rotor, so this is exact up to the equilibrium's convergence).
 #[test]
 fn axial_load_table_is_carried_by_the_thrust_bearing() {
-    let examples = Path::new(env!("CARGO_MANIFEST_DIR")).join("../examples");
-    let mut text = std::fs::read_to_string(examples.join("turbocharger_journal.toml")).unwrap();
+    let examples = examples_dir();
+    let mut text = example_text("turbocharger_journal.toml");
     text.push_str("\n[axial_load]\ntable = [[2000.0, 100.0], [6000.0, 300.0], [40000.0, 900.0]]\n");
     let mut case = RunUpCase::from_toml(&text).unwrap();
     for f in &mut case.film {

@@ -2,12 +2,11 @@
 //! (issue acceptance: whip onset vs the linear stability threshold, small-unbalance response
 //! vs the linear unbalance response).
 
-use std::path::Path;
+use crate::support::{example, example_text, examples_dir, temp_dir};
 use whirl_sim::runup::{RunUp, RunUpCase};
 
 fn jeffcott() -> (RunUpCase, whirl_sim::rotor::RotorConfig) {
-    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../examples/jeffcott.toml");
-    RunUpCase::from_file(&path).unwrap()
+    RunUpCase::from_file(&example("jeffcott.toml")).unwrap()
 }
 
 /// Speed resolution of the linear threshold search, rev/min (0.1 % of the threshold).
@@ -232,10 +231,9 @@ fn jeffcott_unbalance_response_matches_the_linear_response() {
 fn turbocharger_whip_onset_converges_with_the_tolerance() {
     /// Acceptance tolerance.
     const ONSET_TOL_RTOL: f64 = 0.01;
-    let examples = Path::new(env!("CARGO_MANIFEST_DIR")).join("../examples");
-    let base = std::fs::read_to_string(examples.join("turbocharger_journal.toml")).unwrap();
-    let dir = std::env::temp_dir().join(format!("whirl-tol-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let examples = examples_dir();
+    let base = example_text("turbocharger_journal.toml");
+    let dir = temp_dir("tol");
     std::fs::copy(
         examples.join("turbocharger_rotor.toml"),
         dir.join("turbocharger_rotor.toml"),
