@@ -1,4 +1,5 @@
-//! `whirl bearing` end to end: the example case, JSON keys, and one-line errors on bad input.
+//! `whirl bearing` end to end: the example cases (journal film, floating ring), JSON keys,
+//! and one-line errors on bad input.
 
 use crate::support::{example, example_text, run, temp_dir, whirl};
 
@@ -95,5 +96,78 @@ fn bad_input_exits_non_zero_with_one_line_naming_the_key() {
         assert!(!out.status.success(), "accepted bad input for {key}");
         assert_eq!(err.trim().lines().count(), 1, "not one line: {err}");
         assert!(err.contains(key), "{key} not named in: {err}");
+    }
+}
+
+#[test]
+fn whirl_bearing_solves_the_example_ring_and_names_bad_keys() {
+    let path = example("floating_ring.toml");
+    let out = whirl()
+        .arg("bearing")
+        .arg(&path)
+        .arg("--json")
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    for key in [
+        "kind",
+        "ring_speed_ratio",
+        "shaft_position_m",
+        "supply_flow_m3_s",
+        "side_flow_m3_s",
+        "oil_balance_rel_error",
+        "power_loss_W",
+        "channel_flows_m3_s",
+        "film_temperatures_K",
+    ] {
+        assert!(v.get(key).is_some(), "missing {key}");
+    }
+    for film in ["inner", "outer"] {
+        for key in [
+            "eccentricity_ratio",
+            "min_film_m",
+            "min_fraction",
+            "contact_force_N",
+            "channel_flow_m3_s",
+            "stiffness_N_per_m",
+        ] {
+            assert!(v[film].get(key).is_some(), "missing {film}.{key}");
+        }
+    }
+    let table = whirl().arg("bearing").arg(&path).output().unwrap();
+    let text = String::from_utf8_lossy(&table.stdout);
+    assert!(
+        text.contains("outer film") && text.contains("oil balance error"),
+        "{text}"
+    );
+    // Bad input: one line naming the key and its unit.
+    let dir = temp_dir("ring");
+    let text = example_text("floating_ring.toml");
+    for (old, new, key) in [
+        ("mass = 0.21 ", "mass = -1.0 ", "ring.mass"),
+        ("radius = 0.030 ", "radius = 0.020 ", "ring.outer.radius"),
+        (
+            "angle_deg = 150.0",
+            "angle_deg = nan",
+            "ring.channel[1].angle_deg",
+        ),
+        (
+            "onset_film = 2.0e-6",
+            "onset_film = 4.0e-5",
+            "ring.contact.onset_film",
+        ),
+    ] {
+        let bad = dir.join("bad.toml");
+        std::fs::write(&bad, text.replacen(old, new, 1)).unwrap();
+        let o = run(["bearing", bad.to_str().unwrap()]);
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert!(!o.status.success());
+        assert!(err.contains(key), "{key}: {err}");
+        assert_eq!(err.trim().lines().count(), 1, "{err}");
     }
 }

@@ -8,3 +8,5 @@ mod support;
 
 mod bearing;
 mod modes;
+mod report;
+mod runup;

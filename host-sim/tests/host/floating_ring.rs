@@ -1,11 +1,9 @@
 //! Floating-ring bearings at static equilibrium (physics notes §3): oil balance of the coupled
 //! films and channels, decoupling with the channels closed, the full-floating ring's speed
 //! against the Petroff torque balance, a heavily loaded semi-floating ring resting on its
-//! contact, and the `whirl bearing` command on the example case.
+//! contact. (`whirl bearing` on the example ring: tests/cli/bearing.rs.)
 //!
-//! Measured values are printed (`cargo test -p whirl-sim --test floating_ring -- --nocapture`).
-
-use std::process::Command;
+//! Measured values are printed (`cargo test -p whirl-sim --test host floating_ring -- --nocapture`).
 
 use crate::support::{edited_example, example_text};
 use whirl_sim::bearing::{self, BearingCase};
@@ -290,85 +288,4 @@ fn heavily_loaded_semi_floating_ring_rests_on_its_contact() {
     assert!((carried[0] + 40.0).abs() < 1e-6 * 600.0);
     assert!((carried[1] - 600.0 - weight).abs() < 1e-6 * 600.0);
     assert_eq!(r.ring_speed_ratio, 0.0);
-}
-
-#[test]
-fn whirl_bearing_solves_the_example_ring_and_names_bad_keys() {
-    let path = format!(
-        "{}/../examples/floating_ring.toml",
-        env!("CARGO_MANIFEST_DIR")
-    );
-    let out = Command::new(env!("CARGO_BIN_EXE_whirl"))
-        .args(["bearing", &path, "--json"])
-        .output()
-        .unwrap();
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
-    for key in [
-        "kind",
-        "ring_speed_ratio",
-        "shaft_position_m",
-        "supply_flow_m3_s",
-        "side_flow_m3_s",
-        "oil_balance_rel_error",
-        "power_loss_W",
-        "channel_flows_m3_s",
-        "film_temperatures_K",
-    ] {
-        assert!(v.get(key).is_some(), "missing {key}");
-    }
-    for film in ["inner", "outer"] {
-        for key in [
-            "eccentricity_ratio",
-            "min_film_m",
-            "min_fraction",
-            "contact_force_N",
-            "channel_flow_m3_s",
-            "stiffness_N_per_m",
-        ] {
-            assert!(v[film].get(key).is_some(), "missing {film}.{key}");
-        }
-    }
-    let table = Command::new(env!("CARGO_BIN_EXE_whirl"))
-        .args(["bearing", &path])
-        .output()
-        .unwrap();
-    let text = String::from_utf8_lossy(&table.stdout);
-    assert!(
-        text.contains("outer film") && text.contains("oil balance error"),
-        "{text}"
-    );
-    // Bad input: one line naming the key and its unit.
-    let dir = std::env::temp_dir().join(format!("whirl-ring-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    let text = std::fs::read_to_string(&path).unwrap();
-    for (old, new, key) in [
-        ("mass = 0.21 ", "mass = -1.0 ", "ring.mass"),
-        ("radius = 0.030 ", "radius = 0.020 ", "ring.outer.radius"),
-        (
-            "angle_deg = 150.0",
-            "angle_deg = nan",
-            "ring.channel[1].angle_deg",
-        ),
-        (
-            "onset_film = 2.0e-6",
-            "onset_film = 4.0e-5",
-            "ring.contact.onset_film",
-        ),
-    ] {
-        let bad = dir.join("bad.toml");
-        std::fs::write(&bad, text.replacen(old, new, 1)).unwrap();
-        let o = Command::new(env!("CARGO_BIN_EXE_whirl"))
-            .args(["bearing", bad.to_str().unwrap()])
-            .output()
-            .unwrap();
-        let err = String::from_utf8_lossy(&o.stderr);
-        assert!(!o.status.success());
-        assert!(err.contains(key), "{key}: {err}");
-        assert_eq!(err.trim().lines().count(), 1, "{err}");
-    }
 }

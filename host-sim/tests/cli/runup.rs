@@ -1,0 +1,66 @@
+//! `whirl runup` end to end: the summary table, `--json`, and a missing case file.
+
+use crate::support::{example, example_text, temp_dir, whirl};
+
+/// `whirl runup` from the command line on a short Jeffcott ramp: the summary table names the
+/// seed's figures and every film, `--json` prints exactly `summary.json`, and a missing case
+/// file is an error naming the path (no panic).
+#[test]
+fn whirl_runup_prints_the_summary_table_or_json() {
+    let dir = temp_dir("runup-cli");
+    let rotor = example("jeffcott_rotor.toml");
+    let text = example_text("jeffcott.toml")
+        .replace(
+            "rotor_file = \"jeffcott_rotor.toml\"",
+            &format!("rotor_file = {:?}", rotor.display().to_string()),
+        )
+        .replace("duration = 3.0 ", "duration = 0.2 ");
+    assert!(
+        text.contains("duration = 0.2 "),
+        "precondition: ramp shortened"
+    );
+    let case = dir.join("case.toml");
+    std::fs::write(&case, text).unwrap();
+    let run = |extra: &[&str], out: &str| {
+        let o = whirl()
+            .arg("runup")
+            .arg(&case)
+            .args(["--preset", "quick", "--quiet", "--out"])
+            .arg(dir.join(out))
+            .args(extra)
+            .output()
+            .unwrap();
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        String::from_utf8(o.stdout).unwrap()
+    };
+    let table = run(&[], "table");
+    for key in [
+        "synchronous resonance",
+        "whip onset",
+        "whip frequency",
+        "max amplitude",
+        "left",
+        "right",
+        "summary.json",
+    ] {
+        assert!(table.contains(key), "table lacks {key:?}:\n{table}");
+    }
+    let json = run(&["--json"], "json");
+    let printed: serde_json::Value = serde_json::from_str(&json).unwrap();
+    let written: serde_json::Value =
+        serde_json::from_slice(&std::fs::read(dir.join("json/summary.json")).unwrap()).unwrap();
+    assert_eq!(printed, written, "--json prints summary.json");
+    assert!(printed.get("whip_onset_f_rot").is_some());
+    let missing = whirl()
+        .args(["runup", "no-such-case.toml", "--quiet", "--out"])
+        .arg(dir.join("missing"))
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&missing.stderr);
+    assert!(!missing.status.success());
+    assert!(
+        err.contains("no-such-case.toml") && !err.contains("panicked"),
+        "{err}"
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}
