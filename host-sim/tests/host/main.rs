@@ -1,5 +1,5 @@
-//! Host tests: the whirl-sim library (floating rings, run-ups, post-processing), one module
-//! per subject. The `whirl` binary end to end is tested in `tests/cli/`.
+//! Host tests: the whirl-sim library (FE rotor, floating rings, run-ups, post-processing), one
+//! module per subject. The `whirl` binary end to end is tested in `tests/cli/`.
 //!
 //! One test binary: `cargo test -p whirl-sim --test host`, one module with
 //! `cargo test -p whirl-sim --test host floating_ring`.
@@ -11,5 +11,7 @@ mod floating_ring;
 mod post_report;
 mod post_spectrum;
 mod ring_runup;
+mod rotor_modal;
+mod rotor_properties;
 mod runup_smoke;
 mod runup_validation;

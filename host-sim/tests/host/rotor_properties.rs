@@ -5,8 +5,8 @@
 //! Frame (see `whirl_sim::rotor`): x horizontal, y up, z along the axis; theta_y = dx/dz and
 //! theta_x = -dy/dz for a rigid rotation.
 
-use whirl::sim::rotor::faer::{Mat, Side};
-use whirl::sim::rotor::{
+use whirl_sim::rotor::faer::{Mat, Side};
+use whirl_sim::rotor::{
     Direction, Disk, Dof, LinearBearing, Material, ModalOptions, NodeId, Reduction, Rotor,
     STANDARD_GRAVITY, ShaftElement, Unbalance, Whirl, modal,
 };

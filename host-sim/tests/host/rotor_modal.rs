@@ -2,10 +2,9 @@
 //! unreduced model, reduced-matrix properties, speed-dependent bearings, mode tracking and
 //! critical speeds.
 
-use std::path::PathBuf;
-
-use whirl::sim::rotor::config::ModesCase;
-use whirl::sim::rotor::{
+use crate::support::example;
+use whirl_sim::rotor::config::ModesCase;
+use whirl_sim::rotor::{
     LinearBearing, ModalOptions, NodeId, RAD_PER_S_PER_RPM, ReducedRotor, Reduction, Rotor, Whirl,
     campbell, modal,
 };
@@ -18,10 +17,7 @@ use whirl::sim::rotor::{
 const RTOL_REDUCTION: f64 = 1e-6;
 
 fn case(name: &str) -> (Rotor, Vec<f64>, usize) {
-    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-        .join("examples")
-        .join(name);
-    let text = std::fs::read_to_string(&path).unwrap();
+    let text = std::fs::read_to_string(example(name)).unwrap();
     let c = ModesCase::from_toml(name, &text).unwrap();
     (
         c.rotor().build().unwrap(),
@@ -77,7 +73,7 @@ fn reduced_matrices_keep_structure_and_rigid_body_motion() {
     // 3 boundary nodes (thrust ring, two journals) x 4 + axial + 12 modes.
     assert_eq!(n, 3 * 4 + 1 + 12);
     let (m, k, g) = (red.mass(), red.stiffness(), red.gyroscopic());
-    let scale = |a: whirl::sim::rotor::faer::MatRef<'_, f64>| {
+    let scale = |a: whirl_sim::rotor::faer::MatRef<'_, f64>| {
         (0..n)
             .flat_map(|i| (0..n).map(move |j| (i, j)))
             .fold(0.0_f64, |x, (i, j)| x.max(a[(i, j)].abs()))
@@ -118,7 +114,7 @@ fn reduced_matrices_keep_structure_and_rigid_body_motion() {
     assert!((mass / rotor.total_mass() - 1.0).abs() < 1e-10, "{mass}");
     // A bearing on a node that is not a boundary node is refused.
     let red2 = ReducedRotor::craig_bampton(&rotor, &[NodeId(5)], 8).unwrap();
-    let mut kk = whirl::sim::rotor::faer::Mat::<f64>::zeros(red2.n_reduced(), red2.n_reduced());
+    let mut kk = whirl_sim::rotor::faer::Mat::<f64>::zeros(red2.n_reduced(), red2.n_reduced());
     let mut cc = kk.clone();
     assert!(
         red2.add_bearings_into(&rotor, 0.0, kk.as_mut(), cc.as_mut())
