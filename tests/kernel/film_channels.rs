@@ -4,7 +4,7 @@
 //! Independent checks: the resistance network of a linear (full) film, the oil balance of a
 //! channel-fed two-phase film, and the consistency of the coefficients with finite
 //! differences when channels feed the film. Measured values are printed
-//! (`cargo test --test film_channels -- --nocapture`).
+//! (`cargo test --test kernel film_channels -- --nocapture`).
 
 use core::f64::consts::{PI, TAU};
 use whirl_kernel::fixtures::{self, AMBIENT, PLAIN_CLEARANCE, PLAIN_RADIUS, PLAIN_WIDTH};

@@ -4,7 +4,7 @@
 //! the in-phase and quadrature parts of the film force over a period give the dynamic stiffness
 //! and damping that the frequency-domain solve must reproduce. Independent code paths: the
 //! frequency-domain solve never integrates in time, the time-domain one never forms `S`.
-//! Measured values are printed (`cargo test --test film_dynamic -- --nocapture`).
+//! Measured values are printed (`cargo test --test kernel film_dynamic -- --nocapture`).
 
 use core::f64::consts::{FRAC_PI_2, TAU};
 use whirl_kernel::fixtures::{self, AMBIENT, PLAIN_CLEARANCE, PLAIN_WIDTH};

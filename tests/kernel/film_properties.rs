@@ -6,7 +6,7 @@
 //! c = 50 µm, η = 0.02 Pa·s) at 6000 rpm, and the same journal with one axial supply groove at
 //! the top (θ = 90°) fed at 2 bar with free-draining edges (the two-phase film of the kernel's
 //! unit tests). Every tolerance is a named constant with the reason for its size; the measured
-//! values are printed (`cargo test --test film_properties -- --nocapture`).
+//! values are printed (`cargo test --test kernel film_properties -- --nocapture`).
 
 use core::f64::consts::{FRAC_PI_2, TAU};
 use whirl_kernel::fixtures::{self, AMBIENT, PLAIN_CLEARANCE, PLAIN_RADIUS, PLAIN_WIDTH};

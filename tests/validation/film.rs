@@ -1,6 +1,6 @@
 //! Film solver against closed forms and published tables.
 //!
-//! Sources (copied into `tests/data/` with their provenance fields):
+//! Sources (copied into `tests/validation/data/` with their provenance fields):
 //! - `analytical_long_short.json`: long-bearing (Sommerfeld) pressure and forces; short-bearing
 //!   (Ocvirk, half-Sommerfeld) load, attitude and the 8 dynamic coefficients (Friswell et al.
 //!   2010 via ROSS; check table computed from the closed forms, load-aligned frame).
@@ -27,7 +27,10 @@ const OMEGA: f64 = 300.0; // rad/s
 const T_FILM: f64 = fixtures::TEMPERATURE;
 
 fn data(name: &str) -> serde_json::Value {
-    let path = format!("{}/tests/data/{name}", env!("CARGO_MANIFEST_DIR"));
+    let path = format!(
+        "{}/tests/validation/data/{name}",
+        env!("CARGO_MANIFEST_DIR")
+    );
     serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap()
 }
 

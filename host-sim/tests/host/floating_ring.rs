@@ -3,7 +3,8 @@
 //! against the Petroff torque balance, a heavily loaded semi-floating ring resting on its
 //! contact. (`whirl bearing` on the example ring: tests/cli/bearing.rs.)
 //!
-//! Measured values are printed (`cargo test -p whirl-sim --test host floating_ring -- --nocapture`).
+//! Measured values are printed
+//! (`cargo test -p whirl-sim --test host floating_ring -- --nocapture`).
 
 use crate::support::{edited_example, example_text};
 use whirl_sim::bearing::{self, BearingCase};

@@ -5,7 +5,8 @@
 //! side leakage + storage of both films, to the film solver's tolerance); a semi-floating ring
 //! pressed onto the housing is held by its contact without chatter or step-size collapse; a
 //! full-floating ring keeps the speed of its torque balance when the shaft speed is constant.
-//! Measured values are printed (`cargo test -p whirl-sim --test ring_runup -- --nocapture`).
+//! Measured values are printed
+//! (`cargo test -p whirl-sim --test host ring_runup -- --nocapture`).
 
 use crate::support::{example_text, examples_dir};
 use whirl_sim::runup::{RunUp, RunUpCase};
