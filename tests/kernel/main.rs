@@ -7,3 +7,4 @@
 mod film_channels;
 mod film_dynamic;
 mod film_properties;
+mod random_poses;
