@@ -1,7 +1,9 @@
 //! What the test binaries of whirl-sim (`host`, `cli`) share: the example cases, temporary
-//! folders and the `whirl` binary.
+//! folders, the `whirl` binary and the synthetic run-up of the post-processing tests.
 //!
-//! Each binary includes this module with `mod support;` and uses a part of it.
+//! Each binary includes this module from its `main.rs` with
+//! `#[path = "../support/mod.rs"] mod support;` and uses a part of it, hence `dead_code` is
+//! allowed here.
 #![allow(dead_code)]
 
 use std::ffi::OsStr;
