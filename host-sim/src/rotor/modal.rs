@@ -112,7 +112,7 @@ pub struct ModalOptions {
 impl ModalOptions {
     /// `modes` modes per speed with a Craig-Bampton reduction keeping `4 modes + 24`
     /// fixed-interface modes: the reported frequencies then agree with [`Reduction::Full`] to
-    /// better than 1e-6 relative on the test rotors (see `tests/rotor_modal.rs`).
+    /// better than 1e-6 relative on the test rotors (see `host-sim/tests/host/rotor_modal.rs`).
     pub fn new(modes: usize) -> Self {
         Self {
             modes,

@@ -2,10 +2,12 @@
 //! advances without step collapse, and the recorded motion stays inside the clearance.
 
 use std::path::Path;
+
+use crate::support::{example, example_text, examples_dir};
 use whirl_sim::runup::{RunUp, RunUpCase};
 
 fn jeffcott(duration: f64) -> (RunUpCase, whirl_sim::rotor::RotorConfig) {
-    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../examples/jeffcott.toml");
+    let path = example("jeffcott.toml");
     let (mut case, rotor) = RunUpCase::from_file(&path).unwrap();
     case.speed.duration = duration;
     (case, rotor)
@@ -58,19 +60,14 @@ fn short_ramp_integrates_and_stays_in_the_clearance() {
 /// the key.
 #[test]
 fn speed_table_drives_the_run() {
-    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../examples/jeffcott.toml");
-    let text = std::fs::read_to_string(&path).unwrap();
+    let text = example_text("jeffcott.toml");
     let a = text.find("[speed]").unwrap();
     let b = a + text[a..].find("\n[").unwrap_or(text.len() - a);
     let with = |speed: &str| {
         let mut t = text.clone();
         t.replace_range(a..b, speed);
         let mut c = RunUpCase::from_toml(&t).unwrap();
-        c.rotor_file = c.rotor_file.map(|f| {
-            Path::new(env!("CARGO_MANIFEST_DIR"))
-                .join("../examples")
-                .join(f)
-        });
+        c.rotor_file = c.rotor_file.map(|f| examples_dir().join(f));
         c
     };
     let case = with("[speed]\ntable = [[0.0, 2000.0], [0.02, 3000.0], [0.04, 3000.0]]\n");
@@ -129,8 +126,8 @@ fn speed_table_drives_the_run() {
 /// rotor, so this is exact up to the equilibrium's convergence).
 #[test]
 fn axial_load_table_is_carried_by_the_thrust_bearing() {
-    let examples = Path::new(env!("CARGO_MANIFEST_DIR")).join("../examples");
-    let mut text = std::fs::read_to_string(examples.join("turbocharger_journal.toml")).unwrap();
+    let examples = examples_dir();
+    let mut text = example_text("turbocharger_journal.toml");
     text.push_str("\n[axial_load]\ntable = [[2000.0, 100.0], [6000.0, 300.0], [40000.0, 900.0]]\n");
     let mut case = RunUpCase::from_toml(&text).unwrap();
     for f in &mut case.film {
@@ -154,71 +151,4 @@ fn axial_load_table_is_carried_by_the_thrust_bearing() {
     bad.axial_load.as_mut().unwrap().table[1][0] = 1000.0;
     let e = bad.validate(100).unwrap_err().to_string();
     assert!(e.contains("axial_load.table[1]"), "{e}");
-}
-
-/// `whirl runup` from the command line on a short Jeffcott ramp: the summary table names the
-/// seed's figures and every film, `--json` prints exactly `summary.json`, and a missing case
-/// file is an error naming the path (no panic).
-#[test]
-fn whirl_runup_prints_the_summary_table_or_json() {
-    use std::process::Command;
-    let dir = std::env::temp_dir().join(format!("whirl-runup-cli-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    let examples = Path::new(env!("CARGO_MANIFEST_DIR")).join("../examples");
-    let rotor = examples.join("jeffcott_rotor.toml");
-    let text = std::fs::read_to_string(examples.join("jeffcott.toml"))
-        .unwrap()
-        .replace(
-            "rotor_file = \"jeffcott_rotor.toml\"",
-            &format!("rotor_file = {:?}", rotor.display().to_string()),
-        )
-        .replace("duration = 3.0 ", "duration = 0.2 ");
-    assert!(
-        text.contains("duration = 0.2 "),
-        "precondition: ramp shortened"
-    );
-    let case = dir.join("case.toml");
-    std::fs::write(&case, text).unwrap();
-    let run = |extra: &[&str], out: &str| {
-        let o = Command::new(env!("CARGO_BIN_EXE_whirl"))
-            .arg("runup")
-            .arg(&case)
-            .args(["--preset", "quick", "--quiet", "--out"])
-            .arg(dir.join(out))
-            .args(extra)
-            .output()
-            .unwrap();
-        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-        String::from_utf8(o.stdout).unwrap()
-    };
-    let table = run(&[], "table");
-    for key in [
-        "synchronous resonance",
-        "whip onset",
-        "whip frequency",
-        "max amplitude",
-        "left",
-        "right",
-        "summary.json",
-    ] {
-        assert!(table.contains(key), "table lacks {key:?}:\n{table}");
-    }
-    let json = run(&["--json"], "json");
-    let printed: serde_json::Value = serde_json::from_str(&json).unwrap();
-    let written: serde_json::Value =
-        serde_json::from_slice(&std::fs::read(dir.join("json/summary.json")).unwrap()).unwrap();
-    assert_eq!(printed, written, "--json prints summary.json");
-    assert!(printed.get("whip_onset_f_rot").is_some());
-    let missing = Command::new(env!("CARGO_BIN_EXE_whirl"))
-        .args(["runup", "no-such-case.toml", "--quiet", "--out"])
-        .arg(dir.join("missing"))
-        .output()
-        .unwrap();
-    let err = String::from_utf8_lossy(&missing.stderr);
-    assert!(!missing.status.success());
-    assert!(
-        err.contains("no-such-case.toml") && !err.contains("panicked"),
-        "{err}"
-    );
-    let _ = std::fs::remove_dir_all(&dir);
 }
