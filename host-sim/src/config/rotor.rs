@@ -13,7 +13,7 @@ use super::parse_error;
 use crate::SimError;
 use crate::units::RAD_PER_S_PER_RPM;
 
-/// `[material]`: shaft material; steel ([`Material::steel`]) when the table is absent.
+/// `[material]`: shaft material; steel ([`crate::rotor::Material::steel`]) when the table is absent.
 #[derive(Clone, Debug, PartialEq, Deserialize, Serialize)]
 #[serde(deny_unknown_fields)]
 pub struct MaterialConfig {

@@ -4,7 +4,7 @@
 //! # Model
 //!
 //! `M z̈ + (C + Ω G) ż + (K + Ω̇ K_a) z = f_unbalance(φ, Ω, Ω̇) + f_gravity + Σ f_film(z, ż)`
-//! in Craig-Bampton coordinates `z` ([`ReducedRotor`]) with the film and record nodes kept
+//! in Craig-Bampton coordinates `z` ([`crate::rotor::ReducedRotor`]) with the film and record nodes kept
 //! physical, so a film's journal pose is read straight from `z`. Films are kernel journal
 //! films between a rotor node and the fixed housing; the journal pose is
 //! `(e_X, e_Y, g_X, g_Y) = (x, y, θ_y, −θ_x)` of the node (the rotor's slope convention), and
@@ -16,7 +16,7 @@
 //! is the ring speed (inertia J_r, driven by the films' torques). A film couples any two
 //! bodies by their relative kinematics: the inner film's pose is shaft minus ring, the outer
 //! film's the ring's; each film's force acts on its journal body and, reversed, on its bore
-//! body. Films of a ring also carry the contact law of [`crate::ring::Contact`].
+//! body. Films of a ring also carry the contact law of [`crate::film::Contact`].
 //!
 //! # Integration
 //!
