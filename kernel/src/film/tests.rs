@@ -6,7 +6,7 @@ use crate::cavitation::{HalfSommerfeld, SwiftStieber};
 use crate::fixtures::{
     self, AMBIENT, OIL_VISCOSITY, PLAIN_CLEARANCE, PLAIN_RADIUS, PLAIN_WIDTH, TEMPERATURE,
 };
-use crate::gap::PlainBore;
+use crate::gap::{PlainBore, Pose, PoseRate};
 use std::boxed::Box;
 
 const OMEGA: f64 = 6000.0 / 60.0 * core::f64::consts::TAU;

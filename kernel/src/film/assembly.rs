@@ -1,0 +1,354 @@
+//! The Newton system of one film: per-solve face constants and face coefficients (`prepare`),
+//! lubricant fractions, the flux residual of a volume, the row decisions (supply, ambient,
+//! free-draining edges, cavitated nodes) and the assembly of residual and Jacobian.
+
+use super::{FilmState, Journal, Kinematics, MAX_CHANNELS, Transient, Workspace, east, west};
+use crate::Real;
+use crate::cavitation::{Cavitation, Treatment};
+use crate::error::SolveError;
+use crate::grid::Field;
+
+/// Row kinds of the Newton system (`Flow` first: discriminant 0, see [`Workspace::new`]).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[repr(u8)]
+pub(super) enum Row {
+    /// Flux balance of an interior volume.
+    Flow,
+    /// Held at supply pressure.
+    Supply,
+    /// Edge held at ambient pressure.
+    Ambient,
+    /// Edge with zero gradient (free draining).
+    Drain,
+    /// On the cavitation pressure (complementarity models).
+    Cavitated,
+}
+
+/// Per-solve constants of the face coefficients ([`Journal::face_constants`]).
+#[derive(Clone, Copy)]
+pub(super) struct FaceConstants<T> {
+    /// Circumferential Poiseuille factor Δy/(12 η Δx), 1/(Pa·s) (times h³: m³/(Pa·s)).
+    pub(super) kx: T,
+    /// Axial Poiseuille factor Δx/(12 η Δy), same unit.
+    pub(super) ky: T,
+    /// Mean surface speed (ω_J + ω_B) R/2, m/s.
+    pub(super) u_half: T,
+    /// Axial cell size, m.
+    pub(super) dy: T,
+    /// Cell area Δx Δy, m².
+    pub(super) vol: T,
+    /// 1/Δt of the history transient, 1/s; zero when quasi-static.
+    pub(super) inv_dt: T,
+    /// Viscosity at the film temperature, Pa·s.
+    pub(super) eta: T,
+}
+
+impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, NX, NY> {
+    /// Viscosity at the film temperature, checked.
+    fn viscosity(&self, temperature: T) -> Result<T, SolveError> {
+        let eta = self.fluid.viscosity.at(temperature);
+        if eta.is_finite() && eta > T::ZERO {
+            Ok(eta)
+        } else {
+            Err(SolveError::NonFinite)
+        }
+    }
+
+    /// The grid's conductance and flux factors at the film temperature and spins, and the
+    /// transient's `1/Δt` (zero when quasi-static), checked. Shared by the face coefficients
+    /// ([`Journal::prepare`]) and their derivatives ([`Journal::residual_derivatives`]).
+    pub(super) fn face_constants(
+        &self,
+        kin: &Kinematics<T>,
+        transient: &Transient<T>,
+    ) -> Result<FaceConstants<T>, SolveError> {
+        let eta = self.viscosity(kin.temperature)?;
+        let r = self.grid.radius;
+        let dx = r * self.grid.dtheta();
+        let dy = self.grid.dy();
+        let inv_dt = match *transient {
+            Transient::QuasiStatic => T::ZERO,
+            Transient::History { dt } => {
+                if !(dt.is_finite() && dt > T::ZERO) {
+                    return Err(SolveError::NonFinite);
+                }
+                T::ONE / dt
+            }
+        };
+        Ok(FaceConstants {
+            kx: dy / (T::from_f64(12.0) * eta * dx),
+            ky: dx / (T::from_f64(12.0) * eta * dy),
+            u_half: (kin.omega_journal + kin.omega_bushing) * r * T::HALF,
+            dy,
+            vol: dx * dy,
+            inv_dt,
+            eta,
+        })
+    }
+
+    /// Fills the pose-dependent face coefficients of the workspace.
+    pub(super) fn prepare(
+        &self,
+        ws: &mut Workspace<T, NX, NY>,
+        state: &FilmState<T, NX, NY>,
+        kin: &Kinematics<T>,
+        transient: &Transient<T>,
+    ) -> Result<(), SolveError> {
+        let FaceConstants {
+            kx,
+            ky,
+            u_half,
+            dy,
+            vol,
+            inv_dt,
+            eta,
+        } = self.face_constants(kin, transient)?;
+        let pose = &kin.pose;
+        for i in 0..NX {
+            for j in 0..NY {
+                let h = self.h_node(pose, i, j);
+                let hf = self.h_face(pose, i, j);
+                if !(h > T::ZERO && hf > T::ZERO) {
+                    return Err(SolveError::GapClosed {
+                        i: i as u16,
+                        j: j as u16,
+                    });
+                }
+                ws.gx[i][j] = kx * hf.cube();
+                ws.cx[i][j] = u_half * hf * dy;
+                if j + 1 < NY {
+                    let hn = self.h_node(pose, i, j + 1);
+                    ws.gy[i][j] = ky * ((h + hn) * T::HALF).cube();
+                } else {
+                    ws.gy[i][j] = T::ZERO;
+                }
+                let hdot = self.hdot_node(&kin.rate, i, j);
+                // Storage `sa·F − sb`. Quasi-static: `F·ḣ`. History:
+                // `F_prev·ḣ + h·(F − F_prev)/Δt = (h F − (h − ḣΔt) F_prev)/Δt`, the discrete
+                // change of the lubricant volume `∬ h F` over the step (with `ḣΔt = Δh`), so
+                // the stored volume telescopes exactly from step to step. (`F·ḣ` here would
+                // add the product `Δh·ΔF/Δt`: a first-order-in-Δt mass defect.)
+                if inv_dt > T::ZERO {
+                    ws.sa[i][j] = vol * h * inv_dt;
+                    ws.sb[i][j] = vol * (h * inv_dt - hdot) * state.fraction_prev[i][j];
+                } else {
+                    ws.sa[i][j] = vol * hdot;
+                    ws.sb[i][j] = T::ZERO;
+                }
+            }
+        }
+        ws.g0 = T::TWO * (kx + ky) * self.geometry.c_mean.cube();
+        ws.inv_eta = T::ONE / eta;
+        ws.forward = u_half >= T::ZERO;
+        Ok(())
+    }
+
+    /// Lubricant fraction and derivative of every node into the workspace.
+    pub(super) fn fractions(
+        &self,
+        ws: &mut Workspace<T, NX, NY>,
+        p: &Field<T, NX, NY>,
+        temperature: T,
+        full: bool,
+    ) {
+        for i in 0..NX {
+            for j in 0..NY {
+                if full {
+                    ws.f[i][j] = T::ONE;
+                    ws.df[i][j] = T::ZERO;
+                } else {
+                    let fr = self.cavitation.fraction(p[i][j], temperature);
+                    ws.f[i][j] = fr.f;
+                    ws.df[i][j] = fr.df_dp;
+                }
+            }
+        }
+    }
+
+    /// Flux imbalance (net outflow + storage) of interior node (i, j), m³/s, and the sum of
+    /// the magnitudes of its terms (for scaling). Requires `ws.f`.
+    #[inline]
+    pub(super) fn flow_residual(
+        &self,
+        ws: &Workspace<T, NX, NY>,
+        p: &Field<T, NX, NY>,
+        i: usize,
+        j: usize,
+    ) -> (T, T) {
+        let (ie, iw) = (east::<NX>(i), west::<NX>(i));
+        // Interior rows have 1 <= j <= NY - 2; the clamps are no-ops there and make every
+        // index provably in range (no bounds-check panic path).
+        let (jn, js) = ((j + 1).min(NY - 1), j.saturating_sub(1));
+        let pc = p[i][j];
+        let t_e = ws.gx[i][j] * (pc - p[ie][j]);
+        let t_w = ws.gx[iw][j] * (pc - p[iw][j]);
+        let t_n = ws.gy[i][j] * (pc - p[i][jn]);
+        let t_s = ws.gy[i][js] * (pc - p[i][js]);
+        let (fe, fw) = if ws.forward {
+            (ws.f[i][j], ws.f[iw][j])
+        } else {
+            (ws.f[ie][j], ws.f[i][j])
+        };
+        let q_e = ws.cx[i][j] * fe;
+        let q_w = ws.cx[iw][j] * fw;
+        let st = ws.sa[i][j] * ws.f[i][j] - ws.sb[i][j];
+        let mut r = t_e + t_w + t_n + t_s + q_e - q_w + st;
+        let mut mag =
+            t_e.abs() + t_w.abs() + t_n.abs() + t_s.abs() + q_e.abs() + q_w.abs() + st.abs();
+        let ch = self.geometry.channel[i][j];
+        if ch != 0 {
+            let q = self.channel_inflow(ch, pc, ws.inv_eta);
+            r -= q;
+            mag += q.abs();
+        }
+        (r, mag)
+    }
+
+    /// Decides the row kinds from the current iterate.
+    pub(super) fn decide_rows(
+        &self,
+        ws: &mut Workspace<T, NX, NY>,
+        p: &Field<T, NX, NY>,
+        edges: bool,
+    ) {
+        let g = &self.geometry;
+        let p_amb = self.boundary.ambient_pressure;
+        for i in 0..NX {
+            for j in 1..NY - 1 {
+                ws.rows[i][j] = if g.fed[i][j] { Row::Supply } else { Row::Flow };
+            }
+            if edges {
+                let drain = self.drains;
+                ws.rows[i][0] = if drain && p[i][1] < p_amb {
+                    Row::Drain
+                } else {
+                    Row::Ambient
+                };
+                ws.rows[i][NY - 1] = if drain && p[i][NY - 2] < p_amb {
+                    Row::Drain
+                } else {
+                    Row::Ambient
+                };
+            }
+        }
+        if C::TREATMENT == Treatment::Complementarity {
+            let p_cav = self.cavitation.floor().unwrap_or(T::ZERO);
+            for i in 0..NX {
+                for j in 1..NY - 1 {
+                    if ws.rows[i][j] != Row::Flow {
+                        continue;
+                    }
+                    let (r, _) = self.flow_residual(ws, p, i, j);
+                    let diag =
+                        ws.gx[i][j] + ws.gx[west::<NX>(i)][j] + ws.gy[i][j] + ws.gy[i][j - 1];
+                    // Semi-smooth Newton on min(p − p_cav, R/J_ii): the node sits on the
+                    // cavitation pressure when that branch is the smaller one.
+                    if p[i][j] - p_cav < r / diag {
+                        ws.rows[i][j] = Row::Cavitated;
+                    }
+                }
+            }
+        }
+    }
+
+    /// Residual of every row into `ws.r` (and the Jacobian into `ws.sys` when `jac`).
+    /// Returns (max |scaled flow residual|, 2-norm² of all rows, scale).
+    pub(super) fn assemble(
+        &self,
+        ws: &mut Workspace<T, NX, NY>,
+        p: &Field<T, NX, NY>,
+        jac: bool,
+    ) -> (T, T, T) {
+        let p_amb = self.boundary.ambient_pressure;
+        let p_sup = self.boundary.supply_pressure;
+        let p_cav = self.cavitation.floor().unwrap_or(T::ZERO);
+        let g0 = ws.g0;
+        let mut scale = T::ZERO;
+        let mut norm2 = T::ZERO;
+        let mut worst = T::ZERO;
+        if jac {
+            // The Jacobian overwrites the factors.
+            ws.factored = false;
+        }
+        for i in 0..NX {
+            if jac {
+                for row in ws.sys.diag[i].iter_mut() {
+                    for v in row.iter_mut() {
+                        *v = T::ZERO;
+                    }
+                }
+                ws.sys.lower[i] = [T::ZERO; NY];
+                ws.sys.upper[i] = [T::ZERO; NY];
+            }
+            for j in 0..NY {
+                let row = ws.rows[i][j];
+                let r = match row {
+                    Row::Flow => {
+                        let (r, mag) = self.flow_residual(ws, p, i, j);
+                        scale = scale.max(mag);
+                        if jac {
+                            let iw = west::<NX>(i);
+                            let ie = east::<NX>(i);
+                            // Flow rows are interior (1 <= j <= NY - 2): the clamps are
+                            // no-ops that keep every index provably in range.
+                            let (jn, js) = ((j + 1).min(NY - 1), j.saturating_sub(1));
+                            let (ge, gw, gn, gs) =
+                                (ws.gx[i][j], ws.gx[iw][j], ws.gy[i][j], ws.gy[i][js]);
+                            let d = &mut ws.sys.diag[i];
+                            d[j][j] = ge + gw + gn + gs + ws.sa[i][j] * ws.df[i][j];
+                            let ch = self.geometry.channel[i][j];
+                            if ch != 0 {
+                                let k = self.channels
+                                    [(ch as usize + MAX_CHANNELS - 1) % MAX_CHANNELS]
+                                    .k;
+                                d[j][j] += k * ws.inv_eta;
+                            }
+                            d[j][jn] = -gn;
+                            d[j][js] = -gs;
+                            ws.sys.upper[i][j] = -ge;
+                            ws.sys.lower[i][j] = -gw;
+                            if ws.forward {
+                                d[j][j] += ws.cx[i][j] * ws.df[i][j];
+                                ws.sys.lower[i][j] -= ws.cx[iw][j] * ws.df[iw][j];
+                            } else {
+                                ws.sys.upper[i][j] += ws.cx[i][j] * ws.df[ie][j];
+                                d[j][j] -= ws.cx[iw][j] * ws.df[i][j];
+                            }
+                        }
+                        r
+                    }
+                    Row::Supply | Row::Ambient | Row::Cavitated => {
+                        let target = match row {
+                            Row::Supply => p_sup,
+                            Row::Ambient => p_amb,
+                            _ => p_cav,
+                        };
+                        if jac {
+                            ws.sys.diag[i][j][j] = g0;
+                        }
+                        g0 * (p[i][j] - target)
+                    }
+                    Row::Drain => {
+                        let (j1, j2) = if j == 0 { (1, 2) } else { (NY - 2, NY - 3) };
+                        if jac {
+                            let d = &mut ws.sys.diag[i];
+                            d[j][j] = T::from_f64(3.0) * g0;
+                            d[j][j1] = T::from_f64(-4.0) * g0;
+                            d[j][j2] = g0;
+                        }
+                        g0 * (T::from_f64(3.0) * p[i][j] - T::from_f64(4.0) * p[i][j1] + p[i][j2])
+                    }
+                };
+                ws.r[i][j] = r;
+                norm2 += r * r;
+                if row == Row::Flow {
+                    worst = worst.max(r.abs());
+                }
+            }
+        }
+        // A film with nothing moving has no flux scale: fall back to the boundary rows' scale.
+        let floor = g0 * p_amb * T::EPSILON;
+        let scale = scale.max(floor);
+        (worst / scale, norm2, scale)
+    }
+}

@@ -1,0 +1,206 @@
+//! Building a [`Journal`]: parameter validation, the bore sampled on the grid (node and face
+//! clearances, trigonometry, supply grooves), the channel map, and the pose-dependent gap
+//! evaluated from that precomputed geometry.
+
+use super::Boundary;
+use super::{Channel, Edges, Journal, MAX_CHANNELS};
+use crate::Real;
+use crate::cavitation::{Cavitation, Treatment};
+use crate::error::{ParamError, positive};
+use crate::fluid::Fluid;
+use crate::gap::{Gap, Pose, PoseRate};
+use crate::grid::{Field, Grid};
+
+/// A channel mapped onto the grid: node and `π r_b⁴/(8 L)` (m³, divided by η at the solve).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(super) struct ChannelNode<T> {
+    pub(super) i: u16,
+    pub(super) j: u16,
+    pub(super) k: T,
+}
+
+/// Per-solve sampled geometry of a journal (independent of the pose).
+#[derive(Clone, Copy, Debug)]
+pub(super) struct Geometry<T, const NX: usize, const NY: usize> {
+    pub(super) cos_c: [T; NX],
+    pub(super) sin_c: [T; NX],
+    pub(super) cos_f: [T; NX],
+    pub(super) sin_f: [T; NX],
+    /// Bore clearance at node (i, j).
+    pub(super) c_node: Field<T, NX, NY>,
+    /// Bore clearance at the x-face between cells i and i+1, axial index j.
+    pub(super) c_face: Field<T, NX, NY>,
+    pub(super) fed: [[bool; NY]; NX],
+    /// 0, or 1 + the index of the channel whose mouth is node (i, j).
+    pub(super) channel: [[u8; NY]; NX],
+    pub(super) y: [T; NY],
+    pub(super) c_mean: T,
+}
+
+impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, NX, NY> {
+    /// Builds a film: validates the parameters and samples the bore profile `gap` on the grid.
+    pub fn new(
+        grid: Grid<T, NX, NY>,
+        gap: &impl Gap<T>,
+        cavitation: C,
+        fluid: Fluid<T>,
+        boundary: Boundary<T>,
+    ) -> Result<Self, ParamError> {
+        Self::with_channels(grid, gap, cavitation, fluid, boundary, &[])
+    }
+
+    /// Builds a film fed (also) through connecting channels ([`Channel`]): at most
+    /// [`MAX_CHANNELS`], each mouth at a distinct interior node that is not in a supply
+    /// groove.
+    pub fn with_channels(
+        grid: Grid<T, NX, NY>,
+        gap: &impl Gap<T>,
+        cavitation: C,
+        fluid: Fluid<T>,
+        boundary: Boundary<T>,
+        channels: &[Channel<T>],
+    ) -> Result<Self, ParamError> {
+        positive(boundary.ambient_pressure, "ambient pressure (Pa, absolute)")?;
+        positive(boundary.supply_pressure, "supply pressure (Pa, absolute)")?;
+        positive(fluid.density, "fluid density (kg/m^3)")?;
+        let dth = grid.dtheta();
+        let mut g = Geometry {
+            cos_c: [T::ZERO; NX],
+            sin_c: [T::ZERO; NX],
+            cos_f: [T::ZERO; NX],
+            sin_f: [T::ZERO; NX],
+            c_node: [[T::ZERO; NY]; NX],
+            c_face: [[T::ZERO; NY]; NX],
+            fed: [[false; NY]; NX],
+            channel: [[0; NY]; NX],
+            y: [T::ZERO; NY],
+            c_mean: T::ZERO,
+        };
+        for j in 0..NY {
+            g.y[j] = grid.y(j);
+        }
+        let mut sum = T::ZERO;
+        for i in 0..NX {
+            let th = grid.theta(i);
+            let thf = th + dth * T::HALF;
+            (g.sin_c[i], g.cos_c[i]) = th.sin_cos();
+            (g.sin_f[i], g.cos_f[i]) = thf.sin_cos();
+            for j in 0..NY {
+                let c = gap.clearance(th, g.y[j]);
+                let cf = gap.clearance(thf, g.y[j]);
+                positive(c, "bore clearance (m)")?;
+                positive(cf, "bore clearance (m)")?;
+                g.c_node[i][j] = c;
+                g.c_face[i][j] = cf;
+                g.fed[i][j] = j > 0 && j + 1 < NY && gap.fed(th, g.y[j]);
+                sum += c;
+            }
+        }
+        g.c_mean = sum / T::from_usize(NX * NY);
+        if g.c_mean >= grid.radius {
+            return Err(ParamError::OutOfRange(
+                "clearance must be smaller than the radius (m)",
+            ));
+        }
+        if channels.len() > MAX_CHANNELS {
+            return Err(ParamError::OutOfRange("number of channels (at most 8)"));
+        }
+        let mut nodes = [ChannelNode {
+            i: 0,
+            j: 0,
+            k: T::ZERO,
+        }; MAX_CHANNELS];
+        for (n, (ch, node)) in channels.iter().zip(nodes.iter_mut()).enumerate() {
+            positive(ch.radius, "channel radius (m)")?;
+            positive(ch.length, "channel length (m)")?;
+            if !ch.angle.is_finite() {
+                return Err(ParamError::NonFinite("channel angle (rad)"));
+            }
+            if !(ch.axial_position.abs() < grid.width * T::HALF) {
+                return Err(ParamError::OutOfRange(
+                    "channel axial position (m, from mid-width, inside the film)",
+                ));
+            }
+            // Nearest cell centre θ_i = (i + 1/2)Δθ and nearest node y_j.
+            let turns = ch.angle.to_f64() / core::f64::consts::TAU;
+            let frac = turns - libm::floor(turns);
+            let i = (libm::floor(frac * NX as f64) as usize) % NX;
+            let jf = ((ch.axial_position + grid.width * T::HALF) / grid.dy()).to_f64() + 0.5;
+            let j = (libm::floor(jf) as usize).clamp(1, NY - 2);
+            if g.fed[i][j] {
+                return Err(ParamError::OutOfRange(
+                    "channel mouth inside a supply groove (the groove already holds the supply pressure)",
+                ));
+            }
+            if g.channel[i][j] != 0 {
+                return Err(ParamError::OutOfRange(
+                    "two channel mouths on one grid node (refine the grid or move a channel)",
+                ));
+            }
+            g.channel[i][j] = (n + 1) as u8;
+            let r2 = ch.radius * ch.radius;
+            *node = ChannelNode {
+                i: i as u16,
+                j: j as u16,
+                k: T::PI * r2 * r2 / (T::from_f64(8.0) * ch.length),
+            };
+        }
+        let drains = boundary.edges == Edges::FreeDraining && C::TREATMENT == Treatment::Fraction;
+        if drains && !g.fed.iter().flatten().any(|&f| f) && channels.is_empty() {
+            return Err(ParamError::OutOfRange(
+                "free-draining edges need a supply groove, hole or channel (or use ambient edges)",
+            ));
+        }
+        Ok(Self {
+            grid,
+            cavitation,
+            fluid,
+            boundary,
+            geometry: g,
+            drains,
+            channels: nodes,
+            n_channels: channels.len() as u8,
+        })
+    }
+
+    /// Number of connecting channels.
+    pub fn n_channels(&self) -> usize {
+        self.n_channels as usize
+    }
+
+    /// Inflow of channel node `ch` (1-based) at pressure `pc`, m³/s, with 1/η = `inv_eta`.
+    #[inline]
+    pub(super) fn channel_inflow(&self, ch: u8, pc: T, inv_eta: T) -> T {
+        let k = self.channels[(ch as usize + MAX_CHANNELS - 1) % MAX_CHANNELS].k;
+        k * inv_eta * (self.boundary.supply_pressure - pc)
+    }
+
+    /// Mean bore clearance of the centred journal, m.
+    pub fn mean_clearance(&self) -> T {
+        self.geometry.c_mean
+    }
+
+    /// Gap h at node (i, j) for `pose`, m.
+    #[inline]
+    pub(super) fn h_node(&self, pose: &Pose<T>, i: usize, j: usize) -> T {
+        let g = &self.geometry;
+        let y = g.y[j];
+        g.c_node[i][j] - (pose.ex + pose.gx * y) * g.cos_c[i] - (pose.ey + pose.gy * y) * g.sin_c[i]
+    }
+
+    /// Gap h at the x-face east of cell i, m.
+    #[inline]
+    pub(super) fn h_face(&self, pose: &Pose<T>, i: usize, j: usize) -> T {
+        let g = &self.geometry;
+        let y = g.y[j];
+        g.c_face[i][j] - (pose.ex + pose.gx * y) * g.cos_f[i] - (pose.ey + pose.gy * y) * g.sin_f[i]
+    }
+
+    /// dh/dt at node (i, j), m/s.
+    #[inline]
+    pub(super) fn hdot_node(&self, rate: &PoseRate<T>, i: usize, j: usize) -> T {
+        let g = &self.geometry;
+        let y = g.y[j];
+        -(rate.vx + rate.wx * y) * g.cos_c[i] - (rate.vy + rate.wy * y) * g.sin_c[i]
+    }
+}

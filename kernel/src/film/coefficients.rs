@@ -1,0 +1,285 @@
+//! Linearised coefficients: one factorisation of the Newton Jacobian at the converged state,
+//! the analytic residual derivatives `−∂R/∂q` as right-hand sides, one multi-right-hand-side
+//! solve, and the force response of the pressure sensitivities.
+
+use super::{
+    Coefficients, FilmState, Journal, Kinematics, Row, SolveOptions, Transient, Workspace, east,
+    west,
+};
+use crate::Real;
+use crate::cavitation::{Cavitation, Treatment};
+use crate::error::SolveError;
+use crate::grid::Field;
+
+impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, NX, NY> {
+    /// Linearised coefficients at the converged state of the last [`Journal::solve`] with the
+    /// same `kin` (sensitivity solves with the Newton Jacobian; row kinds frozen).
+    pub fn coefficients(
+        &self,
+        state: &FilmState<T, NX, NY>,
+        ws: &mut Workspace<T, NX, NY>,
+        kin: &Kinematics<T>,
+        opts: &SolveOptions<T>,
+    ) -> Result<Coefficients<T>, SolveError> {
+        self.coefficients_of(state, ws, kin, opts, [0, 1, 2, 3, 4, 5, 6, 7])
+    }
+
+    /// As [`Journal::coefficients`] for a journal that translates only (a parallel gap, or a
+    /// rotor model without the bearing's tilt): the columns of the displacement `e_X, e_Y`
+    /// and velocity `v_X, v_Y`, all four rows (forces and moments). The tilt columns are
+    /// returned as zero. Half the sensitivity solves.
+    pub fn coefficients_translational(
+        &self,
+        state: &FilmState<T, NX, NY>,
+        ws: &mut Workspace<T, NX, NY>,
+        kin: &Kinematics<T>,
+        opts: &SolveOptions<T>,
+    ) -> Result<Coefficients<T>, SolveError> {
+        self.coefficients_of(state, ws, kin, opts, [0, 1, 4, 5])
+    }
+
+    /// The coefficient columns `columns` (indices as [`Journal::residual_derivatives`]):
+    /// one factorisation, the analytic right-hand sides and one multi-right-hand-side solve.
+    /// Stack: `K` pressure fields.
+    fn coefficients_of<const K: usize>(
+        &self,
+        state: &FilmState<T, NX, NY>,
+        ws: &mut Workspace<T, NX, NY>,
+        kin: &Kinematics<T>,
+        opts: &SolveOptions<T>,
+        columns: [usize; K],
+    ) -> Result<Coefficients<T>, SolveError> {
+        let mut k = [[T::ZERO; 4]; 4];
+        let mut c = [[T::ZERO; 4]; 4];
+        self.factor_at(state, ws, kin, opts)?;
+        let d = self.sensitivities(state, ws, kin, &opts.transient, &columns)?;
+        for (dq, &q) in d.iter().zip(columns.iter()) {
+            for a in 0..4 {
+                if q < 4 {
+                    k[a][q] = -dq[a]
+                } else if q < 8 {
+                    c[a][q - 4] = -dq[a]
+                }
+            }
+        }
+        Ok(Coefficients {
+            stiffness: k,
+            damping: c,
+        })
+    }
+
+    /// Assembles and factors the Jacobian at the state's pressure with the frozen rows.
+    pub(super) fn factor_at(
+        &self,
+        state: &FilmState<T, NX, NY>,
+        ws: &mut Workspace<T, NX, NY>,
+        kin: &Kinematics<T>,
+        opts: &SolveOptions<T>,
+    ) -> Result<(), SolveError> {
+        if !state.warm {
+            return Err(SolveError::NotConverged {
+                iterations: 0,
+                residual: f32::INFINITY,
+            });
+        }
+        self.prepare(ws, state, kin, &opts.transient)?;
+        let full = C::TREATMENT != Treatment::Fraction;
+        self.fractions(ws, &state.pressure, kin.temperature, full);
+        self.assemble(ws, &state.pressure, true);
+        ws.sys.factor()?;
+        ws.factored = true;
+        Ok(())
+    }
+
+    /// dQ/dq of the generalised forces for each coordinate of `columns` (indices as
+    /// [`Journal::residual_derivatives`]): `J dp/dq = −∂R/∂q` with the factored Jacobian,
+    /// all columns in one solve. Leaves `ws` as it is.
+    pub(super) fn sensitivities<const K: usize>(
+        &self,
+        state: &FilmState<T, NX, NY>,
+        ws: &Workspace<T, NX, NY>,
+        kin: &Kinematics<T>,
+        transient: &Transient<T>,
+        columns: &[usize; K],
+    ) -> Result<[[T; 4]; K], SolveError> {
+        let mut rhs = [[[T::ZERO; K]; NY]; NX];
+        self.residual_derivatives(state, ws, kin, transient, columns, &mut rhs)?;
+        ws.sys.solve_many(&mut rhs);
+        Ok(self.force_responses(state, &rhs))
+    }
+
+    /// `−∂R/∂q` of the flow rows for each coordinate of `columns` into `out[i][j][k]`
+    /// (index 0..4: e_X, e_Y, g_X, g_Y; 4..8 their rates v_X, v_Y, w_X, w_Y), at the state's
+    /// pressure with the fractions and row kinds in `ws` (as left by `factor_at`).
+    ///
+    /// Analytic: the gap is linear in the pose and its rate,
+    /// `h = c − (e_X + g_X y) cos θ − (e_Y + g_Y y) sin θ` and `ḣ` the same in the rates, so
+    /// with `s = ∂h/∂q` (or `∂ḣ/∂q̇`) the face coefficients change by
+    /// `∂(k h³) = 3 k h² s` (Poiseuille), `∂(u h Δy) = u Δy s` (Couette) and the storage
+    /// `ΔA (h F − (h − ḣΔt) F_prev)/Δt` (history) or `ΔA F ḣ` (quasi-static) by its linear
+    /// terms. (Central differences of the residual cost two coefficient passes per column
+    /// and carry a truncation error of ~1e-10.)
+    pub(super) fn residual_derivatives<const K: usize>(
+        &self,
+        state: &FilmState<T, NX, NY>,
+        ws: &Workspace<T, NX, NY>,
+        kin: &Kinematics<T>,
+        transient: &Transient<T>,
+        columns: &[usize; K],
+        out: &mut [[[T; K]; NY]; NX],
+    ) -> Result<(), SolveError> {
+        let fc = self.face_constants(kin, transient)?;
+        let (vol, inv_dt) = (fc.vol, fc.inv_dt);
+        let g = &self.geometry;
+        let three = T::from_f64(3.0);
+        let kx3 = three * fc.kx;
+        // The half of the mean gap's derivative (s_j + s_n)/2 is folded in here.
+        let ky3h = three * fc.ky * T::HALF;
+        let u_dy = fc.u_half * fc.dy;
+        let history = inv_dt > T::ZERO;
+        let pose = &kin.pose;
+        let p = &state.pressure;
+        for (i, oi) in out.iter_mut().enumerate() {
+            let (ie, iw) = (east::<NX>(i), west::<NX>(i));
+            for (j, oij) in oi.iter_mut().enumerate() {
+                if ws.rows[i][j] != Row::Flow {
+                    *oij = [T::ZERO; K];
+                    continue;
+                }
+                // Flow rows are interior (1 <= j <= NY - 2); the clamps keep every index
+                // provably in range.
+                let (jn, js) = ((j + 1).min(NY - 1), j.saturating_sub(1));
+                let pc = p[i][j];
+                let hf_e = self.h_face(pose, i, j);
+                let hf_w = self.h_face(pose, iw, j);
+                let hc = self.h_node(pose, i, j);
+                let hm_n = (hc + self.h_node(pose, i, jn)) * T::HALF;
+                let hm_s = (self.h_node(pose, i, js) + hc) * T::HALF;
+                let (fe, fw) = if ws.forward {
+                    (ws.f[i][j], ws.f[iw][j])
+                } else {
+                    (ws.f[ie][j], ws.f[i][j])
+                };
+                let f = ws.f[i][j];
+                let fp = state.fraction_prev[i][j];
+                // ∂R = a_e s_e + a_w s_w + b_c s_c + b_n s_n + b_s s_s (pose columns) with
+                // s at the east/west faces and the node and its north/south neighbours.
+                let a_e = kx3 * hf_e.sq() * (pc - p[ie][j]) + u_dy * fe;
+                let a_w = kx3 * hf_w.sq() * (pc - p[iw][j]) - u_dy * fw;
+                let b_n = ky3h * hm_n.sq() * (pc - p[i][jn]);
+                let b_s = ky3h * hm_s.sq() * (pc - p[i][js]);
+                let b_c = b_n + b_s + vol * inv_dt * (f - fp);
+                // Rate columns: ∂(storage)/∂ḣ.
+                let e_c = vol * if history { fp } else { f };
+                let (yc, yn, ys) = (g.y[j], g.y[jn], g.y[js]);
+                for (o, &q) in oij.iter_mut().zip(columns.iter()) {
+                    let tilt = q % 4 >= 2;
+                    let (wc, wn, ws_) = if tilt {
+                        (yc, yn, ys)
+                    } else {
+                        (T::ONE, T::ONE, T::ONE)
+                    };
+                    let (tf_e, tf_w, tc) = if q % 2 == 0 {
+                        (g.cos_f[i], g.cos_f[iw], g.cos_c[i])
+                    } else {
+                        (g.sin_f[i], g.sin_f[iw], g.sin_c[i])
+                    };
+                    // s = −w·trig, so −∂R = w·trig·(…).
+                    *o = if q < 4 {
+                        wc * (a_e * tf_e + a_w * tf_w + b_c * tc) + (wn * b_n + ws_ * b_s) * tc
+                    } else {
+                        wc * e_c * tc
+                    };
+                }
+            }
+        }
+        Ok(())
+    }
+
+    /// [`Journal::force_response`] of each of `K` interleaved pressure perturbations.
+    fn force_responses<const K: usize>(
+        &self,
+        state: &FilmState<T, NX, NY>,
+        dp: &[[[T; K]; NY]; NX],
+    ) -> [[T; 4]; K] {
+        let g = &self.geometry;
+        let r = self.grid.radius;
+        let dth = self.grid.dtheta();
+        let mut dq = [[T::ZERO; 4]; K];
+        let p_amb = self.boundary.ambient_pressure;
+        for (i, dpi) in dp.iter().enumerate() {
+            for (j, dpij) in dpi.iter().enumerate() {
+                let w = r * dth * self.grid.y_weight(j) * self.load_slope(state, i, j, p_amb);
+                for (d, &v) in dq.iter_mut().zip(dpij.iter()) {
+                    let da = w * v;
+                    let dfx = -g.cos_c[i] * da;
+                    let dfy = -g.sin_c[i] * da;
+                    d[0] += dfx;
+                    d[1] += dfy;
+                    d[2] += g.y[j] * dfx;
+                    d[3] += g.y[j] * dfy;
+                }
+            }
+        }
+        dq
+    }
+
+    /// Generalised force change `Σ ∂Q/∂p_k dp_k` of a pressure change `dp` (the force depends
+    /// on q only through p).
+    pub(super) fn force_response(
+        &self,
+        state: &FilmState<T, NX, NY>,
+        dp: &Field<T, NX, NY>,
+    ) -> [T; 4] {
+        let g = &self.geometry;
+        let r = self.grid.radius;
+        let dth = self.grid.dtheta();
+        let mut dq = [T::ZERO; 4];
+        let p_amb = self.boundary.ambient_pressure;
+        for i in 0..NX {
+            for j in 0..NY {
+                let slope = self.load_slope(state, i, j, p_amb);
+                let da = r * dth * self.grid.y_weight(j) * slope * dp[i][j];
+                let dfx = -g.cos_c[i] * da;
+                let dfy = -g.sin_c[i] * da;
+                dq[0] += dfx;
+                dq[1] += dfy;
+                dq[2] += g.y[j] * dfx;
+                dq[3] += g.y[j] * dfy;
+            }
+        }
+        dq
+    }
+
+    /// ∂p_load/∂p of node (i, j) as a cell weight in [0, 1]. For a clipping model
+    /// (half-Sommerfeld) the weight is the part of the cell where the gauge pressure,
+    /// interpolated linearly between neighbouring nodes, is positive: counting boundary cells
+    /// whole would make the coefficients first-order in Δθ (measured: C_xy 6 % high at
+    /// ε = 0.6 with 160 cells).
+    fn load_slope(&self, state: &FilmState<T, NX, NY>, i: usize, j: usize, p_amb: T) -> T {
+        // `load()` clamps a drained edge node's extrapolated pressure to the model's floor:
+        // there the load does not move with the pressure.
+        if let Some(fl) = self.cavitation.floor()
+            && state.pressure[i][j] < fl
+        {
+            return T::ZERO;
+        }
+        let clips = self.cavitation.load_pressure(-T::ONE) == T::ZERO;
+        if !clips {
+            return T::ONE;
+        }
+        let g = state.pressure[i][j] - p_amb;
+        let half = |gn: T| -> T {
+            if (g > T::ZERO) == (gn > T::ZERO) {
+                if g > T::ZERO { T::ONE } else { T::ZERO }
+            } else {
+                // Zero crossing at t node spacings from this node; this half cell is 0.5.
+                let share = (g / (g - gn) * T::TWO).min(T::ONE);
+                if g > T::ZERO { share } else { T::ONE - share }
+            }
+        };
+        let gw = state.pressure[west::<NX>(i)][j] - p_amb;
+        let ge = state.pressure[east::<NX>(i)][j] - p_amb;
+        (half(gw) + half(ge)) * T::HALF
+    }
+}

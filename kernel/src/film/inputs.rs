@@ -1,0 +1,151 @@
+//! What a film solve is given: boundary conditions, channels, the transient treatment, the
+//! kinematic state and the solver options.
+
+use crate::Real;
+use crate::gap::{Pose, PoseRate};
+
+/// Condition at the two bearing edges.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
+pub enum Edges {
+    /// Held at ambient pressure everywhere: a flooded bearing that may draw oil in where the
+    /// film pressure is sub-ambient (the classic design-table assumption).
+    Ambient,
+    /// Non-sealed, free-draining edges (S 21-23): held at ambient where oil flows out, zero
+    /// gradient where a held edge would draw fluid in. Only the two-phase model drains
+    /// (the others have no gas to release and keep ambient edges). A free-draining film
+    /// needs a supply (groove or hole): without one its only steady state is an empty film.
+    FreeDraining,
+}
+
+/// Pressures and conditions at the film boundaries.
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
+pub struct Boundary<T> {
+    /// Ambient pressure p_amb at the edges, Pa (absolute).
+    pub ambient_pressure: T,
+    /// Supply pressure p_supply in grooves and holes, Pa (absolute).
+    pub supply_pressure: T,
+    /// Edge condition.
+    pub edges: Edges,
+}
+
+/// Most connecting channels one film can have.
+pub const MAX_CHANNELS: usize = 8;
+
+/// A connecting channel: a radial hole of radius `r_b` through a floating ring's wall
+/// (length `L = r_a − r_i`) from the outer film's circumferential supply groove into this
+/// film (physics notes §3).
+///
+/// Hagen-Poiseuille flow `Q = π r_b⁴/(8 η L)·(p_supply − p_node)` (m³/s, into this film) at
+/// the film node nearest the mouth: a mass source or sink of that node's volume, in the
+/// Newton system with its exact derivative, so the film and its channels are one coupled
+/// solve. The outer end opens into a groove held at [`Boundary::supply_pressure`] (the
+/// seed's arrangement: the channels sit at the feed holes of the outer groove), which makes
+/// the coupling to the outer film exact and one-way: the outer film's groove supplies
+/// `Q_outer_groove + Σ Q_channel`. Put the mouth in a shallow local groove of the bore
+/// (an [`crate::AxialGroove`] that is not fed is not offered: model it as bore profile) or
+/// accept the point source's grid dependence (a logarithmic pressure peak at the node).
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
+pub struct Channel<T> {
+    /// Angle of the mouth θ (from +X towards +Y, the film's frame), rad.
+    pub angle: T,
+    /// Axial position of the mouth from mid-width, m.
+    pub axial_position: T,
+    /// Channel radius r_b, m.
+    pub radius: T,
+    /// Channel length L (the ring wall thickness), m.
+    pub length: T,
+}
+
+/// Treatment of the transient term ∂(hF)/∂t.
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
+pub enum Transient<T> {
+    /// `F·∂h/∂t`: history-free (steady solves, firmware, coefficients).
+    QuasiStatic,
+    /// `F·∂h/∂t + h·(F − F_prev)/dt` against [`FilmState::fraction_prev`](super::FilmState::fraction_prev).
+    History {
+        /// Time step Δt since the last accepted step, s.
+        dt: T,
+    },
+}
+
+/// Kinematic state of one film solve.
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
+pub struct Kinematics<T> {
+    /// Journal pose relative to the bore centre.
+    pub pose: Pose<T>,
+    /// Journal velocity relative to the bore.
+    pub rate: PoseRate<T>,
+    /// Journal spin ω_S, rad/s (u_S = ω_S R).
+    pub omega_journal: T,
+    /// Bore (bushing) spin ω_H, rad/s (u_H = ω_H R); 0 for a fixed bore.
+    pub omega_bushing: T,
+    /// Film temperature, K (viscosity and gas solubility).
+    pub temperature: T,
+}
+
+impl<T: Real> Kinematics<T> {
+    /// A journal at `pose`, at rest except for spin `omega_journal` (rad/s), at `temperature` (K).
+    pub fn steady(pose: Pose<T>, omega_journal: T, temperature: T) -> Self {
+        Self {
+            pose,
+            rate: PoseRate::default(),
+            omega_journal,
+            omega_bushing: T::ZERO,
+            temperature,
+        }
+    }
+    pub(super) fn is_finite(&self) -> bool {
+        let p = &self.pose;
+        let r = &self.rate;
+        [
+            p.ex,
+            p.ey,
+            p.gx,
+            p.gy,
+            r.vx,
+            r.vy,
+            r.wx,
+            r.wy,
+            self.omega_journal,
+            self.omega_bushing,
+            self.temperature,
+        ]
+        .iter()
+        .all(|v| v.is_finite())
+    }
+}
+
+/// Options of a film solve.
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
+pub struct SolveOptions<T> {
+    /// Convergence tolerance on the scaled residual (max-norm of the flux imbalance over the
+    /// largest flux term), dimensionless.
+    pub tolerance: T,
+    /// Newton iteration limit.
+    pub max_iterations: u16,
+    /// Transient term.
+    pub transient: Transient<T>,
+}
+
+impl<T: Real> Default for SolveOptions<T> {
+    /// `1e-10` in f64, `2e-5` in f32 (a few hundred ulps of the flux terms); 50 iterations;
+    /// quasi-static.
+    fn default() -> Self {
+        let tolerance = if T::EPSILON < T::from_f64(1e-10) {
+            T::from_f64(1e-10)
+        } else {
+            T::from_f64(2e-5)
+        };
+        Self {
+            tolerance,
+            max_iterations: 50,
+            transient: Transient::QuasiStatic,
+        }
+    }
+}

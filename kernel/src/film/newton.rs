@@ -1,0 +1,239 @@
+//! The film solve: damped Newton-Raphson with chord steps, convergence and stall tests, and
+//! the solver diagnostics.
+
+use super::{FilmOutput, FilmState, Journal, Kinematics, Row, SolveInfo, SolveOptions, Workspace};
+use crate::Real;
+use crate::cavitation::{Cavitation, Treatment};
+use crate::error::SolveError;
+use crate::grid::Field;
+
+/// A chord step (old factors) must cut the scaled residual at least by this factor, else the
+/// next step refactors the Jacobian.
+const CHORD_CONTRACTION: f64 = 0.1;
+
+/// A residual up to this many times the tolerance counts as converged when the Newton step
+/// has stalled at round-off ([`STALL_STEP_ULPS`]).
+const STALL_RESIDUAL_FACTOR: f64 = 1.0e3;
+/// A Newton step below this many ulps of the largest pressure no longer changes the solution.
+const STALL_STEP_ULPS: f64 = 1.0e3;
+
+impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, NX, NY> {
+    /// Solves the film at the kinematic state `kin`, warm-starting from `state`.
+    ///
+    /// On success `state.pressure` holds the converged field. On error the state keeps the
+    /// last iterate (finite) and is marked cold.
+    pub fn solve(
+        &self,
+        state: &mut FilmState<T, NX, NY>,
+        ws: &mut Workspace<T, NX, NY>,
+        kin: &Kinematics<T>,
+        opts: &SolveOptions<T>,
+    ) -> Result<FilmOutput<T>, SolveError> {
+        if !kin.is_finite() {
+            return Err(SolveError::NonFinite);
+        }
+        self.prepare(ws, state, kin, &opts.transient)?;
+        let result = self.newton(state, ws, kin, opts);
+        match result {
+            Ok(info) => {
+                state.warm = true;
+                Ok(self.output(state, ws, kin, info))
+            }
+            Err(e) => {
+                state.warm = false;
+                Err(e)
+            }
+        }
+    }
+
+    fn newton(
+        &self,
+        state: &mut FilmState<T, NX, NY>,
+        ws: &mut Workspace<T, NX, NY>,
+        kin: &Kinematics<T>,
+        opts: &SolveOptions<T>,
+    ) -> Result<SolveInfo, SolveError> {
+        let temp = kin.temperature;
+        let floor = match C::TREATMENT {
+            Treatment::Fraction => self.cavitation.floor(),
+            _ => None,
+        };
+        // Cold start: one full-film (linear) step gives the Sommerfeld-like field.
+        let mut full = !state.warm || C::TREATMENT != Treatment::Fraction;
+        if !state.warm {
+            state.pressure = [[self.boundary.ambient_pressure; NY]; NX];
+        }
+        let freeze_edges_after = opts.max_iterations / 2;
+        let mut iterations: u16 = 0;
+        // Largest relative pressure change of the last damped Newton step.
+        let mut last_step = T::ONE;
+        // Scaled residual before the last step (zero: no step yet).
+        let mut last_res = T::ZERO;
+        loop {
+            self.fractions(ws, &state.pressure, temp, full);
+            let old_rows = ws.rows;
+            self.decide_rows(
+                ws,
+                &state.pressure,
+                iterations < freeze_edges_after.max(1) || iterations == 0,
+            );
+            let rows_changed = old_rows != ws.rows;
+            if rows_changed {
+                ws.factored = false;
+            }
+            // Chord steps (two-phase only): while a factored Jacobian of an earlier iterate or
+            // of the previous solve is at hand for these rows, assemble the residual alone;
+            // the factorisation is ~2/3 of a Newton iteration.
+            let chord = ws.factored && !full && C::TREATMENT == Treatment::Fraction;
+            let (res, norm2, _) = self.assemble(ws, &state.pressure, !chord);
+            if !(res.is_finite() && norm2.is_finite()) {
+                return Err(SolveError::NonFinite);
+            }
+            // Converged: the residual is below the tolerance, or it has stalled at the
+            // round-off floor just above it (very thin films: the h³ contrast of the cells
+            // lifts the floor of the scaled residual) with a last Newton step that no longer
+            // moves the pressure beyond round-off.
+            let stalled = res <= opts.tolerance * T::from_f64(STALL_RESIDUAL_FACTOR)
+                && last_step <= T::EPSILON * T::from_f64(STALL_STEP_ULPS);
+            let converged =
+                !full && (res <= opts.tolerance || stalled) && !rows_changed && iterations > 0;
+            if converged || (C::TREATMENT == Treatment::Linear && iterations > 0) {
+                return Ok(self.info(ws, iterations, res));
+            }
+            if iterations >= opts.max_iterations {
+                return Err(SolveError::NotConverged {
+                    iterations,
+                    residual: res.to_f32(),
+                });
+            }
+            // Keep the old factors only while they contract the residual fast enough (the
+            // first step of a warm solve always tries them); else refactor here.
+            let contracting =
+                last_res == T::ZERO || res <= T::from_f64(CHORD_CONTRACTION) * last_res;
+            if chord && !contracting {
+                self.assemble(ws, &state.pressure, true);
+            }
+            if !(chord && contracting) {
+                ws.sys.factor()?;
+                ws.factored = true;
+            }
+            last_res = res;
+            for i in 0..NX {
+                for j in 0..NY {
+                    ws.r[i][j] = -ws.r[i][j];
+                }
+            }
+            ws.sys.solve(&mut ws.r);
+            iterations += 1;
+            if C::TREATMENT != Treatment::Fraction || full {
+                // Linear in p for the fixed rows: take the full step.
+                for i in 0..NX {
+                    for j in 0..NY {
+                        let mut v = state.pressure[i][j] + ws.r[i][j];
+                        // Project the film unknowns only: a drained edge node is an
+                        // extrapolation (S 23), not a film pressure.
+                        if let (Some(fl), Row::Flow) = (floor, ws.rows[i][j]) {
+                            v = v.max(fl);
+                        }
+                        state.pressure[i][j] = v;
+                    }
+                }
+                full = false;
+                continue;
+            }
+            // Damped Newton with backtracking on the residual 2-norm.
+            let mut lambda = T::ONE;
+            let min_lambda = T::from_f64(1.0 / 64.0);
+            loop {
+                let mut step = T::ZERO;
+                let mut scale = T::ZERO;
+                for i in 0..NX {
+                    for j in 0..NY {
+                        let p0 = state.pressure[i][j];
+                        let dp = ws.r[i][j];
+                        ws.trial[i][j] = if ws.rows[i][j] == Row::Flow {
+                            // Step in the model's universal variable u(p) (the Newton step
+                            // δp maps to δu = u'(p) δp): linear in F in a cavitation zone,
+                            // so Newton does not overshoot the saturating F(p).
+                            let (u, du_dp) = self.cavitation.universal(p0, temp);
+                            let mut v = self.cavitation.pressure_of(u + lambda * du_dp * dp, temp);
+                            if let Some(fl) = floor {
+                                v = v.max(fl);
+                            }
+                            v
+                        } else {
+                            p0 + lambda * dp
+                        };
+                        step = step.max((ws.trial[i][j] - p0).abs());
+                        scale = scale.max(p0.abs());
+                    }
+                }
+                last_step = if scale > T::ZERO {
+                    step / scale
+                } else {
+                    T::ONE
+                };
+                let trial = ws.trial;
+                self.fractions(ws, &trial, temp, false);
+                let n2 = self.residual_norm2(ws, &trial);
+                if n2 < norm2 * (T::ONE - T::from_f64(1e-4) * lambda)
+                    || lambda <= min_lambda
+                    || !n2.is_finite()
+                {
+                    if !n2.is_finite() {
+                        return Err(SolveError::NonFinite);
+                    }
+                    state.pressure = trial;
+                    break;
+                }
+                lambda *= T::HALF;
+            }
+        }
+    }
+
+    /// 2-norm² of the residual with the current rows (no Jacobian, `ws.r` untouched).
+    fn residual_norm2(&self, ws: &Workspace<T, NX, NY>, p: &Field<T, NX, NY>) -> T {
+        let p_amb = self.boundary.ambient_pressure;
+        let p_sup = self.boundary.supply_pressure;
+        let p_cav = self.cavitation.floor().unwrap_or(T::ZERO);
+        let g0 = ws.g0;
+        let mut n2 = T::ZERO;
+        for i in 0..NX {
+            for j in 0..NY {
+                let r = match ws.rows[i][j] {
+                    Row::Flow => self.flow_residual(ws, p, i, j).0,
+                    Row::Supply => g0 * (p[i][j] - p_sup),
+                    Row::Ambient => g0 * (p[i][j] - p_amb),
+                    Row::Cavitated => g0 * (p[i][j] - p_cav),
+                    Row::Drain => {
+                        let (j1, j2) = if j == 0 { (1, 2) } else { (NY - 2, NY - 3) };
+                        g0 * (T::from_f64(3.0) * p[i][j] - T::from_f64(4.0) * p[i][j1] + p[i][j2])
+                    }
+                };
+                n2 += r * r;
+            }
+        }
+        n2
+    }
+
+    fn info(&self, ws: &Workspace<T, NX, NY>, iterations: u16, res: T) -> SolveInfo {
+        let mut cav = 0u16;
+        let mut drain = 0u16;
+        for i in 0..NX {
+            for j in 0..NY {
+                match ws.rows[i][j] {
+                    Row::Cavitated => cav += 1,
+                    Row::Drain => drain += 1,
+                    Row::Flow if ws.f[i][j] < T::ONE => cav += 1,
+                    _ => {}
+                }
+            }
+        }
+        SolveInfo {
+            iterations,
+            residual: res.to_f32(),
+            cavitated_nodes: cav,
+            draining_edges: drain,
+        }
+    }
+}
