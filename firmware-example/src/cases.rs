@@ -12,7 +12,7 @@ use core::fmt;
 
 use whirl_kernel::{
     Cavitation, FilmState, Fluid, Kinematics, ParamError, Pose, PoseRate, SolveError,
-    SolveOptions, ThermalClearance, TwoPhase, Viscosity, Workspace,
+    SolveOptions, SolveWorkspace, ThermalClearance, TwoPhase, Viscosity, Workspace,
 };
 
 /// Number of input and of output slots of a case (unused slots are zero).
@@ -192,15 +192,17 @@ const FILM_NX: usize = 32;
 const FILM_NY: usize = 8;
 
 /// Scratch memory of the demo film (28 KiB in f32): a `static`, so no stack frame holds it;
-/// all zero, so it lives in .bss, not in the flash image.
-static mut FILM_WORKSPACE: Workspace<f32, FILM_NX, FILM_NY> = Workspace::new();
+/// all zero, so it lives in .bss, not in the flash image. The firmware only solves, so it
+/// holds the Newton memory alone (a full `Workspace` adds the coefficients' scratch, 45 KiB
+/// more at this grid).
+static mut FILM_WORKSPACE: SolveWorkspace<f32, FILM_NX, FILM_NY> = Workspace::solve_only();
 /// State of the demo film (pressure field and lubricant history, 2 KiB in f32).
 static mut FILM_STATE: FilmState<f32, FILM_NX, FILM_NY> = FilmState::new(1.0e5);
 
 /// The film's memory budget (state + workspace at 32 x 8 in f32), checked at compile time.
 const FILM_MEMORY_BUDGET: usize = 32 * 1024;
 const _: () = assert!(
-    core::mem::size_of::<Workspace<f32, FILM_NX, FILM_NY>>()
+    core::mem::size_of::<SolveWorkspace<f32, FILM_NX, FILM_NY>>()
         + core::mem::size_of::<FilmState<f32, FILM_NX, FILM_NY>>()
         <= FILM_MEMORY_BUDGET
 );

@@ -21,8 +21,9 @@ pub mod thermal;
 pub use cavitation::{Cavitation, Fraction, HalfSommerfeld, SwiftStieber, Treatment, TwoPhase};
 pub use error::{ParamError, SolveError};
 pub use film::{
-    Boundary, Channel, Coefficients, Edges, FilmOutput, FilmState, Journal, Kinematics,
-    MAX_CHANNELS, SolveInfo, SolveOptions, Transient, Workspace,
+    Boundary, Channel, CoefficientScratch, Coefficients, Edges, FilmOutput, FilmState, Journal,
+    Kinematics, MAX_CHANNELS, SolveInfo, SolveOnly, SolveOptions, SolveWorkspace, Transient,
+    Workspace,
 };
 pub use fluid::{Fluid, Viscosity};
 pub use gap::{

@@ -2,7 +2,7 @@
 //! lubricant fractions, the flux residual of a volume, the row decisions (supply, ambient,
 //! free-draining edges, cavitated nodes) and the assembly of residual and Jacobian.
 
-use super::{FilmState, Journal, Kinematics, MAX_CHANNELS, Transient, Workspace, east, west};
+use super::{FilmState, Journal, Kinematics, MAX_CHANNELS, Solver, Transient, east, west};
 use crate::Real;
 use crate::cavitation::{Cavitation, Treatment};
 use crate::error::SolveError;
@@ -89,7 +89,7 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
     /// Fills the pose-dependent face coefficients of the workspace.
     pub(super) fn prepare(
         &self,
-        ws: &mut Workspace<T, NX, NY>,
+        ws: &mut Solver<T, NX, NY>,
         state: &FilmState<T, NX, NY>,
         kin: &Kinematics<T>,
         transient: &Transient<T>,
@@ -146,7 +146,7 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
     /// Lubricant fraction and derivative of every node into the workspace.
     pub(super) fn fractions(
         &self,
-        ws: &mut Workspace<T, NX, NY>,
+        ws: &mut Solver<T, NX, NY>,
         p: &Field<T, NX, NY>,
         temperature: T,
         full: bool,
@@ -170,7 +170,7 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
     #[inline]
     pub(super) fn flow_residual(
         &self,
-        ws: &Workspace<T, NX, NY>,
+        ws: &Solver<T, NX, NY>,
         p: &Field<T, NX, NY>,
         i: usize,
         j: usize,
@@ -207,7 +207,7 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
     /// Decides the row kinds from the current iterate.
     pub(super) fn decide_rows(
         &self,
-        ws: &mut Workspace<T, NX, NY>,
+        ws: &mut Solver<T, NX, NY>,
         p: &Field<T, NX, NY>,
         edges: bool,
     ) {
@@ -255,7 +255,7 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
     /// Returns (max |scaled flow residual|, 2-norm² of all rows, scale).
     pub(super) fn assemble(
         &self,
-        ws: &mut Workspace<T, NX, NY>,
+        ws: &mut Solver<T, NX, NY>,
         p: &Field<T, NX, NY>,
         jac: bool,
     ) -> (T, T, T) {

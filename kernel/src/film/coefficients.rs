@@ -2,14 +2,52 @@
 //! the analytic residual derivatives `−∂R/∂q` as right-hand sides, one multi-right-hand-side
 //! solve, and the force response of the pressure sensitivities.
 
+use super::dynamic::DynamicScratch;
 use super::{
-    Coefficients, FilmState, Journal, Kinematics, Row, SolveOptions, Transient, Workspace, east,
-    west,
+    Coefficients, FilmState, Journal, Kinematics, Row, SolveOptions, Solver, Transient, Workspace,
+    east, west,
 };
 use crate::Real;
 use crate::cavitation::{Cavitation, Treatment};
 use crate::error::SolveError;
 use crate::grid::Field;
+
+/// Most coefficient columns one sensitivity solve takes (the four coordinates and their rates).
+pub(super) const MAX_COLUMNS: usize = 8;
+
+/// Right-hand sides, then solutions, of one multi-right-hand-side sensitivity solve,
+/// interleaved (`[i][j][k]`: node (i, j), column k); a solve of `K` columns uses `k < K`.
+pub(super) type Columns<T, const NX: usize, const NY: usize> = [[[T; MAX_COLUMNS]; NY]; NX];
+
+/// Scratch memory of the linearised coefficients, the default scratch of a [`Workspace`]:
+/// the right-hand sides of the sensitivity solves ([`Journal::coefficients`],
+/// [`Journal::coefficients_translational`], [`Journal::equilibrium`]) and the vectors of the
+/// complex GMRES solve of [`Journal::dynamic_coefficients`], including its Krylov basis.
+/// [`CoefficientScratch::FIELDS`] pressure fields of `NX·NY` values, none of them read before
+/// a call writes it (a call leaves nothing here that the next one depends on).
+pub struct CoefficientScratch<T, const NX: usize, const NY: usize> {
+    pub(super) columns: Columns<T, NX, NY>,
+    pub(super) dynamic: DynamicScratch<T, NX, NY>,
+}
+
+impl<T: Real, const NX: usize, const NY: usize> CoefficientScratch<T, NX, NY> {
+    /// Size in pressure fields (`NX·NY` values of `T` each).
+    pub const FIELDS: usize = MAX_COLUMNS + DynamicScratch::<T, NX, NY>::FIELDS;
+
+    /// Zeroed scratch (`const`: it can sit in a `static`).
+    pub const fn new() -> Self {
+        Self {
+            columns: [[[T::ZERO; MAX_COLUMNS]; NY]; NX],
+            dynamic: DynamicScratch::new(),
+        }
+    }
+}
+
+impl<T: Real, const NX: usize, const NY: usize> Default for CoefficientScratch<T, NX, NY> {
+    fn default() -> Self {
+        Self::new()
+    }
+}
 
 impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, NX, NY> {
     /// Linearised coefficients at the converged state of the last [`Journal::solve`] with the
@@ -40,7 +78,7 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
 
     /// The coefficient columns `columns` (indices as [`Journal::residual_derivatives`]):
     /// one factorisation, the analytic right-hand sides and one multi-right-hand-side solve.
-    /// Stack: `K` pressure fields.
+    /// The right-hand sides live in the workspace's scratch.
     fn coefficients_of<const K: usize>(
         &self,
         state: &FilmState<T, NX, NY>,
@@ -51,8 +89,16 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
     ) -> Result<Coefficients<T>, SolveError> {
         let mut k = [[T::ZERO; 4]; 4];
         let mut c = [[T::ZERO; 4]; 4];
-        self.factor_at(state, ws, kin, opts)?;
-        let d = self.sensitivities(state, ws, kin, &opts.transient, &columns)?;
+        let Workspace { solver, scratch } = ws;
+        self.factor_at(state, solver, kin, opts)?;
+        let d = self.sensitivities(
+            state,
+            solver,
+            &mut scratch.columns,
+            kin,
+            &opts.transient,
+            &columns,
+        )?;
         for (dq, &q) in d.iter().zip(columns.iter()) {
             for a in 0..4 {
                 if q < 4 {
@@ -72,7 +118,7 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
     pub(super) fn factor_at(
         &self,
         state: &FilmState<T, NX, NY>,
-        ws: &mut Workspace<T, NX, NY>,
+        ws: &mut Solver<T, NX, NY>,
         kin: &Kinematics<T>,
         opts: &SolveOptions<T>,
     ) -> Result<(), SolveError> {
@@ -93,22 +139,22 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
 
     /// dQ/dq of the generalised forces for each coordinate of `columns` (indices as
     /// [`Journal::residual_derivatives`]): `J dp/dq = −∂R/∂q` with the factored Jacobian,
-    /// all columns in one solve. Leaves `ws` as it is.
+    /// all columns in one solve in `rhs`. Leaves `ws` as it is.
     pub(super) fn sensitivities<const K: usize>(
         &self,
         state: &FilmState<T, NX, NY>,
-        ws: &Workspace<T, NX, NY>,
+        ws: &Solver<T, NX, NY>,
+        rhs: &mut Columns<T, NX, NY>,
         kin: &Kinematics<T>,
         transient: &Transient<T>,
         columns: &[usize; K],
     ) -> Result<[[T; 4]; K], SolveError> {
-        let mut rhs = [[[T::ZERO; K]; NY]; NX];
-        self.residual_derivatives(state, ws, kin, transient, columns, &mut rhs)?;
-        ws.sys.solve_many(&mut rhs);
-        Ok(self.force_responses(state, &rhs))
+        self.residual_derivatives(state, ws, kin, transient, columns, rhs)?;
+        ws.sys.solve_many::<K, MAX_COLUMNS>(rhs);
+        Ok(self.force_responses::<K>(state, rhs))
     }
 
-    /// `−∂R/∂q` of the flow rows for each coordinate of `columns` into `out[i][j][k]`
+    /// `−∂R/∂q` of the flow rows for each coordinate of `columns` into `out[i][j][k]`, `k < K`
     /// (index 0..4: e_X, e_Y, g_X, g_Y; 4..8 their rates v_X, v_Y, w_X, w_Y), at the state's
     /// pressure with the fractions and row kinds in `ws` (as left by `factor_at`).
     ///
@@ -122,12 +168,18 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
     pub(super) fn residual_derivatives<const K: usize>(
         &self,
         state: &FilmState<T, NX, NY>,
-        ws: &Workspace<T, NX, NY>,
+        ws: &Solver<T, NX, NY>,
         kin: &Kinematics<T>,
         transient: &Transient<T>,
         columns: &[usize; K],
-        out: &mut [[[T; K]; NY]; NX],
+        out: &mut Columns<T, NX, NY>,
     ) -> Result<(), SolveError> {
+        const {
+            assert!(
+                K <= MAX_COLUMNS,
+                "more coefficient columns than the scratch holds"
+            )
+        }
         let fc = self.face_constants(kin, transient)?;
         let (vol, inv_dt) = (fc.vol, fc.inv_dt);
         let g = &self.geometry;
@@ -143,7 +195,9 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
             let (ie, iw) = (east::<NX>(i), west::<NX>(i));
             for (j, oij) in oi.iter_mut().enumerate() {
                 if ws.rows[i][j] != Row::Flow {
-                    *oij = [T::ZERO; K];
+                    for o in oij.iter_mut().take(K) {
+                        *o = T::ZERO;
+                    }
                     continue;
                 }
                 // Flow rows are interior (1 <= j <= NY - 2); the clamps keep every index
@@ -200,7 +254,7 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
     fn force_responses<const K: usize>(
         &self,
         state: &FilmState<T, NX, NY>,
-        dp: &[[[T; K]; NY]; NX],
+        dp: &Columns<T, NX, NY>,
     ) -> [[T; 4]; K] {
         let g = &self.geometry;
         let r = self.grid.radius;

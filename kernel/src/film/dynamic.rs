@@ -1,8 +1,10 @@
 //! Frequency-dependent coefficients of the mass-conserving film: the complex sensitivity
 //! system solved by restarted GMRES, preconditioned with the real Newton factorisation.
 
+use super::block::BlockCyclic;
 use super::{
-    Coefficients, FilmState, Journal, Kinematics, Row, SolveOptions, Transient, Workspace,
+    CoefficientScratch, Coefficients, FilmState, Journal, Kinematics, Row, SolveOptions, Transient,
+    Workspace,
 };
 use crate::Real;
 use crate::cavitation::{Cavitation, Treatment};
@@ -16,17 +18,93 @@ const GMRES_CYCLES: usize = 20;
 /// ... converged when the preconditioned residual is below this fraction of `‖J⁻¹ b‖`.
 const DYNAMIC_TOL: f64 = 1e-11;
 
+/// A complex pressure field: real and imaginary parts.
+type Complex<T, const NX: usize, const NY: usize> = [Field<T, NX, NY>; 2];
+
+/// Scratch of [`Journal::dynamic_coefficients`], part of a [`CoefficientScratch`]: the
+/// storage weights, the right-hand side, the iterate and residual of the complex solve, the
+/// two vectors of the operator `y ↦ y + i J⁻¹(W y)` and the Krylov basis of the restarted
+/// GMRES (`GMRES_RESTART + 1` complex fields).
+pub(super) struct DynamicScratch<T, const NX: usize, const NY: usize> {
+    /// Storage weights `W = ω·ΔA·h·F'(p)` of the flow rows.
+    weights: Field<T, NX, NY>,
+    /// Right-hand side `b`, then `J⁻¹ b`.
+    rhs: Complex<T, NX, NY>,
+    /// Iterate, the solution on success.
+    x: Complex<T, NX, NY>,
+    /// Residual of the preconditioned system.
+    r: Complex<T, NX, NY>,
+    /// Operator applied to the iterate, or to the newest basis vector.
+    ax: Complex<T, NX, NY>,
+    /// `W y`, then `J⁻¹ W y`, inside the operator.
+    wy: Complex<T, NX, NY>,
+    /// Orthonormal Krylov basis of one GMRES cycle.
+    basis: [Complex<T, NX, NY>; GMRES_RESTART + 1],
+}
+
+impl<T: Real, const NX: usize, const NY: usize> DynamicScratch<T, NX, NY> {
+    /// Size in pressure fields.
+    pub(super) const FIELDS: usize = 1 + 2 * 5 + 2 * (GMRES_RESTART + 1);
+
+    pub(super) const fn new() -> Self {
+        let z = [[T::ZERO; NY]; NX];
+        Self {
+            weights: z,
+            rhs: [z; 2],
+            x: [z; 2],
+            r: [z; 2],
+            ax: [z; 2],
+            wy: [z; 2],
+            basis: [[z; 2]; GMRES_RESTART + 1],
+        }
+    }
+}
+
+/// `out = y + i J⁻¹(W y)` (`W = diag(w)`, `J` factored in `sys`), `wy` scratch.
+fn apply<T: Real, const NX: usize, const NY: usize>(
+    sys: &BlockCyclic<T, NX, NY>,
+    w: &Field<T, NX, NY>,
+    y: &Complex<T, NX, NY>,
+    wy: &mut Complex<T, NX, NY>,
+    out: &mut Complex<T, NX, NY>,
+) {
+    let [zr, zi] = wy;
+    for i in 0..NX {
+        for j in 0..NY {
+            zr[i][j] = w[i][j] * y[0][i][j];
+            zi[i][j] = w[i][j] * y[1][i][j];
+        }
+    }
+    sys.solve(zr);
+    sys.solve(zi);
+    *out = *y;
+    for i in 0..NX {
+        for j in 0..NY {
+            out[0][i][j] -= zi[i][j];
+            out[1][i][j] += zr[i][j];
+        }
+    }
+}
+
 impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, NX, NY> {
-    /// Solves `(J + i W) x = b_r + i b_i` (W = diag(`w`), J factored in `ws.sys`) by
-    /// GMRES(GMRES_RESTART) on the left-preconditioned system `(I + i J⁻¹W) x = J⁻¹ b`.
+    /// Solves `(J + i W) x = b_r + i b_i` (W = diag(`d.weights`), `b = d.rhs`, J factored in
+    /// `sys`) by GMRES(GMRES_RESTART) on the left-preconditioned system
+    /// `(I + i J⁻¹W) x = J⁻¹ b`; the solution is left in `d.x`.
     fn complex_solve(
         &self,
-        ws: &mut Workspace<T, NX, NY>,
-        w: &Field<T, NX, NY>,
-        br: &Field<T, NX, NY>,
-        bi: &Field<T, NX, NY>,
-    ) -> Result<(Field<T, NX, NY>, Field<T, NX, NY>), SolveError> {
-        type C<T, const NX: usize, const NY: usize> = [Field<T, NX, NY>; 2];
+        sys: &BlockCyclic<T, NX, NY>,
+        d: &mut DynamicScratch<T, NX, NY>,
+    ) -> Result<(), SolveError> {
+        type C<T, const NX: usize, const NY: usize> = Complex<T, NX, NY>;
+        let DynamicScratch {
+            weights: w,
+            rhs,
+            x,
+            r,
+            ax,
+            wy,
+            basis: v,
+        } = d;
         let zero = [[T::ZERO; NY]; NX];
         let dot = |a: &C<T, NX, NY>, b: &C<T, NX, NY>| -> (T, T) {
             // <a, b> = Σ conj(a) b.
@@ -41,35 +119,13 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
             (re, im)
         };
         let norm = |a: &C<T, NX, NY>| dot(a, a).0.sqrt();
-        // y ↦ y + i J⁻¹(W y).
-        let apply = |ws: &mut Workspace<T, NX, NY>, y: &C<T, NX, NY>| -> C<T, NX, NY> {
-            let mut zr = zero;
-            let mut zi = zero;
-            for i in 0..NX {
-                for j in 0..NY {
-                    zr[i][j] = w[i][j] * y[0][i][j];
-                    zi[i][j] = w[i][j] * y[1][i][j];
-                }
-            }
-            ws.sys.solve(&mut zr);
-            ws.sys.solve(&mut zi);
-            let mut out = *y;
-            for i in 0..NX {
-                for j in 0..NY {
-                    out[0][i][j] -= zi[i][j];
-                    out[1][i][j] += zr[i][j];
-                }
-            }
-            out
-        };
-        let mut rhs: C<T, NX, NY> = [*br, *bi];
-        ws.sys.solve(&mut rhs[0]);
-        ws.sys.solve(&mut rhs[1]);
-        let target = norm(&rhs) * T::from_f64(DYNAMIC_TOL);
-        let mut x: C<T, NX, NY> = rhs; // J⁻¹ b: the solution without storage
+        sys.solve(&mut rhs[0]);
+        sys.solve(&mut rhs[1]);
+        let target = norm(rhs) * T::from_f64(DYNAMIC_TOL);
+        *x = *rhs; // J⁻¹ b: the solution without storage
         for _ in 0..GMRES_CYCLES {
-            let ax = apply(ws, &x);
-            let mut r = rhs;
+            apply(sys, w, x, wy, ax);
+            *r = *rhs;
             for k in 0..2 {
                 for i in 0..NX {
                     for j in 0..NY {
@@ -77,14 +133,17 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
                     }
                 }
             }
-            let beta = norm(&r);
+            let beta = norm(r);
             if !beta.is_finite() {
                 return Err(SolveError::NonFinite);
             }
             if beta <= target {
-                return Ok((x[0], x[1]));
+                return Ok(());
             }
-            let mut v = [[zero; 2]; GMRES_RESTART + 1];
+            // A fresh basis every cycle (as if newly allocated).
+            for vl in v.iter_mut() {
+                *vl = [zero; 2];
+            }
             let inv = T::ONE / beta;
             for k in 0..2 {
                 for i in 0..NX {
@@ -103,9 +162,10 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
             let conj = |a: (T, T)| (a.0, -a.1);
             let mut used = 0;
             for m in 0..GMRES_RESTART {
-                let mut wv = apply(ws, &v[m]);
+                apply(sys, w, &v[m], wy, ax);
+                let wv = &mut *ax;
                 for (l, hl) in h.iter_mut().enumerate().take(m + 1) {
-                    let c = dot(&v[l], &wv);
+                    let c = dot(&v[l], wv);
                     hl[m] = c;
                     for k in 0..2 {
                         for i in 0..NX {
@@ -121,7 +181,7 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
                         }
                     }
                 }
-                let hn = norm(&wv);
+                let hn = norm(wv);
                 h[m + 1][m] = (hn, T::ZERO);
                 if hn > T::ZERO {
                     let inv = T::ONE / hn;
@@ -212,9 +272,9 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
     /// compressibility, which [`Transient::History`] integrates in time):
     /// `(J + iω S) p̂ = −(∂R/∂q + iω ∂R/∂q̇) q̂`, `S = diag(ΔA·h·F'(p))` on the flow rows.
     /// The complex system is solved with the real factorisation of `J` as preconditioner by
-    /// restarted GMRES on `(I + iω J⁻¹S) x = J⁻¹ b` (heap-free: the Krylov basis lives on the
-    /// stack, 2·(GMRES_RESTART + 1) fields). Models without storage (`F ≡ 1` or
-    /// complementarity) return the quasi-static coefficients.
+    /// restarted GMRES on `(I + iω J⁻¹S) x = J⁻¹ b` (heap-free: the Krylov basis,
+    /// 2·(GMRES_RESTART + 1) fields, lives in the workspace's [`CoefficientScratch`]). Models
+    /// without storage (`F ≡ 1` or complementarity) return the quasi-static coefficients.
     pub fn dynamic_coefficients(
         &self,
         state: &FilmState<T, NX, NY>,
@@ -233,34 +293,42 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
         if !whirl.is_finite() {
             return Err(SolveError::NonFinite);
         }
+        let Workspace {
+            solver: ws,
+            scratch:
+                CoefficientScratch {
+                    columns: both,
+                    dynamic: d,
+                },
+        } = ws;
         self.factor_at(state, ws, kin, &qs)?;
         // Storage weights S = ΔA·h·F'(p) of the flow rows (ws.df is F' at the state).
         let dx = self.grid.radius * self.grid.dtheta();
         let vol = dx * self.grid.dy();
-        let mut s = [[T::ZERO; NY]; NX];
         for i in 0..NX {
             for j in 0..NY {
-                if ws.rows[i][j] == Row::Flow {
-                    s[i][j] = whirl * vol * self.h_node(&kin.pose, i, j) * ws.df[i][j];
-                }
+                d.weights[i][j] = if ws.rows[i][j] == Row::Flow {
+                    whirl * vol * self.h_node(&kin.pose, i, j) * ws.df[i][j]
+                } else {
+                    T::ZERO
+                };
             }
         }
         let mut k = [[T::ZERO; 4]; 4];
         let mut c = [[T::ZERO; 4]; 4];
-        let mut br = [[T::ZERO; NY]; NX];
-        let mut bi = [[T::ZERO; NY]; NX];
-        let mut both = [[[T::ZERO; 2]; NY]; NX];
         for q in 0..4 {
-            self.residual_derivatives(state, ws, kin, &qs.transient, &[q, q + 4], &mut both)?;
+            self.residual_derivatives(state, ws, kin, &qs.transient, &[q, q + 4], both)?;
+            let [br, bi] = &mut d.rhs;
             for ((r, i), b) in br.iter_mut().zip(bi.iter_mut()).zip(both.iter()) {
-                for ((vr, vi), &[dq, dv]) in r.iter_mut().zip(i.iter_mut()).zip(b.iter()) {
+                for ((vr, vi), bq) in r.iter_mut().zip(i.iter_mut()).zip(b.iter()) {
+                    let (dq, dv) = (bq[0], bq[1]);
                     *vr = dq;
                     *vi = whirl * dv;
                 }
             }
-            let (xr, xi) = self.complex_solve(ws, &s, &br, &bi)?;
-            let fr = self.force_response(state, &xr);
-            let fi = self.force_response(state, &xi);
+            self.complex_solve(&ws.sys, d)?;
+            let fr = self.force_response(state, &d.x[0]);
+            let fi = self.force_response(state, &d.x[1]);
             for a in 0..4 {
                 k[a][q] = -fr[a];
                 c[a][q] = -fi[a] / whirl;

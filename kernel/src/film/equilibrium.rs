@@ -37,8 +37,15 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
             if resid <= tol * w.max(T::EPSILON) && it > 0 {
                 return Ok((k, out));
             }
-            self.factor_at(state, ws, &k, opts)?;
-            let [dx, dy] = self.sensitivities(state, ws, &k, &opts.transient, &[0, 1])?;
+            self.factor_at(state, &mut ws.solver, &k, opts)?;
+            let [dx, dy] = self.sensitivities(
+                state,
+                &ws.solver,
+                &mut ws.scratch.columns,
+                &k,
+                &opts.transient,
+                &[0, 1],
+            )?;
             // F(e + δ) ≈ F + J δ with J = dF/de; solve J δ = −(F + W).
             let (a, b2, c2, d) = (dx[0], dy[0], dx[1], dy[1]);
             let det = a * d - b2 * c2;

@@ -2,7 +2,7 @@
 //! torques and power loss; the lubricant fraction field and accepting a time step.
 
 use super::{
-    FilmOutput, FilmState, Journal, Kinematics, MAX_CHANNELS, Row, SolveInfo, Workspace, east, west,
+    FilmOutput, FilmState, Journal, Kinematics, MAX_CHANNELS, Row, SolveInfo, Solver, east, west,
 };
 use crate::Real;
 use crate::cavitation::Cavitation;
@@ -26,7 +26,7 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
     pub(super) fn output(
         &self,
         state: &FilmState<T, NX, NY>,
-        ws: &mut Workspace<T, NX, NY>,
+        ws: &mut Solver<T, NX, NY>,
         kin: &Kinematics<T>,
         info: SolveInfo,
     ) -> FilmOutput<T> {

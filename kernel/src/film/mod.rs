@@ -12,8 +12,9 @@
 //! The caller owns a [`Journal`] (built once: geometry sampled, parameters validated), one
 //! [`FilmState`] per film (pressure field for warm starts, lubricant field of the last accepted
 //! time step) and a [`Workspace`] (Jacobian blocks and scratch, reusable across films of the
-//! same shape). [`Journal::solve`] mutates the state and the workspace only. Nothing
-//! allocates; on the host box the state and workspace (they are `O(NX·NY²)`).
+//! same shape; a [`SolveWorkspace`] when only [`Journal::solve`] is called). [`Journal::solve`]
+//! mutates the state and the workspace only. Nothing allocates, and no call keeps a field on
+//! the stack: on the host box the state and workspace (they are `O(NX·NY²)`).
 //!
 //! # Discretisation (physics notes §2)
 //!
@@ -86,6 +87,7 @@ mod outputs;
 
 use assembly::Row;
 use build::{ChannelNode, Geometry};
+pub use coefficients::CoefficientScratch;
 pub use inputs::{Boundary, Channel, Edges, Kinematics, MAX_CHANNELS, SolveOptions, Transient};
 pub use outputs::{Coefficients, FilmOutput, SolveInfo};
 
@@ -138,8 +140,68 @@ impl<T: Real, const NX: usize, const NY: usize> FilmState<T, NX, NY> {
     }
 }
 
-/// Scratch memory of the film solver (Jacobian blocks, residual, face coefficients).
-pub struct Workspace<T, const NX: usize, const NY: usize> {
+/// Caller-owned memory of the film solver: the Newton system's memory, which every solve
+/// needs, and the scratch `S` of the linearised coefficients.
+///
+/// All kernel memory that scales with the grid lives here or in the [`FilmState`], never on
+/// the stack: the calls use a few hundred bytes of stack at any grid size, and a caller puts
+/// the workspace wherever suits it (a `static` on firmware, a `Box` on the host).
+///
+/// - `Workspace<T, NX, NY>` (the default `S` = [`CoefficientScratch`]) serves every call:
+///   [`Journal::solve`], [`Journal::coefficients`], [`Journal::coefficients_translational`],
+///   [`Journal::dynamic_coefficients`] and [`Journal::equilibrium`]. Built by
+///   [`Workspace::new`].
+/// - [`SolveWorkspace`] (`S` = [`SolveOnly`]) holds the Newton memory alone and serves
+///   [`Journal::solve`] only: for firmware that never linearises, whose RAM then does not pay
+///   for the coefficient scratch. Built by [`Workspace::solve_only`].
+///
+/// Sizes (`T` bytes each, a field is `NX·NY` values): the Newton memory is
+/// `2·NX·NY²` values (the block factors) plus 11 fields; the coefficient scratch is
+/// [`CoefficientScratch::FIELDS`] fields more. The type, not a run-time size, says which
+/// calls a workspace can serve, so a missing scratch is a compile error, not a run-time one.
+pub struct Workspace<T, const NX: usize, const NY: usize, S = CoefficientScratch<T, NX, NY>> {
+    solver: Solver<T, NX, NY>,
+    scratch: S,
+}
+
+/// A workspace for [`Journal::solve`] alone (no coefficient scratch): see [`Workspace`].
+pub type SolveWorkspace<T, const NX: usize, const NY: usize> = Workspace<T, NX, NY, SolveOnly>;
+
+/// The empty scratch of a [`SolveWorkspace`].
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct SolveOnly;
+
+impl<T: Real, const NX: usize, const NY: usize> Workspace<T, NX, NY> {
+    /// Zeroed workspace for every call of the solver. `const`, so firmware can place it in a
+    /// `static` (no stack frame has to hold it; on the host, box it).
+    pub const fn new() -> Self {
+        Self {
+            solver: Solver::new(),
+            scratch: CoefficientScratch::new(),
+        }
+    }
+}
+
+impl<T: Real, const NX: usize, const NY: usize> Workspace<T, NX, NY, SolveOnly> {
+    /// Zeroed workspace for [`Journal::solve`] only (a [`SolveWorkspace`]), `const` as
+    /// [`Workspace::new`].
+    pub const fn solve_only() -> Self {
+        Self {
+            solver: Solver::new(),
+            scratch: SolveOnly,
+        }
+    }
+}
+
+impl<T: Real, const NX: usize, const NY: usize> Default for Workspace<T, NX, NY> {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+/// Memory of the Newton solve (Jacobian blocks, residual, face coefficients): the part of a
+/// [`Workspace`] that every call uses.
+struct Solver<T, const NX: usize, const NY: usize> {
     sys: BlockCyclic<T, NX, NY>,
     /// x-face Poiseuille conductance (east face of cell i), m³/(s·Pa).
     gx: Field<T, NX, NY>,
@@ -166,10 +228,8 @@ pub struct Workspace<T, const NX: usize, const NY: usize> {
     factored: bool,
 }
 
-impl<T: Real, const NX: usize, const NY: usize> Workspace<T, NX, NY> {
-    /// Zeroed workspace. `const`, so firmware can place it in a `static` (it is tens of KiB:
-    /// no stack frame has to hold it).
-    pub const fn new() -> Self {
+impl<T: Real, const NX: usize, const NY: usize> Solver<T, NX, NY> {
+    const fn new() -> Self {
         let z = [[T::ZERO; NY]; NX];
         Self {
             sys: BlockCyclic::new(),
@@ -190,12 +250,6 @@ impl<T: Real, const NX: usize, const NY: usize> Workspace<T, NX, NY> {
             forward: false,
             factored: false,
         }
-    }
-}
-
-impl<T: Real, const NX: usize, const NY: usize> Default for Workspace<T, NX, NY> {
-    fn default() -> Self {
-        Self::new()
     }
 }
 

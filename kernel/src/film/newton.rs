@@ -1,7 +1,9 @@
 //! The film solve: damped Newton-Raphson with chord steps, convergence and stall tests, and
 //! the solver diagnostics.
 
-use super::{FilmOutput, FilmState, Journal, Kinematics, Row, SolveInfo, SolveOptions, Workspace};
+use super::{
+    FilmOutput, FilmState, Journal, Kinematics, Row, SolveInfo, SolveOptions, Solver, Workspace,
+};
 use crate::Real;
 use crate::cavitation::{Cavitation, Treatment};
 use crate::error::SolveError;
@@ -21,14 +23,16 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
     /// Solves the film at the kinematic state `kin`, warm-starting from `state`.
     ///
     /// On success `state.pressure` holds the converged field. On error the state keeps the
-    /// last iterate (finite) and is marked cold.
-    pub fn solve(
+    /// last iterate (finite) and is marked cold. Uses the Newton memory of `ws` only, so any
+    /// [`Workspace`] serves, a [`SolveWorkspace`](super::SolveWorkspace) too.
+    pub fn solve<S>(
         &self,
         state: &mut FilmState<T, NX, NY>,
-        ws: &mut Workspace<T, NX, NY>,
+        ws: &mut Workspace<T, NX, NY, S>,
         kin: &Kinematics<T>,
         opts: &SolveOptions<T>,
     ) -> Result<FilmOutput<T>, SolveError> {
+        let ws = &mut ws.solver;
         if !kin.is_finite() {
             return Err(SolveError::NonFinite);
         }
@@ -49,7 +53,7 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
     fn newton(
         &self,
         state: &mut FilmState<T, NX, NY>,
-        ws: &mut Workspace<T, NX, NY>,
+        ws: &mut Solver<T, NX, NY>,
         kin: &Kinematics<T>,
         opts: &SolveOptions<T>,
     ) -> Result<SolveInfo, SolveError> {
@@ -192,7 +196,7 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
     }
 
     /// 2-norm² of the residual with the current rows (no Jacobian, `ws.r` untouched).
-    fn residual_norm2(&self, ws: &Workspace<T, NX, NY>, p: &Field<T, NX, NY>) -> T {
+    fn residual_norm2(&self, ws: &Solver<T, NX, NY>, p: &Field<T, NX, NY>) -> T {
         let p_amb = self.boundary.ambient_pressure;
         let p_sup = self.boundary.supply_pressure;
         let p_cav = self.cavitation.floor().unwrap_or(T::ZERO);
@@ -216,7 +220,7 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
         n2
     }
 
-    fn info(&self, ws: &Workspace<T, NX, NY>, iterations: u16, res: T) -> SolveInfo {
+    fn info(&self, ws: &Solver<T, NX, NY>, iterations: u16, res: T) -> SolveInfo {
         let mut cav = 0u16;
         let mut drain = 0u16;
         for i in 0..NX {

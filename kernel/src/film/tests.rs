@@ -135,7 +135,9 @@ fn two_phase_equals_half_sommerfeld_while_full() {
 fn jacobian_matches_finite_differences() {
     const RTOL_JAC: f64 = 1e-6; // central differences with a relative step of 1e-7
     let j = fixtures::plain_journal::<f64, _, 12, 5>(fixtures::two_phase::<f64>()).unwrap();
-    let (mut s, mut w) = boxed::<12, 5>();
+    let (mut s, mut ws) = boxed::<12, 5>();
+    // The Newton memory alone: the internals under test.
+    let w = &mut ws.solver;
     let k = Kinematics {
         rate: PoseRate {
             vx: 1e-3,
@@ -145,7 +147,7 @@ fn jacobian_matches_finite_differences() {
         },
         ..kin(1e-5, -2e-5)
     };
-    j.prepare(&mut w, &s, &k, &Transient::History { dt: 1e-4 })
+    j.prepare(w, &s, &k, &Transient::History { dt: 1e-4 })
         .unwrap();
     for i in 0..12 {
         for jj in 0..5 {
@@ -155,9 +157,9 @@ fn jacobian_matches_finite_differences() {
     }
     s.pressure[3][1] = 0.7e5; // below ambient: drained edge
     let p0 = s.pressure;
-    j.fractions(&mut w, &p0, k.temperature, false);
-    j.decide_rows(&mut w, &p0, true);
-    j.assemble(&mut w, &p0, true);
+    j.fractions(w, &p0, k.temperature, false);
+    j.decide_rows(w, &p0, true);
+    j.assemble(w, &p0, true);
     let sys_diag = w.sys.diag;
     let (lo, up) = (w.sys.lower, w.sys.upper);
     let mut worst: f64 = 0.0;
@@ -168,8 +170,8 @@ fn jacobian_matches_finite_differences() {
             for sign in [1.0, -1.0] {
                 let mut p = p0;
                 p[ic][jc] += sign * h;
-                j.fractions(&mut w, &p, k.temperature, false);
-                j.assemble(&mut w, &p, false);
+                j.fractions(w, &p, k.temperature, false);
+                j.assemble(w, &p, false);
                 for i in 0..12 {
                     for jj in 0..5 {
                         col[i][jj] += sign * w.r[i][jj] / (2.0 * h);
