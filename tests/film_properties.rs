@@ -78,17 +78,6 @@ fn rotate(f: [f64; 2], a: f64) -> [f64; 2] {
     [c * f[0] - s * f[1], s * f[0] + c * f[1]]
 }
 
-/// Runs `f` on a thread with a large stack: the finest grids' workspaces are megabytes, and
-/// the solver keeps some fields on the stack.
-fn big_stack<R: Send + 'static>(f: impl FnOnce() -> R + Send + 'static) -> R {
-    std::thread::Builder::new()
-        .stack_size(64 << 20)
-        .spawn(f)
-        .unwrap()
-        .join()
-        .unwrap()
-}
-
 // ---------------------------------------------------------------------------------------------
 // 1. Linearised coefficients against finite differences of the nonlinear force.
 // ---------------------------------------------------------------------------------------------
@@ -588,15 +577,14 @@ fn load_capacity<C: Cavitation<f64>, const NX: usize, const NY: usize>(cav: C, e
 
 /// Load of the plain journal (L/D = 0.5) at ε = 0.6 on grids refined by 2 in both directions
 /// (NX doubles, the number of axial intervals NY − 1 doubles).
-fn check_convergence<C: Cavitation<f64> + Send + 'static>(name: &str, cav: C) {
+fn check_convergence<C: Cavitation<f64>>(name: &str, cav: C) {
     const EPS: f64 = 0.6;
-    let (w1, w2, w3) = big_stack(move || {
-        (
-            load_capacity::<_, 32, 9>(cav, EPS),
-            load_capacity::<_, 64, 17>(cav, EPS),
-            load_capacity::<_, 128, 33>(cav, EPS),
-        )
-    });
+    // The finest grid's workspace is megabytes: boxed (`at_angle`), like every film here.
+    let (w1, w2, w3) = (
+        load_capacity::<_, 32, 9>(cav, EPS),
+        load_capacity::<_, 64, 17>(cav, EPS),
+        load_capacity::<_, 128, 33>(cav, EPS),
+    );
     let ratio = (w1 - w2) / (w2 - w3);
     let p = ratio.log2();
     let limit = w3 + (w3 - w2) / (2f64.powf(p) - 1.0);

@@ -143,9 +143,10 @@ impl<T: Real, const NX: usize, const NY: usize> FilmState<T, NX, NY> {
 /// Caller-owned memory of the film solver: the Newton system's memory, which every solve
 /// needs, and the scratch `S` of the linearised coefficients.
 ///
-/// All kernel memory that scales with the grid lives here or in the [`FilmState`], never on
-/// the stack: the calls use a few hundred bytes of stack at any grid size, and a caller puts
-/// the workspace wherever suits it (a `static` on firmware, a `Box` on the host).
+/// All kernel memory that scales with `NX·NY` lives here or in the [`FilmState`], never on
+/// the stack (the largest stack temporary is one `NY × NY` block of the factorisation), and
+/// a caller puts the workspace wherever suits it (a `static` on firmware, a `Box` on the
+/// host).
 ///
 /// - `Workspace<T, NX, NY>` (the default `S` = [`CoefficientScratch`]) serves every call:
 ///   [`Journal::solve`], [`Journal::coefficients`], [`Journal::coefficients_translational`],
@@ -155,10 +156,11 @@ impl<T: Real, const NX: usize, const NY: usize> FilmState<T, NX, NY> {
 ///   [`Journal::solve`] only: for firmware that never linearises, whose RAM then does not pay
 ///   for the coefficient scratch. Built by [`Workspace::solve_only`].
 ///
-/// Sizes (`T` bytes each, a field is `NX·NY` values): the Newton memory is
-/// `2·NX·NY²` values (the block factors) plus 11 fields; the coefficient scratch is
-/// [`CoefficientScratch::FIELDS`] fields more. The type, not a run-time size, says which
-/// calls a workspace can serve, so a missing scratch is a compile error, not a run-time one.
+/// Sizes (a field is `NX·NY` values of `T`): the Newton memory is `2·NX·NY²` values (the
+/// block factors) plus 11 fields (and two fields of bytes); the coefficient scratch is
+/// [`CoefficientScratch::FIELDS`] fields more (45: at 32 × 8 in `f32` 45 KiB, at 160 × 26 in
+/// `f64` 1.4 MiB). The type, not a run-time size, says which calls a workspace can serve, so
+/// a missing scratch is a compile error, not a run-time one.
 pub struct Workspace<T, const NX: usize, const NY: usize, S = CoefficientScratch<T, NX, NY>> {
     solver: Solver<T, NX, NY>,
     scratch: S,
@@ -171,25 +173,35 @@ pub type SolveWorkspace<T, const NX: usize, const NY: usize> = Workspace<T, NX, 
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct SolveOnly;
 
+// The constructors return a constant, inlined: `Box::new(Workspace::new())` then compiles to
+// an allocation and a memset, with no workspace-sized temporary on the caller's stack (a
+// nested struct literal returned by value kept one, megabytes at the host's finer grids,
+// even at opt-level 2).
 impl<T: Real, const NX: usize, const NY: usize> Workspace<T, NX, NY> {
+    const ZERO: Self = Self {
+        solver: Solver::new(),
+        scratch: CoefficientScratch::new(),
+    };
+
     /// Zeroed workspace for every call of the solver. `const`, so firmware can place it in a
-    /// `static` (no stack frame has to hold it; on the host, box it).
+    /// `static` (no stack frame has to hold it); on the host, box it.
+    #[inline(always)]
     pub const fn new() -> Self {
-        Self {
-            solver: Solver::new(),
-            scratch: CoefficientScratch::new(),
-        }
+        Self::ZERO
     }
 }
 
 impl<T: Real, const NX: usize, const NY: usize> Workspace<T, NX, NY, SolveOnly> {
+    const ZERO: Self = Self {
+        solver: Solver::new(),
+        scratch: SolveOnly,
+    };
+
     /// Zeroed workspace for [`Journal::solve`] only (a [`SolveWorkspace`]), `const` as
     /// [`Workspace::new`].
+    #[inline(always)]
     pub const fn solve_only() -> Self {
-        Self {
-            solver: Solver::new(),
-            scratch: SolveOnly,
-        }
+        Self::ZERO
     }
 }
 

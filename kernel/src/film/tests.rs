@@ -292,3 +292,28 @@ fn two_phase_grooved_film_is_sensible() {
     );
     assert!(o.info.draining_edges > 0);
 }
+
+/// At a fine host grid the workspace is megabytes (6.9 MiB at 160 × 41 in f64): boxing it
+/// must not pass through the stack, and no call may keep grid-sized scratch there. A thread
+/// with a 1 MiB stack (half the default of test threads) builds, solves and linearises it.
+#[test]
+fn fine_grid_runs_on_a_small_stack() {
+    std::thread::Builder::new()
+        .stack_size(1 << 20)
+        .spawn(|| {
+            let j =
+                fixtures::plain_journal::<f64, _, 160, 41>(fixtures::two_phase::<f64>()).unwrap();
+            let (mut s, mut w) = boxed::<160, 41>();
+            let k = kin(0.3 * PLAIN_CLEARANCE, -0.4 * PLAIN_CLEARANCE);
+            let opts = SolveOptions::default();
+            j.solve(&mut s, &mut w, &k, &opts).unwrap();
+            j.coefficients(&s, &mut w, &k, &opts).unwrap();
+            j.dynamic_coefficients(&s, &mut w, &k, &opts, OMEGA)
+                .unwrap();
+            j.equilibrium(&mut s, &mut w, [0.0, -100.0], &k, &opts)
+                .unwrap();
+        })
+        .unwrap()
+        .join()
+        .unwrap();
+}
