@@ -193,7 +193,7 @@ const FILM_NY: usize = 8;
 
 /// Scratch memory of the demo film (28 KiB in f32): a `static`, so no stack frame holds it;
 /// all zero, so it lives in .bss, not in the flash image. The firmware only solves, so it
-/// holds the Newton memory alone (a full `Workspace` adds the coefficients' scratch, 45 KiB
+/// holds the Newton memory alone (a full `Workspace` adds the coefficients' scratch, 51 KiB
 /// more at this grid).
 static mut FILM_WORKSPACE: SolveWorkspace<f32, FILM_NX, FILM_NY> = Workspace::solve_only();
 /// State of the demo film (pressure field and lubricant history, 2 KiB in f32).

@@ -80,7 +80,7 @@ impl<T: Real, const NX: usize, const NY: usize> BlockCyclic<T, NX, NY> {
             // All NY right-hand sides at once (row operations over contiguous rows; the same
             // operations in the same order per entry as column-by-column solves).
             set_diag(&mut x, uprev);
-            lu_solve_block::<T, NY, NY, NY>(dprev, pprev, &mut x);
+            lu_solve_block(dprev, pprev, &mut x);
             for j in 0..NY {
                 for k in 0..NY {
                     di[j][k] -= li[j] * x[j][k];
@@ -90,7 +90,7 @@ impl<T: Real, const NX: usize, const NY: usize> BlockCyclic<T, NX, NY> {
             let eprev = &fdone[i - 1];
             let ei = &mut frest[0];
             x = *eprev;
-            lu_solve_block::<T, NY, NY, NY>(dprev, pprev, &mut x);
+            lu_solve_block(dprev, pprev, &mut x);
             for j in 0..NY {
                 for k in 0..NY {
                     ei[j][k] = -li[j] * x[j][k];
@@ -111,7 +111,7 @@ impl<T: Real, const NX: usize, const NY: usize> BlockCyclic<T, NX, NY> {
                     }
                 }
             }
-            lu_solve_block::<T, NY, NY, NY>(&self.diag[i], &self.pivots[i], &mut x);
+            lu_solve_block(&self.diag[i], &self.pivots[i], &mut x);
             self.fill[i] = x;
         }
         // Schur complement of the last block.
@@ -170,17 +170,15 @@ impl<T: Real, const NX: usize, const NY: usize> BlockCyclic<T, NX, NY> {
 
 impl<T: Real, const NX: usize, const NY: usize> BlockCyclic<T, NX, NY> {
     /// Solves the factored system for `K` right-hand sides at once, stored interleaved
-    /// (`b[i][j][k]`: block `i`, row `j`, right-hand side `k < K`; the storage has room for
-    /// `S ≥ K`, the entries `k ≥ K` are neither read nor written); `b` is overwritten with the
+    /// (`b[i][j][k]`: block `i`, row `j`, right-hand side `k`); `b` is overwritten with the
     /// solutions. Entry by entry the same operations in the same order as [`Self::solve`] on
     /// each right-hand side (bitwise the same results), but each factor is read once for all
     /// `K` and the `K` independent chains of the triangular solves run side by side (the
     /// sensitivity solves of the linearised coefficients).
-    pub(crate) fn solve_many<const K: usize, const S: usize>(&self, b: &mut [[[T; S]; NY]; NX]) {
-        const { assert!(K <= S, "more right-hand sides than the storage holds") }
+    pub(crate) fn solve_many<const K: usize>(&self, b: &mut [[[T; K]; NY]; NX]) {
         let last = NX - 1;
         if let Some(b0) = b.first_mut() {
-            lu_solve_block::<T, NY, K, S>(&self.diag[0], &self.pivots[0], b0);
+            lu_solve_block(&self.diag[0], &self.pivots[0], b0);
         }
         for i in 1..last {
             let (done, rest) = b.split_at_mut(i);
@@ -188,11 +186,11 @@ impl<T: Real, const NX: usize, const NY: usize> BlockCyclic<T, NX, NY> {
                 continue;
             };
             for ((row, prow), &l) in bi.iter_mut().zip(prev.iter()).zip(self.lower[i].iter()) {
-                for (v, &w) in row.iter_mut().zip(prow.iter()).take(K) {
+                for (v, &w) in row.iter_mut().zip(prow.iter()) {
                     *v -= l * w;
                 }
             }
-            lu_solve_block::<T, NY, K, S>(&self.diag[i], &self.pivots[i], bi);
+            lu_solve_block(&self.diag[i], &self.pivots[i], bi);
         }
         for i in (0..last.saturating_sub(1)).rev() {
             let (head, tail) = b.split_at_mut(i + 1);
@@ -205,7 +203,7 @@ impl<T: Real, const NX: usize, const NY: usize> BlockCyclic<T, NX, NY> {
                     *v = u * w;
                 }
             }
-            lu_solve_block::<T, NY, K, K>(&self.diag[i], &self.pivots[i], &mut t);
+            lu_solve_block(&self.diag[i], &self.pivots[i], &mut t);
             for (row, trow) in bi.iter_mut().zip(t.iter()) {
                 for (v, &w) in row.iter_mut().zip(trow.iter()) {
                     *v -= w;
@@ -220,12 +218,8 @@ impl<T: Real, const NX: usize, const NY: usize> BlockCyclic<T, NX, NY> {
                     - self.upper[last][j] * b[0][j][k];
             }
         }
-        lu_solve_block::<T, NY, K, K>(&self.diag[last], &self.pivots[last], &mut xl);
-        for (row, xrow) in b[last].iter_mut().zip(xl.iter()) {
-            for (v, &x) in row.iter_mut().zip(xrow.iter()) {
-                *v = x;
-            }
-        }
+        lu_solve_block(&self.diag[last], &self.pivots[last], &mut xl);
+        b[last] = xl;
         for (bi, fi) in b.iter_mut().zip(self.fill.iter()).take(last) {
             for (row, frow) in bi.iter_mut().zip(fi.iter()) {
                 let mut s = [T::ZERO; K];
@@ -338,16 +332,14 @@ fn lu_solve<T: Real, const NY: usize>(lu: &Block<T, NY>, piv: &[u8; NY], b: &mut
     }
 }
 
-/// Solves `A X = B` for the first `K` columns of `B` (row-major, `B[row][rhs]`, rows of
-/// `S ≥ K` entries) with the factors of [`lu_factor`]; those columns are overwritten. Entry by entry the same operations in the same
+/// Solves `A X = B` for the `K` columns of `B` (row-major, `B[row][rhs]`) with the factors
+/// of [`lu_factor`]; `B` is overwritten. Entry by entry the same operations in the same
 /// order as [`lu_solve`] on each column, done as row operations on contiguous rows.
-fn lu_solve_block<T: Real, const NY: usize, const K: usize, const S: usize>(
+fn lu_solve_block<T: Real, const NY: usize, const K: usize>(
     lu: &Block<T, NY>,
     piv: &[u8; NY],
-    b: &mut [[T; S]; NY],
+    b: &mut [[T; K]; NY],
 ) {
-    // K <= S makes every `[..K]` below in range at compile time (no panic path).
-    const { assert!(K <= S, "more right-hand sides than the storage holds") }
     for k in 0..NY {
         let p = piv[k] as usize;
         if p != k && p < NY {
@@ -359,7 +351,7 @@ fn lu_solve_block<T: Real, const NY: usize, const K: usize, const S: usize>(
         let row = &mut rest[0];
         // Zipped, not indexed: no bounds-check panic path (the firmware's panic gate).
         for (&m, bc) in lu[r].iter().zip(done.iter()) {
-            for (v, &w) in row[..K].iter_mut().zip(bc[..K].iter()) {
+            for (v, &w) in row.iter_mut().zip(bc.iter()) {
                 *v -= m * w;
             }
         }
@@ -368,13 +360,13 @@ fn lu_solve_block<T: Real, const NY: usize, const K: usize, const S: usize>(
         let (head, tail) = b.split_at_mut(r + 1);
         let row = &mut head[r];
         for (&m, bc) in lu[r].iter().skip(r + 1).zip(tail.iter()) {
-            for (v, &w) in row[..K].iter_mut().zip(bc[..K].iter()) {
+            for (v, &w) in row.iter_mut().zip(bc.iter()) {
                 *v -= m * w;
             }
         }
         // The factor holds the reciprocal of U's diagonal.
         let d = lu[r].get(r).copied().unwrap_or(T::ONE);
-        for v in row[..K].iter_mut() {
+        for v in row.iter_mut() {
             *v *= d;
         }
     }
@@ -482,7 +474,7 @@ mod tests {
             s.solve(&mut b);
             one.push(b);
         }
-        s.solve_many::<K, K>(&mut many);
+        s.solve_many(&mut many);
         for (k, b) in one.iter().enumerate() {
             for i in 0..NX {
                 for j in 0..NY {

@@ -12,12 +12,9 @@ use crate::cavitation::{Cavitation, Treatment};
 use crate::error::SolveError;
 use crate::grid::Field;
 
-/// Most coefficient columns one sensitivity solve takes (the four coordinates and their rates).
-pub(super) const MAX_COLUMNS: usize = 8;
-
-/// Right-hand sides, then solutions, of one multi-right-hand-side sensitivity solve,
-/// interleaved (`[i][j][k]`: node (i, j), column k); a solve of `K` columns uses `k < K`.
-pub(super) type Columns<T, const NX: usize, const NY: usize> = [[[T; MAX_COLUMNS]; NY]; NX];
+/// Right-hand sides, then solutions, of one sensitivity solve of `K` columns, interleaved
+/// (`[i][j][k]`: node (i, j), column k): each factor is read once for all columns.
+pub(super) type Columns<T, const NX: usize, const NY: usize, const K: usize> = [[[T; K]; NY]; NX];
 
 /// Scratch memory of the linearised coefficients, the default scratch of a [`Workspace`]:
 /// the right-hand sides of the sensitivity solves ([`Journal::coefficients`],
@@ -26,18 +23,26 @@ pub(super) type Columns<T, const NX: usize, const NY: usize> = [[[T; MAX_COLUMNS
 /// [`CoefficientScratch::FIELDS`] pressure fields of `NX·NY` values, none of them read before
 /// a call writes it (a call leaves nothing here that the next one depends on).
 pub struct CoefficientScratch<T, const NX: usize, const NY: usize> {
-    pub(super) columns: Columns<T, NX, NY>,
+    /// The 8 columns of [`Journal::coefficients`].
+    all: Columns<T, NX, NY, 8>,
+    /// The 4 of [`Journal::coefficients_translational`].
+    translational: Columns<T, NX, NY, 4>,
+    /// The 2 of [`Journal::equilibrium`] (`e_X`, `e_Y`) and of each coordinate of
+    /// [`Journal::dynamic_coefficients`] (`q`, `q̇`).
+    pub(super) pair: Columns<T, NX, NY, 2>,
     pub(super) dynamic: DynamicScratch<T, NX, NY>,
 }
 
 impl<T: Real, const NX: usize, const NY: usize> CoefficientScratch<T, NX, NY> {
     /// Size in pressure fields (`NX·NY` values of `T` each).
-    pub const FIELDS: usize = MAX_COLUMNS + DynamicScratch::<T, NX, NY>::FIELDS;
+    pub const FIELDS: usize = 8 + 4 + 2 + DynamicScratch::<T, NX, NY>::FIELDS;
 
     /// Zeroed scratch (`const`: it can sit in a `static`).
     pub const fn new() -> Self {
         Self {
-            columns: [[[T::ZERO; MAX_COLUMNS]; NY]; NX],
+            all: [[[T::ZERO; 8]; NY]; NX],
+            translational: [[[T::ZERO; 4]; NY]; NX],
+            pair: [[[T::ZERO; 2]; NY]; NX],
             dynamic: DynamicScratch::new(),
         }
     }
@@ -59,7 +64,9 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
         kin: &Kinematics<T>,
         opts: &SolveOptions<T>,
     ) -> Result<Coefficients<T>, SolveError> {
-        self.coefficients_of(state, ws, kin, opts, [0, 1, 2, 3, 4, 5, 6, 7])
+        let Workspace { solver, scratch } = ws;
+        let columns = [0, 1, 2, 3, 4, 5, 6, 7];
+        self.coefficients_of(state, solver, &mut scratch.all, kin, opts, columns)
     }
 
     /// As [`Journal::coefficients`] for a journal that translates only (a parallel gap, or a
@@ -73,32 +80,34 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
         kin: &Kinematics<T>,
         opts: &SolveOptions<T>,
     ) -> Result<Coefficients<T>, SolveError> {
-        self.coefficients_of(state, ws, kin, opts, [0, 1, 4, 5])
+        let Workspace { solver, scratch } = ws;
+        let columns = [0, 1, 4, 5];
+        self.coefficients_of(
+            state,
+            solver,
+            &mut scratch.translational,
+            kin,
+            opts,
+            columns,
+        )
     }
 
     /// The coefficient columns `columns` (indices as [`Journal::residual_derivatives`]):
     /// one factorisation, the analytic right-hand sides and one multi-right-hand-side solve.
-    /// The right-hand sides live in the workspace's scratch.
+    /// The right-hand sides `rhs` are the workspace's scratch for `K` columns.
     fn coefficients_of<const K: usize>(
         &self,
         state: &FilmState<T, NX, NY>,
-        ws: &mut Workspace<T, NX, NY>,
+        ws: &mut Solver<T, NX, NY>,
+        rhs: &mut Columns<T, NX, NY, K>,
         kin: &Kinematics<T>,
         opts: &SolveOptions<T>,
         columns: [usize; K],
     ) -> Result<Coefficients<T>, SolveError> {
         let mut k = [[T::ZERO; 4]; 4];
         let mut c = [[T::ZERO; 4]; 4];
-        let Workspace { solver, scratch } = ws;
-        self.factor_at(state, solver, kin, opts)?;
-        let d = self.sensitivities(
-            state,
-            solver,
-            &mut scratch.columns,
-            kin,
-            &opts.transient,
-            &columns,
-        )?;
+        self.factor_at(state, ws, kin, opts)?;
+        let d = self.sensitivities(state, ws, rhs, kin, &opts.transient, &columns)?;
         for (dq, &q) in d.iter().zip(columns.iter()) {
             for a in 0..4 {
                 if q < 4 {
@@ -144,17 +153,17 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
         &self,
         state: &FilmState<T, NX, NY>,
         ws: &Solver<T, NX, NY>,
-        rhs: &mut Columns<T, NX, NY>,
+        rhs: &mut Columns<T, NX, NY, K>,
         kin: &Kinematics<T>,
         transient: &Transient<T>,
         columns: &[usize; K],
     ) -> Result<[[T; 4]; K], SolveError> {
         self.residual_derivatives(state, ws, kin, transient, columns, rhs)?;
-        ws.sys.solve_many::<K, MAX_COLUMNS>(rhs);
-        Ok(self.force_responses::<K>(state, rhs))
+        ws.sys.solve_many(rhs);
+        Ok(self.force_responses(state, rhs))
     }
 
-    /// `−∂R/∂q` of the flow rows for each coordinate of `columns` into `out[i][j][k]`, `k < K`
+    /// `−∂R/∂q` of the flow rows for each coordinate of `columns` into `out[i][j][k]`
     /// (index 0..4: e_X, e_Y, g_X, g_Y; 4..8 their rates v_X, v_Y, w_X, w_Y), at the state's
     /// pressure with the fractions and row kinds in `ws` (as left by `factor_at`).
     ///
@@ -172,14 +181,8 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
         kin: &Kinematics<T>,
         transient: &Transient<T>,
         columns: &[usize; K],
-        out: &mut Columns<T, NX, NY>,
+        out: &mut Columns<T, NX, NY, K>,
     ) -> Result<(), SolveError> {
-        const {
-            assert!(
-                K <= MAX_COLUMNS,
-                "more coefficient columns than the scratch holds"
-            )
-        }
         let fc = self.face_constants(kin, transient)?;
         let (vol, inv_dt) = (fc.vol, fc.inv_dt);
         let g = &self.geometry;
@@ -195,9 +198,7 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
             let (ie, iw) = (east::<NX>(i), west::<NX>(i));
             for (j, oij) in oi.iter_mut().enumerate() {
                 if ws.rows[i][j] != Row::Flow {
-                    for o in oij.iter_mut().take(K) {
-                        *o = T::ZERO;
-                    }
+                    *oij = [T::ZERO; K];
                     continue;
                 }
                 // Flow rows are interior (1 <= j <= NY - 2); the clamps keep every index
@@ -254,7 +255,7 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
     fn force_responses<const K: usize>(
         &self,
         state: &FilmState<T, NX, NY>,
-        dp: &Columns<T, NX, NY>,
+        dp: &Columns<T, NX, NY, K>,
     ) -> [[T; 4]; K] {
         let g = &self.geometry;
         let r = self.grid.radius;

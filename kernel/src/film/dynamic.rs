@@ -297,8 +297,9 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
             solver: ws,
             scratch:
                 CoefficientScratch {
-                    columns: both,
+                    pair: both,
                     dynamic: d,
+                    ..
                 },
         } = ws;
         self.factor_at(state, ws, kin, &qs)?;
@@ -320,8 +321,7 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
             self.residual_derivatives(state, ws, kin, &qs.transient, &[q, q + 4], both)?;
             let [br, bi] = &mut d.rhs;
             for ((r, i), b) in br.iter_mut().zip(bi.iter_mut()).zip(both.iter()) {
-                for ((vr, vi), bq) in r.iter_mut().zip(i.iter_mut()).zip(b.iter()) {
-                    let (dq, dv) = (bq[0], bq[1]);
+                for ((vr, vi), &[dq, dv]) in r.iter_mut().zip(i.iter_mut()).zip(b.iter()) {
                     *vr = dq;
                     *vi = whirl * dv;
                 }

@@ -41,7 +41,7 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
             let [dx, dy] = self.sensitivities(
                 state,
                 &ws.solver,
-                &mut ws.scratch.columns,
+                &mut ws.scratch.pair,
                 &k,
                 &opts.transient,
                 &[0, 1],

@@ -158,8 +158,8 @@ impl<T: Real, const NX: usize, const NY: usize> FilmState<T, NX, NY> {
 ///
 /// Sizes (a field is `NX·NY` values of `T`): the Newton memory is `2·NX·NY²` values (the
 /// block factors) plus 11 fields (and two fields of bytes); the coefficient scratch is
-/// [`CoefficientScratch::FIELDS`] fields more (45: at 32 × 8 in `f32` 45 KiB, at 160 × 26 in
-/// `f64` 1.4 MiB). The type, not a run-time size, says which calls a workspace can serve, so
+/// [`CoefficientScratch::FIELDS`] fields more (51: at 32 × 8 in `f32` 51 KiB, at 160 × 26 in
+/// `f64` 1.6 MiB). The type, not a run-time size, says which calls a workspace can serve, so
 /// a missing scratch is a compile error, not a run-time one.
 pub struct Workspace<T, const NX: usize, const NY: usize, S = CoefficientScratch<T, NX, NY>> {
     solver: Solver<T, NX, NY>,

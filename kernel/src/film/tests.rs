@@ -293,7 +293,7 @@ fn two_phase_grooved_film_is_sensible() {
     assert!(o.info.draining_edges > 0);
 }
 
-/// At a fine host grid the workspace is megabytes (6.9 MiB at 160 × 41 in f64): boxing it
+/// At a fine host grid the workspace is megabytes (7.2 MiB at 160 × 41 in f64): boxing it
 /// must not pass through the stack, and no call may keep grid-sized scratch there. A thread
 /// with a 1 MiB stack (half the default of test threads) builds, solves and linearises it.
 #[test]
