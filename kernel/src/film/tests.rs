@@ -6,7 +6,7 @@ use crate::cavitation::{HalfSommerfeld, SwiftStieber};
 use crate::fixtures::{
     self, AMBIENT, OIL_VISCOSITY, PLAIN_CLEARANCE, PLAIN_RADIUS, PLAIN_WIDTH, TEMPERATURE,
 };
-use crate::gap::PlainBore;
+use crate::gap::{PlainBore, Pose, PoseRate};
 use std::boxed::Box;
 
 const OMEGA: f64 = 6000.0 / 60.0 * core::f64::consts::TAU;
@@ -135,7 +135,9 @@ fn two_phase_equals_half_sommerfeld_while_full() {
 fn jacobian_matches_finite_differences() {
     const RTOL_JAC: f64 = 1e-6; // central differences with a relative step of 1e-7
     let j = fixtures::plain_journal::<f64, _, 12, 5>(fixtures::two_phase::<f64>()).unwrap();
-    let (mut s, mut w) = boxed::<12, 5>();
+    let (mut s, mut ws) = boxed::<12, 5>();
+    // The Newton memory alone: the internals under test.
+    let w = &mut ws.solver;
     let k = Kinematics {
         rate: PoseRate {
             vx: 1e-3,
@@ -145,7 +147,7 @@ fn jacobian_matches_finite_differences() {
         },
         ..kin(1e-5, -2e-5)
     };
-    j.prepare(&mut w, &s, &k, &Transient::History { dt: 1e-4 })
+    j.prepare(w, &s, &k, &Transient::History { dt: 1e-4 })
         .unwrap();
     for i in 0..12 {
         for jj in 0..5 {
@@ -155,9 +157,9 @@ fn jacobian_matches_finite_differences() {
     }
     s.pressure[3][1] = 0.7e5; // below ambient: drained edge
     let p0 = s.pressure;
-    j.fractions(&mut w, &p0, k.temperature, false);
-    j.decide_rows(&mut w, &p0, true);
-    j.assemble(&mut w, &p0, true);
+    j.fractions(w, &p0, k.temperature, false);
+    j.decide_rows(w, &p0, true);
+    j.assemble(w, &p0, true);
     let sys_diag = w.sys.diag;
     let (lo, up) = (w.sys.lower, w.sys.upper);
     let mut worst: f64 = 0.0;
@@ -168,8 +170,8 @@ fn jacobian_matches_finite_differences() {
             for sign in [1.0, -1.0] {
                 let mut p = p0;
                 p[ic][jc] += sign * h;
-                j.fractions(&mut w, &p, k.temperature, false);
-                j.assemble(&mut w, &p, false);
+                j.fractions(w, &p, k.temperature, false);
+                j.assemble(w, &p, false);
                 for i in 0..12 {
                     for jj in 0..5 {
                         col[i][jj] += sign * w.r[i][jj] / (2.0 * h);
@@ -289,4 +291,29 @@ fn two_phase_grooved_film_is_sensible() {
         o.fraction_min
     );
     assert!(o.info.draining_edges > 0);
+}
+
+/// At a fine host grid the workspace is megabytes (7.2 MiB at 160 × 41 in f64): boxing it
+/// must not pass through the stack, and no call may keep grid-sized scratch there. A thread
+/// with a 1 MiB stack (half the default of test threads) builds, solves and linearises it.
+#[test]
+fn fine_grid_runs_on_a_small_stack() {
+    std::thread::Builder::new()
+        .stack_size(1 << 20)
+        .spawn(|| {
+            let j =
+                fixtures::plain_journal::<f64, _, 160, 41>(fixtures::two_phase::<f64>()).unwrap();
+            let (mut s, mut w) = boxed::<160, 41>();
+            let k = kin(0.3 * PLAIN_CLEARANCE, -0.4 * PLAIN_CLEARANCE);
+            let opts = SolveOptions::default();
+            j.solve(&mut s, &mut w, &k, &opts).unwrap();
+            j.coefficients(&s, &mut w, &k, &opts).unwrap();
+            j.dynamic_coefficients(&s, &mut w, &k, &opts, OMEGA)
+                .unwrap();
+            j.equilibrium(&mut s, &mut w, [0.0, -100.0], &k, &opts)
+                .unwrap();
+        })
+        .unwrap()
+        .join()
+        .unwrap();
 }
