@@ -1,23 +1,12 @@
 //! `whirl modes` end to end: the example rotors give JSON with the documented keys, the table
 //! output works, and bad input exits non-zero with one line naming the key.
 
-use crate::support::{example, example_text, temp_dir, whirl};
+use crate::support::{example, example_text, json_of, temp_dir, whirl};
 
 #[test]
 fn examples_give_json_with_documented_keys() {
     for name in ["jeffcott_rotor.toml", "turbocharger_rotor.toml"] {
-        let out = whirl()
-            .arg("modes")
-            .arg(example(name))
-            .arg("--json")
-            .output()
-            .unwrap();
-        assert!(
-            out.status.success(),
-            "{name}: {}",
-            String::from_utf8_lossy(&out.stderr)
-        );
-        let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+        let v = json_of(whirl().arg("modes").arg(example(name)).arg("--json"));
         let modes = v["modes"].as_array().unwrap();
         assert!(modes.len() > 5, "{name}: one entry per speed");
         for m in modes {
@@ -45,13 +34,12 @@ fn examples_give_json_with_documented_keys() {
     }
     // Jeffcott: the first critical speed is the disk's bending mode (hand check 3760 rpm for a
     // massless shaft on rigid supports; the shaft's mass and the bearings lower it).
-    let out = whirl()
-        .arg("modes")
-        .arg(example("jeffcott_rotor.toml"))
-        .arg("--json")
-        .output()
-        .unwrap();
-    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let v = json_of(
+        whirl()
+            .arg("modes")
+            .arg(example("jeffcott_rotor.toml"))
+            .arg("--json"),
+    );
     let c0 = v["critical_speeds_rpm"][0].as_f64().unwrap();
     assert!((3300.0..3760.0).contains(&c0), "{c0}");
 }

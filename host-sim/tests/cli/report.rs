@@ -2,7 +2,7 @@
 //! (tests/support/synthetic_run.rs): every file, the summary keys, and a bad record node.
 
 use crate::support::synthetic_run::{DURATION, FILMS, NODE, SAMPLE_RATE, remove, synthetic_run};
-use crate::support::whirl;
+use crate::support::{json_of, whirl};
 
 /// Parses a `.npy` header: (shape, data offset).
 fn npy_shape(bytes: &[u8]) -> (Vec<usize>, usize) {
@@ -29,18 +29,12 @@ fn npy_shape(bytes: &[u8]) -> (Vec<usize>, usize) {
 #[test]
 fn whirl_report_writes_every_file_and_the_summary_keys() {
     let dir = synthetic_run("cli");
-    let out = whirl()
-        .arg("report")
-        .arg(&dir)
-        .args(["--orbits", "0.3,0.62,0.97"])
-        .output()
-        .unwrap();
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
+    let printed = json_of(
+        whirl()
+            .arg("report")
+            .arg(&dir)
+            .args(["--orbits", "0.3,0.62,0.97"]),
     );
-    let printed: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     let text = std::fs::read_to_string(dir.join("summary.json")).unwrap();
     let v: serde_json::Value = serde_json::from_str(&text).unwrap();
     assert_eq!(printed, v, "stdout is the summary");

@@ -67,3 +67,15 @@ where
 {
     whirl().args(args).output().unwrap()
 }
+
+/// Runs the `whirl` command `c` to completion, asserts that it succeeded (showing its
+/// stderr if not) and parses its stdout as JSON.
+pub fn json_of(c: &mut Command) -> serde_json::Value {
+    let out = c.output().unwrap();
+    assert!(
+        out.status.success(),
+        "whirl failed: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    serde_json::from_slice(&out.stdout).expect("stdout is JSON")
+}
