@@ -15,7 +15,9 @@ pub use crate::config::{
 };
 
 use crate::SimError;
-use crate::film::{FilmEquilibrium, FilmMotion, FilmReport, FilmSpec, Linearise, build_film};
+use crate::film::{
+    FilmEquilibrium, FilmMotion, FilmReport, FilmSpec, Linearise, build_film, modified_reynolds,
+};
 use crate::units::rad_per_s;
 use serde::Serialize;
 
@@ -107,6 +109,10 @@ pub fn run(case: &BearingCase) -> Result<BearingResult, SimError> {
         sommerfeld,
         friction_torque_Nm: -load.torque_journal * omega.signum(),
         iterations: load.iterations,
-        film: FilmReport::new(&equilibrium, geo.clearance),
+        film: FilmReport::new(
+            &equilibrium,
+            geo.clearance,
+            modified_reynolds(case.fluid.density, omega, geo.clearance, eta),
+        ),
     })
 }

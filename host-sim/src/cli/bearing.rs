@@ -2,7 +2,7 @@
 
 use crate::SimError;
 use crate::bearing::{self, BearingCase, BearingResult};
-use crate::film::FilmReport;
+use crate::film::{FilmReport, REYNOLDS_WARNING};
 use crate::ring::RingResult;
 use clap::Args;
 use std::path::PathBuf;
@@ -28,6 +28,8 @@ pub fn run(args: &BearingArgs) -> Result<String, SimError> {
     if case.ring.is_some() {
         case.validate()?;
         let r = crate::ring::run(&case)?;
+        warn_inertia("inner", &r.inner);
+        warn_inertia("outer", &r.outer);
         return if args.json {
             json(&r)
         } else {
@@ -35,7 +37,20 @@ pub fn run(args: &BearingArgs) -> Result<String, SimError> {
         };
     }
     let r = bearing::run(&case)?;
+    warn_inertia("journal", &r.film);
     if args.json { json(&r) } else { Ok(table(&r)) }
+}
+
+/// A warning on stderr when a film's modified Reynolds number exceeds
+/// [`REYNOLDS_WARNING`] (the result is still printed).
+fn warn_inertia(name: &str, f: &FilmReport) {
+    if f.modified_reynolds > REYNOLDS_WARNING {
+        eprintln!(
+            "whirl: warning: {name} film: modified Reynolds number {:.2} > {REYNOLDS_WARNING}: its \
+             fluid inertia, which the Reynolds equation neglects, is not small",
+            f.modified_reynolds
+        );
+    }
 }
 
 /// A result as pretty JSON for stdout.
@@ -83,12 +98,14 @@ fn coefficient_rows(f: &FilmReport) -> [(&'static str, String, &'static str); 4]
     ]
 }
 
-/// The rows of a film's minimum film, maximum pressure and minimum fraction.
-fn extreme_rows(f: &FilmReport) -> [(&'static str, String, &'static str); 3] {
+/// The rows of a film's minimum film, maximum pressure, minimum fraction and modified
+/// Reynolds number.
+fn extreme_rows(f: &FilmReport) -> [(&'static str, String, &'static str); 4] {
     [
         ("minimum film", sci(f.min_film_m), "m"),
         ("maximum pressure", sci(f.max_pressure_Pa), "Pa (absolute)"),
         ("minimum fraction", fixed(f.min_fraction, 4), ""),
+        ("modified Reynolds Re*", fixed(f.modified_reynolds, 4), ""),
     ]
 }
 

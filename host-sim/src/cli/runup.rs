@@ -2,6 +2,7 @@
 
 use crate::SimError;
 use crate::config::{ModesCase, RotorConfig};
+use crate::film::REYNOLDS_WARNING;
 use crate::post::{RunInfo, column};
 use crate::runup::{RunUp, RunUpCase, Sample};
 use clap::{Args, ValueEnum};
@@ -234,6 +235,9 @@ pub fn run(args: &RunUpArgs) -> Result<String, SimError> {
     bar.finish_and_clear();
     rec.out.flush().map_err(io(&csv))?;
     let wall = start.elapsed().as_secs_f64();
+    let model_reynolds = run
+        .model()
+        .modified_reynolds(crate::units::rad_per_s(case.speed.max_rpm));
     let st = run.stats();
     let info = RunInfo {
         case: Some(name.clone()),
@@ -241,13 +245,14 @@ pub fn run(args: &RunUpArgs) -> Result<String, SimError> {
         min_speed_rpm: Some(case.speed.min_rpm),
         duration_s: Some(case.speed.duration),
         record_node: Some(run.record_name().to_string()),
-        films: Some(films),
+        films: Some(films.clone()),
         wall_time_s: Some(wall),
         steps: Some(st.steps),
         rejected_steps: Some(st.rejected_steps),
         film_solves: Some(st.film_solves),
         newton_iterations: Some(st.newton_iterations),
         preset: preset.map(|p| format!("{p:?}").to_lowercase()),
+        modified_reynolds: Some(films.iter().cloned().zip(model_reynolds).collect()),
         extra: Default::default(),
     };
     let run_json = args.out.join("run.json");
@@ -315,12 +320,27 @@ fn summary_table(s: &crate::post::Summary, out: &Path) -> String {
             .max()
             .unwrap_or(4)
             .max(4);
-        let _ = writeln!(t, "\n  {:<w$}   eps max (f_Rot)    F_min (f_Rot)", "film");
+        let reynolds = s.run.modified_reynolds.clone().unwrap_or_default();
+        let _ = writeln!(
+            t,
+            "\n  {:<w$}   eps max (f_Rot)    F_min (f_Rot)    Re* (max speed)",
+            "film"
+        );
         for (name, e) in &s.film_extremes {
+            let re = reynolds
+                .get(name)
+                .map_or("-".to_string(), |r| format!("{r:.3}"));
             let _ = writeln!(
                 t,
-                "  {name:<w$}   {:.3} ({:.3})      {:.3} ({:.3})",
+                "  {name:<w$}   {:.3} ({:.3})      {:.3} ({:.3})      {re}",
                 e.eps_max, e.eps_max_f_rot, e.fmin_min, e.fmin_min_f_rot
+            );
+        }
+        for (name, r) in reynolds.iter().filter(|(_, r)| **r > REYNOLDS_WARNING) {
+            let _ = writeln!(
+                t,
+                "  warning: film {name}: modified Reynolds number {r:.2} > {REYNOLDS_WARNING}: \
+                 its fluid inertia, which the Reynolds equation neglects, is not small"
             );
         }
     }

@@ -28,7 +28,7 @@ pub use equilibrium::{
     EQUILIBRIUM_MAX_STEP, FilmEquilibrium, cap_step, film_equilibrium, start_along,
 };
 pub use journal::{FilmSpec, build_film};
-pub use report::FilmReport;
+pub use report::{FilmReport, REYNOLDS_WARNING, modified_reynolds};
 
 use crate::SimError;
 

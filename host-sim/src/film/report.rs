@@ -4,6 +4,21 @@
 use super::FilmEquilibrium;
 use serde::Serialize;
 
+/// Above this modified Reynolds number the film's fluid inertia, which the Reynolds equation
+/// neglects, is no longer small (it is of the order of the viscous forces).
+pub const REYNOLDS_WARNING: f64 = 1.0;
+
+/// The modified (squeeze / reduced) Reynolds number `Re* = ρ Ω c² / η` of a film of density
+/// `density` (kg/m³), radial clearance `clearance` (m) and viscosity `viscosity` (Pa·s) on a
+/// rotor spinning at `omega` (rad/s): the ratio of the fluid's inertia to its viscous forces
+/// in a gap of that clearance. `Ω` is the shaft speed for every film — the spin a journal
+/// film shears at, and the (synchronous) whirl a squeeze film is driven at — the largest
+/// frequency a film sees short of supersynchronous whirl; the Reynolds equation holds for
+/// `Re* ≪ 1`.
+pub fn modified_reynolds(density: f64, omega: f64, clearance: f64, viscosity: f64) -> f64 {
+    density * omega.abs() * clearance * clearance / viscosity
+}
+
 /// One film at a static equilibrium, SI: a `whirl bearing` journal film, or either film of a
 /// floating ring.
 #[derive(Clone, Debug, Serialize)]
@@ -42,11 +57,15 @@ pub struct FilmReport {
     pub damping_N_s_per_m: [[f64; 2]; 2],
     /// Oil-balance closure of the film solve, dimensionless.
     pub mass_balance_rel_error: f64,
+    /// Modified Reynolds number ρ Ω c²/η at the shaft speed Ω ([`modified_reynolds`]),
+    /// dimensionless: fluid inertia (neglected) matters above 1.
+    pub modified_reynolds: f64,
 }
 
 impl FilmReport {
     /// The figures of the film at `e`; `clearance` (m) scales the eccentricity ratio.
-    pub fn new(e: &FilmEquilibrium, clearance: f64) -> Self {
+    /// `modified_reynolds` is the film's [`modified_reynolds`] number.
+    pub fn new(e: &FilmEquilibrium, clearance: f64, modified_reynolds: f64) -> Self {
         let l = &e.load;
         let k2 = |m: [[f64; 4]; 4]| [[m[0][0], m[0][1]], [m[1][0], m[1][1]]];
         Self {
@@ -66,6 +85,7 @@ impl FilmReport {
             stiffness_N_per_m: k2(l.stiffness),
             damping_N_s_per_m: k2(l.damping),
             mass_balance_rel_error: l.mass_balance_error,
+            modified_reynolds,
         }
     }
 }

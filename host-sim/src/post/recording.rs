@@ -352,6 +352,10 @@ pub struct RunInfo {
     /// Resolution preset (`quick`, `seed`), if one was applied.
     #[serde(default)]
     pub preset: Option<String>,
+    /// Each film's modified Reynolds number `ρ Ω c²/η` at the highest speed (fluid inertia,
+    /// neglected by the Reynolds equation, matters above 1), by film name.
+    #[serde(default)]
+    pub modified_reynolds: Option<std::collections::BTreeMap<String, f64>>,
     /// Keys this version does not know, kept as they are.
     #[serde(flatten)]
     pub extra: serde_json::Map<String, serde_json::Value>,

@@ -4,7 +4,7 @@
 use super::{RingKind, Thermal, build_ring};
 use crate::SimError;
 use crate::config::BearingCase;
-use crate::film::{FilmReport, FilmSpec};
+use crate::film::{FilmReport, FilmSpec, modified_reynolds};
 use crate::units::{RPM_PER_RAD_S, rad_per_s};
 use serde::Serialize;
 
@@ -75,8 +75,20 @@ pub fn run(case: &BearingCase) -> Result<RingResult, SimError> {
     let omega = rad_per_s(op.speed_rpm);
     let g = [0.0, -crate::units::STANDARD_GRAVITY];
     let st = fr.equilibrium(load, g, omega)?;
-    let inner = FilmReport::new(&st.inner, fr.inner_clearance);
-    let outer = FilmReport::new(&st.outer, fr.outer_clearance);
+    let viscosity = case.fluid.kernel().viscosity;
+    let reynolds =
+        |c: f64, t: f64| modified_reynolds(case.fluid.density, omega, c, viscosity.at(t));
+    let [ti, to] = st.temperatures;
+    let inner = FilmReport::new(
+        &st.inner,
+        fr.inner_clearance,
+        reynolds(case.geometry.clearance, ti),
+    );
+    let outer = FilmReport::new(
+        &st.outer,
+        fr.outer_clearance,
+        reynolds(ring.outer.clearance, to),
+    );
     let supply = st.outer.load.supply_flow + st.inner.load.channel_flow;
     let side = st.outer.load.side_flow + st.inner.load.side_flow;
     Ok(RingResult {

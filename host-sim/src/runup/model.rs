@@ -9,7 +9,9 @@ use crate::SimError;
 use crate::config::{
     AxialLoadConfig, FilmConfig, IntegrationConfig, RingKind, RotorConfig, RunUpCase,
 };
-use crate::film::{Contact, FilmBearing, FilmLoad, FilmMotion, FilmSpec, build_film};
+use crate::film::{
+    Contact, FilmBearing, FilmLoad, FilmMotion, FilmSpec, build_film, modified_reynolds,
+};
 use crate::ring::build_ring;
 use crate::rotor::faer::Mat;
 use crate::rotor::{NodeId, ReducedRotor, Rotor};
@@ -52,6 +54,9 @@ pub(crate) struct Site {
     /// Petroff torque slope 2π η R³ B / c, N·m·s (the iteration matrix's ∂T/∂ω only).
     petroff: f64,
     pub(crate) contact: Option<Contact>,
+    /// `ρ c² / η` of the film (at its fluid temperature), s: its modified Reynolds number
+    /// per rad/s of shaft speed ([`crate::film::modified_reynolds`]).
+    reynolds_per_omega: f64,
 }
 
 /// A floating ring: DOFs appended to the rotor's reduced coordinates.
@@ -168,6 +173,7 @@ impl Model {
                 .map(|&(d, sign)| vec![(dofs[d], sign)])
                 .collect();
             let eta = f.fluid.kernel().viscosity.at(f.fluid.temperature);
+            let reynolds = |c: f64| modified_reynolds(f.fluid.density, 1.0, c, eta);
             let petroff = |r: f64, b: f64, c: f64| core::f64::consts::TAU * eta * r.powi(3) * b / c;
             let Some(rc) = &f.ring else {
                 sites.push(Site {
@@ -179,6 +185,7 @@ impl Model {
                     bore_spin: Spin::Fixed,
                     petroff: 0.0,
                     contact: None,
+                    reynolds_per_omega: reynolds(f.geometry.clearance),
                 });
                 continue;
             };
@@ -220,6 +227,7 @@ impl Model {
                 bore_spin: ring_spin,
                 petroff: petroff(g.radius, g.width, g.clearance),
                 contact,
+                reynolds_per_omega: reynolds(g.clearance),
             });
             let o = &rc.outer;
             sites.push(Site {
@@ -231,6 +239,7 @@ impl Model {
                 bore_spin: Spin::Fixed,
                 petroff: petroff(o.radius, o.width, o.clearance),
                 contact,
+                reynolds_per_omega: reynolds(o.clearance),
             });
         }
         let c_ref = sites
@@ -314,6 +323,15 @@ impl Model {
     /// Name of the recorded node.
     pub fn record_name(&self) -> &str {
         &self.record_name
+    }
+    /// Each film's modified Reynolds number `ρ Ω c²/η` at the shaft speed `omega` (rad/s),
+    /// in film order ([`crate::film::modified_reynolds`]; viscosity at the film's fluid
+    /// temperature).
+    pub fn modified_reynolds(&self, omega: f64) -> Vec<f64> {
+        self.sites
+            .iter()
+            .map(|s| s.reynolds_per_omega * omega.abs())
+            .collect()
     }
     /// Whether the films carry their lubricant history (`integration.film_history`).
     pub fn film_history(&self) -> bool {

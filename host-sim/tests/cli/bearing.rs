@@ -1,22 +1,16 @@
 //! `whirl bearing` end to end: the example cases (journal film, floating ring), JSON keys,
 //! and one-line errors on bad input.
 
-use crate::support::{example, example_text, run, temp_dir, whirl};
+use crate::support::{example, example_text, json_of, run, temp_dir, whirl};
 
 #[test]
 fn example_case_json_has_every_key_and_carries_the_load() {
-    let out = whirl()
-        .arg("bearing")
-        .arg(example("bearing.toml"))
-        .arg("--json")
-        .output()
-        .unwrap();
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
+    let v = json_of(
+        whirl()
+            .arg("bearing")
+            .arg(example("bearing.toml"))
+            .arg("--json"),
     );
-    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     for key in [
         "eccentricity_ratio",
         "attitude_angle_deg",
@@ -102,18 +96,7 @@ fn bad_input_exits_non_zero_with_one_line_naming_the_key() {
 #[test]
 fn whirl_bearing_solves_the_example_ring_and_names_bad_keys() {
     let path = example("floating_ring.toml");
-    let out = whirl()
-        .arg("bearing")
-        .arg(&path)
-        .arg("--json")
-        .output()
-        .unwrap();
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let v = json_of(whirl().arg("bearing").arg(&path).arg("--json"));
     for key in [
         "kind",
         "ring_speed_ratio",
@@ -170,4 +153,41 @@ fn whirl_bearing_solves_the_example_ring_and_names_bad_keys() {
         assert!(err.contains(key), "{key}: {err}");
         assert_eq!(err.trim().lines().count(), 1, "{err}");
     }
+}
+
+/// The modified Reynolds number is the closed form of the inputs, `ρ Ω c² / η` (example:
+/// 850 kg/m³, 6000 rpm, c = 50 µm, η = 0.02 Pa s: 0.0668); the table prints it; a film above
+/// 1 (a hundred times the density, which the Reynolds equation does not see) still solves but
+/// warns on stderr that its fluid inertia
+/// is not small.
+#[test]
+fn modified_reynolds_number_is_reported_and_warned_about() {
+    let out = run([
+        "bearing",
+        example("bearing.toml").to_str().unwrap(),
+        "--json",
+    ]);
+    assert!(out.status.success());
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let omega = 6000.0 * std::f64::consts::TAU / 60.0;
+    let expected = 850.0 * omega * 5e-5f64.powi(2) / 0.02;
+    let re = v["modified_reynolds"].as_f64().unwrap();
+    assert!(
+        (re - expected).abs() <= 1e-12 * expected,
+        "{re} vs {expected}"
+    );
+    assert!(String::from_utf8_lossy(&out.stderr).is_empty());
+    let table = run(["bearing", example("bearing.toml").to_str().unwrap()]);
+    assert!(String::from_utf8_lossy(&table.stdout).contains("modified Reynolds Re*"));
+
+    let text = example_text("bearing.toml").replace("density = 850.0 ", "density = 85000.0 ");
+    assert!(text.contains("density = 85000.0 "));
+    let dir = temp_dir("reynolds");
+    let path = dir.join("thin_oil.toml");
+    std::fs::write(&path, text).unwrap();
+    let out = run(["bearing", path.to_str().unwrap(), "--json"]);
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(out.status.success(), "{err}");
+    assert!(err.contains("modified Reynolds number 6.68 > 1"), "{err}");
+    let _ = std::fs::remove_dir_all(dir);
 }

@@ -51,6 +51,17 @@ fn whirl_runup_prints_the_summary_table_or_json() {
         serde_json::from_slice(&std::fs::read(dir.join("json/summary.json")).unwrap()).unwrap();
     assert_eq!(printed, written, "--json prints summary.json");
     assert!(printed.get("whip_onset_f_rot").is_some());
+    // Each film's modified Reynolds number at the highest speed is the closed form of the
+    // case's values, rho Omega c^2 / eta (850 kg/m^3, 12000 rpm, c = 40 um, 0.015 Pa s).
+    let expected = 850.0 * 12000.0 * std::f64::consts::TAU / 60.0 * 4e-5f64.powi(2) / 0.015;
+    for film in ["left", "right"] {
+        let re = printed["modified_reynolds"][film].as_f64().unwrap();
+        assert!(
+            (re - expected).abs() <= 1e-12 * expected,
+            "{film}: {re} vs {expected}"
+        );
+    }
+    assert!(table.contains("Re* (max speed)"), "{table}");
     let missing = whirl()
         .args(["runup", "no-such-case.toml", "--quiet", "--out"])
         .arg(dir.join("missing"))
