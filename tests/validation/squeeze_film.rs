@@ -22,8 +22,8 @@
 use core::f64::consts::PI;
 use whirl_kernel::fixtures::{self, AMBIENT, OIL_VISCOSITY, TEMPERATURE};
 use whirl_kernel::{
-    Boundary, Cavitation, Edges, FilmState, Grid, HalfSommerfeld, Journal, Kinematics, PlainBore,
-    Pose, PoseRate, SolveOptions, SwiftStieber, Workspace,
+    Boundary, Cavitation, CircumferentialGroove, Edges, FilmState, Grid, HalfSommerfeld, Journal,
+    Kinematics, PlainBore, Pose, PoseRate, SolveOptions, SwiftStieber, Workspace,
 };
 
 const RADIUS: f64 = 0.03;
@@ -140,4 +140,111 @@ fn gumbel_cco_matches_the_short_bearing_pi_film() {
         assert!(et < RTOL_SHORT, "tangential {et:e}");
         assert!(er < RTOL_SHORT_RADIAL, "radial {er:e}");
     }
+}
+
+// ---------------------------------------------------------------------------------------------
+// A squeeze-film damper split by a circumferential supply groove damps like its two lands.
+// ---------------------------------------------------------------------------------------------
+
+/// The reference turbocharger's outer film: R 30 mm, B 20 mm, a 4 mm groove 0.5 mm deep at
+/// mid-width (held at the supply pressure), c 70 µm; each land is 8 mm wide.
+const SFD_RADIUS: f64 = 0.03;
+const SFD_WIDTH: f64 = 0.02;
+const SFD_GROOVE: f64 = 0.004;
+const SFD_GROOVE_DEPTH: f64 = 5e-4;
+const SFD_CLEARANCE: f64 = 7e-5;
+const SFD_SUPPLY: f64 = 3e5;
+/// Damping of the grooved damper against twice a land's on the coarsest grid (32 x 8, a
+/// cell 2.9 mm wide against the 8 mm land): the face conductances carry the groove's edge
+/// exactly, what is left is the land area inside the groove's edge cells (held at supply).
+const RTOL_TWO_LANDS_COARSE: f64 = 0.10;
+/// ... and on the finer grids (48 x 10 and up).
+const RTOL_TWO_LANDS: f64 = 0.05;
+/// A land (L/D = 0.133) against the short-bearing closed form π μ R L³/c³ of a centred
+/// full-film damper: the finite-length correction O((L/D)²) is ~4x the 0.5-1 % measured at
+/// L/D = 1/16 (see above), so a few percent.
+const RTOL_LAND_SHORT: f64 = 0.05;
+
+/// Direct damping c_xx (N s/m) of a centred, non-spinning full film of width `width` on the
+/// grid NX x NY: grooved (`groove` m wide at mid-width, held at the supply pressure) or a
+/// plain land with both ends at fixed pressure.
+fn centred_damping<const NX: usize, const NY: usize>(width: f64, groove: Option<f64>) -> f64 {
+    let grid = Grid::<f64, NX, NY>::new(SFD_RADIUS, width).unwrap();
+    let bore = PlainBore::new(SFD_CLEARANCE).unwrap();
+    let boundary = Boundary {
+        ambient_pressure: AMBIENT,
+        supply_pressure: SFD_SUPPLY,
+        edges: Edges::Ambient,
+    };
+    let full = SwiftStieber { p_cav: -1e12 };
+    let j = match groove {
+        Some(w) => Journal::new(
+            grid,
+            &CircumferentialGroove {
+                bore,
+                width: w,
+                depth: SFD_GROOVE_DEPTH,
+            },
+            full,
+            fixtures::oil(),
+            boundary,
+        ),
+        None => Journal::new(grid, &bore, full, fixtures::oil(), boundary),
+    }
+    .unwrap();
+    let k = Kinematics::steady(Pose::default(), 0.0, TEMPERATURE);
+    let opts = SolveOptions::default();
+    let mut s = Box::new(FilmState::new(AMBIENT));
+    let mut ws = Box::new(Workspace::new());
+    j.solve(&mut s, &mut ws, &k, &opts).unwrap();
+    j.coefficients(&s, &mut ws, &k, &opts).unwrap().damping[0][0]
+}
+
+#[test]
+fn grooved_damper_damps_like_its_two_lands() {
+    let land = 0.5 * (SFD_WIDTH - SFD_GROOVE);
+    let two_lands = 2.0 * centred_damping::<160, 26>(land, None);
+    let short = 2.0 * PI * OIL_VISCOSITY * SFD_RADIUS * land.powi(3) / SFD_CLEARANCE.powi(3);
+    let e_short = (two_lands - short).abs() / short;
+    println!(
+        "two 8 mm lands, 160x26: {two_lands:.4e} N s/m (short-bearing {short:.4e}, {e_short:.2e})"
+    );
+    assert!(e_short < RTOL_LAND_SHORT, "land vs closed form {e_short:e}");
+    let grooved = [
+        (
+            "32x8",
+            centred_damping::<32, 8>(SFD_WIDTH, Some(SFD_GROOVE)),
+        ),
+        (
+            "48x10",
+            centred_damping::<48, 10>(SFD_WIDTH, Some(SFD_GROOVE)),
+        ),
+        (
+            "80x13",
+            centred_damping::<80, 13>(SFD_WIDTH, Some(SFD_GROOVE)),
+        ),
+        (
+            "160x26",
+            centred_damping::<160, 26>(SFD_WIDTH, Some(SFD_GROOVE)),
+        ),
+    ];
+    let mut errors = Vec::new();
+    for (name, c) in grooved {
+        let e = (c - two_lands) / two_lands;
+        println!(
+            "grooved damper {name}: {c:.4e} N s/m, {:+.2} % of two lands",
+            100.0 * e
+        );
+        let tol = if name == "32x8" {
+            RTOL_TWO_LANDS_COARSE
+        } else {
+            RTOL_TWO_LANDS
+        };
+        assert!(e.abs() < tol, "{name}: {e:+.3e}");
+        errors.push(e.abs());
+    }
+    assert!(
+        errors[3] < errors[0],
+        "the error falls with refinement: {errors:?}"
+    );
 }

@@ -87,6 +87,14 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
     }
 
     /// Fills the pose-dependent face coefficients of the workspace.
+    ///
+    /// Poiseuille conductance of a face `k h³`: with `h` at the face (x) or the mean of the
+    /// two nodes (y) where the bore is smooth; across a step of the bore (a groove's edge,
+    /// [`super::build`]) the exact series conductance of the two parts,
+    /// `k / (s/h_a³ + (1 − s)/h_b³)` with the node gaps `h_a`, `h_b` on either side and the
+    /// share `s` of the interval on `a`'s side ([`stepped_cube`]). (The mean gap of a 0.5 mm
+    /// groove beside a 70 µm land conducts ~100x the land's value, which put the land's
+    /// first node at the groove's pressure and shortened the land by up to a cell.)
     pub(super) fn prepare(
         &self,
         ws: &mut Solver<T, NX, NY>,
@@ -114,11 +122,21 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
                         j: j as u16,
                     });
                 }
-                ws.gx[i][j] = kx * hf.cube();
+                let sx = self.geometry.step_x[i][j];
+                ws.gx[i][j] = if sx > T::ZERO {
+                    kx * stepped_cube(h, self.h_node(pose, east::<NX>(i), j), sx)
+                } else {
+                    kx * hf.cube()
+                };
                 ws.cx[i][j] = u_half * hf * dy;
                 if j + 1 < NY {
                     let hn = self.h_node(pose, i, j + 1);
-                    ws.gy[i][j] = ky * ((h + hn) * T::HALF).cube();
+                    let sy = self.geometry.step_y[i][j];
+                    ws.gy[i][j] = if sy > T::ZERO {
+                        ky * stepped_cube(h, hn, sy)
+                    } else {
+                        ky * ((h + hn) * T::HALF).cube()
+                    };
                 } else {
                     ws.gy[i][j] = T::ZERO;
                 }
@@ -351,4 +369,22 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
         let scale = scale.max(floor);
         (worst / scale, norm2, scale)
     }
+}
+
+/// The effective `h³` of a face whose interval lies a share `s` at gap `ha` and `1 − s` at
+/// `hb`: `1 / (s/ha³ + (1 − s)/hb³)` (the series resistance `∫ dy/h³` of the two parts).
+#[inline]
+pub(super) fn stepped_cube<T: Real>(ha: T, hb: T, s: T) -> T {
+    T::ONE / (s / ha.cube() + (T::ONE - s) / hb.cube())
+}
+
+/// `(∂/∂ha, ∂/∂hb)` of [`stepped_cube`]: `3 s g²/ha⁴` and `3 (1 − s) g²/hb⁴`.
+#[inline]
+pub(super) fn stepped_cube_slopes<T: Real>(ha: T, hb: T, s: T) -> (T, T) {
+    let g = stepped_cube(ha, hb, s);
+    let three_g2 = T::from_f64(3.0) * g.sq();
+    (
+        three_g2 * s / ha.sq().sq(),
+        three_g2 * (T::ONE - s) / hb.sq().sq(),
+    )
 }

@@ -30,6 +30,12 @@ pub(super) struct Geometry<T, const NX: usize, const NY: usize> {
     pub(super) c_node: Field<T, NX, NY>,
     /// Bore clearance at the x-face between cells i and i+1, axial index j.
     pub(super) c_face: Field<T, NX, NY>,
+    /// A step of the bore (a groove's edge) between nodes i and i+1 at axial index j: the
+    /// share of the face interval on node i's side, in (0, 1); 0 where the bore has no step
+    /// there ([`face_step`]).
+    pub(super) step_x: Field<T, NX, NY>,
+    /// The same between nodes j and j+1 at angle index i (the last row unused).
+    pub(super) step_y: Field<T, NX, NY>,
     pub(super) fed: [[bool; NY]; NX],
     /// 0, or 1 + the index of the channel whose mouth is node (i, j).
     pub(super) channel: [[u8; NY]; NX],
@@ -71,6 +77,8 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
             sin_f: [T::ZERO; NX],
             c_node: [[T::ZERO; NY]; NX],
             c_face: [[T::ZERO; NY]; NX],
+            step_x: [[T::ZERO; NY]; NX],
+            step_y: [[T::ZERO; NY]; NX],
             fed: [[false; NY]; NX],
             channel: [[0; NY]; NX],
             y: [T::ZERO; NY],
@@ -97,6 +105,26 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
             }
         }
         g.c_mean = sum / T::from_usize(NX * NY);
+        let dy = grid.dy();
+        for i in 0..NX {
+            let th = grid.theta(i);
+            let ie = super::east::<NX>(i);
+            for j in 0..NY {
+                let y = g.y[j];
+                g.step_x[i][j] = face_step(
+                    |t| gap.clearance(th + dth * t, y),
+                    g.c_node[i][j],
+                    g.c_node[ie][j],
+                );
+                if j + 1 < NY {
+                    g.step_y[i][j] = face_step(
+                        |t| gap.clearance(th, y + dy * t),
+                        g.c_node[i][j],
+                        g.c_node[i][j + 1],
+                    );
+                }
+            }
+        }
         if g.c_mean >= grid.radius {
             return Err(ParamError::OutOfRange(
                 "clearance must be smaller than the radius (m)",
@@ -202,5 +230,49 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
         let g = &self.geometry;
         let y = g.y[j];
         -(rate.vx + rate.wx * y) * g.cos_c[i] - (rate.vy + rate.wy * y) * g.sin_c[i]
+    }
+}
+
+/// A bore clearance change between two neighbouring nodes larger than this fraction of the
+/// smaller clearance can be a step (a groove's edge) rather than the smooth variation of a
+/// lobed bore.
+const STEP_MIN_JUMP: f64 = 0.1;
+/// ... and it is a step when the clearance halfway between the nodes equals one end's to
+/// this fraction of the jump (a smooth profile passes near the mean there).
+const STEP_MIDPOINT_TOL: f64 = 0.01;
+/// Bisections of the step's position: 2^-30 of a cell.
+const STEP_BISECTIONS: usize = 30;
+
+/// Where a piecewise-constant bore steps between two nodes: `c(t)` is the bore clearance at
+/// the fraction `t` in [0, 1] of the way from the first node (clearance `ca`) to the second
+/// (`cb`). Returns the share of the interval at `ca`, in (0, 1), or 0 when the bore does
+/// not step there (equal ends, or a smooth change). The face's conductance then integrates
+/// `1/h³` over the two parts (see [`Journal::prepare`]), exact for a gap that is constant on
+/// each side of the step: a groove's footprint on the faces is right to 2^-30 of a cell.
+fn face_step<T: Real>(c: impl Fn(T) -> T, ca: T, cb: T) -> T {
+    let jump = (ca - cb).abs();
+    if !(jump > T::from_f64(STEP_MIN_JUMP) * ca.min(cb)) {
+        return T::ZERO;
+    }
+    let tol = T::from_f64(STEP_MIDPOINT_TOL) * jump;
+    let mid = c(T::HALF);
+    if !((mid - ca).abs() <= tol || (mid - cb).abs() <= tol) {
+        return T::ZERO;
+    }
+    // c(lo) is on a's side, c(hi) on b's.
+    let (mut lo, mut hi) = (T::ZERO, T::ONE);
+    for _ in 0..STEP_BISECTIONS {
+        let t = (lo + hi) * T::HALF;
+        if (c(t) - ca).abs() <= (c(t) - cb).abs() {
+            lo = t;
+        } else {
+            hi = t;
+        }
+    }
+    let s = (lo + hi) * T::HALF;
+    if s > T::ZERO && s < T::ONE {
+        s
+    } else {
+        T::ZERO
     }
 }

@@ -2,6 +2,7 @@
 //! the analytic residual derivatives `−∂R/∂q` as right-hand sides, one multi-right-hand-side
 //! solve, and the force response of the pressure sensitivities.
 
+use super::assembly::stepped_cube_slopes;
 use super::dynamic::DynamicScratch;
 use super::{
     Coefficients, FilmState, Journal, Kinematics, Row, SolveOptions, Solver, Transient, Workspace,
@@ -219,11 +220,44 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
                 let fp = state.fraction_prev[i][j];
                 // ∂R = a_e s_e + a_w s_w + b_c s_c + b_n s_n + b_s s_s (pose columns) with
                 // s at the east/west faces and the node and its north/south neighbours.
-                let a_e = kx3 * hf_e.sq() * (pc - p[ie][j]) + u_dy * fe;
-                let a_w = kx3 * hf_w.sq() * (pc - p[iw][j]) - u_dy * fw;
-                let b_n = ky3h * hm_n.sq() * (pc - p[i][jn]);
-                let b_s = ky3h * hm_s.sq() * (pc - p[i][js]);
-                let b_c = b_n + b_s + vol * inv_dt * (f - fp);
+                // Faces across a step of the bore ([`stepped_cube`]): the Poiseuille part's
+                // slope splits onto the gaps of the two nodes, `(to this node, to the other)`.
+                let (sx_e, sx_w) = (g.step_x[i][j], g.step_x[iw][j]);
+                let (sy_n, sy_s) = (g.step_y[i][j], g.step_y[i][js]);
+                let (pe, pw) = (pc - p[ie][j], pc - p[iw][j]);
+                let (mut xe, mut xw) = ((T::ZERO, T::ZERO), (T::ZERO, T::ZERO));
+                let a_e = if sx_e > T::ZERO {
+                    let (dc, de) = stepped_cube_slopes(hc, self.h_node(pose, ie, j), sx_e);
+                    xe = (fc.kx * dc * pe, fc.kx * de * pe);
+                    u_dy * fe
+                } else {
+                    kx3 * hf_e.sq() * pe + u_dy * fe
+                };
+                let a_w = if sx_w > T::ZERO {
+                    let (dw, dc) = stepped_cube_slopes(self.h_node(pose, iw, j), hc, sx_w);
+                    xw = (fc.kx * dc * pw, fc.kx * dw * pw);
+                    -(u_dy * fw)
+                } else {
+                    kx3 * hf_w.sq() * pw - u_dy * fw
+                };
+                let stepped_x = sx_e > T::ZERO || sx_w > T::ZERO;
+                let (b_nc, b_nn) = if sy_n > T::ZERO {
+                    let (dc, dn) = stepped_cube_slopes(hc, self.h_node(pose, i, jn), sy_n);
+                    let dp = pc - p[i][jn];
+                    (fc.ky * dc * dp, fc.ky * dn * dp)
+                } else {
+                    let b = ky3h * hm_n.sq() * (pc - p[i][jn]);
+                    (b, b)
+                };
+                let (b_sc, b_ss) = if sy_s > T::ZERO {
+                    let (ds, dc) = stepped_cube_slopes(self.h_node(pose, i, js), hc, sy_s);
+                    let dp = pc - p[i][js];
+                    (fc.ky * dc * dp, fc.ky * ds * dp)
+                } else {
+                    let b = ky3h * hm_s.sq() * (pc - p[i][js]);
+                    (b, b)
+                };
+                let b_c = b_nc + b_sc + vol * inv_dt * (f - fp);
                 // Rate columns: ∂(storage)/∂ḣ.
                 let e_c = vol * if history { fp } else { f };
                 let (yc, yn, ys) = (g.y[j], g.y[jn], g.y[js]);
@@ -234,6 +268,7 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
                     } else {
                         (T::ONE, T::ONE, T::ONE)
                     };
+                    let trig = if q % 2 == 0 { &g.cos_c } else { &g.sin_c };
                     let (tf_e, tf_w, tc) = if q % 2 == 0 {
                         (g.cos_f[i], g.cos_f[iw], g.cos_c[i])
                     } else {
@@ -241,7 +276,14 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
                     };
                     // s = −w·trig, so −∂R = w·trig·(…).
                     *o = if q < 4 {
-                        wc * (a_e * tf_e + a_w * tf_w + b_c * tc) + (wn * b_n + ws_ * b_s) * tc
+                        let v = wc * (a_e * tf_e + a_w * tf_w + b_c * tc)
+                            + (wn * b_nn + ws_ * b_ss) * tc;
+                        if stepped_x {
+                            // Stepped x-faces: the nodes' own angles.
+                            v + wc * ((xe.0 + xw.0) * tc + xe.1 * trig[ie] + xw.1 * trig[iw])
+                        } else {
+                            v
+                        }
                     } else {
                         wc * e_c * tc
                     };
