@@ -209,14 +209,17 @@ fn edge_pressure_min<const NX: usize, const NY: usize>(s: &FilmState<f64, NX, NY
         .fold(f64::MAX, f64::min)
 }
 
-/// Two-phase film with a supply groove and free-draining edges at ε = 0.2, where the film
-/// ruptures (F_min ≈ 0.7) and the edges drain but no drained edge node is extrapolated below
-/// zero pressure (asserted: see the test below for the case where one is).
+/// Two-phase film with a supply groove and free-draining edges at ε = 0.12, where the film
+/// ruptures (F < 0.9) and the edges drain but no drained edge node is extrapolated below
+/// zero pressure (asserted: see the test below for the case where one is). (This was
+/// ε = 0.2 until the groove's faces carried its edges exactly: there, and down to 0.15, a
+/// drained edge node now dips below zero; the coefficients still match to 1e-9, but the
+/// precondition of this case no longer holds.)
 #[test]
 fn coefficients_match_finite_differences_two_phase_grooved() {
     let j = grooved_two_phase::<f64, 48, 10>();
-    let k0 = kin(0.0, -0.2 * PLAIN_CLEARANCE, OMEGA);
-    let (ek, ec, s) = coefficient_errors("two-phase grooved, eps 0.2", &j, &k0);
+    let k0 = kin(0.0, -0.12 * PLAIN_CLEARANCE, OMEGA);
+    let (ek, ec, s) = coefficient_errors("two-phase grooved, eps 0.12", &j, &k0);
     assert!(edge_pressure_min(&s) > 0.0, "precondition: no clamped edge");
     assert!(
         j.fraction_field(&s, T_FILM)

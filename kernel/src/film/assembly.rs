@@ -92,7 +92,11 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
     /// two nodes (y) where the bore is smooth; across a step of the bore (a groove's edge,
     /// [`super::build`]) the exact series conductance of the two parts,
     /// `k / (s/h_a³ + (1 − s)/h_b³)` with the node gaps `h_a`, `h_b` on either side and the
-    /// share `s` of the interval on `a`'s side ([`stepped_cube`]). (The mean gap of a 0.5 mm
+    /// share `s` of the interval on `a`'s side ([`stepped_cube`]). The Couette flux across
+    /// such an x-face carries the gap `∫h⁻²/∫h⁻³` ([`stepped_couette`]: the flux
+    /// `q = −h³/(12η) ∂p/∂x + u h/2` is the same all along the interval, so integrating
+    /// `∂p/∂x` over both parts gives both coefficients), which is the land's gap beside a
+    /// deep groove, not the groove's. (The mean gap of a 0.5 mm
     /// groove beside a 70 µm land conducts ~100x the land's value, which put the land's
     /// first node at the groove's pressure and shortened the land by up to a cell.)
     pub(super) fn prepare(
@@ -123,12 +127,14 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
                     });
                 }
                 let sx = self.geometry.step_x[i][j];
-                ws.gx[i][j] = if sx > T::ZERO {
-                    kx * stepped_cube(h, self.h_node(pose, east::<NX>(i), j), sx)
+                if sx > T::ZERO {
+                    let he = self.h_node(pose, east::<NX>(i), j);
+                    ws.gx[i][j] = kx * stepped_cube(h, he, sx);
+                    ws.cx[i][j] = u_half * stepped_couette(h, he, sx) * dy;
                 } else {
-                    kx * hf.cube()
-                };
-                ws.cx[i][j] = u_half * hf * dy;
+                    ws.gx[i][j] = kx * hf.cube();
+                    ws.cx[i][j] = u_half * hf * dy;
+                }
                 if j + 1 < NY {
                     let hn = self.h_node(pose, i, j + 1);
                     let sy = self.geometry.step_y[i][j];
@@ -387,4 +393,24 @@ pub(super) fn stepped_cube_slopes<T: Real>(ha: T, hb: T, s: T) -> (T, T) {
         three_g2 * s / ha.sq().sq(),
         three_g2 * (T::ONE - s) / hb.sq().sq(),
     )
+}
+
+/// The gap of the Couette flux of a face whose interval lies a share `s` at gap `ha` and
+/// `1 − s` at `hb`: `(s/ha² + (1 − s)/hb²) / (s/ha³ + (1 − s)/hb³)`.
+#[inline]
+pub(super) fn stepped_couette<T: Real>(ha: T, hb: T, s: T) -> T {
+    let n = s / ha.sq() + (T::ONE - s) / hb.sq();
+    let d = s / ha.cube() + (T::ONE - s) / hb.cube();
+    n / d
+}
+
+/// `(∂/∂ha, ∂/∂hb)` of [`stepped_couette`]: `w/h³ (3N/h − 2D)/D²` with the share `w` of each
+/// part and `N`, `D` its numerator and denominator.
+#[inline]
+pub(super) fn stepped_couette_slopes<T: Real>(ha: T, hb: T, s: T) -> (T, T) {
+    let n = s / ha.sq() + (T::ONE - s) / hb.sq();
+    let d = s / ha.cube() + (T::ONE - s) / hb.cube();
+    let (two, three) = (T::TWO, T::from_f64(3.0));
+    let slope = |w: T, h: T| w / h.cube() * (three * n / h - two * d) / d.sq();
+    (slope(s, ha), slope(T::ONE - s, hb))
 }

@@ -2,7 +2,7 @@
 //! the analytic residual derivatives `−∂R/∂q` as right-hand sides, one multi-right-hand-side
 //! solve, and the force response of the pressure sensitivities.
 
-use super::assembly::stepped_cube_slopes;
+use super::assembly::{stepped_couette_slopes, stepped_cube_slopes};
 use super::dynamic::DynamicScratch;
 use super::{
     Coefficients, FilmState, Journal, Kinematics, Row, SolveOptions, Solver, Transient, Workspace,
@@ -220,23 +220,29 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
                 let fp = state.fraction_prev[i][j];
                 // ∂R = a_e s_e + a_w s_w + b_c s_c + b_n s_n + b_s s_s (pose columns) with
                 // s at the east/west faces and the node and its north/south neighbours.
-                // Faces across a step of the bore ([`stepped_cube`]): the Poiseuille part's
-                // slope splits onto the gaps of the two nodes, `(to this node, to the other)`.
+                // Faces across a step of the bore ([`stepped_cube`], [`stepped_couette`]): the
+                // slopes split onto the gaps of the two nodes, `(to this node, to the other)`.
                 let (sx_e, sx_w) = (g.step_x[i][j], g.step_x[iw][j]);
                 let (sy_n, sy_s) = (g.step_y[i][j], g.step_y[i][js]);
                 let (pe, pw) = (pc - p[ie][j], pc - p[iw][j]);
                 let (mut xe, mut xw) = ((T::ZERO, T::ZERO), (T::ZERO, T::ZERO));
                 let a_e = if sx_e > T::ZERO {
-                    let (dc, de) = stepped_cube_slopes(hc, self.h_node(pose, ie, j), sx_e);
-                    xe = (fc.kx * dc * pe, fc.kx * de * pe);
-                    u_dy * fe
+                    let he = self.h_node(pose, ie, j);
+                    let (dc, de) = stepped_cube_slopes(hc, he, sx_e);
+                    let (uc, ue) = stepped_couette_slopes(hc, he, sx_e);
+                    let uf = u_dy * fe;
+                    xe = (fc.kx * dc * pe + uf * uc, fc.kx * de * pe + uf * ue);
+                    T::ZERO
                 } else {
                     kx3 * hf_e.sq() * pe + u_dy * fe
                 };
                 let a_w = if sx_w > T::ZERO {
-                    let (dw, dc) = stepped_cube_slopes(self.h_node(pose, iw, j), hc, sx_w);
-                    xw = (fc.kx * dc * pw, fc.kx * dw * pw);
-                    -(u_dy * fw)
+                    let hw = self.h_node(pose, iw, j);
+                    let (dw, dc) = stepped_cube_slopes(hw, hc, sx_w);
+                    let (uw, uc) = stepped_couette_slopes(hw, hc, sx_w);
+                    let uf = u_dy * fw;
+                    xw = (fc.kx * dc * pw - uf * uc, fc.kx * dw * pw - uf * uw);
+                    T::ZERO
                 } else {
                     kx3 * hf_w.sq() * pw - u_dy * fw
                 };
