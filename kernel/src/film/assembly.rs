@@ -2,6 +2,7 @@
 //! lubricant fractions, the flux residual of a volume, the row decisions (supply, ambient,
 //! free-draining edges, cavitated nodes) and the assembly of residual and Jacobian.
 
+use super::build::step_share;
 use super::{FilmState, Journal, Kinematics, MAX_CHANNELS, Solver, Transient, east, west};
 use crate::Real;
 use crate::cavitation::{Cavitation, Treatment};
@@ -126,8 +127,9 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
                         j: j as u16,
                     });
                 }
-                let sx = self.geometry.step_x[i][j];
-                if sx > T::ZERO {
+                let kx_step = self.geometry.step_x[i][j];
+                if kx_step > 0 {
+                    let sx = step_share(kx_step);
                     let he = self.h_node(pose, east::<NX>(i), j);
                     ws.gx[i][j] = kx * stepped_cube(h, he, sx);
                     ws.cx[i][j] = u_half * stepped_couette(h, he, sx) * dy;
@@ -137,9 +139,9 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
                 }
                 if j + 1 < NY {
                     let hn = self.h_node(pose, i, j + 1);
-                    let sy = self.geometry.step_y[i][j];
-                    ws.gy[i][j] = if sy > T::ZERO {
-                        ky * stepped_cube(h, hn, sy)
+                    let ky_step = self.geometry.step_y[i][j];
+                    ws.gy[i][j] = if ky_step > 0 {
+                        ky * stepped_cube(h, hn, step_share(ky_step))
                     } else {
                         ky * ((h + hn) * T::HALF).cube()
                     };

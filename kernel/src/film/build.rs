@@ -31,11 +31,11 @@ pub(super) struct Geometry<T, const NX: usize, const NY: usize> {
     /// Bore clearance at the x-face between cells i and i+1, axial index j.
     pub(super) c_face: Field<T, NX, NY>,
     /// A step of the bore (a groove's edge) between nodes i and i+1 at axial index j: the
-    /// share of the face interval on node i's side, in (0, 1); 0 where the bore has no step
-    /// there ([`face_step`]).
-    pub(super) step_x: Field<T, NX, NY>,
+    /// share of the face interval on node i's side in 256ths, 1..=255; 0 where the bore has
+    /// no step there ([`face_step`]). (Bytes: the firmware keeps its film on the stack.)
+    pub(super) step_x: [[u8; NY]; NX],
     /// The same between nodes j and j+1 at angle index i (the last row unused).
-    pub(super) step_y: Field<T, NX, NY>,
+    pub(super) step_y: [[u8; NY]; NX],
     pub(super) fed: [[bool; NY]; NX],
     /// 0, or 1 + the index of the channel whose mouth is node (i, j).
     pub(super) channel: [[u8; NY]; NX],
@@ -77,8 +77,8 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
             sin_f: [T::ZERO; NX],
             c_node: [[T::ZERO; NY]; NX],
             c_face: [[T::ZERO; NY]; NX],
-            step_x: [[T::ZERO; NY]; NX],
-            step_y: [[T::ZERO; NY]; NX],
+            step_x: [[0; NY]; NX],
+            step_y: [[0; NY]; NX],
             fed: [[false; NY]; NX],
             channel: [[0; NY]; NX],
             y: [T::ZERO; NY],
@@ -240,39 +240,44 @@ const STEP_MIN_JUMP: f64 = 0.1;
 /// ... and it is a step when the clearance halfway between the nodes equals one end's to
 /// this fraction of the jump (a smooth profile passes near the mean there).
 const STEP_MIDPOINT_TOL: f64 = 0.01;
-/// Bisections of the step's position: 2^-30 of a cell.
-const STEP_BISECTIONS: usize = 30;
+/// Resolution of a step's position: 256ths of a cell (`u8` shares, 8 bisections).
+const STEP_BISECTIONS: usize = 8;
+
+/// The share of a face interval on its first node's side, from its 256ths ([`face_step`]).
+#[inline]
+pub(super) fn step_share<T: Real>(k: u8) -> T {
+    T::from_usize(usize::from(k)) * T::from_f64(1.0 / 256.0)
+}
 
 /// Where a piecewise-constant bore steps between two nodes: `c(t)` is the bore clearance at
 /// the fraction `t` in [0, 1] of the way from the first node (clearance `ca`) to the second
-/// (`cb`). Returns the share of the interval at `ca`, in (0, 1), or 0 when the bore does
-/// not step there (equal ends, or a smooth change). The face's conductance then integrates
-/// `1/h³` over the two parts (see [`Journal::prepare`]), exact for a gap that is constant on
-/// each side of the step: a groove's footprint on the faces is right to 2^-30 of a cell.
-fn face_step<T: Real>(c: impl Fn(T) -> T, ca: T, cb: T) -> T {
+/// (`cb`). Returns the share of the interval at `ca` in 256ths, 1..=255, or 0 when the bore
+/// does not step there (equal ends, or a smooth change). The face's conductance then
+/// integrates `1/h³` over the two parts (see [`Journal::prepare`]), exact for a gap that is
+/// constant on each side of the step: a groove's footprint on the faces is right to 1/256 of
+/// a cell.
+fn face_step<T: Real>(c: impl Fn(T) -> T, ca: T, cb: T) -> u8 {
     let jump = (ca - cb).abs();
     if !(jump > T::from_f64(STEP_MIN_JUMP) * ca.min(cb)) {
-        return T::ZERO;
+        return 0;
     }
     let tol = T::from_f64(STEP_MIDPOINT_TOL) * jump;
     let mid = c(T::HALF);
     if !((mid - ca).abs() <= tol || (mid - cb).abs() <= tol) {
-        return T::ZERO;
+        return 0;
     }
-    // c(lo) is on a's side, c(hi) on b's.
-    let (mut lo, mut hi) = (T::ZERO, T::ONE);
+    // The step lies in [lo, hi] 256ths: c(lo) on a's side, c(hi) on b's.
+    let (mut lo, mut hi) = (0u16, 256u16);
     for _ in 0..STEP_BISECTIONS {
-        let t = (lo + hi) * T::HALF;
-        if (c(t) - ca).abs() <= (c(t) - cb).abs() {
-            lo = t;
+        let m = (lo + hi) / 2;
+        let cm = c(step_share(m as u8));
+        if (cm - ca).abs() <= (cm - cb).abs() {
+            lo = m;
         } else {
-            hi = t;
+            hi = m;
         }
     }
-    let s = (lo + hi) * T::HALF;
-    if s > T::ZERO && s < T::ONE {
-        s
-    } else {
-        T::ZERO
-    }
+    // After 8 halvings hi = lo + 1: the share lo/256 is within 1/256 of the step (kept inside
+    // (0, 1): a step at a node is a step of the next face).
+    lo.clamp(1, 255) as u8
 }

@@ -3,6 +3,7 @@
 //! solve, and the force response of the pressure sensitivities.
 
 use super::assembly::{stepped_couette_slopes, stepped_cube_slopes};
+use super::build::step_share;
 use super::dynamic::DynamicScratch;
 use super::{
     Coefficients, FilmState, Journal, Kinematics, Row, SolveOptions, Solver, Transient, Workspace,
@@ -222,8 +223,9 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
                 // s at the east/west faces and the node and its north/south neighbours.
                 // Faces across a step of the bore ([`stepped_cube`], [`stepped_couette`]): the
                 // slopes split onto the gaps of the two nodes, `(to this node, to the other)`.
-                let (sx_e, sx_w) = (g.step_x[i][j], g.step_x[iw][j]);
-                let (sy_n, sy_s) = (g.step_y[i][j], g.step_y[i][js]);
+                let share = |k: u8| if k > 0 { step_share(k) } else { T::ZERO };
+                let (sx_e, sx_w) = (share(g.step_x[i][j]), share(g.step_x[iw][j]));
+                let (sy_n, sy_s) = (share(g.step_y[i][j]), share(g.step_y[i][js]));
                 let (pe, pw) = (pc - p[ie][j], pc - p[iw][j]);
                 let (mut xe, mut xw) = ((T::ZERO, T::ZERO), (T::ZERO, T::ZERO));
                 let a_e = if sx_e > T::ZERO {
