@@ -105,10 +105,8 @@ pub fn film_equilibrium(
             [target * dir[0] - e[0], target * dir[1] - e[1]]
         };
         let step = (de[0] * de[0] + de[1] * de[1]).sqrt() / clearance;
-        if step > EQUILIBRIUM_MAX_STEP {
-            let s = cap_step(step);
-            de = [de[0] * s, de[1] * s];
-        }
+        let s = cap_step(step);
+        de = [de[0] * s, de[1] * s];
         let mut trial_ok = None;
         for _ in 0..30 {
             let t = [e[0] + de[0], e[1] + de[1]];

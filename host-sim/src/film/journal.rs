@@ -12,8 +12,7 @@ use crate::config::{
 use whirl_kernel::{
     AxialGroove, Boundary, Cavitation, Channel, CircumferentialGroove, Edges, FilmOutput,
     FilmState, Gap, Grid, Grooved, HalfSommerfeld, Journal, Kinematics, Multilobe, NotFed,
-    ParamError, PlainBore, Pose, PoseRate, SolveOptions, SwiftStieber, Transient, TwoPhase,
-    Workspace,
+    PlainBore, Pose, PoseRate, SolveOptions, SwiftStieber, Transient, TwoPhase, Workspace,
 };
 
 /// Bore profile chosen at run time.
@@ -127,12 +126,7 @@ fn build_journal<C: Cavitation<f64>, const NX: usize, const NY: usize>(
             Journal::with_channels(grid, &gap, cav, fluid, boundary, spec.channels)
         }
     };
-    made.map_err(|e| {
-        SimError::config(
-            key(journal_key(&e, !spec.channels.is_empty())),
-            e.to_string(),
-        )
-    })
+    made.map_err(|e| SimError::config(key(journal_key(!spec.channels.is_empty())), e.to_string()))
 }
 
 /// The case-file key (relative to the film's tables) of a film the kernel's [`Journal`]
@@ -140,7 +134,7 @@ fn build_journal<C: Cavitation<f64>, const NX: usize, const NY: usize>(
 /// is built (pressures, fluid, edges, geometry: [`crate::config`]); what only the kernel can
 /// judge is how the channels sit on the grid (a mouth in a supply groove, two mouths on one
 /// node) and how the grooves fit the bore, so the key is the table that fed it.
-fn journal_key(_e: &ParamError, has_channels: bool) -> &'static str {
+fn journal_key(has_channels: bool) -> &'static str {
     if has_channels {
         "ring.channel"
     } else {
@@ -236,8 +230,11 @@ impl<C: Cavitation<f64> + Send + Copy + 'static, const NX: usize, const NY: usiz
             },
             ..SolveOptions::default()
         };
-        let name = self.name.clone();
-        let context = || format!("film {name} at pose {:?} m", m.pose);
+        // Built only on failure: no allocation on the solve's path.
+        let error = |name: &str, e| SimError::Film {
+            context: format!("film {name} at pose {:?} m", m.pose),
+            source: e,
+        };
         let out = match self
             .journal
             .solve(&mut self.state, &mut self.ws, &kin, &opts)
@@ -248,18 +245,12 @@ impl<C: Cavitation<f64> + Send + Copy + 'static, const NX: usize, const NY: usiz
                 self.state.reset();
                 self.journal
                     .solve(&mut self.state, &mut self.ws, &kin, &opts)
-                    .map_err(|e| SimError::Film {
-                        context: context(),
-                        source: e,
-                    })?
+                    .map_err(|e| error(&self.name, e))?
             }
         };
         let mut load = load_of(&out);
         self.linearise(&kin, &opts, linearise, &mut load)
-            .map_err(|e| SimError::Film {
-                context: context(),
-                source: e,
-            })?;
+            .map_err(|e| error(&self.name, e))?;
         Ok(load)
     }
 

@@ -49,8 +49,8 @@ enum Rejected {
     Film(String),
     /// The corrector did not converge.
     Newton,
-    /// The local error was too large.
-    Error,
+    /// The local error (in tolerances, > 1) was too large.
+    Error(f64),
 }
 
 impl Integrator {
@@ -90,7 +90,7 @@ impl Integrator {
                 }
                 Err(why) => {
                     state.h = match why {
-                        Rejected::Error => state.h,
+                        Rejected::Error(err) => h * (0.9 * err.powf(-1.0 / 3.0)).clamp(0.2, 0.9),
                         Rejected::Film(r) => {
                             self.last_reject = Some(r);
                             h * 0.25
@@ -138,8 +138,8 @@ impl Integrator {
     }
 
     /// One trapezoidal step of size h: `Ok(Ok(err))` if accepted (state advanced, except its
-    /// next step size), `Ok(Err(why))` if rejected (state unchanged; after a local-error
-    /// rejection `state.h` holds the reduced step).
+    /// next step size), `Ok(Err(why))` if rejected (state unchanged). [`Integrator::step`]
+    /// sets the next step size from either.
     fn attempt(
         &mut self,
         model: &Model,
@@ -268,8 +268,7 @@ impl Integrator {
             err = err.max((z1[d] - zp[d]).abs() / 3.0 / tol);
         }
         if err > 1.0 {
-            state.h = h * (0.9 * err.powf(-1.0 / 3.0)).clamp(0.2, 0.9);
-            return Ok(Err(Rejected::Error));
+            return Ok(Err(Rejected::Error(err)));
         }
         // The films' last evaluation is at (z1, v1) only after a corrector pass: make it so,
         // so the accepted lubricant history and the recorded film values belong to the step.
