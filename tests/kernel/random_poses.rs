@@ -236,6 +236,14 @@ proptest! {
         let err = (supply - out).abs() / scale;
         prop_assert!(err < RTOL_OIL_BALANCE, "supply {supply:e}, out {out:e}: {err:e}");
         prop_assert!(o.mass_balance_error < RTOL_OIL_BALANCE, "{:e}", o.mass_balance_error);
-        prop_assert!(o.fraction_min > 0.0 && o.fraction_min <= 1.0, "{}", o.fraction_min);
+        prop_assert!(
+            o.fraction_min_interior > 0.0 && o.fraction_min_interior <= 1.0,
+            "{}",
+            o.fraction_min_interior
+        );
+        // The whole film's minimum includes drained edges, whose extrapolated pressure is
+        // clamped at zero: it may reach 0 there, never below, never above the interior's.
+        prop_assert!(o.fraction_min >= 0.0 && o.fraction_min <= o.fraction_min_interior);
+        prop_assert_eq!(o.info.unsettled_edges, 0);
     }
 }

@@ -51,6 +51,14 @@ fn warn_inertia(name: &str, f: &FilmReport) {
             f.modified_reynolds
         );
     }
+    if f.unsettled_edges > 0 {
+        eprintln!(
+            "whirl: warning: {name} film: {} edge nodes sit on the free-draining switch (their \
+             condition disagrees with the converged pressure next to them); the result holds \
+             for the conditions the solver kept",
+            f.unsettled_edges
+        );
+    }
 }
 
 /// A result as pretty JSON for stdout.
@@ -100,11 +108,16 @@ fn coefficient_rows(f: &FilmReport) -> [(&'static str, String, &'static str); 4]
 
 /// The rows of a film's minimum film, maximum pressure, minimum fraction and modified
 /// Reynolds number.
-fn extreme_rows(f: &FilmReport) -> [(&'static str, String, &'static str); 4] {
+fn extreme_rows(f: &FilmReport) -> [(&'static str, String, &'static str); 5] {
     [
         ("minimum film", sci(f.min_film_m), "m"),
         ("maximum pressure", sci(f.max_pressure_Pa), "Pa (absolute)"),
-        ("minimum fraction", fixed(f.min_fraction, 4), ""),
+        ("minimum fraction", fixed(f.min_fraction, 4), "(whole film)"),
+        (
+            "  interior nodes",
+            fixed(f.min_fraction_interior, 4),
+            "(edges excluded)",
+        ),
         ("modified Reynolds Re*", fixed(f.modified_reynolds, 4), ""),
     ]
 }

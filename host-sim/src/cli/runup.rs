@@ -250,6 +250,7 @@ pub fn run(args: &RunUpArgs) -> Result<String, SimError> {
         steps: Some(st.steps),
         rejected_steps: Some(st.rejected_steps),
         film_solves: Some(st.film_solves),
+        unsettled_edge_solves: Some(st.unsettled_edge_solves),
         newton_iterations: Some(st.newton_iterations),
         preset: preset.map(|p| format!("{p:?}").to_lowercase()),
         modified_reynolds: Some(films.iter().cloned().zip(model_reynolds).collect()),
@@ -278,7 +279,15 @@ pub fn run(args: &RunUpArgs) -> Result<String, SimError> {
         st.rejected_steps,
         st.film_solves,
     );
-    Ok(head + &summary_table(&summary, &args.out))
+    let edges = if st.unsettled_edge_solves > 0 {
+        format!(
+            "  {} film solves left an edge node's draining condition unsettled (it sits on the switch)\n",
+            st.unsettled_edge_solves
+        )
+    } else {
+        String::new()
+    };
+    Ok(head + &edges + &summary_table(&summary, &args.out))
 }
 
 /// The seed's Table 1 figures and each film's extremes, for the terminal (`f_Rot` = speed /

@@ -323,6 +323,7 @@ fn load_of(out: &FilmOutput<f64>) -> FilmLoad {
     FilmLoad {
         force: [out.force[0], out.force[1], out.moment[1], -out.moment[0]],
         fraction_min: out.fraction_min,
+        fraction_min_interior: out.fraction_min_interior,
         h_min: out.h_min,
         p_max: out.p_max,
         torque_journal: out.torque_journal,
@@ -335,6 +336,7 @@ fn load_of(out: &FilmOutput<f64>) -> FilmLoad {
         storage_flow: out.storage_flow,
         mass_balance_error: out.mass_balance_error,
         iterations: out.info.iterations,
+        unsettled_edges: out.info.unsettled_edges,
         ..FilmLoad::default()
     }
 }

@@ -56,8 +56,10 @@ pub struct FilmLoad {
     pub stiffness: [[f64; 4]; 4],
     /// Damping −∂Q/∂q̇.
     pub damping: [[f64; 4]; 4],
-    /// Minimum lubricant fraction.
+    /// Minimum lubricant fraction over the whole film (edges included: the seed's figure).
     pub fraction_min: f64,
+    /// Minimum lubricant fraction over the interior (flux-balance) nodes.
+    pub fraction_min_interior: f64,
     /// Minimum film thickness, m.
     pub h_min: f64,
     /// Maximum absolute pressure, Pa.
@@ -82,6 +84,9 @@ pub struct FilmLoad {
     pub mass_balance_error: f64,
     /// Kernel Newton iterations of this solve.
     pub iterations: u16,
+    /// Edge nodes whose free-draining condition the kernel left disagreeing with the
+    /// converged field (its edge switch frozen against cycling); zero when settled.
+    pub unsettled_edges: u16,
 }
 
 /// Stiffness and damping in the film's generalised coordinates (as [`FilmLoad`]).

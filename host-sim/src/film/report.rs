@@ -37,8 +37,13 @@ pub struct FilmReport {
     pub min_film_m: f64,
     /// Maximum absolute pressure, Pa.
     pub max_pressure_Pa: f64,
-    /// Minimum lubricant fraction, dimensionless.
+    /// Minimum lubricant fraction over the whole film, edge nodes included (the seed's
+    /// figure: in a free-draining bearing the minimum sits at the edges), dimensionless.
     pub min_fraction: f64,
+    /// Minimum lubricant fraction over the interior nodes, dimensionless.
+    pub min_fraction_interior: f64,
+    /// Edge nodes the kernel left with an unsettled draining condition (0: settled).
+    pub unsettled_edges: u16,
     /// Film torque on the journal about +Z, N·m.
     pub torque_journal_Nm: f64,
     /// Film torque on the bore about +Z, N·m.
@@ -76,6 +81,8 @@ impl FilmReport {
             min_film_m: l.h_min,
             max_pressure_Pa: l.p_max,
             min_fraction: l.fraction_min,
+            min_fraction_interior: l.fraction_min_interior,
+            unsettled_edges: l.unsettled_edges,
             torque_journal_Nm: l.torque_journal,
             torque_bore_Nm: l.torque_bushing,
             power_loss_W: l.power_loss,

@@ -340,6 +340,9 @@ pub struct RunInfo {
     /// Film solves (all films, all steps and Jacobian evaluations).
     #[serde(default)]
     pub film_solves: Option<u64>,
+    /// Film solves that converged with an edge node's free-draining condition unsettled.
+    #[serde(default)]
+    pub unsettled_edge_solves: Option<u64>,
     /// Rejected integrator steps.
     #[serde(default)]
     pub rejected_steps: Option<u64>,

@@ -91,6 +91,7 @@ impl Model {
         // failure in site order is reported, and the run stays reproducible to the bit.
         films.solves += loads.len() as u64;
         let loads = loads.into_iter().collect::<Result<Vec<_>, _>>()?;
+        films.unsettled += loads.iter().filter(|l| l.unsettled_edges > 0).count() as u64;
         Ok((motions, loads))
     }
 }

@@ -30,6 +30,10 @@ pub struct RunStats {
     pub rejected_steps: u64,
     /// Film solves (each a kernel Newton solve).
     pub film_solves: u64,
+    /// Film solves that converged with an edge node's free-draining condition unsettled
+    /// (frozen against cycling while it disagreed with the field): a sign of a film whose
+    /// edge sits on the switch.
+    pub unsettled_edge_solves: u64,
     /// Newton iterations of the step equations.
     pub newton_iterations: u64,
     /// Re-linearisations of the films inside a step's Newton iteration.
@@ -58,6 +62,7 @@ impl Integrator {
     pub fn stats(&self, films: &Films) -> RunStats {
         RunStats {
             film_solves: films.solves,
+            unsettled_edge_solves: films.unsettled,
             ..self.stats
         }
     }

@@ -42,6 +42,8 @@ pub struct Films {
     pub(crate) last_contact: Vec<[f64; 2]>,
     /// Film solves so far.
     pub(crate) solves: u64,
+    /// Film solves whose kernel left an edge node unsettled (`FilmLoad::unsettled_edges`).
+    pub(crate) unsettled: u64,
 }
 
 impl Films {
@@ -53,6 +55,7 @@ impl Films {
             last: vec![FilmLoad::default(); n],
             last_contact: vec![[0.0; 2]; n],
             solves: 0,
+            unsettled: 0,
         }
     }
 
@@ -64,6 +67,7 @@ impl Films {
             last: self.last.clone(),
             last_contact: self.last_contact.clone(),
             solves: self.solves,
+            unsettled: self.unsettled,
         }
     }
 

@@ -44,6 +44,7 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
         let mut h_min = T::from_f64(f64::MAX);
         let mut p_max = T::ZERO;
         let mut f_min = T::ONE;
+        let mut f_min_interior = T::ONE;
         let mut tj = T::ZERO;
         let mut tb = T::ZERO;
         let mut side = T::ZERO;
@@ -77,8 +78,9 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
                 h_min = h_min.min(h);
                 p_max = p_max.max(p[i][j]);
                 let interior = j > 0 && j + 1 < NY;
+                f_min = f_min.min(ws.f[i][j]);
                 if interior {
-                    f_min = f_min.min(ws.f[i][j]);
+                    f_min_interior = f_min_interior.min(ws.f[i][j]);
                 }
                 // Wall shear: τ_S = η_eff (u_H − u_S)/h − (h/2) ∂p/∂x on the journal,
                 // τ_H = −η_eff (u_H − u_S)/h − (h/2) ∂p/∂x on the bore.
@@ -131,6 +133,7 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
             h_min,
             p_max,
             fraction_min: f_min,
+            fraction_min_interior: f_min_interior,
             side_flow: side,
             supply_flow: supply,
             channel_flow: channel,

@@ -67,7 +67,13 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
         if !state.warm {
             state.pressure = [[self.boundary.ambient_pressure; NY]; NX];
         }
-        let freeze_edges_after = opts.max_iterations / 2;
+        // The edge switch is re-decided every iteration until half the budget, then frozen
+        // (a node that flips between the two edge conditions would otherwise cycle). A
+        // converged solve re-checks frozen edges: if one disagrees with the converged field,
+        // the edges are freed once more for half the remaining budget; whatever still
+        // disagrees after that is counted in `SolveInfo::unsettled_edges`, never dropped.
+        let mut freeze_edges_after = (opts.max_iterations / 2).max(1);
+        let mut reopened = false;
         let mut iterations: u16 = 0;
         // Largest relative pressure change of the last damped Newton step.
         let mut last_step = T::ONE;
@@ -76,11 +82,8 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
         loop {
             self.fractions(ws, &state.pressure, temp, full);
             let old_rows = ws.rows;
-            self.decide_rows(
-                ws,
-                &state.pressure,
-                iterations < freeze_edges_after.max(1) || iterations == 0,
-            );
+            let edges_free = iterations < freeze_edges_after || iterations == 0;
+            self.decide_rows(ws, &state.pressure, edges_free);
             let rows_changed = old_rows != ws.rows;
             if rows_changed {
                 ws.factored = false;
@@ -102,7 +105,20 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
             let converged =
                 !full && (res <= opts.tolerance || stalled) && !rows_changed && iterations > 0;
             if converged || (C::TREATMENT == Treatment::Linear && iterations > 0) {
-                return Ok(self.info(ws, iterations, res));
+                let unsettled = if edges_free {
+                    0
+                } else {
+                    self.unsettled_edges(ws, &state.pressure)
+                };
+                if unsettled > 0 && !reopened && iterations < opts.max_iterations {
+                    reopened = true;
+                    freeze_edges_after =
+                        iterations + ((opts.max_iterations - iterations) / 2).max(1);
+                    continue;
+                }
+                let mut info = self.info(ws, iterations, res);
+                info.unsettled_edges = unsettled;
+                return Ok(info);
             }
             if iterations >= opts.max_iterations {
                 return Err(SolveError::NotConverged {
@@ -238,6 +254,27 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
             residual: res.to_f32(),
             cavitated_nodes: cav,
             draining_edges: drain,
+            unsettled_edges: 0,
         }
+    }
+
+    /// Edge nodes whose (frozen) condition disagrees with the field `p`: a drained edge whose
+    /// neighbour is at or above ambient pressure, or a held edge whose neighbour is below it
+    /// (free-draining films only).
+    fn unsettled_edges(&self, ws: &Solver<T, NX, NY>, p: &Field<T, NX, NY>) -> u16 {
+        if !self.drains {
+            return 0;
+        }
+        let p_amb = self.boundary.ambient_pressure;
+        let mut n = 0u16;
+        for i in 0..NX {
+            if (p[i][1] < p_amb) != (ws.rows[i][0] == Row::Drain) {
+                n += 1;
+            }
+            if (p[i][NY - 2] < p_amb) != (ws.rows[i][NY - 1] == Row::Drain) {
+                n += 1;
+            }
+        }
+        n
     }
 }

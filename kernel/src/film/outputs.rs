@@ -14,6 +14,11 @@ pub struct SolveInfo {
     pub cavitated_nodes: u16,
     /// Number of edge nodes draining freely.
     pub draining_edges: u16,
+    /// Edge nodes whose condition (drained or held at ambient) still disagrees with the
+    /// converged field after the edge switch was frozen to stop it cycling (zero in a settled
+    /// solve). The solve is converged for the conditions it reports; a non-zero count says an
+    /// edge node sits on the switch between the two.
+    pub unsettled_edges: u16,
 }
 
 /// Results of a film solve. Forces and torques act **on the journal** unless named otherwise.
@@ -28,8 +33,13 @@ pub struct FilmOutput<T> {
     pub h_min: T,
     /// Maximum absolute pressure, Pa.
     pub p_max: T,
-    /// Minimum lubricant fraction over the interior nodes, dimensionless.
+    /// Minimum lubricant fraction over the whole film, edge nodes included, dimensionless:
+    /// the figure the seed plots (its Fig. 17: in non-sealed bearings the minimum sits at
+    /// the free-draining edges). A drained edge node's pressure is the zero-gradient
+    /// extrapolation of its boundary condition, clamped at the model's floor.
     pub fraction_min: T,
+    /// Minimum lubricant fraction over the interior (flux-balance) nodes, dimensionless.
+    pub fraction_min_interior: T,
     /// Net volume flow out through both edges, m³/s (negative where a held edge draws in).
     pub side_flow: T,
     /// Volume flow supplied by the grooves and holes, m³/s.

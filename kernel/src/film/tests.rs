@@ -252,7 +252,11 @@ fn two_phase_grooved_film_is_sensible() {
                 o.info.iterations
             );
         }
-        assert!(o.fraction_min > 0.0 && o.fraction_min < 1.0);
+        assert!(o.fraction_min_interior > 0.0 && o.fraction_min_interior < 1.0);
+        // The whole-film minimum includes the drained edges (their extrapolated pressure
+        // clamped at zero: F may reach 0 there).
+        assert!(o.fraction_min >= 0.0 && o.fraction_min <= o.fraction_min_interior);
+        assert_eq!(o.info.unsettled_edges, 0);
         assert!(
             o.mass_balance_error < MASS_BALANCE_TOL,
             "{}",
@@ -286,9 +290,9 @@ fn two_phase_grooved_film_is_sensible() {
         o.info.iterations
     );
     assert!(
-        o.fraction_min > SEED_F_MIN_BAND.0 && o.fraction_min < SEED_F_MIN_BAND.1,
+        o.fraction_min_interior > SEED_F_MIN_BAND.0 && o.fraction_min_interior < SEED_F_MIN_BAND.1,
         "{}",
-        o.fraction_min
+        o.fraction_min_interior
     );
     assert!(o.info.draining_edges > 0);
 }
@@ -316,4 +320,91 @@ fn fine_grid_runs_on_a_small_stack() {
         .unwrap()
         .join()
         .unwrap();
+}
+
+/// Edge nodes the solver reports settled agree with the converged field, and the ones it does
+/// not are counted: independently of the solver's row bookkeeping, a drained edge (pressure
+/// off ambient) must have its interior neighbour below ambient, a held edge (at ambient) at
+/// or above it. Warm jumps between distant poses with tight iteration budgets freeze the
+/// edge switch early (after half the budget), which is where a silent freeze used to hide.
+#[test]
+fn edge_conditions_are_rechecked_at_convergence() {
+    let g = [crate::gap::AxialGroove {
+        centre: core::f64::consts::FRAC_PI_2,
+        span: 0.3,
+        length: 0.6 * PLAIN_WIDTH,
+        depth: 2e-4,
+    }];
+    let gap = crate::gap::Grooved {
+        bore: PlainBore {
+            clearance: PLAIN_CLEARANCE,
+        },
+        grooves: &g,
+    };
+    let b = Boundary {
+        ambient_pressure: AMBIENT,
+        supply_pressure: 2e5,
+        edges: Edges::FreeDraining,
+    };
+    let j = Journal::<f64, _, 48, 10>::new(
+        Grid::new(PLAIN_RADIUS, PLAIN_WIDTH).unwrap(),
+        &gap,
+        fixtures::two_phase::<f64>(),
+        fixtures::oil(),
+        b,
+    )
+    .unwrap();
+    let (mut s, mut w) = boxed::<48, 10>();
+    let mut converged = 0;
+    let mut drained_seen = 0;
+    for budget in [4u16, 6, 8, 12, 50] {
+        for (a, bb) in [(0.1, 0.8), (0.8, 0.1), (0.3, 0.75), (0.75, 0.3)] {
+            let opts = SolveOptions {
+                max_iterations: budget,
+                ..SolveOptions::default()
+            };
+            s.reset();
+            j.solve(
+                &mut s,
+                &mut w,
+                &kin(0.0, -a * PLAIN_CLEARANCE),
+                &SolveOptions::default(),
+            )
+            .unwrap();
+            let k = kin(0.3 * bb * PLAIN_CLEARANCE, -bb * PLAIN_CLEARANCE);
+            let Ok(o) = j.solve(&mut s, &mut w, &k, &opts) else {
+                std::println!("budget {budget}, {a} -> {bb}: not converged");
+                continue;
+            };
+            std::println!(
+                "budget {budget}, {a} -> {bb}: {} iterations, {} drained, {} unsettled",
+                o.info.iterations,
+                o.info.draining_edges,
+                o.info.unsettled_edges
+            );
+            converged += 1;
+            let p = &s.pressure;
+            let mut disagree = 0u16;
+            for i in 0..48 {
+                for (e, n) in [(0, 1), (9, 8)] {
+                    let drained = p[i][e] != AMBIENT;
+                    drained_seen += drained as usize;
+                    if drained != (p[i][n] < AMBIENT) {
+                        disagree += 1;
+                    }
+                }
+            }
+            assert_eq!(
+                o.info.unsettled_edges, disagree,
+                "budget {budget}, {a} -> {bb}: reported vs counted unsettled edges"
+            );
+            if budget == 50 {
+                assert_eq!(disagree, 0, "a full budget settles the edges ({a} -> {bb})");
+            }
+        }
+    }
+    assert!(
+        converged >= 6 && drained_seen > 0,
+        "precondition: {converged} solves"
+    );
 }
