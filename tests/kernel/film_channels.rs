@@ -60,12 +60,14 @@ fn mouth_angle() -> f64 {
     (MOUTH_I as f64 + 0.5) * TAU / NX as f64
 }
 
-/// A supply hole covering exactly the mouth node (no added depth).
+/// A supply hole at the mouth node (no added depth), narrower than the kernel resolves a
+/// groove edge (1/256 of a cell): the node alone is held at the supply pressure, the
+/// Dirichlet row the network identity compares with.
 fn hole() -> [AxialGroove<f64>; 1] {
     [AxialGroove {
         centre: mouth_angle(),
-        span: 0.5 * TAU / NX as f64,
-        length: 0.5 * PLAIN_WIDTH / (NY - 1) as f64,
+        span: 1e-3 * TAU / NX as f64,
+        length: 1e-3 * PLAIN_WIDTH / (NY - 1) as f64,
         depth: 0.0,
     }]
 }

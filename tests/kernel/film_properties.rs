@@ -560,17 +560,18 @@ fn rotated_position_rotates_the_force() {
 // 4. Grid convergence of the load capacity.
 // ---------------------------------------------------------------------------------------------
 
-/// Band of the observed order. Expected: second order (centred Poiseuille fluxes with face
-/// gaps, midpoint force quadrature, and no upwind error because F ≡ 1 in these models); the
-/// rupture line (Swift-Stieber) or the clip line (half-Sommerfeld) is only located to within
-/// a cell, which pulls the order below 2. The lower bound catches a regression to first order
-/// (e.g. an upwinded full-film flux), the upper one non-asymptotic or erratic convergence.
-/// Measured 1.81 (Swift-Stieber), 1.99 (half-Sommerfeld).
-const ORDER_BAND: (f64, f64) = (1.5, 2.5);
-/// The finest grid (128 × 33) against the Richardson-extrapolated limit: within 0.3 %
-/// (measured 1.3e-3 Swift-Stieber, 0.9e-3 half-Sommerfeld), i.e. a grid fine enough for
-/// design-table comparisons (3 % tolerances in `film_validation`).
-const RTOL_RICHARDSON: f64 = 3e-3;
+/// Largest relative difference of the load on the coarse grids (32 × 9, 64 × 17) from the
+/// finest (128 × 33). With the axial end corrections of the force quadrature (the parabolic
+/// axial profile integrated exactly, `Journal::axial_end_corrections`) the axial error is
+/// gone to higher order, and what is left is the rupture (Swift-Stieber) or clip
+/// (half-Sommerfeld) line's position between nodes: small and not monotone in the grid.
+/// Measured: Swift-Stieber 3.1e-4 (not monotone), half-Sommerfeld 1.7e-3 (monotone, order
+/// 1.9: the clip line). (Before
+/// the end corrections the trapezoidal rule's `(Δy/B)²` made the convergence a clean
+/// second order, observed 1.81 / 1.99, with the finest grid 1.3e-3 / 0.9e-3 below its
+/// Richardson limit.) Bound: a grid fine enough for design-table comparisons (3 %
+/// tolerances in `film_validation`) by an order of magnitude.
+const RTOL_GRID_SPREAD: f64 = 3e-3;
 
 fn load_capacity<C: Cavitation<f64>, const NX: usize, const NY: usize>(cav: C, eps: f64) -> f64 {
     let j = fixtures::plain_journal::<f64, _, NX, NY>(cav).unwrap();
@@ -588,20 +589,15 @@ fn check_convergence<C: Cavitation<f64>>(name: &str, cav: C) {
         load_capacity::<_, 64, 17>(cav, EPS),
         load_capacity::<_, 128, 33>(cav, EPS),
     );
-    let ratio = (w1 - w2) / (w2 - w3);
-    let p = ratio.log2();
-    let limit = w3 + (w3 - w2) / (2f64.powf(p) - 1.0);
-    let rel = (limit - w3).abs() / limit;
+    let spread = ((w1 - w3).abs()).max((w2 - w3).abs()) / w3;
     println!(
-        "{name}: W = {w1:.4} / {w2:.4} / {w3:.4} N on 32x9 / 64x17 / 128x33; \
-         observed order {p:.3}; Richardson limit {limit:.4} N, finest grid {rel:.2e} from it"
+        "{name}: W = {w1:.4} / {w2:.4} / {w3:.4} N on 32x9 / 64x17 / 128x33; coarse grids \
+         within {spread:.2e} of the finest"
     );
-    assert!(ratio > 0.0, "{name}: non-monotone convergence");
     assert!(
-        p > ORDER_BAND.0 && p < ORDER_BAND.1,
-        "{name}: observed order {p}"
+        spread < RTOL_GRID_SPREAD,
+        "{name}: coarse grids {spread:e} off"
     );
-    assert!(rel < RTOL_RICHARDSON, "{name}: finest grid {rel:e} off");
 }
 
 #[test]
@@ -901,4 +897,142 @@ fn half_sommerfeld_equals_two_phase_in_a_full_film() {
     assert_eq!(o_tp.fraction_min, 1.0, "precondition: full film");
     assert!(rel < RTOL_FULL_FILM, "forces differ by {rel:e}");
     assert!(norm2(o_hs.force) > 10.0, "the film must carry a load");
+}
+
+// ---------------------------------------------------------------------------------------------
+// 8. Axial feed grooves: the force does not depend on where a groove edge falls in a cell.
+// ---------------------------------------------------------------------------------------------
+
+/// Turning the whole bearing (two axial supply grooves and the journal's displacement) by a
+/// fraction of a cell moves every groove edge through the cell while leaving the physics
+/// unchanged: the force turns with it and keeps its size. Acceptance of the film-fidelity
+/// work: within 1 % wherever the edges fall (measured two-phase / half-Sommerfeld 0.93 % /
+/// 0.73 % at 48 × 10, 0.24 % / 0.13 % at 80 × 13, 0.04 % at 160 × 26; before the groove's
+/// footprint entered the faces, the volumes and the force integrals: 4.6 %, 2.1 % and
+/// 0.29 %, a sawtooth that jumped as an edge crossed a node).
+const RTOL_GROOVE_EDGE_POSITION: f64 = 0.01;
+/// The firmware's 32 × 8 misses the 1 % (measured 2.6 % both models; before: 5.7 %). Two
+/// parts: the grid's own sub-cell rotation error, which the grooves do not cause (turning
+/// the journal alone in the plain bore moves the force by 0.7 % two-phase and 1.2 %
+/// half-Sommerfeld there: the minimum film and the rupture line between nodes), and the
+/// groove's corners, where an axial end meets a circumferential edge: the axial ends'
+/// corrections count each fed column whole, though the edge cells are fed over part of
+/// their width only. Bound with a third of margin; left open in the film-fidelity work.
+const RTOL_GROOVE_EDGE_POSITION_32X8: f64 = 0.035;
+
+fn grooved_pair_force<C: Cavitation<f64>, const NX: usize, const NY: usize>(
+    cav: C,
+    turn: f64,
+) -> [f64; 2] {
+    let g = [
+        AxialGroove {
+            centre: FRAC_PI_2 + turn,
+            span: 0.35,
+            length: 0.7 * PLAIN_WIDTH,
+            depth: 2e-4,
+        },
+        AxialGroove {
+            centre: -FRAC_PI_2 + turn,
+            span: 0.35,
+            length: 0.7 * PLAIN_WIDTH,
+            depth: 2e-4,
+        },
+    ];
+    let gap = Grooved {
+        bore: PlainBore::new(PLAIN_CLEARANCE).unwrap(),
+        grooves: &g,
+    };
+    let b = Boundary {
+        ambient_pressure: AMBIENT,
+        supply_pressure: 3e5,
+        edges: Edges::FreeDraining,
+    };
+    let j = Journal::<f64, C, NX, NY>::new(
+        Grid::new(PLAIN_RADIUS, PLAIN_WIDTH).unwrap(),
+        &gap,
+        cav,
+        fixtures::oil(),
+        b,
+    )
+    .unwrap();
+    // Load downwards: the journal sits below the centre, between the grooves.
+    let a = -FRAC_PI_2 + 0.5 + turn;
+    let e = 0.6 * PLAIN_CLEARANCE;
+    let (mut s, mut ws) = boxed::<f64, NX, NY>(AMBIENT);
+    let o = j
+        .solve(
+            &mut s,
+            &mut ws,
+            &kin(e * a.cos(), e * a.sin(), OMEGA),
+            &SolveOptions::default(),
+        )
+        .unwrap();
+    rotate(o.force, -turn)
+}
+
+fn groove_edge_spread<C: Cavitation<f64>, const NX: usize, const NY: usize>(cav: C) -> f64 {
+    const STEPS: usize = 8;
+    let dth = TAU / NX as f64;
+    let f0 = grooved_pair_force::<C, NX, NY>(cav, 0.0);
+    let mut worst: f64 = 0.0;
+    for k in 1..=STEPS {
+        let f = grooved_pair_force::<C, NX, NY>(cav, dth * k as f64 / STEPS as f64);
+        worst = worst.max(norm2([f[0] - f0[0], f[1] - f0[1]]) / norm2(f0));
+    }
+    worst
+}
+
+#[test]
+fn axial_groove_force_is_independent_of_the_edge_position() {
+    let tp = fixtures::two_phase::<f64>();
+    let hs = HalfSommerfeld;
+    let rows = [
+        (
+            "two-phase 32x8",
+            groove_edge_spread::<_, 32, 8>(tp),
+            RTOL_GROOVE_EDGE_POSITION_32X8,
+        ),
+        (
+            "two-phase 48x10",
+            groove_edge_spread::<_, 48, 10>(tp),
+            RTOL_GROOVE_EDGE_POSITION,
+        ),
+        (
+            "two-phase 80x13",
+            groove_edge_spread::<_, 80, 13>(tp),
+            RTOL_GROOVE_EDGE_POSITION,
+        ),
+        (
+            "two-phase 160x26",
+            groove_edge_spread::<_, 160, 26>(tp),
+            RTOL_GROOVE_EDGE_POSITION,
+        ),
+        (
+            "half-Sommerfeld 32x8",
+            groove_edge_spread::<_, 32, 8>(hs),
+            RTOL_GROOVE_EDGE_POSITION_32X8,
+        ),
+        (
+            "half-Sommerfeld 48x10",
+            groove_edge_spread::<_, 48, 10>(hs),
+            RTOL_GROOVE_EDGE_POSITION,
+        ),
+        (
+            "half-Sommerfeld 80x13",
+            groove_edge_spread::<_, 80, 13>(hs),
+            RTOL_GROOVE_EDGE_POSITION,
+        ),
+    ];
+    for (name, spread, _) in rows {
+        println!("{name}: force change as the groove edges cross a cell {spread:.2e}");
+    }
+    // Second order: halving the cell at least halves the spread (measured x8 from 80 x 13
+    // to 160 x 26).
+    assert!(rows[3].1 < 0.5 * rows[2].1 && rows[2].1 < 0.5 * rows[1].1);
+    for (name, spread, tol) in rows {
+        assert!(
+            spread < tol,
+            "{name}: force moves by {spread:e} with the groove edge position"
+        );
+    }
 }

@@ -155,8 +155,14 @@ const SFD_GROOVE_DEPTH: f64 = 5e-4;
 const SFD_CLEARANCE: f64 = 7e-5;
 const SFD_SUPPLY: f64 = 3e5;
 /// Damping of the grooved damper against twice a land's on the coarsest grid (32 x 8, a
-/// cell 2.9 mm wide against the 8 mm land): the face conductances carry the groove's edge
-/// exactly, what is left is the land area inside the groove's edge cells (held at supply).
+/// cell 2.9 mm wide against the 8 mm land), the acceptance of the film-fidelity work. The
+/// groove's edge is the land's Dirichlet point (face conductances, the land node's volume
+/// and the force integral end there) and the axial end corrections integrate the land's
+/// parabola exactly: measured −0.22 % at 32 x 8, −0.08 % at 48 x 10, −0.10 % at 80 x 13 and
+/// 160 x 26. (The edge on the faces alone gave −2.4 / +3.0 / −0.4 / −0.9 %, errors that
+/// partly cancelled; with the volumes and force integral right but the trapezoidal rule
+/// across the width, −11.5 / −6.8 / −4.0 / −0.9 %: its `(Δy/L)²`. Before the groove's
+/// edge entered the faces: −71 / −47 / −45 / −27 %.)
 const RTOL_TWO_LANDS_COARSE: f64 = 0.10;
 /// ... and on the finer grids (48 x 10 and up).
 const RTOL_TWO_LANDS: f64 = 0.05;
@@ -235,14 +241,17 @@ fn grooved_damper_damps_like_its_two_lands() {
             "grooved damper {name}: {c:.4e} N s/m, {:+.2} % of two lands",
             100.0 * e
         );
+        errors.push((name, e));
+    }
+    for &(name, e) in &errors {
         let tol = if name == "32x8" {
             RTOL_TWO_LANDS_COARSE
         } else {
             RTOL_TWO_LANDS
         };
         assert!(e.abs() < tol, "{name}: {e:+.3e}");
-        errors.push(e.abs());
     }
+    let errors: Vec<f64> = errors.iter().map(|e| e.1.abs()).collect();
     assert!(
         errors[3] < errors[0],
         "the error falls with refinement: {errors:?}"

@@ -128,7 +128,20 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
                     });
                 }
                 let kx_step = self.geometry.step_x[i][j];
-                if kx_step > 0 {
+                let kx_fed = self.geometry.fed_x[i][j];
+                if kx_fed > 0 {
+                    // A supply groove's edge: the land's gap and resistance start there.
+                    let seg = self.fed_segment_x(i, j, kx_fed);
+                    let (hl, land) = (seg.gap(pose), seg.land);
+                    if !(hl > T::ZERO) {
+                        return Err(SolveError::GapClosed {
+                            i: i as u16,
+                            j: j as u16,
+                        });
+                    }
+                    ws.gx[i][j] = kx * hl.cube() / land;
+                    ws.cx[i][j] = u_half * hl * dy;
+                } else if kx_step > 0 {
                     let sx = step_share(kx_step);
                     let he = self.h_node(pose, east::<NX>(i), j);
                     ws.gx[i][j] = kx * stepped_cube(h, he, sx);
@@ -140,7 +153,18 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
                 if j + 1 < NY {
                     let hn = self.h_node(pose, i, j + 1);
                     let ky_step = self.geometry.step_y[i][j];
-                    ws.gy[i][j] = if ky_step > 0 {
+                    let ky_fed = self.geometry.fed_y[i][j];
+                    ws.gy[i][j] = if ky_fed > 0 {
+                        let seg = self.fed_segment_y(i, j, ky_fed);
+                        let hl = seg.gap(pose);
+                        if !(hl > T::ZERO) {
+                            return Err(SolveError::GapClosed {
+                                i: i as u16,
+                                j: j as u16,
+                            });
+                        }
+                        ky * hl.cube() / seg.land
+                    } else if ky_step > 0 {
                         ky * stepped_cube(h, hn, step_share(ky_step))
                     } else {
                         ky * ((h + hn) * T::HALF).cube()
@@ -154,6 +178,7 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
                 // change of the lubricant volume `∬ h F` over the step (with `ḣΔt = Δh`), so
                 // the stored volume telescopes exactly from step to step. (`F·ḣ` here would
                 // add the product `Δh·ΔF/Δt`: a first-order-in-Δt mass defect.)
+                let vol = vol * self.cell_share(i, j);
                 if inv_dt > T::ZERO {
                     ws.sa[i][j] = vol * h * inv_dt;
                     ws.sb[i][j] = vol * (h * inv_dt - hdot) * state.fraction_prev[i][j];
@@ -167,6 +192,87 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
         ws.inv_eta = T::ONE / eta;
         ws.forward = u_half >= T::ZERO;
         Ok(())
+    }
+
+    /// The area of land node (i, j)'s volume as a share of the cell `Δx·Δy`. Next to a
+    /// supply groove the groove's edge is the Dirichlet point, at the share `land` of the
+    /// face's interval from the node ([`Journal::fed_segment_x`]): the node's volume ends
+    /// halfway to it (`land/2` instead of the half interval), as between two nodes, so the
+    /// face's flux (the land part's, taken at its middle) is the flux through the volume's
+    /// boundary. (The half interval regardless put up to half a cell of groove into the
+    /// land's squeeze, or lost as much land to the supply: the grooved damper's damping
+    /// moved by ±3 % with the edge's place in the cell.) 1 elsewhere (and for fed nodes,
+    /// whose rows hold the supply pressure).
+    #[inline]
+    pub(super) fn cell_share(&self, i: usize, j: usize) -> T {
+        let g = &self.geometry;
+        if g.fed[i][j] || j == 0 || j + 1 >= NY {
+            return T::ONE;
+        }
+        let iw = west::<NX>(i);
+        let half = T::HALF;
+        let side = |k: u8, first: bool| -> T {
+            if k == 0 {
+                half
+            } else if first {
+                half * step_share::<T>(k)
+            } else {
+                half * (T::ONE - step_share::<T>(k))
+            }
+        };
+        let x = side(g.fed_x[i][j], true) + side(g.fed_x[iw][j], false);
+        let y = side(g.fed_y[i][j], true) + side(g.fed_y[i][j - 1], false);
+        x * y
+    }
+
+    /// The land part of the x-face east of node (i, j), which a supply groove's edge crosses
+    /// (`share` in 256ths, [`super::build`]).
+    ///
+    /// The fed region is held at the supply pressure up to its edge, so only the land part
+    /// of the interval resists: the face conducts `k h³ / land` with the land's share `land`
+    /// and its gap `h` at the middle of the land part (the land node's bore clearance, the
+    /// journal's displacement at that angle: a wedge's gap changes by O(Δθ) across the
+    /// part), and the Couette flux crosses the edge at that gap.
+    #[inline]
+    pub(super) fn fed_segment_x(&self, i: usize, j: usize, share: u8) -> FedSegment<T> {
+        let g = &self.geometry;
+        let s = step_share::<T>(share);
+        let dth = self.grid.dtheta();
+        let th = self.grid.theta(i);
+        let (land, il, t) = if g.fed[i][j] {
+            (T::ONE - s, east::<NX>(i), (T::ONE + s) * T::HALF)
+        } else {
+            (s, i, s * T::HALF)
+        };
+        let (sin, cos) = (th + t * dth).sin_cos();
+        FedSegment {
+            land,
+            clearance: g.c_node[il][j],
+            cos,
+            sin,
+            y: g.y[j],
+        }
+    }
+
+    /// The same for the y-face north of node (i, j): the middle of the land part in y.
+    #[inline]
+    pub(super) fn fed_segment_y(&self, i: usize, j: usize, share: u8) -> FedSegment<T> {
+        let g = &self.geometry;
+        let s = step_share::<T>(share);
+        let dy = self.grid.dy();
+        let jn = (j + 1).min(NY - 1);
+        let (land, jl, t) = if g.fed[i][j] {
+            (T::ONE - s, jn, (T::ONE + s) * T::HALF)
+        } else {
+            (s, j, s * T::HALF)
+        };
+        FedSegment {
+            land,
+            clearance: g.c_node[i][jl],
+            cos: g.cos_c[i],
+            sin: g.sin_c[i],
+            y: g.y[j] + t * dy,
+        }
     }
 
     /// Lubricant fraction and derivative of every node into the workspace.
@@ -376,6 +482,29 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
         let floor = g0 * p_amb * T::EPSILON;
         let scale = scale.max(floor);
         (worst / scale, norm2, scale)
+    }
+}
+
+/// The land part of a face across a supply groove's edge ([`Journal::fed_segment_x`]).
+#[derive(Clone, Copy)]
+pub(super) struct FedSegment<T> {
+    /// Share of the face interval that is land, in (0, 1).
+    pub(super) land: T,
+    /// Bore clearance of the land node, m.
+    pub(super) clearance: T,
+    /// cos θ, sin θ and y (m) at the middle of the land part.
+    pub(super) cos: T,
+    pub(super) sin: T,
+    pub(super) y: T,
+}
+
+impl<T: Real> FedSegment<T> {
+    /// The gap at the middle of the land part for `pose`, m.
+    #[inline]
+    pub(super) fn gap(&self, pose: &crate::gap::Pose<T>) -> T {
+        self.clearance
+            - (pose.ex + pose.gx * self.y) * self.cos
+            - (pose.ey + pose.gy * self.y) * self.sin
     }
 }
 

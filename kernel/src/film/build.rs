@@ -37,6 +37,16 @@ pub(super) struct Geometry<T, const NX: usize, const NY: usize> {
     /// The same between nodes j and j+1 at angle index i (the last row unused).
     pub(super) step_y: [[u8; NY]; NX],
     pub(super) fed: [[bool; NY]; NX],
+    /// The edge of a supply groove (a `fed` region) between interior nodes i and i+1 at axial
+    /// index j: the share of the face interval on node i's side with node i's status
+    /// (inside or outside the groove) in 256ths, 1..=255; 0 where both nodes share a status
+    /// ([`fed_edge`]). The fed region is held at the supply pressure up to this edge, not
+    /// just at its nodes: the land's resistance starts there ([`Journal::prepare`]) and the
+    /// force integrates the supply pressure over the groove's true footprint.
+    pub(super) fed_x: [[u8; NY]; NX],
+    /// The same between interior nodes j and j+1 at angle index i (faces to an edge node
+    /// keep the node-based rule: an edge node carries its boundary condition).
+    pub(super) fed_y: [[u8; NY]; NX],
     /// 0, or 1 + the index of the channel whose mouth is node (i, j).
     pub(super) channel: [[u8; NY]; NX],
     pub(super) y: [T; NY],
@@ -80,6 +90,8 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
             step_x: [[0; NY]; NX],
             step_y: [[0; NY]; NX],
             fed: [[false; NY]; NX],
+            fed_x: [[0; NY]; NX],
+            fed_y: [[0; NY]; NX],
             channel: [[0; NY]; NX],
             y: [T::ZERO; NY],
             c_mean: T::ZERO,
@@ -122,6 +134,13 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
                         g.c_node[i][j],
                         g.c_node[i][j + 1],
                     );
+                }
+                let interior = j > 0 && j + 1 < NY;
+                if interior && g.fed[i][j] != g.fed[ie][j] {
+                    g.fed_x[i][j] = fed_edge(|t| gap.fed(th + dth * t, y), g.fed[i][j]);
+                }
+                if interior && j + 2 < NY && g.fed[i][j] != g.fed[i][j + 1] {
+                    g.fed_y[i][j] = fed_edge(|t| gap.fed(th, y + dy * t), g.fed[i][j]);
                 }
             }
         }
@@ -242,6 +261,28 @@ const STEP_MIN_JUMP: f64 = 0.1;
 const STEP_MIDPOINT_TOL: f64 = 0.01;
 /// Resolution of a step's position: 256ths of a cell (`u8` shares, 8 bisections).
 const STEP_BISECTIONS: usize = 8;
+
+/// Where a supply groove's edge crosses the interval between two nodes of different status
+/// (`fed(t)`, `t` from 0 at the first node to 1 at the second; `first` the first node's
+/// status): the share of the interval with the first node's status in 256ths, kept in
+/// 1..=255 (bisection, as [`face_step`]).
+fn fed_edge<T: Real>(fed: impl Fn(T) -> bool, first: bool) -> u8 {
+    let (mut lo, mut hi) = (0u16, 256u16);
+    for _ in 0..STEP_BISECTIONS {
+        let m = (lo + hi) / 2;
+        if fed(step_share(m as u8)) == first {
+            lo = m;
+        } else {
+            hi = m;
+        }
+    }
+    // A fed region that does not reach 1/256 of the interval beyond its node (a supply
+    // hole at a node) keeps the node-based rule: 0, no edge.
+    if (first && lo == 0) || (!first && lo >= 255) {
+        return 0;
+    }
+    lo.clamp(1, 255) as u8
+}
 
 /// The share of a face interval on its first node's side, from its 256ths ([`face_step`]).
 #[inline]

@@ -2,7 +2,7 @@
 //! the analytic residual derivatives `−∂R/∂q` as right-hand sides, one multi-right-hand-side
 //! solve, and the force response of the pressure sensitivities.
 
-use super::assembly::{stepped_couette_slopes, stepped_cube_slopes};
+use super::assembly::{FedSegment, stepped_couette_slopes, stepped_cube_slopes};
 use super::build::step_share;
 use super::dynamic::DynamicScratch;
 use super::{
@@ -228,7 +228,50 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
                 let (sy_n, sy_s) = (share(g.step_y[i][j]), share(g.step_y[i][js]));
                 let (pe, pw) = (pc - p[ie][j], pc - p[iw][j]);
                 let (mut xe, mut xw) = ((T::ZERO, T::ZERO), (T::ZERO, T::ZERO));
-                let a_e = if sx_e > T::ZERO {
+                // Faces to a supply groove (a flow row is land; its neighbour across the
+                // face is fed): `k h³/land` and `u h Δy` at this node's gap alone.
+                // The gap of such a face is the land part's ([`FedSegment`]): its slope
+                // `∂R/∂h` goes with the trigonometric and axial weights of that part.
+                let mut fed = [(T::ZERO, T::ZERO, T::ZERO, T::ZERO); 4];
+                let mut n_fed = 0;
+                let mut push = |seg: FedSegment<T>, k: T, dp: T, couette: T| {
+                    let h = seg.gap(pose);
+                    fed[n_fed % 4] = (
+                        k * three * h.sq() / seg.land * dp + couette,
+                        seg.cos,
+                        seg.sin,
+                        seg.y,
+                    );
+                    n_fed += 1;
+                };
+                let (kx_e, kx_w) = (g.fed_x[i][j], g.fed_x[iw][j]);
+                if kx_e > 0 {
+                    push(self.fed_segment_x(i, j, kx_e), fc.kx, pe, u_dy * fe);
+                }
+                if kx_w > 0 {
+                    push(self.fed_segment_x(iw, j, kx_w), fc.kx, pw, -u_dy * fw);
+                }
+                let (ky_n, ky_s) = (g.fed_y[i][j], g.fed_y[i][js]);
+                if ky_n > 0 {
+                    push(
+                        self.fed_segment_y(i, j, ky_n),
+                        fc.ky,
+                        pc - p[i][jn],
+                        T::ZERO,
+                    );
+                }
+                if ky_s > 0 {
+                    push(
+                        self.fed_segment_y(i, js, ky_s),
+                        fc.ky,
+                        pc - p[i][js],
+                        T::ZERO,
+                    );
+                }
+                let fed = &fed[..n_fed.min(4)];
+                let a_e = if kx_e > 0 {
+                    T::ZERO
+                } else if sx_e > T::ZERO {
                     let he = self.h_node(pose, ie, j);
                     let (dc, de) = stepped_cube_slopes(hc, he, sx_e);
                     let (uc, ue) = stepped_couette_slopes(hc, he, sx_e);
@@ -238,7 +281,9 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
                 } else {
                     kx3 * hf_e.sq() * pe + u_dy * fe
                 };
-                let a_w = if sx_w > T::ZERO {
+                let a_w = if kx_w > 0 {
+                    T::ZERO
+                } else if sx_w > T::ZERO {
                     let hw = self.h_node(pose, iw, j);
                     let (dw, dc) = stepped_cube_slopes(hw, hc, sx_w);
                     let (uw, uc) = stepped_couette_slopes(hw, hc, sx_w);
@@ -249,7 +294,9 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
                     kx3 * hf_w.sq() * pw - u_dy * fw
                 };
                 let stepped_x = sx_e > T::ZERO || sx_w > T::ZERO;
-                let (b_nc, b_nn) = if sy_n > T::ZERO {
+                let (b_nc, b_nn) = if ky_n > 0 {
+                    (T::ZERO, T::ZERO)
+                } else if sy_n > T::ZERO {
                     let (dc, dn) = stepped_cube_slopes(hc, self.h_node(pose, i, jn), sy_n);
                     let dp = pc - p[i][jn];
                     (fc.ky * dc * dp, fc.ky * dn * dp)
@@ -257,7 +304,9 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
                     let b = ky3h * hm_n.sq() * (pc - p[i][jn]);
                     (b, b)
                 };
-                let (b_sc, b_ss) = if sy_s > T::ZERO {
+                let (b_sc, b_ss) = if ky_s > 0 {
+                    (T::ZERO, T::ZERO)
+                } else if sy_s > T::ZERO {
                     let (ds, dc) = stepped_cube_slopes(self.h_node(pose, i, js), hc, sy_s);
                     let dp = pc - p[i][js];
                     (fc.ky * dc * dp, fc.ky * ds * dp)
@@ -265,6 +314,7 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
                     let b = ky3h * hm_s.sq() * (pc - p[i][js]);
                     (b, b)
                 };
+                let vol = vol * self.cell_share(i, j);
                 let b_c = b_nc + b_sc + vol * inv_dt * (f - fp);
                 // Rate columns: ∂(storage)/∂ḣ.
                 let e_c = vol * if history { fp } else { f };
@@ -284,8 +334,12 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
                     };
                     // s = −w·trig, so −∂R = w·trig·(…).
                     *o = if q < 4 {
-                        let v = wc * (a_e * tf_e + a_w * tf_w + b_c * tc)
+                        let mut v = wc * (a_e * tf_e + a_w * tf_w + b_c * tc)
                             + (wn * b_nn + ws_ * b_ss) * tc;
+                        for &(slope, cos, sin, y) in fed {
+                            let t = if q % 2 == 0 { cos } else { sin };
+                            v += slope * if tilt { y * t } else { t };
+                        }
                         if stepped_x {
                             // Stepped x-faces: the nodes' own angles.
                             v + wc * ((xe.0 + xw.0) * tc + xe.1 * trig[ie] + xw.1 * trig[iw])
@@ -326,6 +380,30 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
                 }
             }
         }
+        self.fed_edges(|i, j, _, d| {
+            let slope = self.load_slope(state, i, j, p_amb);
+            for (dqk, &v) in dq.iter_mut().zip(dp[i][j].iter()) {
+                for (q, dd) in dqk.iter_mut().zip(d.iter()) {
+                    *q += *dd * slope * v;
+                }
+            }
+        });
+        for i in 0..NX {
+            let w = -r * dth;
+            let (c, s) = (g.cos_c[i] * w, g.sin_c[i] * w);
+            self.axial_end_corrections(i, |node, wf, wm| {
+                if let Some(j) = node {
+                    let slope = self.load_slope(state, i, j, p_amb);
+                    for (d, &v) in dq.iter_mut().zip(dp[i][j].iter()) {
+                        let v = v * slope;
+                        d[0] += c * wf * v;
+                        d[1] += s * wf * v;
+                        d[2] += c * wm * v;
+                        d[3] += s * wm * v;
+                    }
+                }
+            });
+        }
         dq
     }
 
@@ -352,6 +430,25 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
                 dq[2] += g.y[j] * dfx;
                 dq[3] += g.y[j] * dfy;
             }
+        }
+        self.fed_edges(|i, j, _, d| {
+            let v = self.load_slope(state, i, j, p_amb) * dp[i][j];
+            for (q, dd) in dq.iter_mut().zip(d.iter()) {
+                *q += *dd * v;
+            }
+        });
+        for i in 0..NX {
+            let w = -r * dth;
+            let (c, s) = (g.cos_c[i] * w, g.sin_c[i] * w);
+            self.axial_end_corrections(i, |node, wf, wm| {
+                if let Some(j) = node {
+                    let v = self.load_slope(state, i, j, p_amb) * dp[i][j];
+                    dq[0] += c * wf * v;
+                    dq[1] += s * wf * v;
+                    dq[2] += c * wm * v;
+                    dq[3] += s * wm * v;
+                }
+            });
         }
         dq
     }

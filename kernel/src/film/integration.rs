@@ -106,6 +106,30 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
             side += ws.gy[i][0] * (p[i][1] - p[i][0])
                 + ws.gy[i][NY - 2] * (p[i][NY - 2] - p[i][NY - 1]);
         }
+        // The supply grooves' true footprint (see [`Journal::fed_edges`]).
+        let p_sup = self.load(self.boundary.supply_pressure);
+        self.fed_edges(|i, j, c0, d| {
+            let pl = self.load(p[i][j]);
+            fx += p_sup * c0[0] + pl * d[0];
+            fy += p_sup * c0[1] + pl * d[1];
+            qx += p_sup * c0[2] + pl * d[2];
+            qy += p_sup * c0[3] + pl * d[3];
+        });
+        // The axial profile's curvature ([`Journal::axial_end_corrections`]).
+        for i in 0..NX {
+            let w = -r * dth;
+            let (c, s) = (g.cos_c[i] * w, g.sin_c[i] * w);
+            self.axial_end_corrections(i, |node, wf, wm| {
+                let pl = match node {
+                    Some(j) => self.load(p[i][j]),
+                    None => p_sup,
+                };
+                fx += c * wf * pl;
+                fy += s * wf * pl;
+                qx += c * wm * pl;
+                qy += s * wm * pl;
+            });
+        }
         // Σ(outflow + storage) over all interior volumes = side + storage; the flow rows sum
         // to zero, so supply + channels + source = side + storage. Scale: the Couette
         // throughput.
@@ -146,6 +170,186 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
             power_loss: -(tj * kin.omega_journal + tb * kin.omega_bushing),
             info,
         }
+    }
+
+    /// The corrections of the force integrals for the edges of the supply grooves.
+    ///
+    /// The node sums of [`Journal::output`] are the trapezoidal rule between neighbouring
+    /// nodes (periodic in θ, with half weights at the edge nodes in y). Across a face where a
+    /// groove's edge lies (at its share `s` of the interval, [`super::build`]), the pressure
+    /// is the supply pressure up to the edge and linear from there to the land node, which
+    /// the trapezoid misses by `s/2 (p_supply − p_land)` of the interval: a first-order
+    /// error that jumped as an edge crossed a node (measured ±4 % of the force at 48 × 10
+    /// with two axial grooves). For each such face `f(i, j, c0, d)` receives the land node
+    /// and the change of the generalised force `(F_X, F_Y, ∬y dF_X, ∬y dF_Y)` per unit gauge
+    /// supply pressure (`c0`) and per unit gauge pressure of the land node (`d`), N/Pa and
+    /// N·m/Pa: the integral over the two parts (midpoint rule on each part's trigonometric
+    /// or axial weight) minus the trapezoid. Linear in the pressures with pose-independent
+    /// weights, so the coefficients' force response uses `d` as it is.
+    pub(super) fn fed_edges(&self, mut f: impl FnMut(usize, usize, [T; 4], [T; 4])) {
+        let g = &self.geometry;
+        let r = self.grid.radius;
+        let dth = self.grid.dtheta();
+        let dy = self.grid.dy();
+        // Per unit pressure: (constant part, land part) of `∫ p t` over the interval minus
+        // the trapezoid, for weights `t` at the first node, the middle of each part and the
+        // second node; `len` the interval.
+        let rule = |s: T, first_fed: bool, t: [T; 4], len: T| -> (T, T) {
+            let (a, b) = (s * len, (T::ONE - s) * len);
+            let half = T::HALF;
+            if first_fed {
+                (
+                    a * t[1] + half * b * t[2] - half * len * t[0],
+                    half * b * t[2] - half * len * t[3],
+                )
+            } else {
+                (
+                    half * a * t[1] + b * t[2] - half * len * t[3],
+                    half * a * t[1] - half * len * t[0],
+                )
+            }
+        };
+        for i in 0..NX {
+            let ie = east::<NX>(i);
+            let th = self.grid.theta(i);
+            for j in 1..NY - 1 {
+                let k = g.fed_x[i][j];
+                if k > 0 {
+                    let s = super::build::step_share::<T>(k);
+                    let first_fed = g.fed[i][j];
+                    let (sa, ca) = (th + s * dth * T::HALF).sin_cos();
+                    let (sb, cb) = (th + (T::ONE + s) * dth * T::HALF).sin_cos();
+                    let (c0x, dx_) = rule(s, first_fed, [g.cos_c[i], ca, cb, g.cos_c[ie]], dth);
+                    let (c0y, dy_) = rule(s, first_fed, [g.sin_c[i], sa, sb, g.sin_c[ie]], dth);
+                    let w = -r * self.grid.y_weight(j);
+                    let y = g.y[j];
+                    let land = if first_fed { ie } else { i };
+                    f(
+                        land,
+                        j,
+                        [w * c0x, w * c0y, y * w * c0x, y * w * c0y],
+                        [w * dx_, w * dy_, y * w * dx_, y * w * dy_],
+                    );
+                }
+                let k = g.fed_y[i][j];
+                if k > 0 && j + 2 < NY {
+                    let s = super::build::step_share::<T>(k);
+                    let first_fed = g.fed[i][j];
+                    let (y0, y1) = (g.y[j], g.y[j + 1]);
+                    let ya = y0 + s * dy * T::HALF;
+                    let yb = y0 + (T::ONE + s) * dy * T::HALF;
+                    let (c0, d) = rule(s, first_fed, [T::ONE; 4], dy);
+                    let (c0m, dm) = rule(s, first_fed, [y0, ya, yb, y1], dy);
+                    let (wx, wy) = (-r * dth * g.cos_c[i], -r * dth * g.sin_c[i]);
+                    let land = if first_fed { j + 1 } else { j };
+                    f(
+                        i,
+                        land,
+                        [wx * c0, wy * c0, wx * c0m, wy * c0m],
+                        [wx * d, wy * d, wx * dm, wy * dm],
+                    );
+                }
+            }
+        }
+    }
+
+    /// End corrections of the axial (trapezoidal) integrals of column `i`, as extra weights.
+    ///
+    /// Across the width the pressure of a land is close to a parabola (the short-bearing
+    /// profile, the squeeze film's), which the trapezoidal rule under-integrates by
+    /// `Σ hₖ³ p''/12`: relative `(Δy/L)²` for a land of length `L` (13 % for the grooved
+    /// damper's 8 mm lands at 32 × 8, 4 % at 80 × 13). The first Euler-Maclaurin term
+    /// removes it: on each land segment (from a bearing edge or a supply groove's edge to the
+    /// next), `−(f'(b) − f'(a))/L · Σ hₖ³/12` with the one-sided quadratic derivatives of
+    /// the segment's first and last three points, for `f = p` (force) and `f = y p`
+    /// (moment): exact for a parabola, second order otherwise. A segment with fewer than
+    /// three points is left as it is. `f(node, w_force, w_moment)` receives each weight
+    /// (m and m², per unit gauge pressure) with its point: `Some(j)` a node, `None` a groove
+    /// edge at the supply pressure. Linear in the pressures with pose-independent weights.
+    pub(super) fn axial_end_corrections(&self, i: usize, mut f: impl FnMut(Option<usize>, T, T)) {
+        let g = &self.geometry;
+        let dy = self.grid.dy();
+        // The points of the current segment: (y, node or `u16::MAX` for a groove edge).
+        let mut pts = [(T::ZERO, 0u16); NY];
+        let mut n = 0usize;
+        let mut emit = |pts: &[(T, u16)]| {
+            // Slice patterns: no index can fail (the firmware's panic gate).
+            let (&[a0, a1, a2, ..], &[.., b2, b1, b0]) = (pts, pts) else {
+                return;
+            };
+            let (ya, yb) = (a0.0, b0.0);
+            let len = yb - ya;
+            if !(len > T::ZERO) {
+                return;
+            }
+            let mut cubes = T::ZERO;
+            for w in pts.windows(2) {
+                cubes += (w[1].0 - w[0].0).cube();
+            }
+            let k = -cubes / (T::from_f64(12.0) * len);
+            // One-sided derivative weights of the quadratic through three points, at the
+            // first of them.
+            let slope = |y0: T, y1: T, y2: T| -> [T; 3] {
+                let (h1, h2) = (y1 - y0, y2 - y0);
+                [
+                    -(h1 + h2) / (h1 * h2),
+                    h2 / (h1 * (h2 - h1)),
+                    -h1 / (h2 * (h2 - h1)),
+                ]
+            };
+            let a = slope(a0.0, a1.0, a2.0);
+            let b = slope(b0.0, b1.0, b2.0);
+            let node = |p: (T, u16)| {
+                if p.1 == u16::MAX {
+                    None
+                } else {
+                    Some(p.1 as usize)
+                }
+            };
+            // f'(b) − f'(a) for f = p: Σ b_k p(b_k) − Σ a_k p(a_k); for f = y p:
+            // p(b) + y_b p'(b) − p(a) − y_a p'(a).
+            for ((&wa, &wb), (pa, pb)) in a.iter().zip(b.iter()).zip([(a0, b0), (a1, b1), (a2, b2)])
+            {
+                f(node(pa), -k * wa, -k * ya * wa);
+                f(node(pb), k * wb, k * yb * wb);
+            }
+            f(node(a0), T::ZERO, -k);
+            f(node(b0), T::ZERO, k);
+        };
+        for j in 0..NY {
+            if g.fed[i][j] {
+                if n > 0 {
+                    // The segment ends at the groove's edge below this node (or the node).
+                    let jb = j.saturating_sub(1);
+                    let k = g.fed_y[i][jb];
+                    let y = if k > 0 {
+                        g.y[jb] + super::build::step_share::<T>(k) * dy
+                    } else {
+                        g.y[j]
+                    };
+                    pts[n % NY] = (y, u16::MAX);
+                    n += 1;
+                    emit(&pts[..n.min(NY)]);
+                    n = 0;
+                }
+                continue;
+            }
+            if n == 0 && j > 0 {
+                // A segment starts at the groove's edge above the fed node j − 1.
+                let jb = j - 1;
+                let k = g.fed_y[i][jb];
+                let y = if k > 0 {
+                    g.y[jb] + super::build::step_share::<T>(k) * dy
+                } else {
+                    g.y[jb]
+                };
+                pts[0] = (y, u16::MAX);
+                n = 1;
+            }
+            pts[n % NY] = (g.y[j], j as u16);
+            n += 1;
+        }
+        emit(&pts[..n.min(NY)]);
     }
 
     /// Lubricant fraction field of a solved state, dimensionless.

@@ -35,7 +35,18 @@
 //! ambient always has `F < 1`, so that literal test would drain every edge and remove the
 //! film's pressure reference. We therefore test the flow direction: an edge drains freely
 //! where a held edge would draw fluid in. When `p_sat = p_amb` both tests coincide. The
-//! switch is re-decided every Newton iteration and frozen after half the iteration budget.
+//! switch is re-decided every Newton iteration and frozen after half the iteration budget; a
+//! converged solve re-checks frozen edges (freeing them once more if one disagrees) and
+//! counts what stays unsettled in [`SolveInfo::unsettled_edges`].
+//!
+//! # Supply grooves' edges
+//!
+//! A supply groove (the [`Gap`](crate::gap::Gap)'s `fed` region) is held at the supply
+//! pressure up to its edge, located between the nodes to 1/256 of a cell: a face across the
+//! edge conducts through its land part alone (at that part's gap), the land node's volume
+//! ends halfway to the edge, and the force integrals take the supply pressure over the
+//! groove's true footprint. Across the width the force integrals add the first
+//! Euler-Maclaurin correction of each land (exact for the parabolic axial profile).
 //!
 //! # Forces and sign conventions
 //!
