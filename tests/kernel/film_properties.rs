@@ -81,6 +81,8 @@ fn rotate(f: [f64; 2], a: f64) -> [f64; 2] {
 // ---------------------------------------------------------------------------------------------
 // 1. Linearised coefficients against finite differences of the nonlinear force.
 // ---------------------------------------------------------------------------------------------
+// (Steps that keep every node's kind. With steps that move the cavitation boundary:
+// film_coefficient_check.rs.)
 
 /// Relative step of the finite differences: position step `REL_STEP·c`, velocity step
 /// `REL_STEP·c·ω`. Truncation error `O(REL_STEP²)` ≈ 1e-10 relative. The discrete force is

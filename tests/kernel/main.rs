@@ -5,6 +5,7 @@
 //! `cargo test --test kernel film_channels`.
 
 mod film_channels;
+mod film_coefficient_check;
 mod film_dynamic;
 mod film_properties;
 mod random_poses;
