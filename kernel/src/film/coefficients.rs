@@ -58,7 +58,9 @@ impl<T: Real, const NX: usize, const NY: usize> Default for CoefficientScratch<T
 
 impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, NX, NY> {
     /// Linearised coefficients at the converged state of the last [`Journal::solve`] with the
-    /// same `kin` (sensitivity solves with the Newton Jacobian; row kinds frozen).
+    /// same `kin` (sensitivity solves with the Newton Jacobian; row kinds frozen): the
+    /// fixed-boundary derivative of the discrete film. How it compares with the derivative of
+    /// the re-solved force when the cavitation boundary moves: see [`Coefficients`].
     pub fn coefficients(
         &self,
         state: &FilmState<T, NX, NY>,
@@ -74,7 +76,8 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
     /// As [`Journal::coefficients`] for a journal that translates only (a parallel gap, or a
     /// rotor model without the bearing's tilt): the columns of the displacement `e_X, e_Y`
     /// and velocity `v_X, v_Y`, all four rows (forces and moments). The tilt columns are
-    /// returned as zero. Half the sensitivity solves.
+    /// returned as zero. Half the sensitivity solves. The same fixed-boundary derivative as
+    /// [`Journal::coefficients`] (see [`Coefficients`]).
     pub fn coefficients_translational(
         &self,
         state: &FilmState<T, NX, NY>,

@@ -65,6 +65,40 @@ pub struct FilmOutput<T> {
 /// generalised forces `Q = (F_X, F_Y, ∬ y dF_X, ∬ y dF_Y)` (N, N, N·m, N·m); note
 /// `∬ y dF_X = M_Y` and `∬ y dF_Y = −M_X`. `stiffness[a][b] = −∂Q_a/∂q_b`,
 /// `damping[a][b] = −∂Q_a/∂q̇_b`. The translational 2×2 blocks are the classic 8 coefficients.
+///
+/// # Which derivative these are
+///
+/// The fixed-boundary derivative of the discrete film: the sensitivity of the converged state
+/// with every row kind held (a Swift-Stieber node on the cavitation pressure stays there, an
+/// edge stays draining or held, a supply node stays fed), the two-phase lubricant fraction
+/// entering with its slope ∂F/∂p (one-sided, from below, at saturation), and the
+/// half-Sommerfeld clip weighting each cell the clip line crosses by its positive share
+/// (interpolated between nodes). Except for half-Sommerfeld this is the exact derivative of the
+/// force [`Journal::solve`](super::Journal::solve) reports, for perturbations that switch no
+/// node (central differences agree to 1e-9); the reported half-Sommerfeld force clips whole
+/// nodes, so at that scale its derivative differs from these by an amount first order in Δθ
+/// (2 % of C at 160 × 25, ε = 0.8).
+///
+/// With the cavitation boundary free to move (perturbations that shift the rupture line, the
+/// saturation front, the clip line or the drained edges by several nodes) nothing is left out
+/// in the continuum limit: a Swift-Stieber rupture boundary has `p = p_cav` and `∂p/∂n = 0`,
+/// so its motion changes the force at second order; the two-phase F(p) is continuous, with
+/// its slope in the Jacobian; the clipped pressure is zero on the clip line. The discrete force is only piecewise smooth (a kink where a node
+/// switches kind, a small step where an edge switches between held and draining), so the
+/// coefficients and the trend of the re-solved force differ by a discretisation error.
+/// Measured against free-boundary central differences (plain, two-axial-groove and three-lobe
+/// bores at ε = 0.2 to 0.8, all models, `tests/kernel/film_coefficient_check.rs`), relative to
+/// the largest entry of the 2×2 block: within 2 % at 80 × 13 (1.9 % at worst), except
+/// half-Sommerfeld on the three-lobe bore (2.2 %; within 0.7 % at 160 × 13) and the pose of
+/// the next paragraph; the worst
+/// two-phase and Swift-Stieber cases within 0.4 % on 160 × 25, where small perturbations
+/// resolve the derivative and still move the boundary.
+///
+/// They are the derivative at the pose: where the cavitation zone is about to change its
+/// topology (a cavitated pocket closing), the force bends within a small amplitude, and a
+/// secant over larger ones differs (the two-groove bore at ε = 0.4: the damping force bends
+/// beyond a squeeze velocity of ~0.005·c·ω, and a secant over ±0.08·c·ω differs by about 2 %
+/// on any grid).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Coefficients<T> {
     /// Stiffness K, N/m (translational block; tilt entries N·m/rad, N/rad, N·m/m).
