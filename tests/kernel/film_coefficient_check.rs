@@ -134,9 +134,11 @@ const RTOL_FD_CLIP_THREE_LOBE_80: f64 = 0.015;
 /// node kinds on 160 × 25). The damping force bends on that scale (its secant slope is linear
 /// in the step beyond ~0.005·c_b·ω, on every grid tried from 80 × 13 to 320 × 25), so the
 /// wide window measures a secant across the change, not the derivative at rest (C off by up
-/// to 2.4 %). A window of ±0.006, on a grid fine enough that its few switched nodes do
-/// not dominate (160 × 25), meets the common tolerances ([`FINE_CASES`]).
-const RTOL_POCKET_80: f64 = 0.03;
+/// to 2.4 %; 3.1 % two-phase since the grooves are held at supply pressure up to their true
+/// edges, which moves the pocket's closing by a fraction of a cell). A window of ±0.006, on
+/// a grid fine enough that its few switched nodes do not dominate (160 × 25), meets the
+/// common tolerances ([`FINE_CASES`]: measured within 0.12 %).
+const RTOL_POCKET_80: f64 = 0.04;
 
 /// A cold solve and the warm-started solve of the same perturbed film, where neither drains
 /// an edge: the same discrete problem to the solve tolerance (measured 1e-13), so the warm
