@@ -384,6 +384,7 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
             }
         }
         self.fed_edges(|i, j, _, d| {
+            let (i, j) = (i % NX, j.min(NY - 1));
             let slope = self.load_slope(state, i, j, p_amb);
             for (dqk, &v) in dq.iter_mut().zip(dp[i][j].iter()) {
                 for (q, dd) in dqk.iter_mut().zip(d.iter()) {
@@ -396,6 +397,7 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
             let (c, s) = (g.cos_c[i] * w, g.sin_c[i] * w);
             self.axial_end_corrections(i, |node, wf, wm| {
                 if let Some(j) = node {
+                    let j = j.min(NY - 1);
                     let slope = self.load_slope(state, i, j, p_amb);
                     for (d, &v) in dq.iter_mut().zip(dp[i][j].iter()) {
                         let v = v * slope;
@@ -435,6 +437,7 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
             }
         }
         self.fed_edges(|i, j, _, d| {
+            let (i, j) = (i % NX, j.min(NY - 1));
             let v = self.load_slope(state, i, j, p_amb) * dp[i][j];
             for (q, dd) in dq.iter_mut().zip(d.iter()) {
                 *q += *dd * v;
@@ -445,6 +448,7 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
             let (c, s) = (g.cos_c[i] * w, g.sin_c[i] * w);
             self.axial_end_corrections(i, |node, wf, wm| {
                 if let Some(j) = node {
+                    let j = j.min(NY - 1);
                     let v = self.load_slope(state, i, j, p_amb) * dp[i][j];
                     dq[0] += c * wf * v;
                     dq[1] += s * wf * v;

@@ -108,8 +108,10 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
         }
         // The supply grooves' true footprint (see [`Journal::fed_edges`]).
         let p_sup = self.load(self.boundary.supply_pressure);
+        // (The clamps are no-ops that keep every index provably in range: the firmware's
+        // panic gate.)
         self.fed_edges(|i, j, c0, d| {
-            let pl = self.load(p[i][j]);
+            let pl = self.load(p[i % NX][j.min(NY - 1)]);
             fx += p_sup * c0[0] + pl * d[0];
             fy += p_sup * c0[1] + pl * d[1];
             qx += p_sup * c0[2] + pl * d[2];
@@ -121,7 +123,7 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
             let (c, s) = (g.cos_c[i] * w, g.sin_c[i] * w);
             self.axial_end_corrections(i, |node, wf, wm| {
                 let pl = match node {
-                    Some(j) => self.load(p[i][j]),
+                    Some(j) => self.load(p[i % NX][j.min(NY - 1)]),
                     None => p_sup,
                 };
                 fx += c * wf * pl;
