@@ -214,6 +214,12 @@ fn solve_by_continuation<C: Cavitation<f64>>(
 /// film of film_channels.rs 1e-8. Independent of `mass_balance_error`: summed here from the
 /// reported flows.
 const RTOL_OIL_BALANCE: f64 = 1e-8;
+/// An edge node may end on the free-draining switch (counted in `SolveInfo::unsettled_edges`;
+/// the kernel's unit test checks the count against the field): only where the neighbour
+/// sits at ambient pressure, i.e. where the rupture or reformation line meets an edge, two
+/// edges with two crossings each at most. More would be a whole stretch of edge left
+/// undecided.
+const MAX_UNSETTLED_EDGES: u16 = 4;
 
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(24))]
@@ -241,9 +247,13 @@ proptest! {
             "{}",
             o.fraction_min_interior
         );
-        // The whole film's minimum includes drained edges, whose extrapolated pressure is
-        // clamped at zero: it may reach 0 there, never below, never above the interior's.
-        prop_assert!(o.fraction_min >= 0.0 && o.fraction_min <= o.fraction_min_interior);
-        prop_assert_eq!(o.info.unsettled_edges, 0);
+        // The whole film's minimum includes the edges (drained ones whose extrapolation dips
+        // below zero are ghosts and do not count): positive, never above the interior's.
+        prop_assert!(o.fraction_min > 0.0 && o.fraction_min <= o.fraction_min_interior);
+        prop_assert!(
+            o.info.unsettled_edges <= MAX_UNSETTLED_EDGES,
+            "{} unsettled edges",
+            o.info.unsettled_edges
+        );
     }
 }

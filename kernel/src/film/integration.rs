@@ -78,7 +78,14 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
                 h_min = h_min.min(h);
                 p_max = p_max.max(p[i][j]);
                 let interior = j > 0 && j + 1 < NY;
-                f_min = f_min.min(ws.f[i][j]);
+                // A drained edge whose zero-gradient extrapolation dips below the model's
+                // floor is a ghost value outside the model's range, not a film state: it
+                // does not count (it would pin the whole film's minimum at 0).
+                let ghost = ws.rows[i][j] == Row::Drain
+                    && self.cavitation.floor().is_some_and(|fl| p[i][j] < fl);
+                if !ghost {
+                    f_min = f_min.min(ws.f[i][j]);
+                }
                 if interior {
                     f_min_interior = f_min_interior.min(ws.f[i][j]);
                 }

@@ -36,7 +36,8 @@ pub struct FilmOutput<T> {
     /// Minimum lubricant fraction over the whole film, edge nodes included, dimensionless:
     /// the figure the seed plots (its Fig. 17: in non-sealed bearings the minimum sits at
     /// the free-draining edges). A drained edge node's pressure is the zero-gradient
-    /// extrapolation of its boundary condition, clamped at the model's floor.
+    /// extrapolation of its boundary condition; where that dips below the model's floor
+    /// (p < 0) it is a ghost value, not a film state, and the node does not count.
     pub fraction_min: T,
     /// Minimum lubricant fraction over the interior (flux-balance) nodes, dimensionless.
     pub fraction_min_interior: T,

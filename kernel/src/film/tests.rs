@@ -253,9 +253,9 @@ fn two_phase_grooved_film_is_sensible() {
             );
         }
         assert!(o.fraction_min_interior > 0.0 && o.fraction_min_interior < 1.0);
-        // The whole-film minimum includes the drained edges (their extrapolated pressure
-        // clamped at zero: F may reach 0 there).
-        assert!(o.fraction_min >= 0.0 && o.fraction_min <= o.fraction_min_interior);
+        // The whole-film minimum includes the edges (drained ones whose extrapolation dips
+        // below zero are ghosts and do not count).
+        assert!(o.fraction_min > 0.0 && o.fraction_min <= o.fraction_min_interior);
         assert_eq!(o.info.unsettled_edges, 0);
         assert!(
             o.mass_balance_error < MASS_BALANCE_TOL,
