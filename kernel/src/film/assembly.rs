@@ -307,9 +307,11 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
         i: usize,
         j: usize,
     ) -> (T, T) {
+        // Interior rows have 1 <= j <= NY - 2 (and i < NX); the clamps are no-ops there and
+        // make every index provably in range also where the call is not inlined (no
+        // bounds-check panic path: the firmware's panic gate).
+        let (i, j) = (i % NX, j.min(NY - 1));
         let (ie, iw) = (east::<NX>(i), west::<NX>(i));
-        // Interior rows have 1 <= j <= NY - 2; the clamps are no-ops there and make every
-        // index provably in range (no bounds-check panic path).
         let (jn, js) = ((j + 1).min(NY - 1), j.saturating_sub(1));
         let pc = p[i][j];
         let t_e = ws.gx[i][j] * (pc - p[ie][j]);
