@@ -33,7 +33,17 @@ pub trait Cavitation<T: Real>: Copy {
     /// How the solver treats this model.
     const TREATMENT: Treatment;
     /// Lubricant fraction F and ∂F/∂p at absolute pressure `p` (Pa) and temperature `t` (K).
+    /// `p` is the film's unknown (see [`Cavitation::film_pressure`]), and the derivative is
+    /// with respect to it.
     fn fraction(&self, p: T, t: T) -> Fraction<T>;
+    /// The film pressure of the unknown `u` (Pa, absolute) and its derivative `dp/du`: the
+    /// pressure whose differences drive the Poiseuille flux, that feeds the channels and
+    /// loads the surfaces. Identity for every model whose unknown is the pressure (the
+    /// default); a model whose unknown also carries the lubricant fraction maps it here.
+    #[inline]
+    fn film_pressure(&self, u: T) -> (T, T) {
+        (u, T::ONE)
+    }
     /// Lowest admissible absolute pressure, Pa (`None`: unbounded).
     fn floor(&self) -> Option<T>;
     /// Universal variable u(p) of the Newton update and du/dp, at pressure `p` (Pa) and

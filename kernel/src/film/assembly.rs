@@ -298,7 +298,9 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
     }
 
     /// Flux imbalance (net outflow + storage) of interior node (i, j), m³/s, and the sum of
-    /// the magnitudes of its terms (for scaling). Requires `ws.f`.
+    /// the magnitudes of its terms (for scaling). Requires `ws.f`. `p` holds the unknowns;
+    /// the Poiseuille and channel terms take their film pressures
+    /// ([`Cavitation::film_pressure`]).
     #[inline]
     pub(super) fn flow_residual(
         &self,
@@ -311,11 +313,13 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
         // Interior rows have 1 <= j <= NY - 2; the clamps are no-ops there and make every
         // index provably in range (no bounds-check panic path).
         let (jn, js) = ((j + 1).min(NY - 1), j.saturating_sub(1));
-        let pc = p[i][j];
-        let t_e = ws.gx[i][j] * (pc - p[ie][j]);
-        let t_w = ws.gx[iw][j] * (pc - p[iw][j]);
-        let t_n = ws.gy[i][j] * (pc - p[i][jn]);
-        let t_s = ws.gy[i][js] * (pc - p[i][js]);
+        // Poiseuille terms with the film pressure of the unknowns (identity except JFO).
+        let fp = |u: T| self.cavitation.film_pressure(u).0;
+        let pc = fp(p[i][j]);
+        let t_e = ws.gx[i][j] * (pc - fp(p[ie][j]));
+        let t_w = ws.gx[iw][j] * (pc - fp(p[iw][j]));
+        let t_n = ws.gy[i][j] * (pc - fp(p[i][jn]));
+        let t_s = ws.gy[i][js] * (pc - fp(p[i][js]));
         let (fe, fw) = if ws.forward {
             (ws.f[i][j], ws.f[iw][j])
         } else {
@@ -345,18 +349,19 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
     ) {
         let g = &self.geometry;
         let p_amb = self.boundary.ambient_pressure;
+        let fp = |u: T| self.cavitation.film_pressure(u).0;
         for i in 0..NX {
             for j in 1..NY - 1 {
                 ws.rows[i][j] = if g.fed[i][j] { Row::Supply } else { Row::Flow };
             }
             if edges {
                 let drain = self.drains;
-                ws.rows[i][0] = if drain && p[i][1] < p_amb {
+                ws.rows[i][0] = if drain && fp(p[i][1]) < p_amb {
                     Row::Drain
                 } else {
                     Row::Ambient
                 };
-                ws.rows[i][NY - 1] = if drain && p[i][NY - 2] < p_amb {
+                ws.rows[i][NY - 1] = if drain && fp(p[i][NY - 2]) < p_amb {
                     Row::Drain
                 } else {
                     Row::Ambient
@@ -426,19 +431,24 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
                             let (jn, js) = ((j + 1).min(NY - 1), j.saturating_sub(1));
                             let (ge, gw, gn, gs) =
                                 (ws.gx[i][j], ws.gx[iw][j], ws.gy[i][j], ws.gy[i][js]);
+                            // dp/du of the film pressures (1 except in a JFO cavitated zone,
+                            // where the Poiseuille terms do not move with the unknown).
+                            let dp = |u: T| self.cavitation.film_pressure(u).1;
+                            let dc = dp(p[i][j]);
                             let d = &mut ws.sys.diag[i];
-                            d[j][j] = ge + gw + gn + gs + ws.sa[i][j] * ws.df[i][j];
+                            let g_sum = ge + gw + gn + gs;
+                            d[j][j] = g_sum * dc + ws.sa[i][j] * ws.df[i][j];
                             let ch = self.geometry.channel[i][j];
                             if ch != 0 {
                                 let k = self.channels
                                     [(ch as usize + MAX_CHANNELS - 1) % MAX_CHANNELS]
                                     .k;
-                                d[j][j] += k * ws.inv_eta;
+                                d[j][j] += k * ws.inv_eta * dc;
                             }
-                            d[j][jn] = -gn;
-                            d[j][js] = -gs;
-                            ws.sys.upper[i][j] = -ge;
-                            ws.sys.lower[i][j] = -gw;
+                            d[j][jn] = -gn * dp(p[i][jn]);
+                            d[j][js] = -gs * dp(p[i][js]);
+                            ws.sys.upper[i][j] = -ge * dp(p[ie][j]);
+                            ws.sys.lower[i][j] = -gw * dp(p[iw][j]);
                             if ws.forward {
                                 d[j][j] += ws.cx[i][j] * ws.df[i][j];
                                 ws.sys.lower[i][j] -= ws.cx[iw][j] * ws.df[iw][j];

@@ -79,6 +79,22 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
         positive(boundary.ambient_pressure, "ambient pressure (Pa, absolute)")?;
         positive(boundary.supply_pressure, "supply pressure (Pa, absolute)")?;
         positive(fluid.density, "fluid density (kg/m^3)")?;
+        // The boundary rows hold the unknown at these pressures: they must be film pressures
+        // of the model (for JFO at or above the cavitation pressure; always true otherwise).
+        for (p, name) in [
+            (
+                boundary.ambient_pressure,
+                "ambient pressure below the cavitation pressure (Pa, absolute)",
+            ),
+            (
+                boundary.supply_pressure,
+                "supply pressure below the cavitation pressure (Pa, absolute)",
+            ),
+        ] {
+            if cavitation.film_pressure(p).0 != p {
+                return Err(ParamError::OutOfRange(name));
+            }
+        }
         let dth = grid.dtheta();
         let mut g = Geometry {
             cos_c: [T::ZERO; NX],

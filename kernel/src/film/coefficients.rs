@@ -209,7 +209,9 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
                 // Flow rows are interior (1 <= j <= NY - 2); the clamps keep every index
                 // provably in range.
                 let (jn, js) = ((j + 1).min(NY - 1), j.saturating_sub(1));
-                let pc = p[i][j];
+                // Poiseuille pressure differences: film pressures of the unknowns.
+                let pf = |u: T| self.cavitation.film_pressure(u).0;
+                let pc = pf(p[i][j]);
                 let hf_e = self.h_face(pose, i, j);
                 let hf_w = self.h_face(pose, iw, j);
                 let hc = self.h_node(pose, i, j);
@@ -229,7 +231,7 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
                 let share = |k: u8| if k > 0 { step_share(k) } else { T::ZERO };
                 let (sx_e, sx_w) = (share(g.step_x[i][j]), share(g.step_x[iw][j]));
                 let (sy_n, sy_s) = (share(g.step_y[i][j]), share(g.step_y[i][js]));
-                let (pe, pw) = (pc - p[ie][j], pc - p[iw][j]);
+                let (pe, pw) = (pc - pf(p[ie][j]), pc - pf(p[iw][j]));
                 let (mut xe, mut xw) = ((T::ZERO, T::ZERO), (T::ZERO, T::ZERO));
                 // Faces to a supply groove (a flow row is land; its neighbour across the
                 // face is fed): `k h³/land` and `u h Δy` at this node's gap alone.
@@ -259,7 +261,7 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
                     push(
                         self.fed_segment_y(i, j, ky_n),
                         fc.ky,
-                        pc - p[i][jn],
+                        pc - pf(p[i][jn]),
                         T::ZERO,
                     );
                 }
@@ -267,7 +269,7 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
                     push(
                         self.fed_segment_y(i, js, ky_s),
                         fc.ky,
-                        pc - p[i][js],
+                        pc - pf(p[i][js]),
                         T::ZERO,
                     );
                 }
@@ -301,20 +303,20 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
                     (T::ZERO, T::ZERO)
                 } else if sy_n > T::ZERO {
                     let (dc, dn) = stepped_cube_slopes(hc, self.h_node(pose, i, jn), sy_n);
-                    let dp = pc - p[i][jn];
+                    let dp = pc - pf(p[i][jn]);
                     (fc.ky * dc * dp, fc.ky * dn * dp)
                 } else {
-                    let b = ky3h * hm_n.sq() * (pc - p[i][jn]);
+                    let b = ky3h * hm_n.sq() * (pc - pf(p[i][jn]));
                     (b, b)
                 };
                 let (b_sc, b_ss) = if ky_s > 0 {
                     (T::ZERO, T::ZERO)
                 } else if sy_s > T::ZERO {
                     let (ds, dc) = stepped_cube_slopes(self.h_node(pose, i, js), hc, sy_s);
-                    let dp = pc - p[i][js];
+                    let dp = pc - pf(p[i][js]);
                     (fc.ky * dc * dp, fc.ky * ds * dp)
                 } else {
-                    let b = ky3h * hm_s.sq() * (pc - p[i][js]);
+                    let b = ky3h * hm_s.sq() * (pc - pf(p[i][js]));
                     (b, b)
                 };
                 let vol = vol * self.cell_share(i, j);
@@ -460,7 +462,7 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
         dq
     }
 
-    /// ∂p_load/∂p of node (i, j) as a cell weight in [0, 1]. For a clipping model
+    /// ∂p_load/∂u of node (i, j) as a cell weight in [0, 1]. For a clipping model
     /// (half-Sommerfeld) the weight is the part of the cell where the gauge pressure,
     /// interpolated linearly between neighbouring nodes, is positive: counting boundary cells
     /// whole would make the coefficients first-order in Δθ (measured: C_xy 6 % high at
@@ -475,7 +477,8 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
         }
         let clips = self.cavitation.load_pressure(-T::ONE) == T::ZERO;
         if !clips {
-            return T::ONE;
+            // dp/du of the film pressure: 1, or 0 in a JFO cavitated zone.
+            return self.cavitation.film_pressure(state.pressure[i][j]).1;
         }
         let g = state.pressure[i][j] - p_amb;
         let half = |gn: T| -> T {

@@ -9,16 +9,23 @@ use crate::cavitation::Cavitation;
 use crate::grid::Field;
 
 impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, NX, NY> {
-    /// Gauge load pressure of node (i, j), Pa.
+    /// Gauge load pressure of the node whose unknown is `u`, Pa.
     #[inline]
-    fn load(&self, p: T) -> T {
+    fn load(&self, u: T) -> T {
         // A drained edge node is an extrapolation that may dip below the floor.
-        let p = match self.cavitation.floor() {
-            Some(fl) => p.max(fl),
-            None => p,
+        let u = match self.cavitation.floor() {
+            Some(fl) => u.max(fl),
+            None => u,
         };
+        let p = self.fp(u);
         self.cavitation
             .load_pressure(p - self.boundary.ambient_pressure)
+    }
+
+    /// Film pressure of the unknown `u`, Pa ([`Cavitation::film_pressure`]).
+    #[inline]
+    fn fp(&self, u: T) -> T {
+        self.cavitation.film_pressure(u).0
     }
 
     /// Integrates forces, flows and friction of a converged state. Requires `ws.f` at the
@@ -59,7 +66,7 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
             .take(self.n_channels as usize)
         {
             let (i, j) = (c.i as usize % NX, c.j as usize % NY);
-            *q = c.k * inv_eta * (self.boundary.supply_pressure - p[i][j]);
+            *q = c.k * inv_eta * (self.boundary.supply_pressure - self.fp(p[i][j]));
         }
         let channel: T = channel_flows.iter().fold(T::ZERO, |a, &q| a + q);
         for i in 0..NX {
@@ -76,7 +83,7 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
                 qy += g.y[j] * dfy;
                 let h = self.h_node(&kin.pose, i, j);
                 h_min = h_min.min(h);
-                p_max = p_max.max(p[i][j]);
+                p_max = p_max.max(self.fp(p[i][j]));
                 let interior = j > 0 && j + 1 < NY;
                 // A drained edge whose zero-gradient extrapolation dips below the model's
                 // floor is a ghost value outside the model's range, not a film state: it
@@ -110,8 +117,8 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
                     }
                 }
             }
-            side += ws.gy[i][0] * (p[i][1] - p[i][0])
-                + ws.gy[i][NY - 2] * (p[i][NY - 2] - p[i][NY - 1]);
+            side += ws.gy[i][0] * (self.fp(p[i][1]) - self.fp(p[i][0]))
+                + ws.gy[i][NY - 2] * (self.fp(p[i][NY - 2]) - self.fp(p[i][NY - 1]));
         }
         // The supply grooves' true footprint (see [`Journal::fed_edges`]).
         let p_sup = self.load(self.boundary.supply_pressure);
@@ -359,6 +366,17 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
             n += 1;
         }
         emit(&pts[..n.min(NY)]);
+    }
+
+    /// Film pressure field of a solved state, Pa (absolute): the state's unknowns mapped by
+    /// [`Cavitation::film_pressure`] (for every model but JFO, [`FilmState::pressure`]
+    /// itself; for JFO the pressure, `p_cav` in the cavitated zone).
+    pub fn pressure_field(&self, state: &FilmState<T, NX, NY>) -> Field<T, NX, NY> {
+        let mut p = state.pressure;
+        for v in p.iter_mut().flatten() {
+            *v = self.fp(*v);
+        }
+        p
     }
 
     /// Lubricant fraction field of a solved state, dimensionless.

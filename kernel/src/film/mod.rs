@@ -124,7 +124,9 @@ pub struct Journal<T, C, const NX: usize, const NY: usize> {
 /// time step (transient history).
 #[derive(Clone, Copy, Debug)]
 pub struct FilmState<T, const NX: usize, const NY: usize> {
-    /// Absolute pressure at the nodes, Pa.
+    /// The film's unknowns at the nodes, Pa: the absolute pressure for every model whose
+    /// [`Cavitation::film_pressure`](crate::Cavitation::film_pressure) is the identity. The
+    /// film pressure of any model is [`Journal::pressure_field`].
     pub pressure: Field<T, NX, NY>,
     /// Lubricant fraction of the last accepted time step, dimensionless.
     pub fraction_prev: Field<T, NX, NY>,

@@ -266,12 +266,14 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
             return 0;
         }
         let p_amb = self.boundary.ambient_pressure;
+        // The film pressures of the unknowns, as in `decide_rows`.
+        let fp = |u: T| self.cavitation.film_pressure(u).0;
         let mut n = 0u16;
         for i in 0..NX {
-            if (p[i][1] < p_amb) != (ws.rows[i][0] == Row::Drain) {
+            if (fp(p[i][1]) < p_amb) != (ws.rows[i][0] == Row::Drain) {
                 n += 1;
             }
-            if (p[i][NY - 2] < p_amb) != (ws.rows[i][NY - 1] == Row::Drain) {
+            if (fp(p[i][NY - 2]) < p_amb) != (ws.rows[i][NY - 1] == Row::Drain) {
                 n += 1;
             }
         }
