@@ -1,7 +1,13 @@
 //! Cavitation models: how a film handles pressures below the gas saturation or cavitation
-//! pressure. One trait, three models, static dispatch: the film solver is generic over it.
+//! pressure. One trait, four models, static dispatch: the film solver is generic over it.
 //!
 //! Pressures are **absolute** (Pa) and temperatures absolute (K) throughout.
+//!
+//! The film's unknown at a node ([`FilmState::pressure`](crate::film::FilmState::pressure))
+//! is the absolute pressure for every model except [`ElrodAdams`], whose unknown is a
+//! universal variable in pascals that carries the pressure in the full film and the
+//! lubricant fraction in the cavitated zone. [`Cavitation::film_pressure`] maps the unknown
+//! to the pressure (identity for the other models).
 
 use crate::Real;
 use crate::error::{ParamError, positive};
@@ -33,13 +39,13 @@ pub trait Cavitation<T: Real>: Copy {
     /// How the solver treats this model.
     const TREATMENT: Treatment;
     /// Lubricant fraction F and ∂F/∂p at absolute pressure `p` (Pa) and temperature `t` (K).
-    /// `p` is the film's unknown (see [`Cavitation::film_pressure`]), and the derivative is
-    /// with respect to it.
+    /// `p` is the film's unknown (see [`Cavitation::film_pressure`]): for [`ElrodAdams`] the
+    /// universal variable, and the derivative is with respect to it.
     fn fraction(&self, p: T, t: T) -> Fraction<T>;
     /// The film pressure of the unknown `u` (Pa, absolute) and its derivative `dp/du`: the
     /// pressure whose differences drive the Poiseuille flux, that feeds the channels and
     /// loads the surfaces. Identity for every model whose unknown is the pressure (the
-    /// default); a model whose unknown also carries the lubricant fraction maps it here.
+    /// default); `max(u, p_cav)` for [`ElrodAdams`] (one-sided derivative, 1 at the kink).
     #[inline]
     fn film_pressure(&self, u: T) -> (T, T) {
         (u, T::ONE)
@@ -67,6 +73,13 @@ pub trait Cavitation<T: Real>: Copy {
     /// Whether shear in the cavitated zone scales with F (two-phase) or is taken over the full
     /// film (the convention of the classic design tables).
     const SHEAR_SCALES_WITH_FRACTION: bool;
+    /// Whether F and the film pressure are piecewise linear in the unknown (JFO), with kinks
+    /// where a node changes between full film and cavitation. A Newton step then solves the
+    /// linear system of the current branches exactly, and the solver takes it whole (an
+    /// active-set iteration, as for the complementarity model) instead of damping it: a damped
+    /// step stops between the kinks, where the next linearisation is no better. Default:
+    /// false (smooth models: damped Newton with line search).
+    const PIECEWISE_LINEAR: bool = false;
 }
 
 /// Mass-conserving two-phase model with Henry/Bunsen gas solubility (S 8-18, as corrected in
@@ -231,6 +244,142 @@ impl<T: Real> Cavitation<T> for SwiftStieber<T> {
     }
     fn floor(&self) -> Option<T> {
         Some(self.p_cav)
+    }
+}
+
+/// Jakobsson-Floberg-Olsson (JFO) mass-conserving cavitation in the universal variable of
+/// Elrod and Adams: `p ≥ p_cav`, `0 ≤ θ ≤ 1`, `(p − p_cav)(1 − θ) = 0`, with the lubricant
+/// fraction θ carried by the Couette flux and stored in `∂(hθ)/∂t`, and the Poiseuille flux
+/// driven by the pressure alone (zero inside a cavitated zone, where `p = p_cav`).
+///
+/// # The unknown
+///
+/// The film's unknown `u` (Pa, [`FilmState::pressure`](crate::film::FilmState::pressure)) is
+/// one number per node that is the pressure in the full film and the lubricant fraction in
+/// the cavitated zone:
+///
+/// - `u ≥ p_cav`: full film, `p = u`, `θ = 1`;
+/// - `u < p_cav`: cavitated, `p = p_cav`, `θ = 1 + (u − p_cav)/P_s`,
+///
+/// with the fixed scale `P_s` = [`ElrodAdams::FRACTION_SCALE`] (1 bar) and the floor
+/// `u ≥ p_cav − P_s` (θ ≥ 0) that the Newton iterates are projected on. `P_s` only sets how
+/// far a Newton step in `u` moves θ (the conditioning): the discrete equations in `(p, θ)`
+/// and so their solution do not depend on it. It is a constant rather than `p_cav` so that a
+/// small cavitation pressure (the two-phase model's limit, `p_cav → 0`) does not make θ
+/// hypersensitive to `u`. Both complementarity branches meet at `u = p_cav` (`p = p_cav`,
+/// `θ = 1`); the map is continuous and piecewise linear, so the film solver's Newton is
+/// semi-smooth, with the one-sided derivatives of the full-film side at the kink (`dp/du =
+/// 1`, `dθ/du = 0`), which keeps a film at rest on the cavitation pressure (e.g. the cold
+/// start at `p_amb = p_cav`) a full film with a regular Jacobian.
+///
+/// # What the film solver does with it
+///
+/// [`Treatment::Fraction`] with [`Cavitation::PIECEWISE_LINEAR`]: semi-smooth Newton in `u`
+/// itself ([`Cavitation::universal`] is the identity) with full steps (an active-set
+/// iteration: each step solves the linear system of the current full/cavitated branches
+/// exactly) and projection on the floor; no chord steps. A cavitated node whose outflow does
+/// not grow with its own θ (no Couette outflow and no storage, e.g. a quasi-static film with
+/// no sliding and `∂h/∂t = 0` there; or a quasi-static squeeze closing the gap faster than the
+/// Couette flow empties it) has no usable diagonal in the Jacobian; the solver puts the
+/// full-film diagonal there instead (see `film/assembly.rs`), which holds θ where nothing
+/// feeds the node and lets the node fill where its neighbours feed it. Edges: as the
+/// two-phase model, held at ambient pressure, or free-draining (zero gradient of `u`) where a
+/// held edge would draw fluid in: a cavitated zone at a drained edge then neither sucks air
+/// nor oil in. Shear in the cavitated zone scales with θ (the striated-flow convention of
+/// JFO). Forces use the gauge film pressure, without clipping.
+///
+/// # A mass-conserving film needs a feed
+///
+/// A steady JFO film keeps only the lubricant that reaches it: a supply groove or hole, a
+/// channel, or flooded edges at ambient pressure above `p_cav` (which then draw oil into a
+/// sub-ambient cavity). With `p_cav` equal to the ambient pressure, ambient edges and no
+/// supply, nothing replaces the oil that leaves at the edges, and the only steady states are
+/// starved films without load (their lubricant content is then not even fixed by the steady
+/// equations). The quasi-static transient (`F ∂h/∂t`) also drops the cavity's memory
+/// `h ∂θ/∂t`; for squeeze motion use [`Transient::History`](crate::film::Transient::History).
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
+pub struct ElrodAdams<T> {
+    /// Cavitation pressure p_cav, Pa (absolute).
+    pub p_cav: T,
+}
+
+impl<T: Real> ElrodAdams<T> {
+    /// Pressure scale `P_s` of the lubricant fraction in the universal variable, Pa: in the
+    /// cavitated zone `θ = 1 + (u − p_cav)/P_s`. One bar, the order of the ambient pressures
+    /// the films run at; only the conditioning of the Newton steps depends on it.
+    pub const FRACTION_SCALE: f64 = 1.0e5;
+
+    /// Builds a validated model: `p_cav > 0` (Pa, absolute).
+    pub fn new(p_cav: T) -> Result<Self, ParamError> {
+        positive(p_cav, "JFO cavitation pressure p_cav (Pa, absolute)")?;
+        Ok(Self { p_cav })
+    }
+
+    /// The universal variable of film pressure `p` (Pa) and lubricant fraction `theta`: `p`
+    /// where `p > p_cav` (full film, θ = 1 implied), else `p_cav − P_s (1 − θ)`, θ clipped to
+    /// `[0, 1]`.
+    #[inline]
+    pub fn unknown_of(&self, p: T, theta: T) -> T {
+        if p > self.p_cav {
+            p
+        } else {
+            let theta = theta.max(T::ZERO).min(T::ONE);
+            self.p_cav - T::from_f64(Self::FRACTION_SCALE) * (T::ONE - theta)
+        }
+    }
+}
+
+impl<T: Real> Cavitation<T> for ElrodAdams<T> {
+    const TREATMENT: Treatment = Treatment::Fraction;
+    const SHEAR_SCALES_WITH_FRACTION: bool = true;
+    const PIECEWISE_LINEAR: bool = true;
+
+    /// θ of the universal variable `u` and `dθ/du`: 1 and 0 at and above `p_cav`,
+    /// `1 + (u − p_cav)/P_s` and `1/P_s` below, down to the floor (θ = 0, where the slope is
+    /// still `1/P_s`: one-sided from above, so Newton can refill an empty node); 0 and 0 below
+    /// the floor (only a drained edge's extrapolation goes there).
+    #[inline]
+    fn fraction(&self, u: T, _t: T) -> Fraction<T> {
+        if u >= self.p_cav {
+            Fraction {
+                f: T::ONE,
+                df_dp: T::ZERO,
+            }
+        } else {
+            let s = T::from_f64(Self::FRACTION_SCALE);
+            let f = T::ONE + (u - self.p_cav) / s;
+            if f >= T::ZERO {
+                Fraction {
+                    f,
+                    df_dp: T::ONE / s,
+                }
+            } else if u >= self.p_cav - s {
+                // The floor itself, where rounding left f a few ulps below zero.
+                Fraction {
+                    f: T::ZERO,
+                    df_dp: T::ONE / s,
+                }
+            } else {
+                Fraction {
+                    f: T::ZERO,
+                    df_dp: T::ZERO,
+                }
+            }
+        }
+    }
+
+    fn floor(&self) -> Option<T> {
+        Some(self.p_cav - T::from_f64(Self::FRACTION_SCALE))
+    }
+
+    #[inline]
+    fn film_pressure(&self, u: T) -> (T, T) {
+        if u >= self.p_cav {
+            (u, T::ONE)
+        } else {
+            (self.p_cav, T::ZERO)
+        }
     }
 }
 

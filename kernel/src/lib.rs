@@ -18,7 +18,9 @@ pub mod grid;
 pub mod real;
 pub mod thermal;
 
-pub use cavitation::{Cavitation, Fraction, HalfSommerfeld, SwiftStieber, Treatment, TwoPhase};
+pub use cavitation::{
+    Cavitation, ElrodAdams, Fraction, HalfSommerfeld, SwiftStieber, Treatment, TwoPhase,
+};
 pub use error::{ParamError, SolveError};
 pub use film::{
     Boundary, Channel, CoefficientScratch, Coefficients, Edges, FilmOutput, FilmState, Journal,

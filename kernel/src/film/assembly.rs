@@ -456,6 +456,25 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
                                 ws.sys.upper[i][j] += ws.cx[i][j] * ws.df[ie][j];
                                 d[j][j] -= ws.cx[iw][j] * ws.df[i][j];
                             }
+                            // A JFO cavitated node (dc = 0) whose outflow does not grow with
+                            // its own θ has no usable diagonal: none where there is no Couette
+                            // outflow and no storage (quasi-static, no sliding, ∂h/∂t = 0), a
+                            // negative one where a quasi-static squeeze closes the gap faster
+                            // than the Couette flow carries lubricant away (∂(θ ḣ)/∂θ < 0:
+                            // Newton would empty a node its neighbours feed). The Jacobian takes
+                            // the full-film diagonal there instead; the residual stays exact.
+                            // Where nothing feeds such a node its residual is zero and θ is
+                            // held; where its neighbours feed it, the step raises u towards the
+                            // full film, the only branch with a solution then. At a converged
+                            // state nothing feeds such a node (its balance has no solution
+                            // otherwise), and the sensitivities (`coefficients.rs`) stay exact:
+                            // without Couette flow its column is zero off the diagonal and its
+                            // θ loads nothing; with Couette flow (d < 0) it is empty (θ = 0)
+                            // behind empty nodes, whose right-hand sides are all zero.
+                            let d = &mut ws.sys.diag[i];
+                            if dc == T::ZERO && !(d[j][j] > T::EPSILON * g_sum) {
+                                d[j][j] = g_sum;
+                            }
                         }
                         r
                     }

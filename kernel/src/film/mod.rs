@@ -124,9 +124,10 @@ pub struct Journal<T, C, const NX: usize, const NY: usize> {
 /// time step (transient history).
 #[derive(Clone, Copy, Debug)]
 pub struct FilmState<T, const NX: usize, const NY: usize> {
-    /// The film's unknowns at the nodes, Pa: the absolute pressure for every model whose
-    /// [`Cavitation::film_pressure`](crate::Cavitation::film_pressure) is the identity. The
-    /// film pressure of any model is [`Journal::pressure_field`].
+    /// The film's unknowns at the nodes, Pa: the absolute pressure, except for the JFO model
+    /// ([`ElrodAdams`](crate::ElrodAdams)), whose unknown is its universal variable (the
+    /// pressure in the full film, `p_cav − P_s (1 − θ)` in the cavitated zone). The film
+    /// pressure of any model is [`Journal::pressure_field`].
     pub pressure: Field<T, NX, NY>,
     /// Lubricant fraction of the last accepted time step, dimensionless.
     pub fraction_prev: Field<T, NX, NY>,

@@ -90,8 +90,12 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
             }
             // Chord steps (two-phase only): while a factored Jacobian of an earlier iterate or
             // of the previous solve is at hand for these rows, assemble the residual alone;
-            // the factorisation is ~2/3 of a Newton iteration.
-            let chord = ws.factored && !full && C::TREATMENT == Treatment::Fraction;
+            // the factorisation is ~2/3 of a Newton iteration. Not for a piecewise-linear
+            // model (JFO): a fresh Jacobian solves the current branches exactly in one step,
+            // where old factors only contract (a warm JFO solve stopped at the tolerance with
+            // a load error 30x the residual: 7e-5 at the f32 tolerance).
+            let chord =
+                ws.factored && !full && C::TREATMENT == Treatment::Fraction && !C::PIECEWISE_LINEAR;
             let (res, norm2, _) = self.assemble(ws, &state.pressure, !chord);
             if !(res.is_finite() && norm2.is_finite()) {
                 return Err(SolveError::NonFinite);
@@ -145,8 +149,10 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
             }
             ws.sys.solve(&mut ws.r);
             iterations += 1;
-            if C::TREATMENT != Treatment::Fraction || full {
-                // Linear in p for the fixed rows: take the full step.
+            if C::TREATMENT != Treatment::Fraction || full || C::PIECEWISE_LINEAR {
+                // Linear in p for the fixed rows (or, for a piecewise-linear model, for the
+                // current branches): take the full step. (JFO measured: damped steps stalled
+                // at a residual of 1e-2 in 50 iterations where full steps converge in 4-11.)
                 for i in 0..NX {
                     for j in 0..NY {
                         let mut v = state.pressure[i][j] + ws.r[i][j];
