@@ -471,7 +471,82 @@ mod tests {
     }
 
     #[test]
+    fn elrod_adams_branches_meet_at_the_cavitation_pressure() {
+        const P_CAV: f64 = 0.3e5;
+        let m = ElrodAdams::new(P_CAV).unwrap();
+        let ps = ElrodAdams::<f64>::FRACTION_SCALE;
+        let fl = m.floor().unwrap();
+        assert_eq!(fl, P_CAV - ps);
+        // A sweep of the unknown from below the floor to well into the full film.
+        for k in 0..=400 {
+            let u = fl - 0.1 * ps + 3.0 * ps * k as f64 / 400.0;
+            let fr = m.fraction(u, 300.0);
+            let (p, dp) = m.film_pressure(u);
+            // JFO: p ≥ p_cav, 0 ≤ θ ≤ 1 and (p − p_cav)(1 − θ) = 0.
+            assert!(p >= P_CAV && (0.0..=1.0).contains(&fr.f), "u {u}");
+            assert_eq!((p - P_CAV) * (1.0 - fr.f), 0.0, "u {u}");
+            if u >= P_CAV {
+                assert_eq!((p, dp, fr.f, fr.df_dp), (u, 1.0, 1.0, 0.0));
+            } else if u >= fl {
+                // θ = 1 + (u − p_cav)/P_s, independent of the temperature.
+                assert!((fr.f - (1.0 + (u - P_CAV) / ps)).abs() < 1e-15);
+                assert_eq!((p, dp, fr.df_dp), (P_CAV, 0.0, 1.0 / ps));
+                assert_eq!(m.fraction(u, 400.0), fr);
+            } else {
+                assert_eq!((p, fr.f, fr.df_dp), (P_CAV, 0.0, 0.0));
+            }
+        }
+        // Continuous at the kink: both branches give (p_cav, θ = 1) there.
+        let below = P_CAV * (1.0 - 1e-12);
+        assert!((m.fraction(below, 300.0).f - 1.0).abs() < 1e-12);
+        assert!((m.film_pressure(below).0 - m.film_pressure(P_CAV).0).abs() < 1e-12);
+        // The unknown of (p, θ) maps back.
+        for (p, th) in [
+            (2e5, 1.0),
+            (P_CAV, 1.0),
+            (P_CAV, 0.4),
+            (P_CAV, 0.0),
+            (P_CAV, -0.5),
+        ] {
+            let u = m.unknown_of(p, th);
+            assert_eq!(m.film_pressure(u).0, p);
+            assert!((m.fraction(u, 300.0).f - th.clamp(0.0, 1.0)).abs() < 1e-15);
+        }
+        // Identity for the other models.
+        assert_eq!(oil().film_pressure(1234.5), (1234.5, 1.0));
+        assert_eq!(
+            Cavitation::<f64>::film_pressure(&HalfSommerfeld, -5.0),
+            (-5.0, 1.0)
+        );
+    }
+
+    #[test]
+    fn elrod_adams_is_exact_in_single_precision() {
+        // The fraction scale (1 bar) is exact in f32, and θ at the floor is 0, not a few ulps
+        // below it.
+        let m = ElrodAdams::new(1.0e5_f32).unwrap();
+        let fl = m.floor().unwrap();
+        assert_eq!(fl, 0.0);
+        let fr = m.fraction(fl, 300.0);
+        assert_eq!((fr.f, fr.df_dp), (0.0, 1.0e-5));
+        assert_eq!(m.fraction(0.5e5, 300.0).f, 0.5);
+        let m = ElrodAdams::new(0.3e5_f32).unwrap();
+        let fr = m.fraction(m.floor().unwrap(), 300.0);
+        assert!(fr.f >= 0.0 && fr.f < 1e-6 && fr.df_dp > 0.0);
+    }
+
+    #[test]
     fn validation() {
+        assert_eq!(
+            ElrodAdams::new(0.0).unwrap_err(),
+            ParamError::NonPositive("JFO cavitation pressure p_cav (Pa, absolute)")
+        );
+        assert_eq!(
+            ElrodAdams::new(f64::NAN).unwrap_err(),
+            ParamError::NonFinite("JFO cavitation pressure p_cav (Pa, absolute)")
+        );
+        assert!(ElrodAdams::new(-1.0e4).is_err());
+        assert_eq!(ElrodAdams::new(2.0e4).unwrap(), ElrodAdams { p_cav: 2.0e4 });
         assert_eq!(
             TwoPhase::new(1e5, 293.15, 0.01, 1.5).unwrap_err(),
             ParamError::OutOfRange("Bunsen coefficient alpha_B (-)")

@@ -408,3 +408,196 @@ fn edge_conditions_are_rechecked_at_convergence() {
         "precondition: {converged} solves"
     );
 }
+
+/// The analytic Newton Jacobian of a JFO film against central differences of the residual:
+/// spinning, tilted and moving journal in the history transient, the unknowns on both
+/// branches (full film and cavitated, none within the difference step of the kink, where the
+/// one-sided Jacobian is the full-film side's), a drained edge.
+#[test]
+fn jfo_jacobian_matches_finite_differences() {
+    const RTOL_JAC: f64 = 1e-6; // central differences with a step of 1e-7 of the unknown
+    use crate::cavitation::{Cavitation, ElrodAdams};
+    const P_CAV: f64 = 0.5e5;
+    let cav = ElrodAdams::new(P_CAV).unwrap();
+    let j = Journal::<f64, _, 12, 5>::new(
+        Grid::new(PLAIN_RADIUS, PLAIN_WIDTH).unwrap(),
+        &crate::gap::Grooved {
+            bore: PlainBore {
+                clearance: PLAIN_CLEARANCE,
+            },
+            grooves: &[crate::gap::AxialGroove {
+                centre: 1.0,
+                span: 0.6,
+                length: 0.5 * PLAIN_WIDTH,
+                depth: 1e-4,
+            }],
+        },
+        cav,
+        fixtures::oil(),
+        Boundary {
+            ambient_pressure: AMBIENT,
+            supply_pressure: 2e5,
+            edges: Edges::FreeDraining,
+        },
+    )
+    .unwrap();
+    let (mut s, mut ws) = boxed::<12, 5>();
+    let w = &mut ws.solver;
+    let k = Kinematics {
+        rate: PoseRate {
+            vx: 1e-3,
+            vy: -2e-3,
+            wx: 0.05,
+            wy: 0.0,
+        },
+        ..kin(1e-5, -2e-5)
+    };
+    j.prepare(w, &s, &k, &Transient::History { dt: 1e-4 })
+        .unwrap();
+    let fl = cav.floor().unwrap();
+    let (mut full, mut cavitated) = (0, 0);
+    for i in 0..12 {
+        for jj in 0..5 {
+            s.fraction_prev[i][jj] = 0.5 + 0.04 * (i as f64);
+            // Unknowns from the floor (θ = 0.1) to 3.5 bar, none near the kink.
+            let u = fl + 1e4 + 3.3e4 * ((i * 7 + jj * 3) % 11) as f64;
+            s.pressure[i][jj] = if (u - P_CAV).abs() < 5e3 { u + 1e4 } else { u };
+            if jj > 0 && jj < 4 {
+                if s.pressure[i][jj] >= P_CAV {
+                    full += 1;
+                } else {
+                    cavitated += 1;
+                }
+            }
+        }
+    }
+    s.pressure[3][1] = 0.7e5; // below ambient: drained edge
+    let p0 = s.pressure;
+    j.fractions(w, &p0, k.temperature, false);
+    j.decide_rows(w, &p0, true);
+    assert!(
+        w.rows.iter().flatten().any(|&r| r == Row::Drain),
+        "precondition"
+    );
+    assert!(
+        w.rows.iter().flatten().any(|&r| r == Row::Supply),
+        "precondition"
+    );
+    assert!(full > 5 && cavitated > 5, "precondition: both branches");
+    j.assemble(w, &p0, true);
+    let sys_diag = w.sys.diag;
+    let (lo, up) = (w.sys.lower, w.sys.upper);
+    let mut worst: f64 = 0.0;
+    for ic in 0..12 {
+        for jc in 0..5 {
+            let h = 1e-7 * p0[ic][jc].abs().max(AMBIENT);
+            let mut col = [[0.0; 5]; 12];
+            for sign in [1.0, -1.0] {
+                let mut p = p0;
+                p[ic][jc] += sign * h;
+                j.fractions(w, &p, k.temperature, false);
+                j.assemble(w, &p, false);
+                for i in 0..12 {
+                    for jj in 0..5 {
+                        col[i][jj] += sign * w.r[i][jj] / (2.0 * h);
+                    }
+                }
+            }
+            for i in 0..12 {
+                for jj in 0..5 {
+                    let an = if i == ic {
+                        sys_diag[i][jj][jc]
+                    } else if ic == (i + 11) % 12 && jj == jc {
+                        lo[i][jj]
+                    } else if ic == (i + 1) % 12 && jj == jc {
+                        up[i][jj]
+                    } else {
+                        0.0
+                    };
+                    let scale = sys_diag[i][jj][jj].abs();
+                    worst = worst.max((an - col[i][jj]).abs() / scale);
+                }
+            }
+        }
+    }
+    std::println!(
+        "JFO Jacobian: {full} full, {cavitated} cavitated interior nodes; worst {worst:e}"
+    );
+    assert!(worst < RTOL_JAC, "worst relative Jacobian error {worst:e}");
+}
+
+/// A JFO film needs its boundary pressures at or above the cavitation pressure (the boundary
+/// rows hold the unknown there, which must be a film pressure).
+#[test]
+fn jfo_rejects_boundary_pressures_below_the_cavitation_pressure() {
+    use crate::cavitation::ElrodAdams;
+    let e = fixtures::plain_journal::<f64, _, 16, 5>(ElrodAdams::new(1.5 * AMBIENT).unwrap())
+        .unwrap_err();
+    assert_eq!(
+        e,
+        crate::error::ParamError::OutOfRange(
+            "ambient pressure below the cavitation pressure (Pa, absolute)"
+        )
+    );
+    assert!(fixtures::plain_journal::<f64, _, 16, 5>(ElrodAdams::new(AMBIENT).unwrap()).is_ok());
+}
+
+/// A quasi-static JFO squeeze film without spin (a state found by random sampling): during
+/// the iteration some cavitated nodes close faster than anything carries their lubricant
+/// away, so their rows have no usable diagonal and take the full-film one (`assemble`;
+/// without it: not converged in 50 iterations). Converges, closes the mass balance, keeps
+/// 0 ≤ θ ≤ 1, and the converged film is the quasi-static JFO one: without sliding a
+/// cavitated node stores θ·ḣ and is fed only by Poiseuille inflow at the cavitation pressure,
+/// so it holds lubricant (θ > 0) only where the gap opens (ḣ > 0).
+#[test]
+fn jfo_quasi_static_squeeze_without_spin_converges() {
+    use crate::cavitation::ElrodAdams;
+    let j = fixtures::plain_journal::<f64, _, 32, 9>(ElrodAdams::new(0.3e5).unwrap()).unwrap();
+    let k = Kinematics {
+        pose: Pose {
+            ex: 6.7956e-6,
+            ey: -9.0634e-6,
+            gx: -6.744e-6,
+            gy: -7.672e-7,
+        },
+        rate: PoseRate {
+            vx: 0.013841,
+            vy: 0.025593,
+            wx: 0.0021376,
+            wy: -0.0023444,
+        },
+        omega_journal: 0.0,
+        omega_bushing: 0.0,
+        temperature: TEMPERATURE,
+    };
+    let (mut s, mut ws) = boxed::<32, 9>();
+    let o = j
+        .solve(&mut s, &mut ws, &k, &SolveOptions::default())
+        .unwrap();
+    let w = &ws.solver;
+    // Quasi-static storage sa = ΔA·ḣ: its sign is the gap's.
+    let (mut opening, mut closing) = (0, 0);
+    for i in 0..32 {
+        for jj in 1..8 {
+            if w.rows[i][jj] == Row::Flow && w.f[i][jj] < 1.0 && w.f[i][jj] > 0.0 {
+                if w.sa[i][jj] > 0.0 {
+                    opening += 1;
+                } else {
+                    closing += 1;
+                }
+            }
+        }
+    }
+    std::println!(
+        "{} iterations, {} cavitated nodes ({opening} holding lubricant in an opening gap, \
+         {closing} in a closing one); mass balance {:e}",
+        o.info.iterations,
+        o.info.cavitated_nodes,
+        o.mass_balance_error
+    );
+    assert!(opening > 0, "precondition: a cavity holding lubricant");
+    assert_eq!(closing, 0, "lubricant held in a closing cavity");
+    assert!(o.mass_balance_error < 1e-9, "{}", o.mass_balance_error);
+    let f = j.fraction_field(&s, TEMPERATURE);
+    assert!(f.iter().flatten().all(|&v| (0.0..=1.0).contains(&v)));
+}
