@@ -7,5 +7,6 @@
 mod film_channels;
 mod film_coefficient_check;
 mod film_dynamic;
+mod film_jfo;
 mod film_properties;
 mod random_poses;
