@@ -1,18 +1,27 @@
-//! The JFO / Elrod-Adams mass-conserving cavitation model (`whirl_kernel::ElrodAdams`) in the
-//! oscillatory squeeze film of Ausas, Jai & Buscaglia (2009), whose rupture front has a closed
-//! form while the cavity grows and follows an ODE of mass conservation while it shrinks (both
-//! derived below, independently of the kernel).
+//! The JFO / Elrod-Adams mass-conserving cavitation model (`whirl_kernel::ElrodAdams`):
+//!
+//! 1. the oscillatory squeeze film of Ausas, Jai & Buscaglia (2009), whose rupture front has
+//!    a closed form while the cavity grows and follows an ODE of mass conservation while it
+//!    shrinks (both derived below, independently of the kernel);
+//! 2. the two-phase model tends to JFO as `r_B0 = α_B → 0`;
+//! 3. a steady journal fed by a supply groove carries the Swift-Stieber load (the JFO
+//!    rupture is the Reynolds condition), and its linearised coefficients match central
+//!    differences of the force (quasi-static and history transient, frequency-dependent);
+//! 4. f32 against f64, cold and warm starts.
 //!
 //! Every tolerance is a named constant with the reason for its size; the measured values are
 //! printed (`cargo test --test kernel film_jfo -- --nocapture`).
 
-use core::f64::consts::TAU;
-use whirl_kernel::fixtures::{self, PLAIN_RADIUS};
+use core::f64::consts::{FRAC_PI_2, TAU};
+use whirl_kernel::fixtures::{self, AMBIENT, PLAIN_CLEARANCE, PLAIN_RADIUS, PLAIN_WIDTH};
 use whirl_kernel::{
-    Boundary, Edges, ElrodAdams, FilmState, Fluid, Grid, Journal, Kinematics, PlainBore, Pose,
-    Real, SolveOptions, Transient, Viscosity, Workspace,
+    AxialGroove, Boundary, Cavitation, Edges, ElrodAdams, FilmOutput, FilmState, Fluid, Grid,
+    Grooved, Journal, Kinematics, PlainBore, Pose, PoseRate, Real, SolveInfo, SolveOptions,
+    SwiftStieber, Transient, TwoPhase, Viscosity, Workspace,
 };
 
+/// Journal speed of the steady cases, rad/s (6000 rpm).
+const OMEGA: f64 = 6000.0 / 60.0 * TAU;
 /// Film temperature, K.
 const T_FILM: f64 = fixtures::TEMPERATURE;
 
@@ -20,6 +29,23 @@ fn boxed<T: Real, const NX: usize, const NY: usize>(
     p_amb: T,
 ) -> (Box<FilmState<T, NX, NY>>, Box<Workspace<T, NX, NY>>) {
     (Box::new(FilmState::new(p_amb)), Box::new(Workspace::new()))
+}
+
+fn kin<T: Real>(ex: f64, ey: f64) -> Kinematics<T> {
+    Kinematics::steady(
+        Pose {
+            ex: T::from_f64(ex),
+            ey: T::from_f64(ey),
+            gx: T::ZERO,
+            gy: T::ZERO,
+        },
+        T::from_f64(OMEGA),
+        T::from_f64(T_FILM),
+    )
+}
+
+fn norm2(f: [f64; 2]) -> f64 {
+    (f[0] * f[0] + f[1] * f[1]).sqrt()
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -400,4 +426,509 @@ fn oscillatory_squeeze_film_front_follows_the_exact_solution() {
         balance_stored < SQ_MASS_RTOL,
         "stored volume {balance_stored:e}"
     );
+}
+
+// ---------------------------------------------------------------------------------------------
+// 2. The two-phase model tends to JFO.
+// ---------------------------------------------------------------------------------------------
+//
+// TwoPhase: F(p) = p/(a + (1 − α_B) p), a = (r_B0 + α_B) p0 T/T0, F = 1 above p_sat = a/α_B.
+// With r_B0 = α_B → 0 the saturation pressure stays at 2 p0 T/T0 (2.2 bar here), but it is not
+// where the film cavitates: above p ~ a the fraction is 1 − F ≈ (a − α_B p)/p = O(α_B), a
+// slightly compressible full film, and F falls to 0 only at pressures of order a → 0. The
+// limit is therefore JFO with p_cav → 0 (absolute), whichever of r_B0, α_B goes first (both
+// send a to zero); p_sat is only where the first, vanishing gas comes out. JFO needs
+// p_cav > 0: 1 Pa stands for the limit (JFO at 1 and 10 Pa differ by 3e-5 in load, far below
+// the smallest difference measured).
+
+/// Cavitation pressure standing for the limit p_cav → 0⁺, Pa.
+const LIMIT_P_CAV: f64 = 1.0;
+/// The levels r_B0 = α_B of the two-phase model.
+const TREND_LEVELS: [f64; 4] = [1e-1, 1e-2, 1e-3, 1e-4];
+/// At the smallest level, the two-phase load and gas volume ∬(1 − F) dA within this fraction
+/// of JFO's: the differences fall about fivefold per decade (roughly as α^0.7), measured
+/// 5.1e-4 (load) and 4.2e-4 (gas volume) at 1e-4; the cavitated region (F < 0.99) has JFO's
+/// 216 nodes there (272, 256, 218 at the larger levels).
+const TREND_RTOL: f64 = 1e-3;
+
+/// Load, gas volume ∬(1 − F) dA over the interior volumes (m²), and the nodes with F < 1 − 1e-2
+/// (the cavitated region, read at a threshold so that the two-phase film's O(α) gas in the
+/// full film does not count) of a solved state.
+fn gas_and_region<C: Cavitation<f64>, const NX: usize, const NY: usize>(
+    j: &Journal<f64, C, NX, NY>,
+    s: &FilmState<f64, NX, NY>,
+) -> (f64, usize) {
+    let f = j.fraction_field(s, T_FILM);
+    let da = PLAIN_RADIUS * TAU / NX as f64 * PLAIN_WIDTH / (NY - 1) as f64;
+    let gas = f
+        .iter()
+        .map(|c| c[1..NY - 1].iter().map(|&v| (1.0 - v) * da).sum::<f64>())
+        .sum();
+    let region = f
+        .iter()
+        .map(|c| c[1..NY - 1].iter().filter(|&&v| v < 1.0 - 1e-2).count())
+        .sum();
+    (gas, region)
+}
+
+#[test]
+fn two_phase_tends_to_jfo_as_the_gas_content_vanishes() {
+    const NX: usize = 48;
+    const NY: usize = 10;
+    let k = kin::<f64>(0.0, -0.6 * PLAIN_CLEARANCE);
+    let opts = SolveOptions::default();
+    let jfo =
+        fixtures::plain_journal::<f64, _, NX, NY>(ElrodAdams::new(LIMIT_P_CAV).unwrap()).unwrap();
+    let (mut s, mut ws) = boxed::<f64, NX, NY>(AMBIENT);
+    let o_jfo = jfo.solve(&mut s, &mut ws, &k, &opts).unwrap();
+    let (gas_jfo, region_jfo) = gas_and_region(&jfo, &s);
+    let w = norm2(o_jfo.force);
+    println!(
+        "JFO (p_cav {LIMIT_P_CAV} Pa): F {:?} N, gas volume {gas_jfo:.4e} m2, {region_jfo} \
+         cavitated nodes",
+        o_jfo.force
+    );
+    // Each level warm-starts from the previous one: the two-phase Newton needs more
+    // iterations as F(p) steepens (from cold, 53 at 1e-4, above the default limit of 50).
+    let (mut s, _) = boxed::<f64, NX, NY>(AMBIENT);
+    let mut last = (f64::INFINITY, f64::INFINITY, usize::MAX);
+    for level in TREND_LEVELS {
+        let tp = fixtures::plain_journal::<f64, _, NX, NY>(
+            TwoPhase::new(1e5, 293.15, level, level).unwrap(),
+        )
+        .unwrap();
+        let o = tp.solve(&mut s, &mut ws, &k, &opts).unwrap();
+        let (gas, region) = gas_and_region(&tp, &s);
+        let d_force = norm2([o.force[0] - o_jfo.force[0], o.force[1] - o_jfo.force[1]]) / w;
+        let d_gas = (gas - gas_jfo).abs() / gas_jfo;
+        println!(
+            "two-phase r_B0 = alpha_B = {level:.0e}: F {:?} N ({} iterations), gas volume \
+             {gas:.4e} m2, {region} cavitated nodes; difference to JFO: load {d_force:.2e}, \
+             gas volume {d_gas:.2e}",
+            o.force, o.info.iterations
+        );
+        let d_region = region.abs_diff(region_jfo);
+        assert!(
+            d_force < last.0,
+            "load difference not decreasing at {level:e}"
+        );
+        assert!(d_gas < last.1, "gas difference not decreasing at {level:e}");
+        assert!(d_region <= last.2, "region difference growing at {level:e}");
+        last = (d_force, d_gas, d_region);
+        if level == TREND_LEVELS[TREND_LEVELS.len() - 1] {
+            assert!(d_force < TREND_RTOL, "load {d_force:e} from JFO");
+            assert!(d_gas < TREND_RTOL, "gas volume {d_gas:e} from JFO");
+            assert_eq!(region, region_jfo, "cavitated region");
+        }
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
+// 3. Steady journal: JFO against Swift-Stieber; linearised coefficients.
+// ---------------------------------------------------------------------------------------------
+//
+// A mass-conserving film needs a feed: with p_cav = p_amb, ambient edges and no supply,
+// nothing can refill the oil that leaves at the edges, and the steady JFO film is starved
+// (no pressure, no load; the lubricant content is then not fixed by the steady equations).
+// The classic comparison (Elrod & Adams 1974; Vijayaraghavan & Keith 1989) feeds the film
+// from an axial groove at the largest gap: the plain test journal with one groove at the top
+// (θ = 90°, 0.3 rad, 60 % of the width, 0.2 mm deep) fed at 2 bar, ambient edges,
+// p_cav = p_amb in both models, the journal displaced downwards.
+
+/// The grooved plain journal of the comparison with cavitation model `cav`.
+fn grooved<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize>(
+    cav: C,
+) -> Journal<T, C, NX, NY> {
+    let g = [AxialGroove {
+        centre: T::from_f64(FRAC_PI_2),
+        span: T::from_f64(0.3),
+        length: T::from_f64(0.6 * PLAIN_WIDTH),
+        depth: T::from_f64(2e-4),
+    }];
+    let gap = Grooved {
+        bore: PlainBore::new(T::from_f64(PLAIN_CLEARANCE)).unwrap(),
+        grooves: &g,
+    };
+    let b = Boundary {
+        ambient_pressure: T::from_f64(AMBIENT),
+        supply_pressure: T::from_f64(2e5),
+        edges: Edges::Ambient,
+    };
+    Journal::new(
+        Grid::new(T::from_f64(PLAIN_RADIUS), T::from_f64(PLAIN_WIDTH)).unwrap(),
+        &gap,
+        cav,
+        fixtures::oil(),
+        b,
+    )
+    .unwrap()
+}
+
+/// JFO against Swift-Stieber load on the 128 × 33 grid: the rupture is the Reynolds condition
+/// in both, the reformation differs (JFO refills where the lubricant carried through the
+/// cavity fills the gap, measured 7 cells = 20° after Swift-Stieber, which refills wherever
+/// the full-film balance allows and makes up the difference with a mass source). The load
+/// comes from the pressure zone, so the loads agree to the small pressure difference near the
+/// reformation: measured 0.82 % (0.77 % on 48 × 10: a model difference, not a grid error).
+/// Tolerance 1.5 %.
+const RTOL_JFO_SWIFT_STIEBER: f64 = 0.015;
+/// The rupture line (first cavitated node downstream of the pressure peak in the mid-plane)
+/// of both models within this many cells. Measured 0.
+const RUPTURE_CELLS: usize = 1;
+
+/// The first cavitated cell downstream of the pressure peak along the mid-plane row, for
+/// `cavitated(i)`.
+fn rupture_cell<const NX: usize, const NY: usize>(
+    p: &[[f64; NY]; NX],
+    cavitated: impl Fn(usize) -> bool,
+) -> usize {
+    let mid = NY / 2;
+    let peak = (0..NX)
+        .max_by(|&a, &b| p[a][mid].total_cmp(&p[b][mid]))
+        .unwrap();
+    (1..NX)
+        .map(|k| (peak + k) % NX)
+        .find(|&i| cavitated(i))
+        .unwrap()
+}
+
+#[test]
+fn steady_jfo_carries_the_swift_stieber_load() {
+    const NX: usize = 128;
+    const NY: usize = 33;
+    let k = kin::<f64>(0.0, -0.6 * PLAIN_CLEARANCE);
+    let opts = SolveOptions::default();
+    let ss = grooved::<f64, _, NX, NY>(SwiftStieber { p_cav: AMBIENT });
+    let jfo = grooved::<f64, _, NX, NY>(ElrodAdams::new(AMBIENT).unwrap());
+    let (mut s_ss, mut ws) = boxed::<f64, NX, NY>(AMBIENT);
+    let mut s_jfo = Box::new(FilmState::new(AMBIENT));
+    let o_ss = ss.solve(&mut s_ss, &mut ws, &k, &opts).unwrap();
+    let o_jfo = jfo.solve(&mut s_jfo, &mut ws, &k, &opts).unwrap();
+    let rel = norm2([
+        o_jfo.force[0] - o_ss.force[0],
+        o_jfo.force[1] - o_ss.force[1],
+    ]) / norm2(o_ss.force);
+    let p_ss = ss.pressure_field(&s_ss);
+    let p_jfo = jfo.pressure_field(&s_jfo);
+    let f_jfo = jfo.fraction_field(&s_jfo, T_FILM);
+    let mid = NY / 2;
+    let r_ss = rupture_cell(&p_ss, |i| p_ss[i][mid] == AMBIENT);
+    let r_jfo = rupture_cell(&p_jfo, |i| f_jfo[i][mid] < 1.0);
+    // Reformation: the first full (JFO) or pressurised (Swift-Stieber) cell after the rupture.
+    let reform = |r: usize, cav: &dyn Fn(usize) -> bool| {
+        (1..NX).map(|k| (r + k) % NX).find(|&i| !cav(i)).unwrap()
+    };
+    let f_ss = reform(r_ss, &|i| p_ss[i][mid] == AMBIENT);
+    let f_j = reform(r_jfo, &|i| f_jfo[i][mid] < 1.0);
+    println!(
+        "Swift-Stieber F {:?} N ({} iterations), JFO F {:?} N ({} iterations, F_min {:.3}, \
+         mass balance {:.1e}, cavitation source {:.1e} vs Swift-Stieber {:.3e} m3/s): load \
+         difference {rel:.2e}; mid-plane rupture at cell {r_ss} / {r_jfo}, reformation at \
+         cell {f_ss} / {f_j}",
+        o_ss.force,
+        o_ss.info.iterations,
+        o_jfo.force,
+        o_jfo.info.iterations,
+        o_jfo.fraction_min,
+        o_jfo.mass_balance_error,
+        o_jfo.cavitation_source,
+        o_ss.cavitation_source
+    );
+    assert!(o_jfo.fraction_min < 0.5, "precondition: a deep cavity");
+    assert_eq!(o_jfo.cavitation_source, 0.0, "JFO conserves mass");
+    assert!(o_jfo.mass_balance_error < 1e-9);
+    assert!(rel < RTOL_JFO_SWIFT_STIEBER, "load differs by {rel:e}");
+    assert!(
+        r_ss.abs_diff(r_jfo) <= RUPTURE_CELLS,
+        "rupture {r_ss} vs {r_jfo}"
+    );
+}
+
+/// Relative step of the finite differences and tolerance of the perturbed solves, as in
+/// film_properties.rs (truncation ~1e-10; force noise / step below 1e-8).
+const REL_STEP: f64 = 1e-5;
+const FD_SOLVE_TOLERANCE: f64 = 1e-13;
+/// Coefficients against central differences, relative to the largest entry of each 2×2
+/// block: both sides are derivatives of the same discrete force (piecewise linear in the
+/// unknowns between the kinks; the perturbed solves keep every node on its branch, asserted),
+/// so anything above the step and convergence noise is an inconsistency. Measured 1.3e-9.
+const RTOL_COEFFICIENTS: f64 = 1e-6;
+
+/// Generalised forces (F_X, F_Y, ∬y dF_X, ∬y dF_Y) of an output.
+fn q_of(o: &FilmOutput<f64>) -> [f64; 4] {
+    [o.force[0], o.force[1], o.moment[1], -o.moment[0]]
+}
+
+/// The kernel's coefficients (all eight columns) against central differences of re-solved
+/// generalised forces from the converged state `s` at `k0` under `opts` (`ws` the workspace
+/// of that solve); each 2×2 block judged against its largest entry. Asserts that no perturbed
+/// solve moves a node across a kink.
+fn coefficient_error<C: Cavitation<f64>, const NX: usize, const NY: usize>(
+    j: &Journal<f64, C, NX, NY>,
+    s: &FilmState<f64, NX, NY>,
+    ws: &mut Workspace<f64, NX, NY>,
+    info: &SolveInfo,
+    k0: &Kinematics<f64>,
+    opts: &SolveOptions<f64>,
+) -> f64 {
+    let an = j.coefficients(s, ws, k0, opts).unwrap();
+    let mut ws = Box::new(Workspace::new());
+    let fd_opts = SolveOptions {
+        tolerance: FD_SOLVE_TOLERANCE,
+        ..*opts
+    };
+    let c = PLAIN_CLEARANCE;
+    let step_e = REL_STEP * c;
+    let steps = [
+        step_e,
+        step_e,
+        step_e / PLAIN_WIDTH,
+        step_e / PLAIN_WIDTH,
+        step_e * OMEGA,
+        step_e * OMEGA,
+        step_e * OMEGA / PLAIN_WIDTH,
+        step_e * OMEGA / PLAIN_WIDTH,
+    ];
+    let mut fd = [[0.0; 8]; 4];
+    for (q, &h) in steps.iter().enumerate() {
+        let mut qf = [[0.0; 4]; 2];
+        for (n, sign) in [1.0, -1.0].into_iter().enumerate() {
+            let mut kq = *k0;
+            let d = sign * h;
+            match q {
+                0 => kq.pose.ex += d,
+                1 => kq.pose.ey += d,
+                2 => kq.pose.gx += d,
+                3 => kq.pose.gy += d,
+                4 => kq.rate.vx += d,
+                5 => kq.rate.vy += d,
+                6 => kq.rate.wx += d,
+                _ => kq.rate.wy += d,
+            }
+            let mut sq = Box::new(*s);
+            let oq = j.solve(&mut sq, &mut ws, &kq, &fd_opts).unwrap();
+            assert_eq!(
+                (oq.info.cavitated_nodes, oq.info.draining_edges),
+                (info.cavitated_nodes, info.draining_edges),
+                "precondition: the step {q} must not move a node across a kink"
+            );
+            qf[n] = q_of(&oq);
+        }
+        for a in 0..4 {
+            fd[a][q] = -(qf[0][a] - qf[1][a]) / (2.0 * h);
+        }
+    }
+    let value = |a: usize, q: usize| {
+        if q < 4 {
+            an.stiffness[a][q]
+        } else {
+            an.damping[a][q - 4]
+        }
+    };
+    let mut worst: f64 = 0.0;
+    for (ra, qa) in [
+        (0, 0),
+        (0, 2),
+        (2, 0),
+        (2, 2),
+        (0, 4),
+        (0, 6),
+        (2, 4),
+        (2, 6),
+    ] {
+        let (mut scale, mut err) = (0.0f64, 0.0f64);
+        for (a, row) in fd.iter().enumerate().skip(ra).take(2) {
+            for (q, &v) in row.iter().enumerate().skip(qa).take(2) {
+                scale = scale.max(v.abs());
+                err = err.max((value(a, q) - v).abs());
+            }
+        }
+        worst = worst.max(err / scale);
+    }
+    println!(
+        "K [{:.4e} {:.4e}; {:.4e} {:.4e}] N/m, C [{:.4e} {:.4e}; {:.4e} {:.4e}] N s/m: \
+         worst block error {worst:.2e}",
+        an.stiffness[0][0],
+        an.stiffness[0][1],
+        an.stiffness[1][0],
+        an.stiffness[1][1],
+        an.damping[0][0],
+        an.damping[0][1],
+        an.damping[1][0],
+        an.damping[1][1]
+    );
+    worst
+}
+
+/// A tilted, moving grooved journal: quasi-static, then in the history transient (the
+/// lubricant field of a nearby pose accepted, the run-up's linearisation: the cavitated rows
+/// then carry the storage h θ/Δt).
+#[test]
+fn jfo_coefficients_match_finite_differences() {
+    const NX: usize = 48;
+    const NY: usize = 10;
+    let j = grooved::<f64, _, NX, NY>(ElrodAdams::new(AMBIENT).unwrap());
+    let c = PLAIN_CLEARANCE;
+    let mut k0 = kin::<f64>(0.05 * c, -0.5 * c);
+    k0.pose.gx = 0.1 * c / PLAIN_WIDTH;
+    k0.pose.gy = -0.15 * c / PLAIN_WIDTH;
+    k0.rate = PoseRate {
+        vx: 0.02 * c * OMEGA,
+        vy: -0.01 * c * OMEGA,
+        wx: 0.01 * c * OMEGA / PLAIN_WIDTH,
+        wy: 0.02 * c * OMEGA / PLAIN_WIDTH,
+    };
+    let qs = SolveOptions::default();
+    let (mut s, mut ws) = boxed::<f64, NX, NY>(AMBIENT);
+    let o = j.solve(&mut s, &mut ws, &k0, &qs).unwrap();
+    print!(
+        "JFO quasi-static ({} cavitated nodes): ",
+        o.info.cavitated_nodes
+    );
+    let e_qs = coefficient_error(&j, &s, &mut ws, &o.info, &k0, &qs);
+    let history = SolveOptions {
+        transient: Transient::History { dt: 1e-4 },
+        ..qs
+    };
+    let mut kp = k0;
+    kp.pose.ey += 0.01 * c;
+    j.solve(&mut s, &mut ws, &kp, &qs).unwrap();
+    j.accept(&mut s, T_FILM);
+    let o = j.solve(&mut s, &mut ws, &k0, &history).unwrap();
+    print!("JFO history ({} cavitated nodes): ", o.info.cavitated_nodes);
+    let e_h = coefficient_error(&j, &s, &mut ws, &o.info, &k0, &history);
+    assert!(o.fraction_min < 0.5, "precondition: a cavitated zone");
+    assert!(e_qs < RTOL_COEFFICIENTS, "quasi-static {e_qs:e}");
+    assert!(e_h < RTOL_COEFFICIENTS, "history {e_h:e}");
+}
+
+/// Frequency-dependent coefficients of the JFO film against a driven orbit in the history
+/// transient, as film_dynamic.rs does for the two-phase film: the cavity's lubricant is stored
+/// (h ∂θ/∂t), so the impedance moves with the whirl frequency (the quasi-static coefficients
+/// are 1.8 % off). The history transient is backward Euler (phase error π/400 ≈ 0.8 % at 400
+/// steps per period): 2 %. Measured 1.8e-4.
+const RTOL_DYNAMIC: f64 = 0.02;
+
+#[test]
+fn jfo_dynamic_coefficients_match_the_time_domain_film() {
+    const NX: usize = 48;
+    const NY: usize = 10;
+    let j = grooved::<f64, _, NX, NY>(ElrodAdams::new(AMBIENT).unwrap());
+    let ey0 = -0.4 * PLAIN_CLEARANCE;
+    let k0 = kin::<f64>(0.0, ey0);
+    let opts = SolveOptions::default();
+    let (mut s, mut ws) = boxed::<f64, NX, NY>(AMBIENT);
+    j.solve(&mut s, &mut ws, &k0, &opts).unwrap();
+    let qs = j.coefficients(&s, &mut ws, &k0, &opts).unwrap();
+    let whirl = 0.5 * OMEGA;
+    let dynm = j
+        .dynamic_coefficients(&s, &mut ws, &k0, &opts, whirl)
+        .unwrap();
+    // Driven orbit e_Y = e₀ + a sin(ωt), three periods of 400 steps; Fourier coefficients of
+    // F_Y over the last.
+    let (periods, steps) = (3, 400);
+    let amp = 1e-3 * PLAIN_CLEARANCE;
+    let dt = TAU / whirl / steps as f64;
+    let (mut st, mut wt) = boxed::<f64, NX, NY>(AMBIENT);
+    j.solve(&mut st, &mut wt, &k0, &opts).unwrap();
+    j.accept(&mut st, T_FILM);
+    let hist = SolveOptions {
+        tolerance: 1e-13,
+        transient: Transient::History { dt },
+        ..opts
+    };
+    let (mut a_sin, mut a_cos) = (0.0, 0.0);
+    for n in 1..=periods * steps {
+        let t = n as f64 * dt;
+        let mut k = kin::<f64>(0.0, ey0 + amp * (whirl * t).sin());
+        k.rate.vy = amp * whirl * (whirl * t).cos();
+        let out = j.solve(&mut st, &mut wt, &k, &hist).unwrap();
+        j.accept(&mut st, T_FILM);
+        if n > (periods - 1) * steps {
+            a_sin += out.force[1] * (whirl * t).sin();
+            a_cos += out.force[1] * (whirl * t).cos();
+        }
+    }
+    let norm = 2.0 / steps as f64;
+    let (kt, ct) = (-a_sin * norm / amp, -a_cos * norm / (amp * whirl));
+    let z = |k: f64, c: f64| (k * k + (whirl * c).powi(2)).sqrt();
+    let err_dyn = z(dynm.stiffness[1][1] - kt, dynm.damping[1][1] - ct) / z(kt, ct);
+    let err_qs = z(qs.stiffness[1][1] - kt, qs.damping[1][1] - ct) / z(kt, ct);
+    println!(
+        "JFO, whirl 0.5 x spin: time domain K_yy {kt:.5e} N/m, C_yy {ct:.5e} N s/m; dynamic \
+         {:.5e}, {:.5e} (impedance error {err_dyn:.2e}); quasi-static {:.5e}, {:.5e} (error \
+         {err_qs:.2e})",
+        dynm.stiffness[1][1], dynm.damping[1][1], qs.stiffness[1][1], qs.damping[1][1]
+    );
+    assert!(err_dyn < RTOL_DYNAMIC, "dynamic {err_dyn:e}");
+    assert!(err_dyn < 0.5 * err_qs, "the storage term must matter here");
+}
+
+// ---------------------------------------------------------------------------------------------
+// 4. Precision and starts.
+// ---------------------------------------------------------------------------------------------
+
+/// f32 force relative to f64: the f32 default residual tolerance (2e-5), as for the other
+/// models in film_properties.rs. Measured 1.2e-6 at most.
+const RTOL_F32: f64 = 2e-5;
+/// Newton iterations of a cold and of a warm solve (after a 2 % move of the journal) at any
+/// of the eccentricities below, both precisions: the active-set iteration of the JFO film
+/// converges in a handful (measured 4 cold, ≤ 2 warm).
+const COLD_ITERATIONS: u16 = 8;
+const WARM_ITERATIONS: u16 = 4;
+
+fn solve_at<T: Real, const NX: usize, const NY: usize>(
+    j: &Journal<T, ElrodAdams<T>, NX, NY>,
+    eps: f64,
+) -> (FilmOutput<T>, FilmOutput<T>, Box<FilmState<T, NX, NY>>) {
+    let (mut s, mut ws) = boxed::<T, NX, NY>(T::from_f64(AMBIENT));
+    let opts = SolveOptions::<T>::default();
+    let k = kin::<T>(0.1 * PLAIN_CLEARANCE, -eps * PLAIN_CLEARANCE);
+    let cold = j.solve(&mut s, &mut ws, &k, &opts).unwrap();
+    let mut k2 = k;
+    k2.pose.ey = T::from_f64(-1.02 * eps * PLAIN_CLEARANCE);
+    let warm = j.solve(&mut s, &mut ws, &k2, &opts).unwrap();
+    (cold, warm, s)
+}
+
+#[test]
+fn single_precision_matches_double_and_starts_converge() {
+    const NX: usize = 32;
+    const NY: usize = 8;
+    let j32 = grooved::<f32, _, NX, NY>(ElrodAdams::new(AMBIENT as f32).unwrap());
+    let j64 = grooved::<f64, _, NX, NY>(ElrodAdams::new(AMBIENT).unwrap());
+    let mut worst: f64 = 0.0;
+    for eps in [0.1, 0.5, 0.8, 0.95] {
+        let (c32, w32, s32) = solve_at(&j32, eps);
+        let (c64, w64, _) = solve_at(&j64, eps);
+        let f = [w32.force[0] as f64, w32.force[1] as f64];
+        let rel = norm2([f[0] - w64.force[0], f[1] - w64.force[1]]) / norm2(w64.force);
+        worst = worst.max(rel);
+        println!(
+            "eps {eps}: f64 {:?} N ({} cold, {} warm iterations), f32 {:?} N ({} cold, {} \
+             warm): relative difference {rel:.2e}",
+            w64.force,
+            c64.info.iterations,
+            w64.info.iterations,
+            w32.force,
+            c32.info.iterations,
+            w32.info.iterations
+        );
+        for (c, w) in [
+            (c64.info.iterations, w64.info.iterations),
+            (c32.info.iterations, w32.info.iterations),
+        ] {
+            assert!(c <= COLD_ITERATIONS, "eps {eps}: cold {c} iterations");
+            assert!(w <= WARM_ITERATIONS, "eps {eps}: warm {w} iterations");
+        }
+        assert!(w32.info.residual <= 2e-5, "f32 residual");
+        let theta = j32.fraction_field(&s32, T_FILM as f32);
+        assert!(
+            theta.iter().flatten().all(|&v| (0.0..=1.0).contains(&v))
+                && s32.pressure.iter().flatten().all(|v| v.is_finite()),
+            "eps {eps}: theta outside [0, 1] or a non-finite unknown"
+        );
+        assert!(w32.fraction_min < 1.0, "precondition: a cavitated zone");
+    }
+    assert!(worst < RTOL_F32, "f32 off by {worst:e}");
 }
