@@ -13,9 +13,9 @@ use core::f64::consts::{FRAC_PI_2, TAU};
 use proptest::prelude::*;
 use whirl_kernel::fixtures::{self, AMBIENT, PLAIN_CLEARANCE, PLAIN_RADIUS, PLAIN_WIDTH};
 use whirl_kernel::{
-    AxialGroove, Boundary, Cavitation, Edges, FilmOutput, FilmState, Grid, Grooved, HalfSommerfeld,
-    Journal, Kinematics, PlainBore, Pose, PoseRate, SolveError, SolveOptions, SwiftStieber,
-    Workspace,
+    AxialGroove, Boundary, Cavitation, Edges, ElrodAdams, FilmOutput, FilmState, Grid, Grooved,
+    HalfSommerfeld, Journal, Kinematics, PlainBore, Pose, PoseRate, SolveError, SolveOptions,
+    SwiftStieber, Workspace,
 };
 
 /// Circumferential cells: even, so that a point reflection (rotation by π) maps cell `i` onto
@@ -146,9 +146,9 @@ fn couette(k: &Kinematics<f64>) -> f64 {
     0.5 * (k.omega_journal + k.omega_bushing) * PLAIN_RADIUS * PLAIN_CLEARANCE * PLAIN_WIDTH
 }
 
-/// The grooved two-phase journal of film_properties.rs: supply groove at the top (θ = 90°),
-/// 2 bar, free-draining edges.
-fn grooved_two_phase() -> Journal<f64, whirl_kernel::TwoPhase<f64>, NX, NY> {
+/// The grooved journal of film_properties.rs with cavitation model `cav`: supply groove at
+/// the top (θ = 90°), 2 bar, free-draining edges.
+fn grooved<C: Cavitation<f64>>(cav: C) -> Journal<f64, C, NX, NY> {
     let g = [AxialGroove {
         centre: FRAC_PI_2,
         span: 0.3,
@@ -167,7 +167,7 @@ fn grooved_two_phase() -> Journal<f64, whirl_kernel::TwoPhase<f64>, NX, NY> {
     Journal::new(
         Grid::new(PLAIN_RADIUS, PLAIN_WIDTH).unwrap(),
         &gap,
-        fixtures::two_phase::<f64>(),
+        cav,
         fixtures::oil(),
         b,
     )
@@ -225,35 +225,62 @@ proptest! {
     #![proptest_config(ProptestConfig::with_cases(24))]
 
     #[test]
-    fn point_reflection_of_the_state_negates_force_and_moment(k in kinematics(), model in 0..3u8) {
+    fn point_reflection_of_the_state_negates_force_and_moment(k in kinematics(), model in 0..4u8) {
         match model {
             0 => check_reflection(HalfSommerfeld, &k)?,
             1 => check_reflection(SwiftStieber { p_cav: AMBIENT }, &k)?,
-            _ => check_reflection(fixtures::two_phase::<f64>(), &k)?,
+            2 => check_reflection(fixtures::two_phase::<f64>(), &k)?,
+            // JFO below ambient: the flooded edges feed the cavity (at p_cav = p_amb nothing
+            // would, and the plain journal's steady film is starved).
+            _ => check_reflection(ElrodAdams::new(0.3 * AMBIENT).unwrap(), &k)?,
         }
     }
 
     #[test]
     fn oil_balance_of_a_grooved_two_phase_film_closes(k in kinematics()) {
-        let o = solve_by_continuation(&grooved_two_phase(), &k).unwrap();
-        let supply = o.supply_flow + o.channel_flow + o.cavitation_source;
-        let out = o.side_flow + o.storage_flow;
-        let scale = supply.abs().max(out.abs()).max(couette(&k));
-        let err = (supply - out).abs() / scale;
-        prop_assert!(err < RTOL_OIL_BALANCE, "supply {supply:e}, out {out:e}: {err:e}");
-        prop_assert!(o.mass_balance_error < RTOL_OIL_BALANCE, "{:e}", o.mass_balance_error);
-        prop_assert!(
-            o.fraction_min_interior > 0.0 && o.fraction_min_interior <= 1.0,
-            "{}",
-            o.fraction_min_interior
-        );
-        // The whole film's minimum includes the edges (drained ones whose extrapolation dips
-        // below zero are ghosts and do not count): positive, never above the interior's.
-        prop_assert!(o.fraction_min > 0.0 && o.fraction_min <= o.fraction_min_interior);
-        prop_assert!(
-            o.info.unsettled_edges <= MAX_UNSETTLED_EDGES,
-            "{} unsettled edges",
-            o.info.unsettled_edges
-        );
+        let o = solve_by_continuation(&grooved(fixtures::two_phase::<f64>()), &k).unwrap();
+        check_oil_balance(&o, &k)?;
+        // The two-phase film never empties: positive minima, edges included.
+        prop_assert!(o.fraction_min > 0.0, "{}", o.fraction_min);
     }
+
+    #[test]
+    fn oil_balance_of_a_grooved_jfo_film_closes(k in kinematics()) {
+        let o = solve_by_continuation(&grooved(ElrodAdams::new(AMBIENT).unwrap()), &k).unwrap();
+        check_oil_balance(&o, &k)?;
+        prop_assert_eq!(o.cavitation_source, 0.0, "JFO conserves mass");
+    }
+}
+
+/// The oil balance of the solved film `o` at `k` within [`RTOL_OIL_BALANCE`], lubricant
+/// fractions in [0, 1] (the two-phase film stays above 0, a JFO cavity may empty), and at most
+/// [`MAX_UNSETTLED_EDGES`] edges on the free-draining switch.
+fn check_oil_balance(o: &FilmOutput<f64>, k: &Kinematics<f64>) -> Result<(), TestCaseError> {
+    let supply = o.supply_flow + o.channel_flow + o.cavitation_source;
+    let out = o.side_flow + o.storage_flow;
+    let scale = supply.abs().max(out.abs()).max(couette(k));
+    let err = (supply - out).abs() / scale;
+    prop_assert!(
+        err < RTOL_OIL_BALANCE,
+        "supply {supply:e}, out {out:e}: {err:e}"
+    );
+    prop_assert!(
+        o.mass_balance_error < RTOL_OIL_BALANCE,
+        "{:e}",
+        o.mass_balance_error
+    );
+    prop_assert!(
+        o.fraction_min_interior >= 0.0 && o.fraction_min_interior <= 1.0,
+        "{}",
+        o.fraction_min_interior
+    );
+    // The whole film's minimum includes the edges (drained ones whose extrapolation dips
+    // below the floor are ghosts and do not count): never above the interior's.
+    prop_assert!(o.fraction_min >= 0.0 && o.fraction_min <= o.fraction_min_interior);
+    prop_assert!(
+        o.info.unsettled_edges <= MAX_UNSETTLED_EDGES,
+        "{} unsettled edges",
+        o.info.unsettled_edges
+    );
+    Ok(())
 }
