@@ -269,7 +269,8 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
     ///
     /// The quasi-static coefficients linearise `F ∂h/∂t`; this adds the lubricant storage
     /// `h ∂F/∂t = h F'(p) ∂p/∂t` of the mass-conserving film (the gas-laden film's
-    /// compressibility, which [`Transient::History`] integrates in time):
+    /// compressibility, or the JFO cavity's `h ∂θ/∂t` with `F'` taken in its universal
+    /// variable, which [`Transient::History`] integrates in time):
     /// `(J + iω S) p̂ = −(∂R/∂q + iω ∂R/∂q̇) q̂`, `S = diag(ΔA·h·F'(p))` on the flow rows.
     /// The complex system is solved with the real factorisation of `J` as preconditioner by
     /// restarted GMRES on `(I + iω J⁻¹S) x = J⁻¹ b` (heap-free: the Krylov basis,

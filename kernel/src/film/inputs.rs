@@ -12,9 +12,10 @@ pub enum Edges {
     /// film pressure is sub-ambient (the classic design-table assumption).
     Ambient,
     /// Non-sealed, free-draining edges (S 21-23): held at ambient where oil flows out, zero
-    /// gradient where a held edge would draw fluid in. Only the two-phase model drains
-    /// (the others have no gas to release and keep ambient edges). A free-draining film
-    /// needs a supply (groove or hole): without one its only steady state is an empty film.
+    /// gradient where a held edge would draw fluid in. The mass-conserving models drain
+    /// (two-phase and JFO); half-Sommerfeld and Swift-Stieber keep ambient edges. A
+    /// free-draining film needs a supply (groove or hole): without one its only steady state
+    /// is an empty film.
     FreeDraining,
 }
 

@@ -29,8 +29,9 @@
 //! # Boundary conditions (S 21-23)
 //!
 //! Supply grooves: `p = p_supply`. Edges: `p = p_amb`, except for models with free-draining
-//! edges (two-phase) where an edge whose neighbouring interior node is below ambient pressure
-//! gets `3p₀ − 4p₁ + p₂ = 0` (zero gradient, no air drawn in). The physics notes phrase the
+//! edges (two-phase, JFO) where an edge whose neighbouring interior node is below ambient
+//! pressure gets `3p₀ − 4p₁ + p₂ = 0` (zero gradient, no air drawn in; for JFO in its
+//! universal variable, so a cavity at the edge draws neither air nor oil). The physics notes phrase the
 //! switch as "F < 1 at the edge node"; with `p_amb < p_sat` (the usual case) an edge held at
 //! ambient always has `F < 1`, so that literal test would drain every edge and remove the
 //! film's pressure reference. We therefore test the flow direction: an edge drains freely
@@ -67,8 +68,8 @@
 //!   the grid (the pose-independent geometry), the channel map; the gap and its rate of a pose;
 //! - `assembly.rs`: the Newton system: face constants and coefficients, lubricant fractions,
 //!   the flux residual of a volume, the row decisions, residual and Jacobian assembly;
-//! - `newton.rs`: [`Journal::solve`]: damped Newton with chord steps, the residual norm of the
-//!   line search, the diagnostics;
+//! - `newton.rs`: [`Journal::solve`]: damped Newton with chord steps (full steps for the
+//!   piecewise-linear JFO model), the residual norm of the line search, the diagnostics;
 //! - `integration.rs`: forces, moments, flows and friction of a converged film;
 //!   [`Journal::fraction_field`], [`Journal::accept`];
 //! - `coefficients.rs`: [`Journal::coefficients`], [`Journal::coefficients_translational`]:
