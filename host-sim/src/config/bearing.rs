@@ -210,6 +210,8 @@ pub enum CavitationModel {
     HalfSommerfeld,
     /// Reynolds / Swift-Stieber.
     SwiftStieber,
+    /// Mass-conserving Jakobsson-Floberg-Olsson (Elrod-Adams), at the cavitation pressure.
+    Jfo,
 }
 
 impl CavitationModel {
@@ -219,6 +221,7 @@ impl CavitationModel {
             Self::TwoPhase => "two-phase",
             Self::HalfSommerfeld => "half-sommerfeld",
             Self::SwiftStieber => "swift-stieber",
+            Self::Jfo => "jfo",
         }
     }
 }
@@ -229,7 +232,7 @@ impl CavitationModel {
 pub enum EdgeConfig {
     /// Held at ambient (flooded).
     Ambient,
-    /// Free draining (two-phase only; needs a groove).
+    /// Free draining (two-phase and JFO; needs a groove).
     FreeDraining,
 }
 
@@ -237,7 +240,7 @@ pub enum EdgeConfig {
 #[derive(Clone, Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct CavitationConfig {
-    /// `"two-phase"` (default), `"half-sommerfeld"` or `"swift-stieber"`.
+    /// `"two-phase"` (default), `"half-sommerfeld"`, `"swift-stieber"` or `"jfo"`.
     #[serde(default = "default_model")]
     pub model: CavitationModel,
     /// Bunsen coefficient α_B, dimensionless (two-phase; default 0.085).
@@ -252,7 +255,7 @@ pub struct CavitationConfig {
     /// Reference temperature T0 of the bubble content, K (default 293.15).
     #[serde(default = "default_ref_temperature")]
     pub reference_temperature: f64,
-    /// Cavitation pressure, Pa absolute (Swift-Stieber; default: ambient).
+    /// Cavitation pressure, Pa absolute (Swift-Stieber and JFO; default: ambient).
     pub cavitation_pressure: Option<f64>,
     /// `"free-draining"` (default for two-phase) or `"ambient"` edges.
     pub edges: Option<EdgeConfig>,
@@ -405,7 +408,8 @@ impl BearingCase {
             }
         }
         let channels = self.ring.as_ref().is_some_and(|r| !r.channel.is_empty());
-        self.cavitation.validate("", g.has_supply() || channels)?;
+        self.cavitation
+            .validate("", g.has_supply() || channels, op.ambient_pressure)?;
         Ok(())
     }
 }
@@ -518,10 +522,23 @@ impl FluidConfig {
 }
 
 impl CavitationConfig {
-    /// Checks the model parameters; `grooved` says whether the film has a supply groove.
-    pub fn validate(&self, prefix: &str, grooved: bool) -> Result<(), SimError> {
+    /// Checks the model parameters; `grooved` says whether the film has a supply (groove or
+    /// channels), `ambient_pressure` is the film's edge pressure (Pa absolute).
+    pub fn validate(
+        &self,
+        prefix: &str,
+        grooved: bool,
+        ambient_pressure: f64,
+    ) -> Result<(), SimError> {
         let c = self;
         let k = |name: &str| format!("{prefix}cavitation.{name}");
+        let mass_conserving = matches!(c.model, CavitationModel::TwoPhase | CavitationModel::Jfo);
+        if mass_conserving && c.edges() == EdgeConfig::FreeDraining && !grooved {
+            return Err(SimError::config(
+                k("edges"),
+                "free-draining edges need a supply: add [[geometry.axial_groove]], [geometry.circumferential_groove] or channels, or set edges = \"ambient\"",
+            ));
+        }
         if c.model == CavitationModel::TwoPhase {
             positive(&k("bunsen"), c.bunsen, "dimensionless")?;
             if c.bunsen >= 1.0 {
@@ -537,15 +554,27 @@ impl CavitationConfig {
                 "Pa absolute",
             )?;
             positive(&k("reference_temperature"), c.reference_temperature, "K")?;
-            if c.edges() == EdgeConfig::FreeDraining && !grooved {
-                return Err(SimError::config(
-                    k("edges"),
-                    "free-draining edges need a supply: add [[geometry.axial_groove]], [geometry.circumferential_groove] or channels, or set edges = \"ambient\"",
-                ));
-            }
         }
         if let Some(p) = c.cavitation_pressure {
             positive(&k("cavitation_pressure"), p, "Pa absolute")?;
+        }
+        if c.model == CavitationModel::Jfo {
+            let p_cav = c.cavitation_pressure.unwrap_or(ambient_pressure);
+            if p_cav > ambient_pressure {
+                return Err(SimError::config(
+                    k("cavitation_pressure"),
+                    "must not exceed the ambient pressure for JFO (Pa absolute)",
+                ));
+            }
+            // Mass conservation: with the cavity at ambient pressure the edges cannot feed
+            // it, and without a supply nothing replaces the oil that leaves: the only
+            // steady films are starved ones without load.
+            if p_cav == ambient_pressure && !grooved {
+                return Err(SimError::config(
+                    k("cavitation_pressure"),
+                    "a JFO film without a supply groove or channels needs a cavitation pressure below the ambient pressure (Pa absolute): nothing else refills it",
+                ));
+            }
         }
         Ok(())
     }

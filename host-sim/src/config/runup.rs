@@ -409,8 +409,11 @@ impl RunUpCase {
             if let Some(r) = &f.ring {
                 r.validate(&format!("{prefix}ring."), &f.geometry)?;
             }
-            f.cavitation
-                .validate(&prefix, f.geometry.has_supply() || f.ring.is_some())?;
+            f.cavitation.validate(
+                &prefix,
+                f.geometry.has_supply() || f.ring.is_some(),
+                f.ambient_pressure,
+            )?;
             positive(
                 &format!("{prefix}ambient_pressure"),
                 f.ambient_pressure,

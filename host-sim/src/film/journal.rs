@@ -10,9 +10,9 @@ use crate::config::{
     BearingCase, CavitationConfig, CavitationModel, EdgeConfig, FluidConfig, GeometryConfig,
 };
 use whirl_kernel::{
-    AxialGroove, Boundary, Cavitation, Channel, CircumferentialGroove, Edges, FilmOutput,
-    FilmState, Gap, Grid, Grooved, HalfSommerfeld, Journal, Kinematics, Multilobe, NotFed,
-    PlainBore, Pose, PoseRate, SolveOptions, SwiftStieber, Transient, TwoPhase, Workspace,
+    AxialGroove, Boundary, Cavitation, Channel, CircumferentialGroove, Edges, ElrodAdams,
+    FilmOutput, FilmState, Gap, Grid, Grooved, HalfSommerfeld, Journal, Kinematics, Multilobe,
+    NotFed, PlainBore, Pose, PoseRate, SolveOptions, SwiftStieber, Transient, TwoPhase, Workspace,
 };
 
 /// Bore profile chosen at run time.
@@ -388,6 +388,12 @@ pub fn build_film(
             CavitationModel::SwiftStieber => {
                 let p_cav = c.cavitation_pressure.unwrap_or(spec.ambient_pressure);
                 make::<_, NX, NY>(spec, SwiftStieber { p_cav }, name, prefix)
+            }
+            CavitationModel::Jfo => {
+                let p_cav = c.cavitation_pressure.unwrap_or(spec.ambient_pressure);
+                let m = ElrodAdams::new(p_cav)
+                    .map_err(|e| SimError::config(format!("{prefix}cavitation"), e.to_string()))?;
+                make::<_, NX, NY>(spec, m, name, prefix)
             }
         }
     }

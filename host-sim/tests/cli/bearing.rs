@@ -1,7 +1,7 @@
 //! `whirl bearing` end to end: the example cases (journal film, floating ring), JSON keys,
 //! and one-line errors on bad input.
 
-use crate::support::{example, example_text, json_of, run, temp_dir, whirl};
+use crate::support::{edited_example, example, example_text, json_of, run, temp_dir, whirl};
 
 #[test]
 fn example_case_json_has_every_key_and_carries_the_load() {
@@ -189,5 +189,85 @@ fn modified_reynolds_number_is_reported_and_warned_about() {
     let err = String::from_utf8_lossy(&out.stderr);
     assert!(out.status.success(), "{err}");
     assert!(err.contains("modified Reynolds number 6.68 > 1"), "{err}");
+    let _ = std::fs::remove_dir_all(dir);
+}
+
+/// JFO and Swift-Stieber eccentricity at the example's load (groove at the top, ambient edges,
+/// p_cav = ambient): the same rupture (Reynolds condition), a different reformation, which
+/// moves the load by 0.8 % at a fixed position (tests/kernel/film_jfo.rs) and the equilibrium
+/// eccentricity by less; measured 0.15 %.
+const JFO_SWIFT_STIEBER_ECCENTRICITY_RTOL: f64 = 0.01;
+
+/// `model = "jfo"` runs `whirl bearing` on the example (with its groove and the default
+/// cavitation pressure, ambient, and ambient edges), carries the load at an eccentricity next to
+/// Swift-Stieber's, reports a cavity (lubricant fraction below 1) and closes the mass balance;
+/// bad JFO inputs are one-line errors naming the key.
+#[test]
+fn whirl_bearing_runs_the_jfo_model() {
+    let dir = temp_dir("jfo");
+    let solve = |model: &str| {
+        let path = dir.join(format!("{model}.toml"));
+        let text = edited_example(
+            "bearing.toml",
+            &[("model = \"two-phase\"", &format!("model = \"{model}\""))],
+        );
+        std::fs::write(&path, text).unwrap();
+        json_of(whirl().arg("bearing").arg(&path).arg("--json"))
+    };
+    let jfo = solve("jfo");
+    let ss = solve("swift-stieber");
+    assert_eq!(jfo["model"], "jfo");
+    let f = &jfo["force_N"];
+    let (fx, fy) = (f[0].as_f64().unwrap(), f[1].as_f64().unwrap());
+    // The equilibrium tolerance of the example test above.
+    assert!(
+        (fx.powi(2) + (fy - 2000.0).powi(2)).sqrt() <= 1e-7 * 2000.0,
+        "film force ({fx}, {fy}) N"
+    );
+    let (e_jfo, e_ss) = (
+        jfo["eccentricity_ratio"].as_f64().unwrap(),
+        ss["eccentricity_ratio"].as_f64().unwrap(),
+    );
+    assert!(
+        (e_jfo - e_ss).abs() <= JFO_SWIFT_STIEBER_ECCENTRICITY_RTOL * e_ss,
+        "eccentricity {e_jfo} (JFO) vs {e_ss} (Swift-Stieber)"
+    );
+    let theta = jfo["min_fraction"].as_f64().unwrap();
+    assert!(theta > 0.0 && theta < 1.0, "min fraction {theta}");
+    assert_eq!(ss["min_fraction"].as_f64().unwrap(), 1.0);
+    assert!(jfo["mass_balance_rel_error"].as_f64().unwrap() < 1e-9);
+
+    let jfo_text = edited_example(
+        "bearing.toml",
+        &[("model = \"two-phase\"", "model = \"jfo\"")],
+    );
+    let no_groove = {
+        let a = jfo_text.find("[[geometry.axial_groove]]").unwrap();
+        let b = jfo_text.find("[fluid]").unwrap();
+        format!("{}{}", &jfo_text[..a], &jfo_text[b..])
+    };
+    for (text, key) in [
+        (
+            jfo_text.replace("[cavitation]", "[cavitation]\ncavitation_pressure = 2.0e5"),
+            "cavitation.cavitation_pressure",
+        ),
+        (no_groove.clone(), "cavitation.cavitation_pressure"),
+        (
+            no_groove.replace("[cavitation]", "[cavitation]\nedges = \"free-draining\""),
+            "cavitation.edges",
+        ),
+    ] {
+        let out = run_case(&text);
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert!(!out.status.success(), "accepted bad JFO input for {key}");
+        assert_eq!(err.trim().lines().count(), 1, "not one line: {err}");
+        assert!(err.contains(key), "{key} not named in: {err}");
+    }
+    // Without a groove, a cavitation pressure below ambient lets the flooded edges feed it.
+    let fed = no_groove.replace("[cavitation]", "[cavitation]\ncavitation_pressure = 0.3e5");
+    let path = dir.join("fed.toml");
+    std::fs::write(&path, fed).unwrap();
+    let v = json_of(whirl().arg("bearing").arg(&path).arg("--json"));
+    assert!(v["min_fraction"].as_f64().unwrap() < 1.0);
     let _ = std::fs::remove_dir_all(dir);
 }
