@@ -337,13 +337,10 @@ fn oscillatory_squeeze_film_front_follows_the_exact_solution() {
         let f = s.fraction_prev;
         volume_n = content(h, &f);
         // One-dimensional: every column alike (the gap is uniform in θ).
-        for c in f.iter().zip(s.pressure.iter()).skip(1) {
-            for jj in 0..NY {
-                assert!((c.0[jj] - f[0][jj]).abs() < 1e-12, "θ varies with angle");
-                assert!(
-                    (c.1[jj] - s.pressure[0][jj]).abs() < 1e-6,
-                    "u varies with angle"
-                );
+        for (fc, uc) in f.iter().zip(s.pressure.iter()).skip(1) {
+            for ((v, v0), (u, u0)) in fc.iter().zip(&f[0]).zip(uc.iter().zip(&s.pressure[0])) {
+                assert!((v - v0).abs() < 1e-12, "θ varies with angle");
+                assert!((u - u0).abs() < 1e-6, "u varies with angle");
             }
         }
         // Front: the outermost cavitated node of one half plus half a cell.
@@ -366,10 +363,10 @@ fn oscillatory_squeeze_film_front_follows_the_exact_solution() {
             n_collapse = Some(n);
         }
         // The content frozen in the cavity, away from the front (two cells inside it).
-        for jj in centre..NY - 1 {
-            let x = (jj - centre) as f64 * dy;
+        for (k, &theta) in f[0][centre..NY - 1].iter().enumerate() {
+            let x = k as f64 * dy;
             if x + 2.0 * dy < reference.front(t).min(front) {
-                worst_content = worst_content.max((f[0][jj] - reference.fraction(x, t)).abs());
+                worst_content = worst_content.max((theta - reference.fraction(x, t)).abs());
                 content_nodes += 1;
             }
         }
