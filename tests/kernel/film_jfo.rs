@@ -444,7 +444,7 @@ const LIMIT_P_CAV: f64 = 1.0;
 const TREND_LEVELS: [f64; 4] = [1e-1, 1e-2, 1e-3, 1e-4];
 /// At the smallest level, the two-phase load and gas volume ∬(1 − F) dA within this fraction
 /// of JFO's: the differences fall about fivefold per decade (roughly as α^0.7), measured
-/// 5.1e-4 (load) and 4.2e-4 (gas volume) at 1e-4; the cavitated region (F < 0.99) has JFO's
+/// 5.1e-4 (load) and 4.2e-4 (gas volume) at 1e-4 (5.9e-2 and 1.2e-1 at 1e-1); the cavitated region (F < 0.99) has JFO's
 /// 216 nodes there (272, 256, 218 at the larger levels).
 const TREND_RTOL: f64 = 1e-3;
 
@@ -563,10 +563,10 @@ fn grooved<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize>(
 
 /// JFO against Swift-Stieber load on the 128 × 33 grid: the rupture is the Reynolds condition
 /// in both, the reformation differs (JFO refills where the lubricant carried through the
-/// cavity fills the gap, measured 7 cells = 20° after Swift-Stieber, which refills wherever
+/// cavity fills the gap, measured 8 cells = 22.5° after Swift-Stieber, which refills wherever
 /// the full-film balance allows and makes up the difference with a mass source). The load
 /// comes from the pressure zone, so the loads agree to the small pressure difference near the
-/// reformation: measured 0.82 % (0.77 % on 48 × 10: a model difference, not a grid error).
+/// reformation: measured 0.84 % (0.91 % on 48 × 10: a model difference, not a grid error).
 /// Tolerance 1.5 %.
 const RTOL_JFO_SWIFT_STIEBER: f64 = 0.015;
 /// The rupture line (first cavitated node downstream of the pressure peak in the mid-plane)
@@ -870,7 +870,7 @@ fn jfo_dynamic_coefficients_match_the_time_domain_film() {
 const RTOL_F32: f64 = 2e-5;
 /// Newton iterations of a cold and of a warm solve (after a 2 % move of the journal) at any
 /// of the eccentricities below, both precisions: the active-set iteration of the JFO film
-/// converges in a handful (measured 4 cold, ≤ 2 warm).
+/// converges in a handful (measured 3-4 cold, 1 warm).
 const COLD_ITERATIONS: u16 = 8;
 const WARM_ITERATIONS: u16 = 4;
 

@@ -195,7 +195,7 @@ fn modified_reynolds_number_is_reported_and_warned_about() {
 /// JFO and Swift-Stieber eccentricity at the example's load (groove at the top, ambient edges,
 /// p_cav = ambient): the same rupture (Reynolds condition), a different reformation, which
 /// moves the load by 0.8 % at a fixed position (tests/kernel/film_jfo.rs) and the equilibrium
-/// eccentricity by less; measured 0.15 %.
+/// eccentricity by less; measured 0.15 % (0.6064 against 0.6073).
 const JFO_SWIFT_STIEBER_ECCENTRICITY_RTOL: f64 = 0.01;
 
 /// `model = "jfo"` runs `whirl bearing` on the example (with its groove and the default
