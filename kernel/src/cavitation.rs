@@ -277,10 +277,13 @@ impl<T: Real> Cavitation<T> for SwiftStieber<T> {
 /// [`Treatment::Fraction`] with [`Cavitation::PIECEWISE_LINEAR`]: semi-smooth Newton in `u`
 /// itself ([`Cavitation::universal`] is the identity) with full steps (an active-set
 /// iteration: each step solves the linear system of the current full/cavitated branches
-/// exactly) and projection on the floor; no chord steps. A cavitated node whose outflow does
-/// not grow with its own θ (no Couette outflow and no storage, e.g. a quasi-static film with
-/// no sliding and `∂h/∂t = 0` there; or a quasi-static squeeze closing the gap faster than the
-/// Couette flow empties it) has no usable diagonal in the Jacobian; the solver puts the
+/// exactly) and projection on the floor; no chord steps. A cold solve starts, as for the
+/// two-phase model, from the full-film (linear) step; its sub-floor pressures are projected on
+/// the floor (θ = 0), and the next step, exact on each branch, transports θ through the cavity
+/// from there. A cavitated node whose outflow does not grow with its own θ (no Couette outflow
+/// and no storage, e.g. a quasi-static film with no sliding and `∂h/∂t = 0` there; or a
+/// quasi-static squeeze closing the gap faster than the Couette flow empties it) has no
+/// usable diagonal in the Jacobian; the solver puts the
 /// full-film diagonal there instead (see `film/assembly.rs`), which holds θ where nothing
 /// feeds the node and lets the node fill where its neighbours feed it. Edges: as the
 /// two-phase model, held at ambient pressure, or free-draining (zero gradient of `u`) where a
