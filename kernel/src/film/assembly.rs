@@ -298,7 +298,9 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
     }
 
     /// Flux imbalance (net outflow + storage) of interior node (i, j), m³/s, and the sum of
-    /// the magnitudes of its terms (for scaling). Requires `ws.f`.
+    /// the magnitudes of its terms (for scaling). Requires `ws.f`. `p` holds the unknowns;
+    /// the Poiseuille and channel terms take their film pressures
+    /// ([`Cavitation::film_pressure`]).
     #[inline]
     pub(super) fn flow_residual(
         &self,
@@ -313,11 +315,13 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
         let (i, j) = (i % NX, j.min(NY - 1));
         let (ie, iw) = (east::<NX>(i), west::<NX>(i));
         let (jn, js) = ((j + 1).min(NY - 1), j.saturating_sub(1));
-        let pc = p[i][j];
-        let t_e = ws.gx[i][j] * (pc - p[ie][j]);
-        let t_w = ws.gx[iw][j] * (pc - p[iw][j]);
-        let t_n = ws.gy[i][j] * (pc - p[i][jn]);
-        let t_s = ws.gy[i][js] * (pc - p[i][js]);
+        // Poiseuille terms with the film pressure of the unknowns (identity except JFO).
+        let fp = |u: T| self.cavitation.film_pressure(u).0;
+        let pc = fp(p[i][j]);
+        let t_e = ws.gx[i][j] * (pc - fp(p[ie][j]));
+        let t_w = ws.gx[iw][j] * (pc - fp(p[iw][j]));
+        let t_n = ws.gy[i][j] * (pc - fp(p[i][jn]));
+        let t_s = ws.gy[i][js] * (pc - fp(p[i][js]));
         let (fe, fw) = if ws.forward {
             (ws.f[i][j], ws.f[iw][j])
         } else {
@@ -347,18 +351,19 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
     ) {
         let g = &self.geometry;
         let p_amb = self.boundary.ambient_pressure;
+        let fp = |u: T| self.cavitation.film_pressure(u).0;
         for i in 0..NX {
             for j in 1..NY - 1 {
                 ws.rows[i][j] = if g.fed[i][j] { Row::Supply } else { Row::Flow };
             }
             if edges {
                 let drain = self.drains;
-                ws.rows[i][0] = if drain && p[i][1] < p_amb {
+                ws.rows[i][0] = if drain && fp(p[i][1]) < p_amb {
                     Row::Drain
                 } else {
                     Row::Ambient
                 };
-                ws.rows[i][NY - 1] = if drain && p[i][NY - 2] < p_amb {
+                ws.rows[i][NY - 1] = if drain && fp(p[i][NY - 2]) < p_amb {
                     Row::Drain
                 } else {
                     Row::Ambient
@@ -428,25 +433,49 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
                             let (jn, js) = ((j + 1).min(NY - 1), j.saturating_sub(1));
                             let (ge, gw, gn, gs) =
                                 (ws.gx[i][j], ws.gx[iw][j], ws.gy[i][j], ws.gy[i][js]);
+                            // dp/du of the film pressures (1 except in a JFO cavitated zone,
+                            // where the Poiseuille terms do not move with the unknown).
+                            let dp = |u: T| self.cavitation.film_pressure(u).1;
+                            let dc = dp(p[i][j]);
                             let d = &mut ws.sys.diag[i];
-                            d[j][j] = ge + gw + gn + gs + ws.sa[i][j] * ws.df[i][j];
+                            let g_sum = ge + gw + gn + gs;
+                            d[j][j] = g_sum * dc + ws.sa[i][j] * ws.df[i][j];
                             let ch = self.geometry.channel[i][j];
                             if ch != 0 {
                                 let k = self.channels
                                     [(ch as usize + MAX_CHANNELS - 1) % MAX_CHANNELS]
                                     .k;
-                                d[j][j] += k * ws.inv_eta;
+                                d[j][j] += k * ws.inv_eta * dc;
                             }
-                            d[j][jn] = -gn;
-                            d[j][js] = -gs;
-                            ws.sys.upper[i][j] = -ge;
-                            ws.sys.lower[i][j] = -gw;
+                            d[j][jn] = -gn * dp(p[i][jn]);
+                            d[j][js] = -gs * dp(p[i][js]);
+                            ws.sys.upper[i][j] = -ge * dp(p[ie][j]);
+                            ws.sys.lower[i][j] = -gw * dp(p[iw][j]);
                             if ws.forward {
                                 d[j][j] += ws.cx[i][j] * ws.df[i][j];
                                 ws.sys.lower[i][j] -= ws.cx[iw][j] * ws.df[iw][j];
                             } else {
                                 ws.sys.upper[i][j] += ws.cx[i][j] * ws.df[ie][j];
                                 d[j][j] -= ws.cx[iw][j] * ws.df[i][j];
+                            }
+                            // A JFO cavitated node (dc = 0) whose outflow does not grow with
+                            // its own θ has no usable diagonal: none where there is no Couette
+                            // outflow and no storage (quasi-static, no sliding, ∂h/∂t = 0), a
+                            // negative one where a quasi-static squeeze closes the gap faster
+                            // than the Couette flow carries lubricant away (∂(θ ḣ)/∂θ < 0:
+                            // Newton would empty a node its neighbours feed). The Jacobian takes
+                            // the full-film diagonal there instead; the residual stays exact.
+                            // Where nothing feeds such a node its residual is zero and θ is
+                            // held; where its neighbours feed it, the step raises u towards the
+                            // full film, the only branch with a solution then. At a converged
+                            // state nothing feeds such a node (its balance has no solution
+                            // otherwise), and the sensitivities (`coefficients.rs`) stay exact:
+                            // without Couette flow its column is zero off the diagonal and its
+                            // θ loads nothing; with Couette flow (d < 0) it is empty (θ = 0)
+                            // behind empty nodes, whose right-hand sides are all zero.
+                            let d = &mut ws.sys.diag[i];
+                            if dc == T::ZERO && !(d[j][j] > T::EPSILON * g_sum) {
+                                d[j][j] = g_sum;
                             }
                         }
                         r
