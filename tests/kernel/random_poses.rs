@@ -217,9 +217,9 @@ const RTOL_OIL_BALANCE: f64 = 1e-8;
 /// An edge node may end on the free-draining switch (counted in `SolveInfo::unsettled_edges`;
 /// the kernel's unit test checks the count against the field): where the neighbour sits at
 /// ambient pressure, along the stretches where the cavitation zone meets an edge. Measured
-/// up to 10 of the 96 edge nodes over 300 random states; a quarter of them would be an edge
+/// up to 10 of the 64 edge nodes over 300 random states; a quarter of them would be an edge
 /// left undecided wholesale.
-const MAX_UNSETTLED_EDGES: u16 = 24;
+const MAX_UNSETTLED_EDGES: u16 = 16;
 
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(24))]
