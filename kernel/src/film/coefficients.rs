@@ -385,32 +385,13 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
                 }
             }
         }
-        self.fed_edges(|i, j, _, d| {
-            let (i, j) = (i % NX, j.min(NY - 1));
-            let slope = self.load_slope(state, i, j, p_amb);
+        self.correction_weights(state, |i, j, w| {
             for (dqk, &v) in dq.iter_mut().zip(dp[i][j].iter()) {
-                for (q, dd) in dqk.iter_mut().zip(d.iter()) {
-                    *q += *dd * slope * v;
+                for (q, wk) in dqk.iter_mut().zip(w.iter()) {
+                    *q += *wk * v;
                 }
             }
         });
-        for i in 0..NX {
-            let w = -r * dth;
-            let (c, s) = (g.cos_c[i] * w, g.sin_c[i] * w);
-            self.axial_end_corrections(i, |node, wf, wm| {
-                if let Some(j) = node {
-                    let j = j.min(NY - 1);
-                    let slope = self.load_slope(state, i, j, p_amb);
-                    for (d, &v) in dq.iter_mut().zip(dp[i][j].iter()) {
-                        let v = v * slope;
-                        d[0] += c * wf * v;
-                        d[1] += s * wf * v;
-                        d[2] += c * wm * v;
-                        d[3] += s * wm * v;
-                    }
-                }
-            });
-        }
         dq
     }
 
@@ -438,12 +419,34 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
                 dq[3] += g.y[j] * dfy;
             }
         }
+        self.correction_weights(state, |i, j, w| {
+            for (q, wk) in dq.iter_mut().zip(w.iter()) {
+                *q += *wk * dp[i][j];
+            }
+        });
+        dq
+    }
+
+    /// The force integrals' corrections as weights of the nodes' pressures: for each node
+    /// the supply grooves' edges ([`Journal::fed_edges`]) or the axial end corrections
+    /// ([`Journal::axial_end_corrections`]) touch, `f(i, j, w)` with `w` the change of the
+    /// generalised force `(F_X, F_Y, ∬y dF_X, ∬y dF_Y)` per unit change of that node's
+    /// unknown (its load slope included), N/Pa and N·m/Pa; a node may come more than once.
+    /// The indices are in range.
+    fn correction_weights(
+        &self,
+        state: &FilmState<T, NX, NY>,
+        mut f: impl FnMut(usize, usize, [T; 4]),
+    ) {
+        let g = &self.geometry;
+        let r = self.grid.radius;
+        let dth = self.grid.dtheta();
+        let p_amb = self.boundary.ambient_pressure;
+        // (The clamps are no-ops that keep every index provably in range.)
         self.fed_edges(|i, j, _, d| {
             let (i, j) = (i % NX, j.min(NY - 1));
-            let v = self.load_slope(state, i, j, p_amb) * dp[i][j];
-            for (q, dd) in dq.iter_mut().zip(d.iter()) {
-                *q += *dd * v;
-            }
+            let slope = self.load_slope(state, i, j, p_amb);
+            f(i, j, d.map(|dk| dk * slope));
         });
         for i in 0..NX {
             let w = -r * dth;
@@ -451,15 +454,11 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
             self.axial_end_corrections(i, |node, wf, wm| {
                 if let Some(j) = node {
                     let j = j.min(NY - 1);
-                    let v = self.load_slope(state, i, j, p_amb) * dp[i][j];
-                    dq[0] += c * wf * v;
-                    dq[1] += s * wf * v;
-                    dq[2] += c * wm * v;
-                    dq[3] += s * wm * v;
+                    let slope = self.load_slope(state, i, j, p_amb);
+                    f(i, j, [c * wf, s * wf, c * wm, s * wm].map(|v| v * slope));
                 }
             });
         }
-        dq
     }
 
     /// ∂p_load/∂u of node (i, j) as a cell weight in [0, 1]. For a clipping model
