@@ -366,26 +366,8 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
         state: &FilmState<T, NX, NY>,
         dp: &Columns<T, NX, NY, K>,
     ) -> [[T; 4]; K] {
-        let g = &self.geometry;
-        let r = self.grid.radius;
-        let dth = self.grid.dtheta();
         let mut dq = [[T::ZERO; 4]; K];
-        let p_amb = self.boundary.ambient_pressure;
-        for (i, dpi) in dp.iter().enumerate() {
-            for (j, dpij) in dpi.iter().enumerate() {
-                let w = r * dth * self.grid.y_weight(j) * self.load_slope(state, i, j, p_amb);
-                for (d, &v) in dq.iter_mut().zip(dpij.iter()) {
-                    let da = w * v;
-                    let dfx = -g.cos_c[i] * da;
-                    let dfy = -g.sin_c[i] * da;
-                    d[0] += dfx;
-                    d[1] += dfy;
-                    d[2] += g.y[j] * dfx;
-                    d[3] += g.y[j] * dfy;
-                }
-            }
-        }
-        self.correction_weights(state, |i, j, w| {
+        self.force_weights(state, |i, j, w| {
             for (dqk, &v) in dq.iter_mut().zip(dp[i][j].iter()) {
                 for (q, wk) in dqk.iter_mut().zip(w.iter()) {
                     *q += *wk * v;
@@ -402,24 +384,8 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
         state: &FilmState<T, NX, NY>,
         dp: &Field<T, NX, NY>,
     ) -> [T; 4] {
-        let g = &self.geometry;
-        let r = self.grid.radius;
-        let dth = self.grid.dtheta();
         let mut dq = [T::ZERO; 4];
-        let p_amb = self.boundary.ambient_pressure;
-        for i in 0..NX {
-            for j in 0..NY {
-                let slope = self.load_slope(state, i, j, p_amb);
-                let da = r * dth * self.grid.y_weight(j) * slope * dp[i][j];
-                let dfx = -g.cos_c[i] * da;
-                let dfy = -g.sin_c[i] * da;
-                dq[0] += dfx;
-                dq[1] += dfy;
-                dq[2] += g.y[j] * dfx;
-                dq[3] += g.y[j] * dfy;
-            }
-        }
-        self.correction_weights(state, |i, j, w| {
+        self.force_weights(state, |i, j, w| {
             for (q, wk) in dq.iter_mut().zip(w.iter()) {
                 *q += *wk * dp[i][j];
             }
@@ -427,21 +393,24 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
         dq
     }
 
-    /// The force integrals' corrections as weights of the nodes' pressures: for each node
-    /// the supply grooves' edges ([`Journal::fed_edges`]) or the axial end corrections
-    /// ([`Journal::axial_end_corrections`]) touch, `f(i, j, w)` with `w` the change of the
-    /// generalised force `(F_X, F_Y, ∬y dF_X, ∬y dF_Y)` per unit change of that node's
-    /// unknown (its load slope included), N/Pa and N·m/Pa; a node may come more than once.
-    /// The indices are in range.
-    fn correction_weights(
-        &self,
-        state: &FilmState<T, NX, NY>,
-        mut f: impl FnMut(usize, usize, [T; 4]),
-    ) {
+    /// The force integrals of [`Journal::output`] as weights of the nodes' unknowns: the node
+    /// sums, then the supply grooves' edges ([`Journal::fed_edges`]) and the axial end
+    /// corrections ([`Journal::axial_end_corrections`]). `f(i, j, w)` receives `w`, the change
+    /// of the generalised force `(F_X, F_Y, ∬y dF_X, ∬y dF_Y)` per unit change of node
+    /// (i, j)'s unknown (its load slope included), N/Pa and N·m/Pa; a node may come more than
+    /// once. The indices are in range.
+    fn force_weights(&self, state: &FilmState<T, NX, NY>, mut f: impl FnMut(usize, usize, [T; 4])) {
         let g = &self.geometry;
         let r = self.grid.radius;
         let dth = self.grid.dtheta();
         let p_amb = self.boundary.ambient_pressure;
+        for i in 0..NX {
+            for j in 0..NY {
+                let a = r * dth * self.grid.y_weight(j) * self.load_slope(state, i, j, p_amb);
+                let (dfx, dfy) = (-g.cos_c[i] * a, -g.sin_c[i] * a);
+                f(i, j, [dfx, dfy, g.y[j] * dfx, g.y[j] * dfy]);
+            }
+        }
         // (The clamps are no-ops that keep every index provably in range.)
         self.fed_edges(|i, j, _, d| {
             let (i, j) = (i % NX, j.min(NY - 1));
