@@ -62,12 +62,18 @@ fn time_domain(ey0: f64, whirl: f64, periods: usize, steps: usize) -> (f64, f64)
     let dt = TAU / whirl / steps as f64;
     let mut s = Box::new(FilmState::new(AMBIENT));
     let mut ws = Box::new(Workspace::new());
-    j.solve(&mut s, &mut ws, &kin(ey0), &SolveOptions::default())
+    // Start: the quasi-static film at the orbit's initial pose and rate, accepted as the
+    // history (a start at rest would ring in the full film: the trapezoidal rule does not
+    // damp an inconsistent start).
+    let mut k_start = kin(ey0);
+    k_start.rate.vy = amp * whirl;
+    j.solve(&mut s, &mut ws, &k_start, &SolveOptions::default())
         .unwrap();
-    j.accept(&mut s, fixtures::TEMPERATURE);
+    j.accept(&mut s, &k_start, &Transient::QuasiStatic).unwrap();
+    let transient = Transient::trapezoidal(dt);
     let opts = SolveOptions {
         tolerance: 1e-13,
-        transient: Transient::History { dt },
+        transient,
         ..SolveOptions::default()
     };
     let (mut a_sin, mut a_cos, mut mean) = (0.0, 0.0, 0.0);
@@ -79,7 +85,7 @@ fn time_domain(ey0: f64, whirl: f64, periods: usize, steps: usize) -> (f64, f64)
             ..PoseRate::default()
         };
         let out = j.solve(&mut s, &mut ws, &k, &opts).unwrap();
-        j.accept(&mut s, fixtures::TEMPERATURE);
+        j.accept(&mut s, &k, &transient).unwrap();
         if n > (periods - 1) * steps {
             a_sin += out.force[1] * (whirl * t).sin();
             a_cos += out.force[1] * (whirl * t).cos();
@@ -95,9 +101,10 @@ fn time_domain(ey0: f64, whirl: f64, periods: usize, steps: usize) -> (f64, f64)
 }
 
 /// Agreement of the frequency-domain coefficients with the time-domain film: the history
-/// transient is backward Euler in time (first order), so with 400 steps per period the
-/// time-domain result carries a phase error of about π/400 (0.8 %) of the impedance; 2 %.
-const RTOL_DYNAMIC: f64 = 0.02;
+/// transient is the trapezoidal rule, whose relative phase error is `(ωΔt)²/12` = 2.1e-5 at
+/// 400 steps per period (measured 1.9e-5 and 2.3e-5; backward Euler's first-order π/400,
+/// 0.8 %, needed 2 %); 1e-3 leaves room for the orbit's finite amplitude.
+const RTOL_DYNAMIC: f64 = 1e-3;
 
 #[test]
 fn dynamic_coefficients_match_the_time_domain_film_with_history() {

@@ -17,7 +17,7 @@ use whirl_kernel::fixtures::{self, AMBIENT, PLAIN_CLEARANCE, PLAIN_RADIUS, PLAIN
 use whirl_kernel::{
     AxialGroove, Boundary, Cavitation, Edges, ElrodAdams, FilmOutput, FilmState, Fluid, Grid,
     Grooved, Journal, Kinematics, PlainBore, Pose, PoseRate, Real, SolveInfo, SolveOptions,
-    SwiftStieber, Transient, TwoPhase, Viscosity, Workspace,
+    SwiftStieber, TimeScheme, Transient, TwoPhase, Viscosity, Workspace,
 };
 
 /// Journal speed of the steady cases, rad/s (6000 rpm).
@@ -72,12 +72,10 @@ fn norm2(f: [f64; 2]) -> f64 {
 //
 // The kernel's film: the journal's width direction is the 1-D coordinate (ambient edges at
 // y = ±L/2, NY nodes), a centred plain bore whose clearance is h(t) (NX = 8 identical
-// columns: the gap is uniform in θ, so no circumferential flow; asserted), no spin. The
-// kernel's history term forms the previous gap as h − ḣΔt from the pose rate, which cannot
-// express a change of the bore's clearance; so each step rebuilds the film at the clearance
-// h_n with zero pose rate and hands the solver the previous lubricant content in the new gap,
-// θ_{n−1} h_{n−1}/h_n, as `FilmState::fraction_prev`: the history term is then exactly
-// (h_n θ_n − h_{n−1} θ_{n−1})/Δt, backward Euler and mass conserving.
+// columns: the gap is uniform in θ, so no circumferential flow; asserted), no spin. Each
+// step rebuilds the film at the clearance h_n, at rest: the history stores the lubricant
+// content h θ of the last step, so the storage is the content's change whatever moved the
+// gap. Both time schemes (trapezoidal, backward Euler) are run against the same reference.
 
 /// Plate width (the film's axial width), m.
 const SQ_L: f64 = 0.02;
@@ -101,17 +99,20 @@ const SQ_STEPS: usize = 400;
 /// The kernel's rupture front within this many cells of the reference at every step, and
 /// rupture (the end of the first step with a cavitated node) and collapse (of the first step
 /// without one after it) within this many steps of the exact times: the acceptance of the
-/// case. Measured: 0.89 cells, 0.58 and 0.50 steps.
+/// case. Measured: trapezoidal 0.99 cells, 0.58 and 0.50 steps; backward Euler 0.89 cells,
+/// 0.58 and 0.50 steps.
 const SQ_FRONT_CELLS: f64 = 2.0;
 const SQ_EVENT_STEPS: f64 = 2.0;
 /// Lubricant balance over the run, relative to the volume exchanged through the edges: the
 /// volume lost equals the volume out through the edges (Σ side flow·Δt) and the kernel's
-/// stored volume (Σ storage·Δt) to solver tolerance. Measured 1.7e-16 and 3.4e-16.
+/// stored volume (the scheme's quadrature of the storage) to solver tolerance. Measured
+/// trapezoidal 2.0e-14 and 1.9e-14, backward Euler 1.1e-14 and 1.2e-14.
 const SQ_MASS_RTOL: f64 = 1e-6;
 /// The lubricant content frozen in the cavity, θ h(t) = h(τ(x)), against the kernel's θ at
 /// the cavity's nodes two cells or more inside the front, absolute in θ: bounded by less than
 /// one step's change of the gap at the fastest opening (ḣΔt/h = 6.5e-3), i.e. each node
-/// ruptures within a step of the exact time. Measured 1.3e-3.
+/// ruptures within a step of the exact time. Measured trapezoidal 2.5e-4, backward Euler
+/// 1.3e-3.
 const SQ_CONTENT_ATOL: f64 = 5e-3;
 /// The reference front with two RK4 step sizes (T/5e4 and T/1e5) agrees to this fraction of
 /// a cell: the reference is converged far below the tolerances above. Measured 3.3e-8.
@@ -263,9 +264,7 @@ fn growth_time(s: f64, t_rupture: f64, t_max: f64) -> f64 {
 
 #[test]
 fn oscillatory_squeeze_film_front_follows_the_exact_solution() {
-    const NX: usize = SQ_NX;
     const NY: usize = SQ_NY;
-    let period = 1.0 / SQ_FREQ;
     let dy = SQ_L / (NY - 1) as f64;
     let reference = SqueezeReference::new(50_000);
     // The reference against itself at half the RK4 step.
@@ -289,6 +288,17 @@ fn oscillatory_squeeze_film_front_follows_the_exact_solution() {
     );
     assert!(ref_err < SQ_REFERENCE_CELLS * dy, "reference not converged");
 
+    for scheme in [TimeScheme::Trapezoidal, TimeScheme::BackwardEuler] {
+        squeeze_run(scheme, &reference, dy);
+    }
+}
+
+/// The kernel's oscillatory squeeze film with the history `scheme`, checked against
+/// `reference` (the acceptance constants above).
+fn squeeze_run(scheme: TimeScheme, reference: &SqueezeReference, dy: f64) {
+    const NX: usize = SQ_NX;
+    const NY: usize = SQ_NY;
+    let period = 1.0 / SQ_FREQ;
     let dt = 0.5 * period / SQ_STEPS as f64;
     let cav = ElrodAdams::new(SQ_P_CAV).unwrap();
     let boundary = Boundary {
@@ -308,13 +318,24 @@ fn oscillatory_squeeze_film_front_follows_the_exact_solution() {
             .sum()
     };
     let (mut s, mut ws) = boxed::<f64, NX, NY>(SQ_P_AMB);
+    let transient = Transient::History { dt, scheme };
     let opts = SolveOptions {
-        transient: Transient::History { dt },
+        transient,
         ..SolveOptions::default()
     };
     let at_rest = Kinematics::steady(Pose::default(), 0.0, T_FILM);
-    let volume_0 = content(sq_gap(sq_t0()), &s.fraction_prev);
+    // The start: a full film at rest (ḣ = 0 at the smallest gap), content h₀.
+    let h0 = sq_gap(sq_t0());
+    s.set_history(&[[h0; NY]; NX], &[[0.0; NY]; NX]);
+    let volume_0 = content(h0, &[[1.0; NY]; NX]);
+    // Σ of the scheme's quadrature of the storage and of the edge flow, and the exchanged
+    // volume Σ |side flow|·Δt (the balance's scale).
+    let quadrature = |q: f64, q_prev: f64| match scheme {
+        TimeScheme::Trapezoidal => 0.5 * dt * (q + q_prev),
+        TimeScheme::BackwardEuler => dt * q,
+    };
     let (mut stored, mut out_edges, mut exchanged) = (0.0, 0.0, 0.0);
+    let (mut storage_prev, mut side_prev) = (0.0, 0.0);
     let mut volume_n = volume_0;
     let (mut n_rupture, mut n_collapse) = (None, None);
     let (mut worst_front, mut worst_front_n) = (0.0f64, 0);
@@ -323,18 +344,18 @@ fn oscillatory_squeeze_film_front_follows_the_exact_solution() {
     let mut iterations = 0u32;
     for n in 1..=SQ_STEPS {
         let t = sq_t0() + n as f64 * dt;
-        let (h_prev, h) = (sq_gap(t - dt), sq_gap(t));
+        let h = sq_gap(t);
+        // The film at this step's clearance, at rest: the stored content of the last step
+        // carries the gap's change (the history does not rebuild it from a pose rate).
         let film = Journal::new(grid, &PlainBore::new(h).unwrap(), cav, fluid, boundary).unwrap();
-        for v in s.fraction_prev.iter_mut().flatten() {
-            *v *= h_prev / h;
-        }
         let o = film.solve(&mut s, &mut ws, &at_rest, &opts).unwrap();
-        film.accept(&mut s, T_FILM);
+        film.accept(&mut s, &at_rest, &transient).unwrap();
         iterations += u32::from(o.info.iterations);
-        stored += o.storage_flow * dt;
-        out_edges += o.side_flow * dt;
+        stored += quadrature(o.storage_flow, storage_prev);
+        out_edges += quadrature(o.side_flow, side_prev);
         exchanged += o.side_flow.abs() * dt;
-        let f = s.fraction_prev;
+        (storage_prev, side_prev) = (o.storage_flow, o.side_flow);
+        let f = film.fraction_field(&s, T_FILM);
         volume_n = content(h, &f);
         // One-dimensional: every column alike (the gap is uniform in θ).
         for (fc, uc) in f.iter().zip(s.pressure.iter()).skip(1) {
@@ -380,7 +401,7 @@ fn oscillatory_squeeze_film_front_follows_the_exact_solution() {
     let balance_out = ((volume_n - volume_0) + out_edges).abs() / exchanged;
     let balance_stored = ((volume_n - volume_0) - stored).abs() / exchanged;
     println!(
-        "kernel ({NX} x {NY}, {SQ_STEPS} steps of {:.3} ms, {iterations} Newton iterations): \
+        "kernel ({scheme:?}, {NX} x {NY}, {SQ_STEPS} steps of {:.3} ms, {iterations} Newton iterations): \
          rupture at step {n_rupture} (exact {n_r:.2}), collapse at step {n_collapse} (exact \
          {n_c:.2}); widest cavity {widest} nodes per half; front error {:.2} cells at worst \
          (step {worst_front_n}); frozen content error {worst_content:.2e} over \
@@ -784,13 +805,13 @@ fn jfo_coefficients_match_finite_differences() {
     );
     let e_qs = coefficient_error(&j, &s, &mut ws, &o.info, &k0, &qs);
     let history = SolveOptions {
-        transient: Transient::History { dt: 1e-4 },
+        transient: Transient::trapezoidal(1e-4),
         ..qs
     };
     let mut kp = k0;
     kp.pose.ey += 0.01 * c;
     j.solve(&mut s, &mut ws, &kp, &qs).unwrap();
-    j.accept(&mut s, T_FILM);
+    j.accept(&mut s, &kp, &Transient::QuasiStatic).unwrap();
     let o = j.solve(&mut s, &mut ws, &k0, &history).unwrap();
     print!("JFO history ({} cavitated nodes): ", o.info.cavitated_nodes);
     let e_h = coefficient_error(&j, &s, &mut ws, &o.info, &k0, &history);
@@ -802,9 +823,9 @@ fn jfo_coefficients_match_finite_differences() {
 /// Frequency-dependent coefficients of the JFO film against a driven orbit in the history
 /// transient, as film_dynamic.rs does for the two-phase film: the cavity's lubricant is stored
 /// (h ∂θ/∂t), so the impedance moves with the whirl frequency (the quasi-static coefficients
-/// are 1.8 % off). The history transient is backward Euler (phase error π/400 ≈ 0.8 % at 400
-/// steps per period): 2 %. Measured 1.8e-4.
-const RTOL_DYNAMIC: f64 = 0.02;
+/// are 1.8 % off). The history transient is the trapezoidal rule (relative phase error
+/// `(ωΔt)²/12` = 2.1e-5 at 400 steps per period): 1e-3, as film_dynamic.rs. Measured 1.8e-5.
+const RTOL_DYNAMIC: f64 = 1e-3;
 
 #[test]
 fn jfo_dynamic_coefficients_match_the_time_domain_film() {
@@ -827,11 +848,16 @@ fn jfo_dynamic_coefficients_match_the_time_domain_film() {
     let amp = 1e-3 * PLAIN_CLEARANCE;
     let dt = TAU / whirl / steps as f64;
     let (mut st, mut wt) = boxed::<f64, NX, NY>(AMBIENT);
-    j.solve(&mut st, &mut wt, &k0, &opts).unwrap();
-    j.accept(&mut st, T_FILM);
+    // Start: the quasi-static film at the orbit's initial pose and rate (consistent).
+    let mut k_start = k0;
+    k_start.rate.vy = amp * whirl;
+    j.solve(&mut st, &mut wt, &k_start, &opts).unwrap();
+    j.accept(&mut st, &k_start, &Transient::QuasiStatic)
+        .unwrap();
+    let transient = Transient::trapezoidal(dt);
     let hist = SolveOptions {
         tolerance: 1e-13,
-        transient: Transient::History { dt },
+        transient,
         ..opts
     };
     let (mut a_sin, mut a_cos) = (0.0, 0.0);
@@ -840,7 +866,7 @@ fn jfo_dynamic_coefficients_match_the_time_domain_film() {
         let mut k = kin::<f64>(0.0, ey0 + amp * (whirl * t).sin());
         k.rate.vy = amp * whirl * (whirl * t).cos();
         let out = j.solve(&mut st, &mut wt, &k, &hist).unwrap();
-        j.accept(&mut st, T_FILM);
+        j.accept(&mut st, &k, &transient).unwrap();
         if n > (periods - 1) * steps {
             a_sin += out.force[1] * (whirl * t).sin();
             a_cos += out.force[1] * (whirl * t).cos();

@@ -13,7 +13,7 @@ use whirl_kernel::fixtures::{self, AMBIENT, PLAIN_CLEARANCE, PLAIN_RADIUS, PLAIN
 use whirl_kernel::{
     AxialGroove, Boundary, Cavitation, CircumferentialGroove, Edges, FilmOutput, FilmState, Grid,
     Grooved, HalfSommerfeld, Journal, Kinematics, PlainBore, Pose, PoseRate, Real, SolveInfo,
-    SolveOptions, SwiftStieber, Transient, Workspace,
+    SolveOptions, SwiftStieber, TimeScheme, Transient, Workspace,
 };
 
 /// Journal speed, rad/s (6000 rpm).
@@ -239,8 +239,18 @@ fn coefficients_match_finite_differences_two_phase_grooved() {
 /// against its largest entry. The tilt steps are the displacement steps over the width.
 /// The translational variant must give the same translational columns, bitwise, and zero
 /// tilt columns.
+///
+/// Two histories: one accepted at a nearby pose (the storage then depends on the pose alone,
+/// `w F ∂h/∂q`: the rate columns vanish, in the re-solved films too), and none (the full film
+/// at the current gap moved at the current rate: the rates enter through `V₀ = h − ḣΔt`).
 #[test]
 fn coefficients_of_a_tilted_journal_with_history_match_finite_differences() {
+    tilted_history_case(true);
+    tilted_history_case(false);
+}
+
+fn tilted_history_case(stored: bool) {
+    println!("history stored: {stored}");
     let j = grooved_two_phase::<f64, 48, 10>();
     let c = PLAIN_CLEARANCE;
     let mut k0 = kin(0.05 * c, -0.25 * c, OMEGA);
@@ -255,7 +265,7 @@ fn coefficients_of_a_tilted_journal_with_history_match_finite_differences() {
     // History: the lubricant field of a solve at a nearby pose, accepted; dt of a run-up step.
     let dt = 1e-4;
     let history = SolveOptions {
-        transient: Transient::History { dt },
+        transient: Transient::trapezoidal(dt),
         ..SolveOptions::default()
     };
     let (mut s, mut ws) = boxed::<f64, 48, 10>(AMBIENT);
@@ -263,7 +273,10 @@ fn coefficients_of_a_tilted_journal_with_history_match_finite_differences() {
     kp.pose.ey += 0.01 * c;
     j.solve(&mut s, &mut ws, &kp, &SolveOptions::default())
         .unwrap();
-    j.accept(&mut s, T_FILM);
+    j.accept(&mut s, &kp, &Transient::QuasiStatic).unwrap();
+    if !stored {
+        s.clear_history();
+    }
     let o = j.solve(&mut s, &mut ws, &k0, &history).unwrap();
     let full = j.coefficients(&s, &mut ws, &k0, &history).unwrap();
     let trans = j
@@ -340,14 +353,21 @@ fn coefficients_of_a_tilted_journal_with_history_match_finite_differences() {
                 err = err.max((an(a, q) - v).abs());
             }
         }
+        if stored && qa >= 4 {
+            // No rate dependence with a stored history: both sides exactly zero.
+            assert!(scale == 0.0 && err == 0.0, "rate columns {scale:e} {err:e}");
+            continue;
+        }
         println!(
             "block rows {ra}.. cols {qa}..: relative error {:.2e}",
             err / scale
         );
         worst = worst.max(err / scale);
     }
+    // A stored history of a cavitated film keeps the zone (without one the film starts
+    // full, and one step of 0.1 ms fills most of it).
     assert!(
-        o.fraction_min < 0.9,
+        !stored || o.fraction_min < 0.9,
         "precondition: a cavitated zone (the history terms act on F)"
     );
     assert!(worst < RTOL_COEFFICIENTS, "coefficient error {worst:e}");
@@ -670,7 +690,8 @@ fn single_precision_matches_double() {
 }
 
 // ---------------------------------------------------------------------------------------------
-// 6. Lubricant conservation of the two-phase history transient.
+// 6. The history transient: exact lubricant conservation under any motion, and consistency
+//    with the trapezoidal rule.
 // ---------------------------------------------------------------------------------------------
 
 const SQ_NX: usize = 48;
@@ -705,143 +726,334 @@ fn interior_integral(a: &[[f64; SQ_NY]; SQ_NX], b: &[[f64; SQ_NY]; SQ_NX]) -> f6
     v
 }
 
+/// The journal's motion as the run-up moves it: the trapezoidal rule, `q₁ = q₀ + Δt (q̇₀ +
+/// q̇₁)/2`, `q̇₁ = q̇₀ + Δt (q̈₀ + q̈₁)/2`, with an acceleration that changes every step and
+/// steps of varying size (neither the gap's rate nor its change over a step is then that of
+/// a constant velocity, `Δh ≠ ḣ Δt`). Starts at `pose0` with the rate `rate0`; `accel(t)`
+/// (m/s², rad/s² for the tilts) drives e_Y and g_X.
+struct TrapezoidalMotion {
+    t: f64,
+    pose: Pose<f64>,
+    rate: PoseRate<f64>,
+    accel: [f64; 2],
+    step: usize,
+}
+
+impl TrapezoidalMotion {
+    /// Acceleration of e_Y (m/s²) and g_X (rad/s²) at t: a swing over the run.
+    fn accel(t: f64) -> [f64; 2] {
+        [
+            0.06 * (TAU * t / SQ_DURATION).cos(),
+            -2.0 * (TAU * t / SQ_DURATION).sin(),
+        ]
+    }
+    fn new(pose: Pose<f64>, rate: PoseRate<f64>) -> Self {
+        Self {
+            t: 0.0,
+            pose,
+            rate,
+            accel: Self::accel(0.0),
+            step: 0,
+        }
+    }
+    /// Advances by a step of about `dt` (s), varying by ±40 % from step to step; returns
+    /// the step taken.
+    fn advance(&mut self, dt: f64) -> f64 {
+        self.step += 1;
+        let h = dt * (1.0 + 0.4 * (1.7 * self.step as f64).sin());
+        let a1 = Self::accel(self.t + h);
+        let v1 = [
+            self.rate.vy + 0.5 * h * (self.accel[0] + a1[0]),
+            self.rate.wx + 0.5 * h * (self.accel[1] + a1[1]),
+        ];
+        self.pose.ey += 0.5 * h * (self.rate.vy + v1[0]);
+        self.pose.gx += 0.5 * h * (self.rate.wx + v1[1]);
+        (self.rate.vy, self.rate.wx) = (v1[0], v1[1]);
+        self.accel = a1;
+        self.t += h;
+        h
+    }
+    fn kinematics(&self, omega: f64) -> Kinematics<f64> {
+        Kinematics {
+            pose: self.pose,
+            rate: self.rate,
+            omega_journal: omega,
+            omega_bushing: 0.0,
+            temperature: T_FILM,
+        }
+    }
+}
+
 struct SqueezeRun {
-    /// ∬hF dA at the last minus at the first (accepted initial) step, m³.
+    /// ∬hF dA at the last minus at the first (accepted initial) step, m³, from the test's own
+    /// gap and the solved fraction field.
     volume_change: f64,
-    /// Σ storage_flow·dt, m³.
-    storage: f64,
-    /// Σ (supply_flow − side_flow)·dt, m³.
-    net_inflow: f64,
-    /// Σ |∬ Δh·ΔF dA| over the steps, m³: the product term of d(hF) = F dh + h dF + dh dF.
-    product_term: f64,
+    /// The scheme's quadrature of the net inflow through the boundary (supply − side) over
+    /// the steps, m³: trapezoidal `Σ Δt (Q₀ + Q₁)/2`, backward Euler `Σ Δt Q₁`.
+    inflow: f64,
+    /// Largest relative closure error of a step's own balance, supply − side = storage.
+    closure: f64,
     /// Smallest lubricant fraction met.
     fraction_min: f64,
+    /// Steps taken.
+    steps: usize,
 }
 
 /// A non-rotating plain journal (two-phase, ambient edges) pulled away from the bottom of the
-/// bore at `v` from ε = 0.6, `steps` history steps of `dt`, `accept` after each.
-fn squeeze_run(v: f64, dt: f64, steps: usize) -> SqueezeRun {
+/// bore from ε = 0.6 at `SQ_SPEED`, accelerated and tilted ([`TrapezoidalMotion`]), over
+/// `SQ_DURATION` in steps of about `dt`, each accepted. The start is the quasi-static film
+/// at the initial motion, accepted as the history.
+fn squeeze_run(scheme: TimeScheme, dt: f64) -> SqueezeRun {
     let c = PLAIN_CLEARANCE;
     let j = fixtures::plain_journal::<f64, _, SQ_NX, SQ_NY>(fixtures::two_phase::<f64>()).unwrap();
     let (mut s, mut ws) = boxed::<f64, SQ_NX, SQ_NY>(AMBIENT);
-    let pose = |t: f64| Pose {
-        ex: 0.0,
-        ey: -0.6 * c + v * t,
-        gx: 0.0,
-        gy: 0.0,
-    };
-    let kin_at = |t: f64| Kinematics {
-        pose: pose(t),
-        rate: PoseRate {
-            vx: 0.0,
-            vy: v,
-            wx: 0.0,
-            wy: 0.0,
+    let mut motion = TrapezoidalMotion::new(
+        Pose {
+            ey: -0.6 * c,
+            ..Pose::default()
         },
-        omega_journal: 0.0,
-        omega_bushing: 0.0,
-        temperature: T_FILM,
-    };
-    // Start from the quasi-static film at t = 0 and accept it as the history.
-    j.solve(&mut s, &mut ws, &kin_at(0.0), &SolveOptions::default())
+        PoseRate {
+            vy: SQ_SPEED,
+            ..PoseRate::default()
+        },
+    );
+    let qs = Transient::QuasiStatic;
+    let k = motion.kinematics(0.0);
+    let o = j
+        .solve(&mut s, &mut ws, &k, &SolveOptions::default())
         .unwrap();
-    j.accept(&mut s, T_FILM);
-    let mut h_prev = gap_field(&pose(0.0), c);
-    let mut f_prev = j.fraction_field(&s, T_FILM);
-    let v0 = interior_integral(&h_prev, &f_prev);
-    let opts = SolveOptions {
-        transient: Transient::History { dt },
-        ..SolveOptions::default()
-    };
+    j.accept(&mut s, &k, &qs).unwrap();
+    let v0 = interior_integral(&gap_field(&k.pose, c), &j.fraction_field(&s, T_FILM));
+    let mut inflow_prev = o.supply_flow - o.side_flow;
     let mut run = SqueezeRun {
         volume_change: 0.0,
-        storage: 0.0,
-        net_inflow: 0.0,
-        product_term: 0.0,
+        inflow: 0.0,
+        closure: 0.0,
         fraction_min: 1.0,
+        steps: 0,
     };
-    for n in 1..=steps {
-        let t = n as f64 * dt;
-        let o = j.solve(&mut s, &mut ws, &kin_at(t), &opts).unwrap();
-        j.accept(&mut s, T_FILM);
-        run.storage += o.storage_flow * dt;
-        run.net_inflow += (o.supply_flow - o.side_flow) * dt;
+    while motion.t < SQ_DURATION * (1.0 - 1e-9) {
+        let h = motion.advance(dt);
+        let k = motion.kinematics(0.0);
+        let transient = Transient::History { dt: h, scheme };
+        let opts = SolveOptions {
+            transient,
+            ..SolveOptions::default()
+        };
+        let o = j.solve(&mut s, &mut ws, &k, &opts).unwrap();
+        j.accept(&mut s, &k, &transient).unwrap();
+        let q = o.supply_flow - o.side_flow;
+        run.inflow += match scheme {
+            TimeScheme::Trapezoidal => 0.5 * h * (q + inflow_prev),
+            TimeScheme::BackwardEuler => h * q,
+        };
+        inflow_prev = q;
+        run.closure = run
+            .closure
+            .max((q - o.storage_flow).abs() / o.storage_flow.abs());
         run.fraction_min = run.fraction_min.min(o.fraction_min);
-        let h = gap_field(&pose(t), c);
-        let f = j.fraction_field(&s, T_FILM);
-        let mut dh = h;
-        let mut df = f;
-        for i in 0..SQ_NX {
-            for jj in 0..SQ_NY {
-                dh[i][jj] -= h_prev[i][jj];
-                df[i][jj] -= f_prev[i][jj];
-            }
-        }
-        run.product_term += interior_integral(&dh, &df).abs();
-        if n == steps {
-            run.volume_change = interior_integral(&h, &f) - v0;
-        }
-        (h_prev, f_prev) = (h, f);
+        run.volume_change =
+            interior_integral(&gap_field(&k.pose, c), &j.fraction_field(&s, T_FILM)) - v0;
+        run.steps += 1;
     }
     run
 }
 
-/// Squeeze speed, m/s, and run: ε from 0.6 to 0.3 in 15 ms, deep film rupture (F_min ≈ 1e-3)
-/// under the receding journal.
+/// Squeeze speed, m/s, and run: ε from 0.6 towards 0.3 in 15 ms, deep film rupture under
+/// the receding journal.
 const SQ_SPEED: f64 = 5e-4;
 const SQ_DURATION: f64 = 0.015;
-/// The kernel's own per-step closure, supply − side = storage, summed over the run: solver
-/// tolerance (measured 4e-12 relative).
+/// The kernel's own per-step closure, supply − side = storage: solver tolerance (measured
+/// 1e-11 relative).
 const RTOL_FLUX_CLOSURE: f64 = 1e-9;
-/// Exact discrete conservation, Σ storage·dt = Δ∬hF dA: a telescoping sum, so round-off
-/// (the volume change is 1.7 % of the film volume, ≈ 1e-14 relative).
+/// Exact discrete conservation, `Δ∬hF dA` = the scheme's quadrature of the boundary inflow:
+/// a telescoping sum of solver-tolerance residuals and round-off (measured ≈ 1e-13 of the
+/// change; rebuilding the previous content from the current gap, `h − ḣΔt`, missed it by
+/// the difference between `ḣΔt` and the step's true `Δh`).
 const RTOL_CONSERVATION: f64 = 1e-9;
 
-/// The run with 30 and 60 steps: the kernel's flow balance closes, and the lubricant volume
-/// change matches the stored volume up to the product term `Σ ∬ Δh ΔF dA` (exactly, in fact: see the
-/// test below: the history term misses it, a first-order-in-dt defect).
+/// Both schemes conserve the lubricant exactly under the run-up's own motion (trapezoidal,
+/// accelerating, variable steps), at two step sizes, through a deep rupture of the film:
+/// the content the test computes from its own gap and the solved fraction field changes by
+/// the scheme's quadrature of the flow through the film's boundary.
 #[test]
-fn history_transient_closes_the_lubricant_balance() {
-    for steps in [30, 60] {
-        let dt = SQ_DURATION / steps as f64;
-        let r = squeeze_run(SQ_SPEED, dt, steps);
-        let defect = (r.storage - r.volume_change).abs();
-        let closure = (r.net_inflow - r.storage).abs() / r.storage.abs();
-        println!(
-            "dt {dt:.1e} s: dV {:.6e} m3, sum storage dt {:.6e}, sum (supply - side) dt {:.6e}, \
-             F_min {:.1e}; closure {closure:.1e}; |storage - dV| {:.2e} relative, product \
-             term {:.2e} relative",
-            r.volume_change,
-            r.storage,
-            r.net_inflow,
-            r.fraction_min,
-            defect / r.volume_change.abs(),
-            r.product_term / r.volume_change.abs()
-        );
-        assert!(r.fraction_min < 0.5, "precondition: the film ruptures");
-        assert!(closure < RTOL_FLUX_CLOSURE, "flux closure {closure:e}");
-        assert!(
-            defect <= r.product_term + RTOL_CONSERVATION * r.volume_change.abs(),
-            "volume change off by {defect:e} m3, more than the product term {:e}",
-            r.product_term
-        );
+fn history_transient_conserves_lubricant_exactly() {
+    for scheme in [TimeScheme::Trapezoidal, TimeScheme::BackwardEuler] {
+        for dt in [5e-4, 2.5e-4] {
+            let r = squeeze_run(scheme, dt);
+            let defect = (r.inflow - r.volume_change).abs() / r.volume_change.abs();
+            println!(
+                "{scheme:?}, {} steps of about {dt:.1e} s: dV {:.6e} m3, inflow quadrature \
+                 {:.6e} m3 (defect {defect:.2e}), step closure {:.1e}, F_min {:.1e}",
+                r.steps, r.volume_change, r.inflow, r.closure, r.fraction_min
+            );
+            assert!(r.fraction_min < 0.5, "precondition: the film ruptures");
+            assert!(
+                r.closure < RTOL_FLUX_CLOSURE,
+                "flux closure {:e}",
+                r.closure
+            );
+            assert!(
+                defect < RTOL_CONSERVATION,
+                "{scheme:?}: lubricant volume off by {defect:e}"
+            );
+        }
     }
 }
 
-/// `Transient::History` stores `F_prev·ḣ + h·(F − F_prev)/Δt`, which sums over the steps to
-/// the discrete change `∬ h_n F_n − h_0 F_0` of the lubricant volume exactly (with ḣΔt = Δh).
-/// (The earlier `F·ḣ + h·(F − F_prev)/Δt` added the product term Σ∬ΔhΔF: 1.9e-3 of the
-/// change at Δt = 0.5 ms, 0.94e-3 at 0.25 ms, first order in Δt.)
+/// In a full film the storage is the squeeze `∂h/∂t`, whatever the history: the trapezoidal
+/// history reproduces it exactly under the trapezoidal rule's motion (the gap is linear in the
+/// pose, so `Δh = Δt (ḣ₀ + ḣ₁)/2` and `s₁ = 2Δh/Δt − s₀ = ḣ₁`), step after step, with
+/// accelerations and steps that vary. So the history adds no error where the film is full, and
+/// none rings. Solver tolerance (the two solves converge separately). Backward Euler's
+/// `Δh/Δt` is the mean rate over the step instead (printed: first order).
+const RTOL_FULL_FILM_HISTORY: f64 = 1e-9;
+
 #[test]
-fn history_transient_conserves_lubricant_exactly() {
-    let steps = 30;
-    let r = squeeze_run(SQ_SPEED, SQ_DURATION / steps as f64, steps);
-    let defect = (r.storage - r.volume_change).abs() / r.volume_change.abs();
-    println!("|sum storage dt - dV| / |dV| = {defect:.3e}");
-    assert!(
-        defect < RTOL_CONSERVATION,
-        "lubricant volume off by {defect:e}"
+fn trapezoidal_history_is_the_squeeze_in_a_full_film() {
+    // The full film of section 7: ambient 2 bar, a circumferential groove fed at 50 bar.
+    const P_AMB: f64 = 2e5;
+    let b = Boundary {
+        ambient_pressure: P_AMB,
+        supply_pressure: 50e5,
+        edges: Edges::Ambient,
+    };
+    let gap = CircumferentialGroove {
+        bore: PlainBore::new(PLAIN_CLEARANCE).unwrap(),
+        width: 0.2 * PLAIN_WIDTH,
+        depth: 5e-4,
+    };
+    let grid = Grid::new(PLAIN_RADIUS, PLAIN_WIDTH).unwrap();
+    let j = Journal::<f64, _, 48, 10>::new(grid, &gap, fixtures::two_phase(), fixtures::oil(), b)
+        .unwrap();
+    let start = kin::<f64>(0.1 * PLAIN_CLEARANCE, -0.3 * PLAIN_CLEARANCE, OMEGA);
+    for scheme in [TimeScheme::Trapezoidal, TimeScheme::BackwardEuler] {
+        let mut motion = TrapezoidalMotion::new(
+            start.pose,
+            PoseRate {
+                vy: SQ_SPEED,
+                ..PoseRate::default()
+            },
+        );
+        let (mut s, mut ws) = boxed::<f64, 48, 10>(P_AMB);
+        let mut sq = Box::new(FilmState::new(P_AMB));
+        let k = motion.kinematics(OMEGA);
+        j.solve(&mut s, &mut ws, &k, &SolveOptions::default())
+            .unwrap();
+        j.accept(&mut s, &k, &Transient::QuasiStatic).unwrap();
+        let (mut worst, mut fraction_min) = (0.0f64, 1.0f64);
+        for _ in 0..40 {
+            let dt = motion.advance(2.5e-4);
+            let k = motion.kinematics(OMEGA);
+            let transient = Transient::History { dt, scheme };
+            let opts = SolveOptions {
+                transient,
+                ..SolveOptions::default()
+            };
+            let o = j.solve(&mut s, &mut ws, &k, &opts).unwrap();
+            j.accept(&mut s, &k, &transient).unwrap();
+            let o_qs = j
+                .solve(&mut sq, &mut ws, &k, &SolveOptions::default())
+                .unwrap();
+            let rel =
+                norm2([o.force[0] - o_qs.force[0], o.force[1] - o_qs.force[1]]) / norm2(o_qs.force);
+            worst = worst.max(rel);
+            fraction_min = fraction_min.min(o.fraction_min);
+        }
+        println!("{scheme:?}: history vs quasi-static force in a full film: {worst:.2e}");
+        assert_eq!(fraction_min, 1.0, "precondition: full film");
+        if scheme == TimeScheme::Trapezoidal {
+            assert!(worst < RTOL_FULL_FILM_HISTORY, "forces differ by {worst:e}");
+        } else {
+            assert!(worst > 100.0 * RTOL_FULL_FILM_HISTORY, "the check can fail");
+        }
+    }
+}
+
+/// The storage's error estimate is the trapezoid's local error `Δt³/12·|s''|`: a centred
+/// journal in a bore whose clearance moves with the jerk `d³h/dt³ = −A Ω sin(Ω t)`, advanced
+/// by the trapezoidal rule on varying steps (the film rebuilt at each step's clearance, at
+/// rest, its content carried by the history), full film (ambient 5 bar): every node's rate
+/// is `ḣ`, so the estimate must equal `Δt³/12·A Ω |sin(Ω t)|/atol` from the closed-form jerk.
+/// The divided difference is centred about a step earlier than this step's end and is first
+/// order on uneven steps: 5 % at about 200 steps per period, away from the jerk's zeros.
+const RTOL_STORAGE_ERROR: f64 = 0.05;
+
+#[test]
+fn storage_error_is_the_trapezoid_local_error() {
+    use whirl_kernel::{EarlierRate, StorageTolerance};
+    const NX: usize = 16;
+    const NY: usize = 7;
+    const P_AMB: f64 = 5e5;
+    let (amp, omega) = (2e3 * PLAIN_CLEARANCE, TAU / 0.01);
+    let accel = |t: f64| amp * (omega * t).cos();
+    let jerk = |t: f64| -amp * omega * (omega * t).sin();
+    let b = Boundary {
+        ambient_pressure: P_AMB,
+        supply_pressure: P_AMB,
+        edges: Edges::Ambient,
+    };
+    let grid = Grid::<f64, NX, NY>::new(PLAIN_RADIUS, PLAIN_WIDTH).unwrap();
+    let film = |h: f64| {
+        let bore = PlainBore::new(h).unwrap();
+        Journal::new(grid, &bore, fixtures::two_phase(), fixtures::oil(), b).unwrap()
+    };
+    let at_rest = Kinematics::steady(Pose::default(), 0.0, T_FILM);
+    let tol = StorageTolerance {
+        atol: 1e-4 * PLAIN_CLEARANCE,
+        rtol: 0.0,
+    };
+    let (mut s, mut ws) = boxed::<f64, NX, NY>(P_AMB);
+    let (mut t, mut h, mut hd, mut hdd) = (0.0, PLAIN_CLEARANCE, 0.0, accel(0.0));
+    s.set_history(&[[h; NY]; NX], &[[hd; NY]; NX]);
+    let mut earlier: Option<([[f64; NY]; NX], f64)> = None;
+    let (mut worst, mut checked) = (0.0f64, 0);
+    for n in 1..=300 {
+        let dt = 0.01 / 200.0 * (1.0 + 0.3 * (1.3 * n as f64).sin());
+        let a1 = accel(t + dt);
+        let hd1 = hd + 0.5 * dt * (hdd + a1);
+        h += 0.5 * dt * (hd + hd1);
+        (hd, hdd, t) = (hd1, a1, t + dt);
+        let j = film(h);
+        let transient = Transient::trapezoidal(dt);
+        let opts = SolveOptions {
+            transient,
+            ..SolveOptions::default()
+        };
+        let o = j.solve(&mut s, &mut ws, &at_rest, &opts).unwrap();
+        assert_eq!(o.fraction_min, 1.0, "precondition: full film");
+        let e = j
+            .storage_error(
+                &s,
+                &ws,
+                &at_rest,
+                &transient,
+                earlier
+                    .as_ref()
+                    .map(|(r, d)| EarlierRate { rate: r, dt: *d }),
+                tol,
+            )
+            .unwrap();
+        let prev_rate = s.rate_prev;
+        j.accept(&mut s, &at_rest, &transient).unwrap();
+        // Every node's rate is the gap's (a consistent full film).
+        for v in s.rate_prev.iter().flatten() {
+            assert!((v - hd).abs() < 1e-9 * amp * 0.01, "rate {v} vs {hd}");
+        }
+        // Away from the jerk's zeros, where a relative comparison means something.
+        if earlier.is_some() && (omega * (t - dt)).sin().abs() > 0.3 {
+            let expected = dt * dt * dt / 12.0 * jerk(t - dt).abs() / tol.atol;
+            worst = worst.max((e / expected - 1.0).abs());
+            checked += 1;
+        }
+        earlier = Some((prev_rate, dt));
+    }
+    println!(
+        "storage error estimate vs the trapezoid's local error: worst {worst:.2e} over \
+         {checked} steps"
     );
+    assert!(checked > 100, "precondition");
+    assert!(worst < RTOL_STORAGE_ERROR, "estimate off by {worst:e}");
 }
 
 // ---------------------------------------------------------------------------------------------

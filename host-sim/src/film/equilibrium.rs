@@ -93,7 +93,7 @@ pub fn film_equilibrium(
             // alone carries the net force, `k δ^{3/2} = |r|` along r.
             let fr = (r[0] * r[0] + r[1] * r[1]).sqrt();
             if fr == 0.0 {
-                film.accept();
+                film.accept()?;
                 return Ok(FilmEquilibrium {
                     position: e,
                     load,
@@ -131,7 +131,7 @@ pub fn film_equilibrium(
         load = l;
         if step < EQUILIBRIUM_STEP_TOL {
             let c = contact.load(e, [0.0; 2], load.h_min);
-            film.accept();
+            film.accept()?;
             return Ok(FilmEquilibrium {
                 position: e,
                 load,

@@ -10,9 +10,10 @@ use crate::config::{
     BearingCase, CavitationConfig, CavitationModel, EdgeConfig, FluidConfig, GeometryConfig,
 };
 use whirl_kernel::{
-    AxialGroove, Boundary, Cavitation, Channel, CircumferentialGroove, Edges, ElrodAdams,
-    FilmOutput, FilmState, Gap, Grid, Grooved, HalfSommerfeld, Journal, Kinematics, Multilobe,
-    NotFed, PlainBore, Pose, PoseRate, SolveOptions, SwiftStieber, Transient, TwoPhase, Workspace,
+    AxialGroove, Boundary, Cavitation, Channel, CircumferentialGroove, EarlierRate, Edges,
+    ElrodAdams, Field, FilmOutput, FilmState, Gap, Grid, Grooved, HalfSommerfeld, Journal,
+    Kinematics, Multilobe, NotFed, PlainBore, Pose, PoseRate, SolveOptions, StorageTolerance,
+    SwiftStieber, Transient, TwoPhase, Workspace,
 };
 
 /// Bore profile chosen at run time.
@@ -147,6 +148,12 @@ struct KernelFilm<C: Cavitation<f64>, const NX: usize, const NY: usize> {
     state: Box<FilmState<f64, NX, NY>>,
     accepted: Box<FilmState<f64, NX, NY>>,
     ws: Box<Workspace<f64, NX, NY>>,
+    /// Kinematics and transient of the last solve (what [`FilmBearing::accept`] stores).
+    last: Option<(Kinematics<f64>, Transient<f64>)>,
+    /// The content's rate at the accepted step before the last one, and the step from it to
+    /// the last (`None`: the last accepted step was quasi-static, or the first): the
+    /// storage error's extrapolation.
+    earlier: Option<(Box<Field<f64, NX, NY>>, f64)>,
     temperature: f64,
     name: String,
 }
@@ -225,7 +232,7 @@ impl<C: Cavitation<f64> + Send + Copy + 'static, const NX: usize, const NY: usiz
         let kin = self.kinematics(m);
         let opts = SolveOptions {
             transient: match dt {
-                Some(dt) => Transient::History { dt },
+                Some(dt) => Transient::trapezoidal(dt),
                 None => Transient::QuasiStatic,
             },
             ..SolveOptions::default()
@@ -248,6 +255,7 @@ impl<C: Cavitation<f64> + Send + Copy + 'static, const NX: usize, const NY: usiz
                     .map_err(|e| error(&self.name, e))?
             }
         };
+        self.last = Some((kin, opts.transient));
         let mut load = load_of(&out);
         self.linearise(&kin, &opts, linearise, &mut load)
             .map_err(|e| error(&self.name, e))?;
@@ -269,6 +277,7 @@ impl<C: Cavitation<f64> + Send + Copy + 'static, const NX: usize, const NY: usiz
                 context: format!("film {}: equilibrium under load {load:?} N", self.name),
                 source: e,
             })?;
+        self.last = Some((kin, opts.transient));
         let mut film_load = load_of(&out);
         self.linearise(&kin, &opts, linearise, &mut film_load)
             .map_err(|e| SimError::Film {
@@ -294,18 +303,58 @@ impl<C: Cavitation<f64> + Send + Copy + 'static, const NX: usize, const NY: usiz
             state: self.state.clone(),
             accepted: self.accepted.clone(),
             ws: Box::new(Workspace::new()),
+            last: self.last,
+            earlier: self.earlier.clone(),
             temperature: self.temperature,
             name: self.name.clone(),
         })
     }
 
-    fn accept(&mut self) {
-        self.journal.accept(&mut self.state, self.temperature);
+    fn accept(&mut self) -> Result<(), SimError> {
+        let Some((kin, transient)) = self.last else {
+            return Ok(());
+        };
+        self.earlier = match transient {
+            Transient::History { dt, .. } if self.accepted.has_history() => {
+                Some((Box::new(self.accepted.rate_prev), dt))
+            }
+            _ => None,
+        };
+        self.journal
+            .accept(&mut self.state, &kin, &transient)
+            .map_err(|e| SimError::Film {
+                context: format!("film {}: accepting the time step", self.name),
+                source: e,
+            })?;
         *self.accepted = *self.state;
+        Ok(())
     }
 
     fn reject(&mut self) {
         *self.state = *self.accepted;
+    }
+
+    fn storage_error(&self, atol: f64, rtol: f64) -> Result<f64, SimError> {
+        let Some((kin, transient)) = self.last else {
+            return Ok(0.0);
+        };
+        let earlier = self
+            .earlier
+            .as_ref()
+            .map(|(rate, dt)| EarlierRate { rate, dt: *dt });
+        self.journal
+            .storage_error(
+                &self.state,
+                &self.ws,
+                &kin,
+                &transient,
+                earlier,
+                StorageTolerance { atol, rtol },
+            )
+            .map_err(|e| SimError::Film {
+                context: format!("film {}: storage error estimate", self.name),
+                source: e,
+            })
     }
 
     fn temperature(&self) -> f64 {
@@ -361,6 +410,8 @@ pub fn build_film(
             accepted: state.clone(),
             state,
             ws: Box::new(Workspace::new()),
+            last: None,
+            earlier: None,
             temperature: spec.fluid.temperature,
             name: name.to_string(),
         }))

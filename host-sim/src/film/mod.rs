@@ -115,10 +115,17 @@ pub trait FilmBearing: Send {
         dt: Option<f64>,
         linearise: Linearise,
     ) -> Result<FilmLoad, SimError>;
-    /// Makes the last solution the accepted time step (lubricant history).
-    fn accept(&mut self);
+    /// Makes the last solution the accepted time step (lubricant history): its lubricant
+    /// content and rate per node become the history of the next history solve.
+    fn accept(&mut self) -> Result<(), SimError>;
     /// Keeps the accepted history but restores the accepted pressure field as warm start.
     fn reject(&mut self);
+    /// Local error estimate of the lubricant history over the step of the last solve, in
+    /// tolerances (≤ 1: acceptable): the RMS over the film's nodes of the storage's time
+    /// discretisation error of each node's lubricant content (m), against `atol` (m) +
+    /// `rtol`·content ([`whirl_kernel::Journal::storage_error`]). Zero for a quasi-static
+    /// solve.
+    fn storage_error(&self, atol: f64, rtol: f64) -> Result<f64, SimError>;
     /// Frequency-dependent stiffness and damping at whirl frequency `whirl` (rad/s) about the
     /// film's current (converged, quasi-static) solution at `motion`, with the lubricant
     /// storage of the mass-conserving film ([`whirl_kernel::Journal::dynamic_coefficients`]).

@@ -38,6 +38,9 @@ pub struct RunStats {
     pub newton_iterations: u64,
     /// Re-linearisations of the films inside a step's Newton iteration.
     pub jacobian_refreshes: u64,
+    /// Steps (accepted or rejected) whose local error was set by the films' lubricant
+    /// history (storage) rather than by the motion.
+    pub storage_limited: u64,
 }
 
 /// The step control of a run: counters and the reason of the last rejection.
@@ -89,7 +92,7 @@ impl Integrator {
                         2.0
                     };
                     state.h = h * grow;
-                    films.accept();
+                    films.accept()?;
                     self.stats.steps += 1;
                     return Ok(());
                 }
@@ -279,6 +282,16 @@ impl Integrator {
         // so the accepted lubricant history and the recorded film values belong to the step.
         if let Some(r) = Self::retry(model.forces(films, t1, &z1, &v1, dt, &mut f, None))? {
             return Ok(Err(Rejected::Film(r)));
+        }
+        // The lubricant history's own local error (the films' storage, trapezoidal like the
+        // motion), in the same tolerances: content errors against atol·c + rtol·content.
+        if dt.is_some() {
+            let storage = films.storage_error(model.opts.atol * model.c_ref, model.opts.rtol)?;
+            self.stats.storage_limited += u64::from(storage > err);
+            err = err.max(storage);
+            if err > 1.0 {
+                return Ok(Err(Rejected::Error(err)));
+            }
         }
         state.t = t1;
         state.z = z1;

@@ -77,10 +77,21 @@ impl Films {
     }
 
     /// Makes every film's last solution its accepted history.
-    pub(crate) fn accept(&mut self) {
+    pub(crate) fn accept(&mut self) -> Result<(), SimError> {
         for f in &mut self.films {
-            f.accept();
+            f.accept()?;
         }
+        Ok(())
+    }
+
+    /// The largest of the films' storage error estimates over the step of their last
+    /// solves, in tolerances ([`FilmBearing::storage_error`]).
+    pub(crate) fn storage_error(&self, atol: f64, rtol: f64) -> Result<f64, SimError> {
+        let mut worst: f64 = 0.0;
+        for f in &self.films {
+            worst = worst.max(f.storage_error(atol, rtol)?);
+        }
+        Ok(worst)
     }
 
     /// Restores every film's accepted history.

@@ -209,7 +209,7 @@ impl Model {
             }
             if worst < EQUILIBRIUM_STEP_TOL && it > 0 {
                 // Converged: the films were evaluated at the equilibrium itself.
-                films.accept();
+                films.accept()?;
                 return Ok((kf, cf));
             }
             let scale = cap_step(worst);

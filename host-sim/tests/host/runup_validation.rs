@@ -50,8 +50,16 @@ fn jeffcott_linear_threshold_is_a_subsynchronous_whirl() {
 /// nonlinear model (films solved at every step with their lubricant history): static
 /// equilibrium, a small velocity kick, `duration` s of motion; the rate is the least-squares
 /// slope of the log of the per-period peak distance from the equilibrium over the second half.
-fn nonlinear_growth_rate(rpm: f64, whirl_hz: f64, duration: f64, history: bool, tol: f64) -> f64 {
+fn nonlinear_growth_rate(
+    rpm: f64,
+    whirl_hz: f64,
+    duration: f64,
+    history: bool,
+    tol: f64,
+    max_step: Option<f64>,
+) -> f64 {
     let (mut case, rotor) = jeffcott();
+    case.integration.max_step = max_step;
     case.unbalance.clear();
     let mut rotor = rotor;
     rotor.unbalance.clear();
@@ -84,6 +92,13 @@ fn nonlinear_growth_rate(rpm: f64, whirl_hz: f64, duration: f64, history: bool, 
             window_end += period;
         }
     }
+    if let Some(&(_, last)) = peaks.last() {
+        println!(
+            "  {rpm:.0} rpm, history {history}, max_step {max_step:?}: last peak {:.2e} of the \
+             clearance",
+            last / clearance
+        );
+    }
     let fit: Vec<(f64, f64)> = peaks
         .into_iter()
         .filter(|&(t, d)| t > 0.5 * duration && d > 0.0)
@@ -113,12 +128,23 @@ fn jeffcott_whip_onset_matches_the_linear_threshold() {
     /// Quasi-static nonlinear films vs the linear eigenvalue: the same model, so only the
     /// finite kick, the step error and the peak-fit differ (measured 0.9 % and 1.2 %).
     const GROWTH_RTOL: f64 = 0.05;
-    /// Films with history: their storage term is a backward difference in time (first
-    /// order), at the step limit (a twentieth of a revolution: 0.16 rad of the whirl per step)
-    /// it lags the harmonic storage the linear analysis has. Measured at 1.04 × threshold:
-    /// nonlinear 4.49, 4.77, 4.92 /s at max_step 5.4e-4, 2.7e-4, 1.35e-4 s (first-order
-    /// convergence towards the linear 5.28 /s); 15 % at the default step, bounded at 20 %.
-    const GROWTH_RTOL_HISTORY: f64 = 0.2;
+    /// Films with history: the acceptance bound. Their storage is the trapezoidal rule of
+    /// the lubricant content, second order like the motion: measured at the default step
+    /// 0.0 % at 0.96 × threshold and 4.6 % at 1.04 × (5.137 against the linear 5.386 /s;
+    /// converged in the step to 5.18 /s, so 3.8 % is not the step's, nor the whirl's size:
+    /// a run ending at 0.01 c instead of 0.2 c fits the same rate). The backward-Euler
+    /// history of before was 15 % off at the default
+    /// step and converged at first order (4.49, 4.77, 4.92 /s at rev/20, rev/40, rev/80).
+    const GROWTH_RTOL_HISTORY: f64 = 0.05;
+    /// Simulated time of the growth-rate runs, s: the rate is fitted over the second half
+    /// (from the kick of 1e-3 of the clearance, +5 /s ends near 0.2 c: shortening the run to
+    /// 0.6 s, ending at 0.01 c, moved the fitted rate by < 0.5 %, so the whirl is still
+    /// linear).
+    const DURATION: f64 = 1.2;
+    /// Observed convergence order of the history's growth rate in the step: second order
+    /// (measured 1.71 from rev/10, rev/20, rev/40; the peak fit's noise of ~1e-3 of the rate
+    /// lowers it), bounded well above the first order of a backward-Euler history.
+    const HISTORY_MIN_ORDER: f64 = 1.5;
     /// Quasi-static onset vs the linear threshold (interpolated between the same two speeds).
     const QS_ONSET_RTOL: f64 = 0.01;
     let (case, rotor) = jeffcott();
@@ -136,8 +162,10 @@ fn jeffcott_whip_onset_matches_the_linear_threshold() {
             lin.stability(lo).unwrap().growth_rate(),
             lin.stability(hi).unwrap().growth_rate(),
         );
-        let grow = |rpm| nonlinear_growth_rate(rpm, th.frequency_hz, 1.2, history, 1e-4);
-        let nl_g = (grow(lo), grow(hi));
+        let grow = |rpm, duration| {
+            nonlinear_growth_rate(rpm, th.frequency_hz, duration, history, 1e-4, None)
+        };
+        let nl_g = (grow(lo, DURATION), grow(hi, DURATION));
         let onset = lo + (hi - lo) * nl_g.0 / (nl_g.0 - nl_g.1);
         println!(
             "{}: linear threshold {:.0} rpm ({:.2} Hz); growth at {lo:.0} rpm linear {:.3} /s, \
@@ -172,6 +200,35 @@ fn jeffcott_whip_onset_matches_the_linear_threshold() {
     );
     // The lubricant history stabilises: its threshold lies above the quasi-static one.
     assert!(th_h > th_qs);
+    // The history's growth rate converges at second order in the step (the trapezoidal
+    // storage of the lubricant content, like the motion): at 1.04 × threshold, the step
+    // limit halved twice from a tenth of a revolution (the step error must stand above the
+    // peak fit's noise of ~1e-3 of the rate: from the default rev/20 the differences were
+    // that small).
+    let hi = 1.04 * th_h;
+    let whirl_hz = RunUp::new(&case, &rotor)
+        .unwrap()
+        .stability(hi)
+        .unwrap()
+        .frequency_hz();
+    let rev = 60.0 / hi;
+    let g: Vec<f64> = [1.0, 0.5, 0.25]
+        .iter()
+        .map(|&f| {
+            let max_step = Some(f * rev / 10.0);
+            nonlinear_growth_rate(hi, whirl_hz, DURATION, true, 1e-4, max_step)
+        })
+        .collect();
+    let order = ((g[0] - g[1]) / (g[1] - g[2])).abs().log2();
+    println!(
+        "films with history at {hi:.0} rpm: growth {:.4} / {:.4} / {:.4} /s at max_step rev/10, \
+         rev/20, rev/40 (linear {:.4} /s); observed order {order:.2}",
+        g[0], g[1], g[2], lin_h.1
+    );
+    assert!(
+        order > HISTORY_MIN_ORDER,
+        "growth rates converge at order {order:.2}"
+    );
 }
 
 /// Acceptance: below the onset, the steady response to a small unbalance agrees within 5 %

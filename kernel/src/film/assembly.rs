@@ -3,7 +3,9 @@
 //! free-draining edges, cavitated nodes) and the assembly of residual and Jacobian.
 
 use super::build::step_share;
-use super::{FilmState, Journal, Kinematics, MAX_CHANNELS, Solver, Transient, east, west};
+use super::{
+    FilmState, Journal, Kinematics, MAX_CHANNELS, Solver, TimeScheme, Transient, east, west,
+};
 use crate::Real;
 use crate::cavitation::{Cavitation, Treatment};
 use crate::error::SolveError;
@@ -38,10 +40,58 @@ pub(super) struct FaceConstants<T> {
     pub(super) dy: T,
     /// Cell area Δx Δy, m².
     pub(super) vol: T,
-    /// 1/Δt of the history transient, 1/s; zero when quasi-static.
-    pub(super) inv_dt: T,
+    /// The transient's storage weights.
+    pub(super) storage: StorageWeights<T>,
     /// Viscosity at the film temperature, Pa·s.
     pub(super) eta: T,
+}
+
+/// Weights of the storage rate `s = w (h F − V₀) − β s₀` of a history transient (the
+/// trapezoidal rule `V − V₀ = Δt (s₀ + s)/2`: `w = 2/Δt`, `β = 1`; backward Euler
+/// `V − V₀ = Δt s`: `w = 1/Δt`, `β = 0`); all zero when quasi-static.
+#[derive(Clone, Copy, Debug)]
+pub(super) struct StorageWeights<T> {
+    /// Weight of the content change, 1/s.
+    pub(super) w: T,
+    /// Weight of the previous rate (0 or 1).
+    pub(super) beta: T,
+    /// The step Δt, s (0 when quasi-static).
+    pub(super) dt: T,
+}
+
+impl<T: Real> StorageWeights<T> {
+    /// The weights of `transient`, with Δt checked (finite, positive).
+    pub(super) fn of(transient: &Transient<T>) -> Result<Self, SolveError> {
+        match *transient {
+            Transient::QuasiStatic => Ok(Self {
+                w: T::ZERO,
+                beta: T::ZERO,
+                dt: T::ZERO,
+            }),
+            Transient::History { dt, scheme } => {
+                if !(dt.is_finite() && dt > T::ZERO) {
+                    return Err(SolveError::NonFinite);
+                }
+                Ok(match scheme {
+                    TimeScheme::Trapezoidal => Self {
+                        w: T::TWO / dt,
+                        beta: T::ONE,
+                        dt,
+                    },
+                    TimeScheme::BackwardEuler => Self {
+                        w: T::ONE / dt,
+                        beta: T::ZERO,
+                        dt,
+                    },
+                })
+            }
+        }
+    }
+    /// Whether the transient has a history (else quasi-static).
+    #[inline]
+    pub(super) fn history(&self) -> bool {
+        self.dt > T::ZERO
+    }
 }
 
 impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, NX, NY> {
@@ -67,22 +117,14 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
         let r = self.grid.radius;
         let dx = r * self.grid.dtheta();
         let dy = self.grid.dy();
-        let inv_dt = match *transient {
-            Transient::QuasiStatic => T::ZERO,
-            Transient::History { dt } => {
-                if !(dt.is_finite() && dt > T::ZERO) {
-                    return Err(SolveError::NonFinite);
-                }
-                T::ONE / dt
-            }
-        };
+        let storage = StorageWeights::of(transient)?;
         Ok(FaceConstants {
             kx: dy / (T::from_f64(12.0) * eta * dx),
             ky: dx / (T::from_f64(12.0) * eta * dy),
             u_half: (kin.omega_journal + kin.omega_bushing) * r * T::HALF,
             dy,
             vol: dx * dy,
-            inv_dt,
+            storage,
             eta,
         })
     }
@@ -113,7 +155,7 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
             u_half,
             dy,
             vol,
-            inv_dt,
+            storage,
             eta,
         } = self.face_constants(kin, transient)?;
         let pose = &kin.pose;
@@ -173,15 +215,15 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
                     ws.gy[i][j] = T::ZERO;
                 }
                 let hdot = self.hdot_node(&kin.rate, i, j);
-                // Storage `sa·F − sb`. Quasi-static: `F·ḣ`. History:
-                // `F_prev·ḣ + h·(F − F_prev)/Δt = (h F − (h − ḣΔt) F_prev)/Δt`, the discrete
-                // change of the lubricant volume `∬ h F` over the step (with `ḣΔt = Δh`), so
-                // the stored volume telescopes exactly from step to step. (`F·ḣ` here would
-                // add the product `Δh·ΔF/Δt`: a first-order-in-Δt mass defect.)
+                // Storage `sa·F − sb`, the node's `ΔA·s`. Quasi-static: `s = F·ḣ`.
+                // History: `s = w (h F − V₀) − β s₀` (trapezoidal `w = 2/Δt`, `β = 1`;
+                // backward Euler `w = 1/Δt`, `β = 0`), so the content `h F` changes by the
+                // scheme's quadrature of `s` exactly ([`StorageWeights`]).
                 let vol = vol * self.cell_share(i, j);
-                if inv_dt > T::ZERO {
-                    ws.sa[i][j] = vol * h * inv_dt;
-                    ws.sb[i][j] = vol * (h * inv_dt - hdot) * state.fraction_prev[i][j];
+                if storage.history() {
+                    let (v0, s0) = self.history_at(state, &kin.rate, storage.dt, h, i, j);
+                    ws.sa[i][j] = vol * storage.w * h;
+                    ws.sb[i][j] = vol * (storage.w * v0 + storage.beta * s0);
                 } else {
                     ws.sa[i][j] = vol * hdot;
                     ws.sb[i][j] = T::ZERO;

@@ -176,8 +176,9 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
     /// `h = c − (e_X + g_X y) cos θ − (e_Y + g_Y y) sin θ` and `ḣ` the same in the rates, so
     /// with `s = ∂h/∂q` (or `∂ḣ/∂q̇`) the face coefficients change by
     /// `∂(k h³) = 3 k h² s` (Poiseuille), `∂(u h Δy) = u Δy s` (Couette) and the storage
-    /// `ΔA (h F − (h − ḣΔt) F_prev)/Δt` (history) or `ΔA F ḣ` (quasi-static) by its linear
-    /// terms. (Central differences of the residual cost two coefficient passes per column
+    /// `ΔA (w (h F − V₀) − β s₀)` (history; without one `V₀ = h − ḣΔt`, `s₀ = ḣ`) or
+    /// `ΔA F ḣ` (quasi-static) by its linear terms. With a history the storage does not
+    /// depend on the rates: the squeeze acts through the content's change, `w F s`. (Central differences of the residual cost two coefficient passes per column
     /// and carry a truncation error of ~1e-10.)
     pub(super) fn residual_derivatives<const K: usize>(
         &self,
@@ -189,14 +190,27 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
         out: &mut Columns<T, NX, NY, K>,
     ) -> Result<(), SolveError> {
         let fc = self.face_constants(kin, transient)?;
-        let (vol, inv_dt) = (fc.vol, fc.inv_dt);
+        let (vol, storage) = (fc.vol, fc.storage);
         let g = &self.geometry;
         let three = T::from_f64(3.0);
         let kx3 = three * fc.kx;
         // The half of the mean gap's derivative (s_j + s_n)/2 is folded in here.
         let ky3h = three * fc.ky * T::HALF;
         let u_dy = fc.u_half * fc.dy;
-        let history = inv_dt > T::ZERO;
+        // Storage slopes per unit area (`∂s/∂h` over F, `∂s/∂ḣ`): quasi-static `(0, F)`;
+        // history `(w F, 0)`, or without a stored one `(w (F − 1), w Δt − β)`.
+        let storage_slopes = |f: T| -> (T, T) {
+            if !storage.history() {
+                (T::ZERO, f)
+            } else if state.has_history() {
+                (storage.w * f, T::ZERO)
+            } else {
+                (
+                    storage.w * (f - T::ONE),
+                    storage.w * storage.dt - storage.beta,
+                )
+            }
+        };
         let pose = &kin.pose;
         let p = &state.pressure;
         for (i, oi) in out.iter_mut().enumerate() {
@@ -223,7 +237,6 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
                     (ws.f[ie][j], ws.f[i][j])
                 };
                 let f = ws.f[i][j];
-                let fp = state.fraction_prev[i][j];
                 // ∂R = a_e s_e + a_w s_w + b_c s_c + b_n s_n + b_s s_s (pose columns) with
                 // s at the east/west faces and the node and its north/south neighbours.
                 // Faces across a step of the bore ([`stepped_cube`], [`stepped_couette`]): the
@@ -320,9 +333,10 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
                     (b, b)
                 };
                 let vol = vol * self.cell_share(i, j);
-                let b_c = b_nc + b_sc + vol * inv_dt * (f - fp);
+                let (dsh, dshdot) = storage_slopes(f);
+                let b_c = b_nc + b_sc + vol * dsh;
                 // Rate columns: ∂(storage)/∂ḣ.
-                let e_c = vol * if history { fp } else { f };
+                let e_c = vol * dshdot;
                 let (yc, yn, ys) = (g.y[j], g.y[jn], g.y[js]);
                 for (o, &q) in oij.iter_mut().zip(columns.iter()) {
                     let tilt = q % 4 >= 2;

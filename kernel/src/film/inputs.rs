@@ -66,11 +66,50 @@ pub struct Channel<T> {
 pub enum Transient<T> {
     /// `F·∂h/∂t`: history-free (steady solves, firmware, coefficients).
     QuasiStatic,
-    /// `F·∂h/∂t + h·(F − F_prev)/dt` against [`FilmState::fraction_prev`](super::FilmState::fraction_prev).
+    /// The lubricant history: the change of the lubricant content `V = h F` (m, a film
+    /// thickness of liquid) since the last accepted time step
+    /// ([`FilmState::volume_prev`](super::FilmState::volume_prev)), integrated by `scheme`.
     History {
         /// Time step Δt since the last accepted step, s.
         dt: T,
+        /// Time discretisation of the content's balance.
+        scheme: TimeScheme,
     },
+}
+
+impl<T> Transient<T> {
+    /// The history transient of the trapezoidal rule (the run-up's scheme) over `dt` (s).
+    pub const fn trapezoidal(dt: T) -> Self {
+        Self::History {
+            dt,
+            scheme: TimeScheme::Trapezoidal,
+        }
+    }
+    /// The history transient of backward Euler over `dt` (s).
+    pub const fn backward_euler(dt: T) -> Self {
+        Self::History {
+            dt,
+            scheme: TimeScheme::BackwardEuler,
+        }
+    }
+}
+
+/// Time discretisation of the lubricant balance `∂V/∂t = s` (`V = h F` per node, `s` the
+/// net inflow per unit area) between the last accepted step (`V₀`, `s₀`) and this one.
+///
+/// Both conserve the lubricant exactly: the content changes from step to step by the
+/// scheme's quadrature of the net inflow and nothing else, for any motion of the surfaces
+/// (the previous content is stored, not rebuilt from the current gap and its rate).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
+pub enum TimeScheme {
+    /// `V − V₀ = Δt (s₀ + s)/2`: second order, consistent with the trapezoidal rule of the
+    /// run-up (in a full film, under the trapezoidal rule's own motion and a gap linear in
+    /// the pose, it reproduces the quasi-static squeeze `s = ∂h/∂t` exactly). A-stable but
+    /// not L-stable: an inconsistent start rings, undamped, in a full film.
+    Trapezoidal,
+    /// `V − V₀ = Δt s`: first order, L-stable (a stiff transient decays in one step).
+    BackwardEuler,
 }
 
 /// Kinematic state of one film solve.

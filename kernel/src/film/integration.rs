@@ -389,10 +389,4 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
         }
         f
     }
-
-    /// Marks the current solution as the accepted time step: its lubricant field becomes the
-    /// history of the next [`Transient::History`](super::Transient::History) solve.
-    pub fn accept(&self, state: &mut FilmState<T, NX, NY>, temperature: T) {
-        state.fraction_prev = self.fraction_field(state, temperature);
-    }
 }

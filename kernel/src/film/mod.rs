@@ -22,9 +22,13 @@
 //! `q_x = −h³/(12η)·∂p/∂x + (u_S + u_H)/2·h·F`, `q_y = −h³/(12η)·∂p/∂y`, and the balance
 //! `∇·q + ∂(hF)/∂t = 0`. Poiseuille fluxes use the face gap (`h` at the x-face, the mean of
 //! the nodes at y-faces); the Couette flux uses the face gap times the **upwind** lubricant
-//! fraction. Transient term: `F·∂h/∂t` ([`Transient::QuasiStatic`], history-free) or
-//! `F_prev·∂h/∂t + h·(F − F_prev)/Δt` ([`Transient::History`], the discrete change of `h F`
-//! against the field of the last accepted step: mass conserving exactly in time).
+//! fraction. Transient term: `F·∂h/∂t` ([`Transient::QuasiStatic`], history-free) or the
+//! lubricant history ([`Transient::History`]): the node's content `V = h F` against the
+//! content `V₀` and inflow rate `s₀` of the last accepted step, stored in the
+//! [`FilmState`], by the trapezoidal rule `V − V₀ = Δt (s₀ + s)/2` or backward Euler
+//! `V − V₀ = Δt s` ([`TimeScheme`]); the storage term of the balance is `s`. The content
+//! changes by the scheme's quadrature of the net inflow and nothing else: mass conserving
+//! exactly in time, for any motion (a clearance that changes with temperature too).
 //!
 //! # Boundary conditions (S 21-23)
 //!
@@ -71,7 +75,8 @@
 //! - `newton.rs`: [`Journal::solve`]: damped Newton with chord steps (full steps for the
 //!   piecewise-linear JFO model), the residual norm of the line search, the diagnostics;
 //! - `integration.rs`: forces, moments, flows and friction of a converged film;
-//!   [`Journal::fraction_field`], [`Journal::accept`];
+//!   [`Journal::fraction_field`];
+//! - `history.rs`: the lubricant history: [`Journal::accept`], [`Journal::storage_error`];
 //! - `coefficients.rs`: [`Journal::coefficients`], [`Journal::coefficients_translational`]:
 //!   factorisation at the state, analytic residual derivatives, force responses;
 //! - `dynamic.rs`: [`Journal::dynamic_coefficients`]: the complex sensitivity system by
@@ -92,6 +97,7 @@ mod build;
 mod coefficients;
 mod dynamic;
 mod equilibrium;
+mod history;
 mod inputs;
 mod integration;
 mod newton;
@@ -100,7 +106,10 @@ mod outputs;
 use assembly::Row;
 use build::{ChannelNode, Geometry};
 pub use coefficients::CoefficientScratch;
-pub use inputs::{Boundary, Channel, Edges, Kinematics, MAX_CHANNELS, SolveOptions, Transient};
+pub use history::{EarlierRate, StorageTolerance};
+pub use inputs::{
+    Boundary, Channel, Edges, Kinematics, MAX_CHANNELS, SolveOptions, TimeScheme, Transient,
+};
 pub use outputs::{Coefficients, FilmOutput, SolveInfo};
 
 /// A film between a journal and a bore: geometry, cavitation model, fluid and boundary
@@ -121,8 +130,14 @@ pub struct Journal<T, C, const NX: usize, const NY: usize> {
     n_channels: u8,
 }
 
-/// Mutable state of one film: pressure (warm start) and lubricant field of the last accepted
+/// Mutable state of one film: pressure (warm start) and the lubricant of the last accepted
 /// time step (transient history).
+///
+/// The history is two fields per node: the lubricant content `V₀ = h F` (m: the liquid's
+/// film thickness) and its rate `s₀ = ∂(h F)/∂t` (m/s, the net inflow per unit area), as
+/// [`Journal::accept`] left them. A state that never accepted a step has no history: a
+/// [`Transient::History`] solve then starts from a full film at the current gap, moved at
+/// the current rate (`V₀ = h − ḣ Δt`, `s₀ = ḣ`).
 #[derive(Clone, Copy, Debug)]
 pub struct FilmState<T, const NX: usize, const NY: usize> {
     /// The film's unknowns at the nodes, Pa: the absolute pressure, except for the JFO model
@@ -130,28 +145,50 @@ pub struct FilmState<T, const NX: usize, const NY: usize> {
     /// pressure in the full film, `p_cav − P_s (1 − θ)` in the cavitated zone). The film
     /// pressure of any model is [`Journal::pressure_field`].
     pub pressure: Field<T, NX, NY>,
-    /// Lubricant fraction of the last accepted time step, dimensionless.
-    pub fraction_prev: Field<T, NX, NY>,
+    /// Lubricant content `h F` of the last accepted time step, m (meaningful once
+    /// [`FilmState::has_history`]).
+    pub volume_prev: Field<T, NX, NY>,
+    /// Rate of the content `∂(h F)/∂t` at the last accepted time step, m/s.
+    pub rate_prev: Field<T, NX, NY>,
+    history: bool,
     warm: bool,
 }
 
 impl<T: Real, const NX: usize, const NY: usize> FilmState<T, NX, NY> {
-    /// A cold state: ambient pressure, full film history. The first solve starts from the
+    /// A cold state: ambient pressure, no history. The first solve starts from the
     /// full-film (linear) solution. `const`, so firmware can place a state in a `static`.
     pub const fn new(ambient_pressure: T) -> Self {
         Self {
             pressure: [[ambient_pressure; NY]; NX],
-            fraction_prev: [[T::ONE; NY]; NX],
+            volume_prev: [[T::ZERO; NY]; NX],
+            rate_prev: [[T::ZERO; NY]; NX],
+            history: false,
             warm: false,
         }
     }
-    /// Forgets the warm start (the next solve starts cold).
+    /// Forgets the warm start (the next solve starts cold); the history stays.
     pub fn reset(&mut self) {
         self.warm = false;
     }
     /// Whether the next solve warm-starts from [`FilmState::pressure`].
     pub fn is_warm(&self) -> bool {
         self.warm
+    }
+    /// Whether [`FilmState::volume_prev`] and [`FilmState::rate_prev`] hold an accepted
+    /// step (set by [`Journal::accept`] and [`FilmState::set_history`]).
+    pub fn has_history(&self) -> bool {
+        self.history
+    }
+    /// Sets the history directly: content `volume` (m) and its rate `rate` (m/s) per node,
+    /// e.g. a restart, or a film whose clearance was rebuilt.
+    pub fn set_history(&mut self, volume: &Field<T, NX, NY>, rate: &Field<T, NX, NY>) {
+        self.volume_prev = *volume;
+        self.rate_prev = *rate;
+        self.history = true;
+    }
+    /// Forgets the history (the next history solve starts from a full film).
+    pub fn clear_history(&mut self) {
+        self.history = false;
     }
 }
 

@@ -133,7 +133,10 @@ fn two_phase_equals_half_sommerfeld_while_full() {
 /// two-phase film with pressures straddling the saturation pressure and drained edges.
 #[test]
 fn jacobian_matches_finite_differences() {
-    const RTOL_JAC: f64 = 1e-6; // central differences with a relative step of 1e-7
+    // Central differences with a relative step of 1e-7; their round-off grows with the
+    // storage term's share of the residual (its weight 2/Δt: Δt = 2e-4 s keeps it at the
+    // 1e4 /s the bound was set with).
+    const RTOL_JAC: f64 = 1e-6;
     let j = fixtures::plain_journal::<f64, _, 12, 5>(fixtures::two_phase::<f64>()).unwrap();
     let (mut s, mut ws) = boxed::<12, 5>();
     // The Newton memory alone: the internals under test.
@@ -147,11 +150,17 @@ fn jacobian_matches_finite_differences() {
         },
         ..kin(1e-5, -2e-5)
     };
-    j.prepare(w, &s, &k, &Transient::History { dt: 1e-4 })
-        .unwrap();
+    let (mut v0, mut s0) = ([[0.0; 5]; 12], [[0.0; 5]; 12]);
     for i in 0..12 {
         for jj in 0..5 {
-            s.fraction_prev[i][jj] = 0.5 + 0.04 * (i as f64);
+            v0[i][jj] = PLAIN_CLEARANCE * (0.5 + 0.04 * (i as f64));
+            s0[i][jj] = 1e-4 * (((i * 5 + jj * 3) % 7) as f64 - 3.0);
+        }
+    }
+    s.set_history(&v0, &s0);
+    j.prepare(w, &s, &k, &Transient::trapezoidal(2e-4)).unwrap();
+    for i in 0..12 {
+        for jj in 0..5 {
             s.pressure[i][jj] = 2e4 + 1.5e4 * ((i * 7 + jj * 3) % 11) as f64;
         }
     }
@@ -452,13 +461,19 @@ fn jfo_jacobian_matches_finite_differences() {
         },
         ..kin(1e-5, -2e-5)
     };
-    j.prepare(w, &s, &k, &Transient::History { dt: 1e-4 })
-        .unwrap();
     let fl = cav.floor().unwrap();
     let (mut full, mut cavitated) = (0, 0);
+    let (mut v0, mut s0) = ([[0.0; 5]; 12], [[0.0; 5]; 12]);
     for i in 0..12 {
         for jj in 0..5 {
-            s.fraction_prev[i][jj] = 0.5 + 0.04 * (i as f64);
+            v0[i][jj] = PLAIN_CLEARANCE * (0.5 + 0.04 * (i as f64));
+            s0[i][jj] = 1e-4 * (((i * 5 + jj * 3) % 7) as f64 - 3.0);
+        }
+    }
+    s.set_history(&v0, &s0);
+    j.prepare(w, &s, &k, &Transient::trapezoidal(1e-4)).unwrap();
+    for i in 0..12 {
+        for jj in 0..5 {
             // Unknowns from the floor (θ = 0.1) to 3.5 bar, none near the kink.
             let u = fl + 1e4 + 3.3e4 * ((i * 7 + jj * 3) % 11) as f64;
             s.pressure[i][jj] = if (u - P_CAV).abs() < 5e3 { u + 1e4 } else { u };
