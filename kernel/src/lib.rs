@@ -23,9 +23,9 @@ pub use cavitation::{
 };
 pub use error::{ParamError, SolveError};
 pub use film::{
-    Boundary, Channel, CoefficientScratch, Coefficients, EarlierRate, Edges, FilmOutput, FilmState,
-    Journal, Kinematics, MAX_CHANNELS, SolveInfo, SolveOnly, SolveOptions, SolveWorkspace,
-    StorageTolerance, TimeScheme, Transient, Workspace,
+    Boundary, Channel, CoefficientScratch, Coefficients, EarlierContent, Edges, FilmOutput,
+    FilmState, Journal, Kinematics, MAX_CHANNELS, SolveInfo, SolveOnly, SolveOptions,
+    SolveWorkspace, StorageTolerance, TimeScheme, Transient, Workspace,
 };
 pub use fluid::{Fluid, Viscosity};
 pub use gap::{

@@ -63,14 +63,13 @@ fn time_domain(ey0: f64, whirl: f64, periods: usize, steps: usize) -> (f64, f64)
     let mut s = Box::new(FilmState::new(AMBIENT));
     let mut ws = Box::new(Workspace::new());
     // Start: the quasi-static film at the orbit's initial pose and rate, accepted as the
-    // history (a start at rest would ring in the full film: the trapezoidal rule does not
-    // damp an inconsistent start).
+    // history (consistent: no start transient to decay).
     let mut k_start = kin(ey0);
     k_start.rate.vy = amp * whirl;
     j.solve(&mut s, &mut ws, &k_start, &SolveOptions::default())
         .unwrap();
     j.accept(&mut s, &k_start, &Transient::QuasiStatic).unwrap();
-    let transient = Transient::trapezoidal(dt);
+    let transient = Transient::bdf2(dt);
     let opts = SolveOptions {
         tolerance: 1e-13,
         transient,
@@ -101,9 +100,9 @@ fn time_domain(ey0: f64, whirl: f64, periods: usize, steps: usize) -> (f64, f64)
 }
 
 /// Agreement of the frequency-domain coefficients with the time-domain film: the history
-/// transient is the trapezoidal rule, whose relative phase error is `(ωΔt)²/12` = 2.1e-5 at
-/// 400 steps per period (measured 1.9e-5 and 2.3e-5; backward Euler's first-order π/400,
-/// 0.8 %, needed 2 %); 1e-3 leaves room for the orbit's finite amplitude.
+/// transient is the second-order backward difference, whose relative phase error is
+/// `(ωΔt)²/3` = 8e-5 at 400 steps per period (backward Euler's first-order π/400, 0.8 %,
+/// needed 2 %); 1e-3 leaves room for the orbit's finite amplitude.
 const RTOL_DYNAMIC: f64 = 1e-3;
 
 #[test]

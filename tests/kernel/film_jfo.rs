@@ -12,6 +12,7 @@
 //! Every tolerance is a named constant with the reason for its size; the measured values are
 //! printed (`cargo test --test kernel film_jfo -- --nocapture`).
 
+use crate::content_balance::ContentBalance;
 use core::f64::consts::{FRAC_PI_2, TAU};
 use whirl_kernel::fixtures::{self, AMBIENT, PLAIN_CLEARANCE, PLAIN_RADIUS, PLAIN_WIDTH};
 use whirl_kernel::{
@@ -75,7 +76,7 @@ fn norm2(f: [f64; 2]) -> f64 {
 // columns: the gap is uniform in θ, so no circumferential flow; asserted), no spin. Each
 // step rebuilds the film at the clearance h_n, at rest: the history stores the lubricant
 // content h θ of the last step, so the storage is the content's change whatever moved the
-// gap. Both time schemes (trapezoidal, backward Euler) are run against the same reference.
+// gap. The history is backward Euler (see the test for why not the second-order scheme).
 
 /// Plate width (the film's axial width), m.
 const SQ_L: f64 = 0.02;
@@ -99,20 +100,17 @@ const SQ_STEPS: usize = 400;
 /// The kernel's rupture front within this many cells of the reference at every step, and
 /// rupture (the end of the first step with a cavitated node) and collapse (of the first step
 /// without one after it) within this many steps of the exact times: the acceptance of the
-/// case. Measured: trapezoidal 0.99 cells, 0.58 and 0.50 steps; backward Euler 0.89 cells,
-/// 0.58 and 0.50 steps.
+/// case. Measured: backward Euler 0.89 cells, 0.58 and 0.50 steps.
 const SQ_FRONT_CELLS: f64 = 2.0;
 const SQ_EVENT_STEPS: f64 = 2.0;
 /// Lubricant balance over the run, relative to the volume exchanged through the edges: the
-/// volume lost equals the volume out through the edges (Σ side flow·Δt) and the kernel's
-/// stored volume (the scheme's quadrature of the storage) to solver tolerance. Measured
-/// trapezoidal 2.0e-14 and 1.9e-14, backward Euler 1.1e-14 and 1.2e-14.
+/// content follows the scheme's recurrence with the flow through the edges and with the
+/// kernel's storage, to solver tolerance (the defects summed over the steps).
 const SQ_MASS_RTOL: f64 = 1e-6;
 /// The lubricant content frozen in the cavity, θ h(t) = h(τ(x)), against the kernel's θ at
 /// the cavity's nodes two cells or more inside the front, absolute in θ: bounded by less than
 /// one step's change of the gap at the fastest opening (ḣΔt/h = 6.5e-3), i.e. each node
-/// ruptures within a step of the exact time. Measured trapezoidal 2.5e-4, backward Euler
-/// 1.3e-3.
+/// ruptures within a step of the exact time. Measured backward Euler 1.3e-3.
 const SQ_CONTENT_ATOL: f64 = 5e-3;
 /// The reference front with two RK4 step sizes (T/5e4 and T/1e5) agrees to this fraction of
 /// a cell: the reference is converged far below the tolerances above. Measured 3.3e-8.
@@ -288,9 +286,12 @@ fn oscillatory_squeeze_film_front_follows_the_exact_solution() {
     );
     assert!(ref_err < SQ_REFERENCE_CELLS * dy, "reference not converged");
 
-    for scheme in [TimeScheme::Trapezoidal, TimeScheme::BackwardEuler] {
-        squeeze_run(scheme, &reference, dy);
-    }
+    // Backward Euler: the second-order backward difference's extrapolated content
+    // (`b₁ V₋₁ + b₂ V₋₂`, `b₂ < 0`) can ask a cavitated node for a content the complementarity
+    // cannot give at the rupture, and the JFO active set then cycles (measured: no
+    // convergence in 50 iterations at the rupture); the run-up falls back to backward Euler
+    // for such a step.
+    squeeze_run(TimeScheme::BackwardEuler, &reference, dy);
 }
 
 /// The kernel's oscillatory squeeze film with the history `scheme`, checked against
@@ -326,16 +327,13 @@ fn squeeze_run(scheme: TimeScheme, reference: &SqueezeReference, dy: f64) {
     let at_rest = Kinematics::steady(Pose::default(), 0.0, T_FILM);
     // The start: a full film at rest (ḣ = 0 at the smallest gap), content h₀.
     let h0 = sq_gap(sq_t0());
-    s.set_history(&[[h0; NY]; NX], &[[0.0; NY]; NX]);
+    s.set_history(&[[h0; NY]; NX], Pose::default(), None);
     let volume_0 = content(h0, &[[1.0; NY]; NX]);
-    // Σ of the scheme's quadrature of the storage and of the edge flow, and the exchanged
-    // volume Σ |side flow|·Δt (the balance's scale).
-    let quadrature = |q: f64, q_prev: f64| match scheme {
-        TimeScheme::Trapezoidal => 0.5 * dt * (q + q_prev),
-        TimeScheme::BackwardEuler => dt * q,
-    };
+    // The scheme's recurrence of the content with the storage and with the edge flow (their
+    // defects summed), and the exchanged volume Σ |side flow|·Δt (the balance's scale).
+    let mut by_storage = ContentBalance::new(scheme, volume_0);
+    let mut by_edges = ContentBalance::new(scheme, volume_0);
     let (mut stored, mut out_edges, mut exchanged) = (0.0, 0.0, 0.0);
-    let (mut storage_prev, mut side_prev) = (0.0, 0.0);
     let mut volume_n = volume_0;
     let (mut n_rupture, mut n_collapse) = (None, None);
     let (mut worst_front, mut worst_front_n) = (0.0f64, 0);
@@ -351,12 +349,11 @@ fn squeeze_run(scheme: TimeScheme, reference: &SqueezeReference, dy: f64) {
         let o = film.solve(&mut s, &mut ws, &at_rest, &opts).unwrap();
         film.accept(&mut s, &at_rest, &transient).unwrap();
         iterations += u32::from(o.info.iterations);
-        stored += quadrature(o.storage_flow, storage_prev);
-        out_edges += quadrature(o.side_flow, side_prev);
         exchanged += o.side_flow.abs() * dt;
-        (storage_prev, side_prev) = (o.storage_flow, o.side_flow);
         let f = film.fraction_field(&s, T_FILM);
         volume_n = content(h, &f);
+        stored += by_storage.step(dt, volume_n, o.storage_flow).abs();
+        out_edges += by_edges.step(dt, volume_n, -o.side_flow).abs();
         // One-dimensional: every column alike (the gap is uniform in θ).
         for (fc, uc) in f.iter().zip(s.pressure.iter()).skip(1) {
             for ((v, v0), (u, u0)) in fc.iter().zip(&f[0]).zip(uc.iter().zip(&s.pressure[0])) {
@@ -398,21 +395,19 @@ fn squeeze_run(scheme: TimeScheme, reference: &SqueezeReference, dy: f64) {
     let (n_rupture, n_collapse) = (n_rupture.unwrap() as f64, n_collapse.unwrap() as f64);
     let rupture_err = (n_rupture - n_r).abs();
     let collapse_err = (n_collapse - n_c).abs();
-    let balance_out = ((volume_n - volume_0) + out_edges).abs() / exchanged;
-    let balance_stored = ((volume_n - volume_0) - stored).abs() / exchanged;
+    let balance_out = out_edges / exchanged;
+    let balance_stored = stored / exchanged;
     println!(
         "kernel ({scheme:?}, {NX} x {NY}, {SQ_STEPS} steps of {:.3} ms, {iterations} Newton iterations): \
          rupture at step {n_rupture} (exact {n_r:.2}), collapse at step {n_collapse} (exact \
          {n_c:.2}); widest cavity {widest} nodes per half; front error {:.2} cells at worst \
          (step {worst_front_n}); frozen content error {worst_content:.2e} over \
-         {content_nodes} node-steps; lubricant volume change {:.4e} m3, drawn in through the \
-         edges {:.4e} m3 (balance {balance_out:.1e}), stored {:.4e} m3 (balance \
-         {balance_stored:.1e})",
+         {content_nodes} node-steps; lubricant volume change {:.4e} m3, exchanged through \
+         the edges {exchanged:.4e} m3; the content's recurrence with the edge flow off by \
+         {balance_out:.1e}, with the storage by {balance_stored:.1e}",
         dt * 1e3,
         worst_front / dy,
         volume_n - volume_0,
-        -out_edges,
-        stored
     );
     assert!(
         reference.s_max > 10.0 * dy,
@@ -805,7 +800,7 @@ fn jfo_coefficients_match_finite_differences() {
     );
     let e_qs = coefficient_error(&j, &s, &mut ws, &o.info, &k0, &qs);
     let history = SolveOptions {
-        transient: Transient::trapezoidal(1e-4),
+        transient: Transient::bdf2(1e-4),
         ..qs
     };
     let mut kp = k0;
@@ -823,8 +818,8 @@ fn jfo_coefficients_match_finite_differences() {
 /// Frequency-dependent coefficients of the JFO film against a driven orbit in the history
 /// transient, as film_dynamic.rs does for the two-phase film: the cavity's lubricant is stored
 /// (h ∂θ/∂t), so the impedance moves with the whirl frequency (the quasi-static coefficients
-/// are 1.8 % off). The history transient is the trapezoidal rule (relative phase error
-/// `(ωΔt)²/12` = 2.1e-5 at 400 steps per period): 1e-3, as film_dynamic.rs. Measured 1.8e-5.
+/// are 1.8 % off). The history transient is the second-order backward difference (relative
+/// phase error `(ωΔt)²/3` = 8e-5 at 400 steps per period): 1e-3, as film_dynamic.rs.
 const RTOL_DYNAMIC: f64 = 1e-3;
 
 #[test]
@@ -854,7 +849,7 @@ fn jfo_dynamic_coefficients_match_the_time_domain_film() {
     j.solve(&mut st, &mut wt, &k_start, &opts).unwrap();
     j.accept(&mut st, &k_start, &Transient::QuasiStatic)
         .unwrap();
-    let transient = Transient::trapezoidal(dt);
+    let transient = Transient::bdf2(dt);
     let hist = SolveOptions {
         tolerance: 1e-13,
         transient,

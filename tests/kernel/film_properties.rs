@@ -8,6 +8,7 @@
 //! unit tests). Every tolerance is a named constant with the reason for its size; the measured
 //! values are printed (`cargo test --test kernel film_properties -- --nocapture`).
 
+use crate::content_balance::ContentBalance;
 use core::f64::consts::{FRAC_PI_2, TAU};
 use whirl_kernel::fixtures::{self, AMBIENT, PLAIN_CLEARANCE, PLAIN_RADIUS, PLAIN_WIDTH};
 use whirl_kernel::{
@@ -240,17 +241,20 @@ fn coefficients_match_finite_differences_two_phase_grooved() {
 /// The translational variant must give the same translational columns, bitwise, and zero
 /// tilt columns.
 ///
-/// Two histories: one accepted at a nearby pose (the storage then depends on the pose alone,
-/// `w F ∂h/∂q`: the rate columns vanish, in the re-solved films too), and none (the full film
-/// at the current gap moved at the current rate: the rates enter through `V₀ = h − ḣΔt`).
+/// Two histories: one accepted at a nearby pose (the content schemes' storage then depends on
+/// the pose alone, `w F ∂h/∂q`: the rate columns vanish, in the re-solved films too), and
+/// none (the full film at the current gap moved at the current rate: the rates enter through
+/// `V₋₁ = h − ḣΔt`); and the split scheme, whose storage `F₋₁ ḣ + h (F − F₋₁)/Δt` has rate
+/// columns of its own.
 #[test]
 fn coefficients_of_a_tilted_journal_with_history_match_finite_differences() {
-    tilted_history_case(true);
-    tilted_history_case(false);
+    tilted_history_case(true, TimeScheme::Bdf2);
+    tilted_history_case(false, TimeScheme::Bdf2);
+    tilted_history_case(true, TimeScheme::Split);
 }
 
-fn tilted_history_case(stored: bool) {
-    println!("history stored: {stored}");
+fn tilted_history_case(stored: bool, scheme: TimeScheme) {
+    println!("history stored: {stored}, {scheme:?}");
     let j = grooved_two_phase::<f64, 48, 10>();
     let c = PLAIN_CLEARANCE;
     let mut k0 = kin(0.05 * c, -0.25 * c, OMEGA);
@@ -265,7 +269,7 @@ fn tilted_history_case(stored: bool) {
     // History: the lubricant field of a solve at a nearby pose, accepted; dt of a run-up step.
     let dt = 1e-4;
     let history = SolveOptions {
-        transient: Transient::trapezoidal(dt),
+        transient: Transient::History { dt, scheme },
         ..SolveOptions::default()
     };
     let (mut s, mut ws) = boxed::<f64, 48, 10>(AMBIENT);
@@ -353,8 +357,8 @@ fn tilted_history_case(stored: bool) {
                 err = err.max((an(a, q) - v).abs());
             }
         }
-        if stored && qa >= 4 {
-            // No rate dependence with a stored history: both sides exactly zero.
+        if stored && qa >= 4 && scheme != TimeScheme::Split {
+            // No rate dependence with a stored content history: both sides exactly zero.
             assert!(scale == 0.0 && err == 0.0, "rate columns {scale:e} {err:e}");
             continue;
         }
@@ -690,8 +694,8 @@ fn single_precision_matches_double() {
 }
 
 // ---------------------------------------------------------------------------------------------
-// 6. The history transient: exact lubricant conservation under any motion, and consistency
-//    with the trapezoidal rule.
+// 6. The history transient: exact lubricant conservation under any motion, the schemes'
+//    order, and the storage's error estimate.
 // ---------------------------------------------------------------------------------------------
 
 const SQ_NX: usize = 48;
@@ -785,12 +789,12 @@ impl TrapezoidalMotion {
 }
 
 struct SqueezeRun {
-    /// ∬hF dA at the last minus at the first (accepted initial) step, m³, from the test's own
-    /// gap and the solved fraction field.
+    /// Σ |∬hF dA change| over the steps, m³, from the test's own gap and the solved fraction
+    /// field: the scale of the balance.
     volume_change: f64,
-    /// The scheme's quadrature of the net inflow through the boundary (supply − side) over
-    /// the steps, m³: trapezoidal `Σ Δt (Q₀ + Q₁)/2`, backward Euler `Σ Δt Q₁`.
-    inflow: f64,
+    /// Σ |defect| of the scheme's recurrence of that content with the net inflow through the
+    /// boundary (supply − side), m³ ([`ContentBalance`]).
+    defect: f64,
     /// Largest relative closure error of a step's own balance, supply − side = storage.
     closure: f64,
     /// Smallest lubricant fraction met.
@@ -823,11 +827,12 @@ fn squeeze_run(scheme: TimeScheme, dt: f64) -> SqueezeRun {
         .solve(&mut s, &mut ws, &k, &SolveOptions::default())
         .unwrap();
     j.accept(&mut s, &k, &qs).unwrap();
-    let v0 = interior_integral(&gap_field(&k.pose, c), &j.fraction_field(&s, T_FILM));
-    let mut inflow_prev = o.supply_flow - o.side_flow;
+    let _ = o;
+    let mut v_prev = interior_integral(&gap_field(&k.pose, c), &j.fraction_field(&s, T_FILM));
+    let mut balance = ContentBalance::new(scheme, v_prev);
     let mut run = SqueezeRun {
         volume_change: 0.0,
-        inflow: 0.0,
+        defect: 0.0,
         closure: 0.0,
         fraction_min: 1.0,
         steps: 0,
@@ -843,17 +848,14 @@ fn squeeze_run(scheme: TimeScheme, dt: f64) -> SqueezeRun {
         let o = j.solve(&mut s, &mut ws, &k, &opts).unwrap();
         j.accept(&mut s, &k, &transient).unwrap();
         let q = o.supply_flow - o.side_flow;
-        run.inflow += match scheme {
-            TimeScheme::Trapezoidal => 0.5 * h * (q + inflow_prev),
-            TimeScheme::BackwardEuler => h * q,
-        };
-        inflow_prev = q;
         run.closure = run
             .closure
             .max((q - o.storage_flow).abs() / o.storage_flow.abs());
         run.fraction_min = run.fraction_min.min(o.fraction_min);
-        run.volume_change =
-            interior_integral(&gap_field(&k.pose, c), &j.fraction_field(&s, T_FILM)) - v0;
+        let v = interior_integral(&gap_field(&k.pose, c), &j.fraction_field(&s, T_FILM));
+        run.defect += balance.step(h, v, q).abs();
+        run.volume_change += (v - v_prev).abs();
+        v_prev = v;
         run.steps += 1;
     }
     run
@@ -866,26 +868,26 @@ const SQ_DURATION: f64 = 0.015;
 /// The kernel's own per-step closure, supply − side = storage: solver tolerance (measured
 /// 1e-11 relative).
 const RTOL_FLUX_CLOSURE: f64 = 1e-9;
-/// Exact discrete conservation, `Δ∬hF dA` = the scheme's quadrature of the boundary inflow:
-/// a telescoping sum of solver-tolerance residuals and round-off (measured ≈ 1e-13 of the
-/// change; rebuilding the previous content from the current gap, `h − ḣΔt`, missed it by
-/// the difference between `ḣΔt` and the step's true `Δh`).
+/// Exact discrete conservation: the content follows the scheme's recurrence with the
+/// boundary inflow, step after step, to solver tolerance and round-off (measured ≈ 1e-11 of
+/// the content's change; rebuilding the previous content from the current gap, `h − ḣΔt`,
+/// missed it by the difference between `ḣΔt` and the step's true `Δh`).
 const RTOL_CONSERVATION: f64 = 1e-9;
 
 /// Both schemes conserve the lubricant exactly under the run-up's own motion (trapezoidal,
 /// accelerating, variable steps), at two step sizes, through a deep rupture of the film:
-/// the content the test computes from its own gap and the solved fraction field changes by
-/// the scheme's quadrature of the flow through the film's boundary.
+/// the content the test computes from its own gap and the solved fraction field follows the
+/// scheme's recurrence with the flow through the film's boundary.
 #[test]
 fn history_transient_conserves_lubricant_exactly() {
-    for scheme in [TimeScheme::Trapezoidal, TimeScheme::BackwardEuler] {
+    for scheme in [TimeScheme::Bdf2, TimeScheme::BackwardEuler] {
         for dt in [5e-4, 2.5e-4] {
             let r = squeeze_run(scheme, dt);
-            let defect = (r.inflow - r.volume_change).abs() / r.volume_change.abs();
+            let defect = r.defect / r.volume_change;
             println!(
-                "{scheme:?}, {} steps of about {dt:.1e} s: dV {:.6e} m3, inflow quadrature \
-                 {:.6e} m3 (defect {defect:.2e}), step closure {:.1e}, F_min {:.1e}",
-                r.steps, r.volume_change, r.inflow, r.closure, r.fraction_min
+                "{scheme:?}, {} steps of about {dt:.1e} s: content moved {:.6e} m3, recurrence \
+                 defect {defect:.2e} of it, step closure {:.1e}, F_min {:.1e}",
+                r.steps, r.volume_change, r.closure, r.fraction_min
             );
             assert!(r.fraction_min < 0.5, "precondition: the film ruptures");
             assert!(
@@ -901,16 +903,17 @@ fn history_transient_conserves_lubricant_exactly() {
     }
 }
 
-/// In a full film the storage is the squeeze `∂h/∂t`, whatever the history: the trapezoidal
-/// history reproduces it exactly under the trapezoidal rule's motion (the gap is linear in the
-/// pose, so `Δh = Δt (ḣ₀ + ḣ₁)/2` and `s₁ = 2Δh/Δt − s₀ = ḣ₁`), step after step, with
-/// accelerations and steps that vary. So the history adds no error where the film is full, and
-/// none rings. Solver tolerance (the two solves converge separately). Backward Euler's
-/// `Δh/Δt` is the mean rate over the step instead (printed: first order).
-const RTOL_FULL_FILM_HISTORY: f64 = 1e-9;
+/// In a full film the storage is the squeeze `∂h/∂t`, whatever the history. The history's
+/// backward difference approximates it: the force of the history film against the
+/// quasi-static film's along the same trapezoidal motion (accelerating, variable steps), at
+/// two step sizes over the same 10 ms. The largest deviation must fall at second order for
+/// the second-order scheme (measured ratio printed) and at first order for backward Euler;
+/// the bounds leave room for the uneven steps.
+const FULL_FILM_MIN_ORDER_BDF2: f64 = 1.7;
+const FULL_FILM_MAX_ORDER_EULER: f64 = 1.3;
 
 #[test]
-fn trapezoidal_history_is_the_squeeze_in_a_full_film() {
+fn history_is_the_squeeze_in_a_full_film_to_the_scheme_order() {
     // The full film of section 7: ambient 2 bar, a circumferential groove fed at 50 bar.
     const P_AMB: f64 = 2e5;
     let b = Boundary {
@@ -927,7 +930,7 @@ fn trapezoidal_history_is_the_squeeze_in_a_full_film() {
     let j = Journal::<f64, _, 48, 10>::new(grid, &gap, fixtures::two_phase(), fixtures::oil(), b)
         .unwrap();
     let start = kin::<f64>(0.1 * PLAIN_CLEARANCE, -0.3 * PLAIN_CLEARANCE, OMEGA);
-    for scheme in [TimeScheme::Trapezoidal, TimeScheme::BackwardEuler] {
+    let worst_deviation = |scheme: TimeScheme, dt: f64| -> f64 {
         let mut motion = TrapezoidalMotion::new(
             start.pose,
             PoseRate {
@@ -942,10 +945,11 @@ fn trapezoidal_history_is_the_squeeze_in_a_full_film() {
             .unwrap();
         j.accept(&mut s, &k, &Transient::QuasiStatic).unwrap();
         let (mut worst, mut fraction_min) = (0.0f64, 1.0f64);
-        for _ in 0..40 {
-            let dt = motion.advance(2.5e-4);
+        // Skip the first 2 ms: the start's backward-Euler step.
+        while motion.t < 0.01 {
+            let h = motion.advance(dt);
             let k = motion.kinematics(OMEGA);
-            let transient = Transient::History { dt, scheme };
+            let transient = Transient::History { dt: h, scheme };
             let opts = SolveOptions {
                 transient,
                 ..SolveOptions::default()
@@ -955,33 +959,47 @@ fn trapezoidal_history_is_the_squeeze_in_a_full_film() {
             let o_qs = j
                 .solve(&mut sq, &mut ws, &k, &SolveOptions::default())
                 .unwrap();
-            let rel =
-                norm2([o.force[0] - o_qs.force[0], o.force[1] - o_qs.force[1]]) / norm2(o_qs.force);
-            worst = worst.max(rel);
             fraction_min = fraction_min.min(o.fraction_min);
+            if motion.t > 0.002 {
+                let rel = norm2([o.force[0] - o_qs.force[0], o.force[1] - o_qs.force[1]])
+                    / norm2(o_qs.force);
+                worst = worst.max(rel);
+            }
         }
-        println!("{scheme:?}: history vs quasi-static force in a full film: {worst:.2e}");
         assert_eq!(fraction_min, 1.0, "precondition: full film");
-        if scheme == TimeScheme::Trapezoidal {
-            assert!(worst < RTOL_FULL_FILM_HISTORY, "forces differ by {worst:e}");
+        worst
+    };
+    for scheme in [TimeScheme::Bdf2, TimeScheme::BackwardEuler] {
+        let (e1, e2) = (worst_deviation(scheme, 2e-4), worst_deviation(scheme, 1e-4));
+        let order = (e1 / e2).log2();
+        println!(
+            "{scheme:?}: history vs quasi-static force in a full film: {e1:.2e} at 0.2 ms, \
+             {e2:.2e} at 0.1 ms (order {order:.2})"
+        );
+        if scheme == TimeScheme::Bdf2 {
+            assert!(order > FULL_FILM_MIN_ORDER_BDF2, "order {order}");
         } else {
-            assert!(worst > 100.0 * RTOL_FULL_FILM_HISTORY, "the check can fail");
+            assert!(
+                order < FULL_FILM_MAX_ORDER_EULER,
+                "the check can fail: {order}"
+            );
         }
     }
 }
 
-/// The storage's error estimate is the trapezoid's local error `Δt³/12·|s''|`: a centred
-/// journal in a bore whose clearance moves with the jerk `d³h/dt³ = −A Ω sin(Ω t)`, advanced
-/// by the trapezoidal rule on varying steps (the film rebuilt at each step's clearance, at
-/// rest, its content carried by the history), full film (ambient 5 bar): every node's rate
-/// is `ḣ`, so the estimate must equal `Δt³/12·A Ω |sin(Ω t)|/atol` from the closed-form jerk.
-/// The divided difference is centred about a step earlier than this step's end and is first
-/// order on uneven steps: 5 % at about 200 steps per period, away from the jerk's zeros.
-const RTOL_STORAGE_ERROR: f64 = 0.05;
+/// The storage's error estimate is the scheme's local error, `2/9·Δt³·|V'''|` for the
+/// second-order backward difference: a centred journal in a bore whose clearance moves with
+/// the jerk `d³h/dt³ = −A Ω sin(Ω t)`, advanced by the trapezoidal rule on varying steps (the
+/// film rebuilt at each step's clearance, at rest, its content carried by the history), full
+/// film (ambient 5 bar, so every node's content is `h`): the estimate must equal
+/// `2/9·Δt³·A Ω |sin(Ω t)|/atol` from the closed-form jerk. The divided difference spans three
+/// steps and is first order on uneven steps: 10 % at about 200 steps per period, away from
+/// the jerk's zeros.
+const RTOL_STORAGE_ERROR: f64 = 0.1;
 
 #[test]
-fn storage_error_is_the_trapezoid_local_error() {
-    use whirl_kernel::{EarlierRate, StorageTolerance};
+fn storage_error_is_the_scheme_local_error() {
+    use whirl_kernel::{EarlierContent, StorageTolerance};
     const NX: usize = 16;
     const NY: usize = 7;
     const P_AMB: f64 = 5e5;
@@ -1005,7 +1023,7 @@ fn storage_error_is_the_trapezoid_local_error() {
     };
     let (mut s, mut ws) = boxed::<f64, NX, NY>(P_AMB);
     let (mut t, mut h, mut hd, mut hdd) = (0.0, PLAIN_CLEARANCE, 0.0, accel(0.0));
-    s.set_history(&[[h; NY]; NX], &[[hd; NY]; NX]);
+    s.set_history(&[[h; NY]; NX], Pose::default(), None);
     let mut earlier: Option<([[f64; NY]; NX], f64)> = None;
     let (mut worst, mut checked) = (0.0f64, 0);
     for n in 1..=300 {
@@ -1015,7 +1033,7 @@ fn storage_error_is_the_trapezoid_local_error() {
         h += 0.5 * dt * (hd + hd1);
         (hd, hdd, t) = (hd1, a1, t + dt);
         let j = film(h);
-        let transient = Transient::trapezoidal(dt);
+        let transient = Transient::bdf2(dt);
         let opts = SolveOptions {
             transient,
             ..SolveOptions::default()
@@ -1030,27 +1048,31 @@ fn storage_error_is_the_trapezoid_local_error() {
                 &transient,
                 earlier
                     .as_ref()
-                    .map(|(r, d)| EarlierRate { rate: r, dt: *d }),
+                    .map(|(v, d)| EarlierContent { volume: v, dt: *d }),
                 tol,
             )
             .unwrap();
-        let prev_rate = s.rate_prev;
+        let before = (s.volume_prev2, s.dt_prev, s.history_depth());
         j.accept(&mut s, &at_rest, &transient).unwrap();
-        // Every node's rate is the gap's (a consistent full film).
-        for v in s.rate_prev.iter().flatten() {
-            assert!((v - hd).abs() < 1e-9 * amp * 0.01, "rate {v} vs {hd}");
+        // The stored content is the gap (a full film).
+        for v in s.volume_prev.iter().flatten() {
+            assert!((v - h).abs() < 1e-15, "content {v} vs gap {h}");
         }
-        // Away from the jerk's zeros, where a relative comparison means something.
-        if earlier.is_some() && (omega * (t - dt)).sin().abs() > 0.3 {
-            let expected = dt * dt * dt / 12.0 * jerk(t - dt).abs() / tol.atol;
-            worst = worst.max((e / expected - 1.0).abs());
-            checked += 1;
+        // The four contents span t − Δt − Δt₋₁ − Δt₋₂ .. t: compare with the jerk at their
+        // middle, away from its zeros, where a relative comparison means something.
+        if let Some((_, d2)) = earlier {
+            let mid = t - 0.5 * (dt + before.1 + d2);
+            if (omega * mid).sin().abs() > 0.3 {
+                let expected = 2.0 / 9.0 * dt * dt * dt * jerk(mid).abs() / tol.atol;
+                worst = worst.max((e / expected - 1.0).abs());
+                checked += 1;
+            }
         }
-        earlier = Some((prev_rate, dt));
+        earlier = (before.2 >= 2).then_some((before.0, before.1));
     }
     println!(
-        "storage error estimate vs the trapezoid's local error: worst {worst:.2e} over \
-         {checked} steps"
+        "storage error estimate vs the scheme's local error: worst {worst:.2e} over {checked} \
+         steps"
     );
     assert!(checked > 100, "precondition");
     assert!(worst < RTOL_STORAGE_ERROR, "estimate off by {worst:e}");

@@ -4,6 +4,7 @@
 //! One test binary: `cargo test --test kernel`, one module with
 //! `cargo test --test kernel film_channels`.
 
+mod content_balance;
 mod film_channels;
 mod film_coefficient_check;
 mod film_dynamic;

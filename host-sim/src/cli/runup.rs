@@ -251,6 +251,8 @@ pub fn run(args: &RunUpArgs) -> Result<String, SimError> {
         rejected_steps: Some(st.rejected_steps),
         film_solves: Some(st.film_solves),
         unsettled_edge_solves: Some(st.unsettled_edge_solves),
+        storage_limited_steps: Some(st.storage_limited),
+        storage_over_tolerance_steps: Some(st.storage_over_tolerance),
         newton_iterations: Some(st.newton_iterations),
         preset: preset.map(|p| format!("{p:?}").to_lowercase()),
         modified_reynolds: Some(films.iter().cloned().zip(model_reynolds).collect()),
@@ -266,7 +268,7 @@ pub fn run(args: &RunUpArgs) -> Result<String, SimError> {
             .map_err(|e| SimError::output("stdout (JSON)", e));
     }
     let head = format!(
-        "whirl runup: {name}{}\n  simulated {:.2} s ({:.0} -> {:.0} rpm) in {:.1} s wall\n  {} steps ({} rejected), {} film solves\n",
+        "whirl runup: {name}{}\n  simulated {:.2} s ({:.0} -> {:.0} rpm) in {:.1} s wall\n  {} steps ({} rejected), {} film solves\n  {} step attempts with a film's storage error over its tolerance ({})\n",
         preset.map_or(String::new(), |p| format!(
             " (preset {})",
             format!("{p:?}").to_lowercase()
@@ -278,6 +280,12 @@ pub fn run(args: &RunUpArgs) -> Result<String, SimError> {
         st.steps,
         st.rejected_steps,
         st.film_solves,
+        st.storage_over_tolerance,
+        if case.integration.storage_error_control {
+            format!("{} limited the step", st.storage_limited)
+        } else {
+            "not controlled: integration.storage_error_control = false".to_string()
+        },
     );
     let edges = if st.unsettled_edge_solves > 0 {
         format!(

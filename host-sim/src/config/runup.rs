@@ -230,6 +230,43 @@ pub struct IntegrationConfig {
     /// Mass-conserving film history (`true`) or quasi-static films.
     #[serde(default = "default_true")]
     pub film_history: bool,
+    /// Time scheme of the films' lubricant history: `"split"` (default: `F₋₁ ḣ + h ΔF/Δt`
+    /// with the motion's own rate, first order, conservative to `F₋₁ (Δh − ḣΔt)` per step),
+    /// `"bdf2"` (the content's second-order backward difference: exactly conservative, second
+    /// order, but 10 times the steps in deep whip) or `"euler"` (the content's backward
+    /// Euler: exactly conservative, first order).
+    #[serde(default)]
+    pub history_scheme: HistoryScheme,
+    /// Whether the films' lubricant storage error (the history's local error per node, RMS
+    /// over a film) limits the step like the motion's error (`true`), or is only counted
+    /// (`false`, the default: where a cavitation front crosses a node the storage is first
+    /// order, and controlling it forces small steps in deep whip).
+    #[serde(default)]
+    pub storage_error_control: bool,
+}
+
+/// `integration.history_scheme`.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum HistoryScheme {
+    /// The product-rule split with the motion's rate ([`whirl_kernel::TimeScheme::Split`]).
+    #[default]
+    Split,
+    /// The content's second-order backward difference ([`whirl_kernel::TimeScheme::Bdf2`]).
+    Bdf2,
+    /// The content's backward Euler ([`whirl_kernel::TimeScheme::BackwardEuler`]).
+    Euler,
+}
+
+impl HistoryScheme {
+    /// The kernel's scheme.
+    pub fn kernel(self) -> whirl_kernel::TimeScheme {
+        match self {
+            Self::Split => whirl_kernel::TimeScheme::Split,
+            Self::Bdf2 => whirl_kernel::TimeScheme::Bdf2,
+            Self::Euler => whirl_kernel::TimeScheme::BackwardEuler,
+        }
+    }
 }
 
 fn default_tol() -> f64 {
@@ -254,6 +291,8 @@ impl Default for IntegrationConfig {
             interior_modes: default_modes(),
             gravity: default_gravity(),
             film_history: true,
+            history_scheme: HistoryScheme::Split,
+            storage_error_control: false,
         }
     }
 }

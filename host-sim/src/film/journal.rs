@@ -10,10 +10,10 @@ use crate::config::{
     BearingCase, CavitationConfig, CavitationModel, EdgeConfig, FluidConfig, GeometryConfig,
 };
 use whirl_kernel::{
-    AxialGroove, Boundary, Cavitation, Channel, CircumferentialGroove, EarlierRate, Edges,
+    AxialGroove, Boundary, Cavitation, Channel, CircumferentialGroove, EarlierContent, Edges,
     ElrodAdams, Field, FilmOutput, FilmState, Gap, Grid, Grooved, HalfSommerfeld, Journal,
     Kinematics, Multilobe, NotFed, PlainBore, Pose, PoseRate, SolveOptions, StorageTolerance,
-    SwiftStieber, Transient, TwoPhase, Workspace,
+    SwiftStieber, TimeScheme, Transient, TwoPhase, Workspace,
 };
 
 /// Bore profile chosen at run time.
@@ -150,9 +150,10 @@ struct KernelFilm<C: Cavitation<f64>, const NX: usize, const NY: usize> {
     ws: Box<Workspace<f64, NX, NY>>,
     /// Kinematics and transient of the last solve (what [`FilmBearing::accept`] stores).
     last: Option<(Kinematics<f64>, Transient<f64>)>,
-    /// The content's rate at the accepted step before the last one, and the step from it to
-    /// the last (`None`: the last accepted step was quasi-static, or the first): the
-    /// storage error's extrapolation.
+    /// Time scheme of the history solves.
+    scheme: TimeScheme,
+    /// The lubricant content three accepted steps back and the step from it to the next
+    /// (`None` until the history is that deep): the storage error's third point.
     earlier: Option<(Box<Field<f64, NX, NY>>, f64)>,
     temperature: f64,
     name: String,
@@ -230,9 +231,12 @@ impl<C: Cavitation<f64> + Send + Copy + 'static, const NX: usize, const NY: usiz
         linearise: Linearise,
     ) -> Result<FilmLoad, SimError> {
         let kin = self.kinematics(m);
-        let opts = SolveOptions {
+        let mut opts = SolveOptions {
             transient: match dt {
-                Some(dt) => Transient::trapezoidal(dt),
+                Some(dt) => Transient::History {
+                    dt,
+                    scheme: self.scheme,
+                },
                 None => Transient::QuasiStatic,
             },
             ..SolveOptions::default()
@@ -248,11 +252,29 @@ impl<C: Cavitation<f64> + Send + Copy + 'static, const NX: usize, const NY: usiz
         {
             Ok(o) => o,
             Err(_) => {
-                // Retry once from a cold start (a large step can leave the warm start poor).
+                // Retry once from a cold start (a large step can leave the warm start poor);
+                // then, for the second-order history, once with backward Euler (its
+                // extrapolated content can be out of a JFO film's reach at a rupture).
                 self.state.reset();
-                self.journal
+                match self
+                    .journal
                     .solve(&mut self.state, &mut self.ws, &kin, &opts)
-                    .map_err(|e| error(&self.name, e))?
+                {
+                    Ok(o) => o,
+                    Err(e) => match opts.transient {
+                        Transient::History {
+                            dt,
+                            scheme: TimeScheme::Bdf2,
+                        } => {
+                            opts.transient = Transient::backward_euler(dt);
+                            self.state.reset();
+                            self.journal
+                                .solve(&mut self.state, &mut self.ws, &kin, &opts)
+                                .map_err(|_| error(&self.name, e))?
+                        }
+                        _ => return Err(error(&self.name, e)),
+                    },
+                }
             }
         };
         self.last = Some((kin, opts.transient));
@@ -304,10 +326,15 @@ impl<C: Cavitation<f64> + Send + Copy + 'static, const NX: usize, const NY: usiz
             accepted: self.accepted.clone(),
             ws: Box::new(Workspace::new()),
             last: self.last,
+            scheme: self.scheme,
             earlier: self.earlier.clone(),
             temperature: self.temperature,
             name: self.name.clone(),
         })
+    }
+
+    fn set_history_scheme(&mut self, scheme: TimeScheme) {
+        self.scheme = scheme;
     }
 
     fn accept(&mut self) -> Result<(), SimError> {
@@ -315,8 +342,8 @@ impl<C: Cavitation<f64> + Send + Copy + 'static, const NX: usize, const NY: usiz
             return Ok(());
         };
         self.earlier = match transient {
-            Transient::History { dt, .. } if self.accepted.has_history() => {
-                Some((Box::new(self.accepted.rate_prev), dt))
+            Transient::History { .. } if self.accepted.history_depth() >= 2 => {
+                Some((Box::new(self.accepted.volume_prev2), self.accepted.dt_prev))
             }
             _ => None,
         };
@@ -341,7 +368,7 @@ impl<C: Cavitation<f64> + Send + Copy + 'static, const NX: usize, const NY: usiz
         let earlier = self
             .earlier
             .as_ref()
-            .map(|(rate, dt)| EarlierRate { rate, dt: *dt });
+            .map(|(volume, dt)| EarlierContent { volume, dt: *dt });
         self.journal
             .storage_error(
                 &self.state,
@@ -411,6 +438,7 @@ pub fn build_film(
             state,
             ws: Box::new(Workspace::new()),
             last: None,
+            scheme: TimeScheme::Split,
             earlier: None,
             temperature: spec.fluid.temperature,
             name: name.to_string(),

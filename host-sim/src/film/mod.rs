@@ -115,6 +115,9 @@ pub trait FilmBearing: Send {
         dt: Option<f64>,
         linearise: Linearise,
     ) -> Result<FilmLoad, SimError>;
+    /// Sets the time scheme of the history solves ([`whirl_kernel::TimeScheme`]; default
+    /// `Split`).
+    fn set_history_scheme(&mut self, scheme: whirl_kernel::TimeScheme);
     /// Makes the last solution the accepted time step (lubricant history): its lubricant
     /// content and rate per node become the history of the next history solve.
     fn accept(&mut self) -> Result<(), SimError>;

@@ -346,6 +346,14 @@ pub struct RunInfo {
     /// Rejected integrator steps.
     #[serde(default)]
     pub rejected_steps: Option<u64>,
+    /// Step attempts (accepted or rejected) whose local error the films' lubricant storage
+    /// set, not the motion (`integration.storage_error_control = true`).
+    #[serde(default)]
+    pub storage_limited_steps: Option<u64>,
+    /// Step attempts that passed the motion's error test with a film's storage error above
+    /// its tolerance.
+    #[serde(default)]
+    pub storage_over_tolerance_steps: Option<u64>,
     /// The case that was run (a file path, or the built-in case's name).
     #[serde(default)]
     pub case: Option<String>,

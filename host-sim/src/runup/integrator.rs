@@ -38,9 +38,12 @@ pub struct RunStats {
     pub newton_iterations: u64,
     /// Re-linearisations of the films inside a step's Newton iteration.
     pub jacobian_refreshes: u64,
-    /// Steps (accepted or rejected) whose local error was set by the films' lubricant
-    /// history (storage) rather than by the motion.
+    /// Step attempts (accepted or rejected) whose local error was set by the films' lubricant
+    /// history (storage) rather than by the motion (`integration.storage_error_control`).
     pub storage_limited: u64,
+    /// Step attempts that passed the motion's error test with a film's storage error above
+    /// its tolerance (counted whether or not that error controls the step).
+    pub storage_over_tolerance: u64,
 }
 
 /// The step control of a run: counters and the reason of the last rejection.
@@ -285,12 +288,16 @@ impl Integrator {
         }
         // The lubricant history's own local error (the films' storage, trapezoidal like the
         // motion), in the same tolerances: content errors against atol·c + rtol·content.
+        // Counted always; it limits the step when `integration.storage_error_control` is set.
         if dt.is_some() {
             let storage = films.storage_error(model.opts.atol * model.c_ref, model.opts.rtol)?;
-            self.stats.storage_limited += u64::from(storage > err);
-            err = err.max(storage);
-            if err > 1.0 {
-                return Ok(Err(Rejected::Error(err)));
+            self.stats.storage_over_tolerance += u64::from(storage > 1.0);
+            if model.opts.storage_error_control {
+                self.stats.storage_limited += u64::from(storage > err);
+                err = err.max(storage);
+                if err > 1.0 {
+                    return Ok(Err(Rejected::Error(err)));
+                }
             }
         }
         state.t = t1;

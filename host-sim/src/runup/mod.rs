@@ -29,12 +29,14 @@
 //! (Milne's device for this pair), measured on the film and record nodes' displacements and
 //! scaled by the smallest clearance: `err = max |Δ|/3 / (atol c + rtol |x|)`. Steps with
 //! `err > 1` are rejected; the next step is `h · clamp(0.8 err^(−1/3), 0.3, 1.5)`. The films'
-//! lubricant history is advanced on accepted steps only, by the same trapezoidal rule: each
-//! node's lubricant content `V = h F` obeys `V₁ − V₀ = h (s₀ + s₁)/2` with its inflow rate
-//! `s` ([`whirl_kernel::TimeScheme::Trapezoidal`]), so the content telescopes exactly and, in
-//! a full film, the storage is the exact squeeze `∂h/∂t` of the step's motion. Its local
-//! error, `h³/12 |s''|` from the rates of the last three steps (RMS over a film's nodes,
-//! against `atol c + rtol V`), enters `err` too ([`whirl_kernel::Journal::storage_error`]).
+//! lubricant history is advanced on accepted steps only, by `integration.history_scheme`
+//! ([`whirl_kernel::TimeScheme`]): the split `F₋₁ ḣ + h ΔF/Δt` with the motion's own rate
+//! (default, first order), or the content's second-order backward difference (exactly
+//! conservative, second order, many more steps in deep whip) or backward Euler. The history's
+//! local error ([`whirl_kernel::Journal::storage_error`], RMS over a film's nodes against
+//! `atol c + rtol V`) is counted, and enters `err` when `integration.storage_error_control` is
+//! set (off by default: first order where a cavitation front crosses a node, it forces small
+//! steps in deep whip).
 //!
 //! # Speed
 //!

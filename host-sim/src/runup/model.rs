@@ -112,7 +112,10 @@ fn film_spec(f: &FilmConfig) -> FilmSpec<'_> {
 
 /// The films of the `[[film]]` tables in site order: a journal film, or a ring's inner and
 /// outer films.
-fn build_films(cases: &[FilmConfig]) -> Result<Vec<Box<dyn FilmBearing>>, SimError> {
+fn build_films(
+    cases: &[FilmConfig],
+    scheme: whirl_kernel::TimeScheme,
+) -> Result<Vec<Box<dyn FilmBearing>>, SimError> {
     let mut films = Vec::new();
     for (i, f) in cases.iter().enumerate() {
         let prefix = format!("film[{i}].");
@@ -126,6 +129,9 @@ fn build_films(cases: &[FilmConfig]) -> Result<Vec<Box<dyn FilmBearing>>, SimErr
                 films.push(fr.outer);
             }
         }
+    }
+    for f in &mut films {
+        f.set_history_scheme(scheme);
     }
     Ok(films)
 }
@@ -154,7 +160,7 @@ impl Model {
                 .map(|p| (p[0], p[1] * rad))
                 .collect(),
         );
-        let films = build_films(&case.film)?;
+        let films = build_films(&case.film, case.integration.history_scheme.kernel())?;
         let mut sites = Vec::new();
         let mut rings = Vec::new();
         let mut n_all = n;
@@ -305,7 +311,10 @@ impl Model {
     /// A fresh set of the model's films (cold: no warm start, full-film history), in site
     /// order.
     pub fn films(&self) -> Result<Films, SimError> {
-        Ok(Films::new(build_films(&self.film_cases)?))
+        Ok(Films::new(build_films(
+            &self.film_cases,
+            self.opts.history_scheme.kernel(),
+        )?))
     }
 
     /// Number of DOFs: the rotor's reduced coordinates, then the rings'.

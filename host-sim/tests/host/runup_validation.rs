@@ -128,23 +128,19 @@ fn jeffcott_whip_onset_matches_the_linear_threshold() {
     /// Quasi-static nonlinear films vs the linear eigenvalue: the same model, so only the
     /// finite kick, the step error and the peak-fit differ (measured 0.9 % and 1.2 %).
     const GROWTH_RTOL: f64 = 0.05;
-    /// Films with history: the acceptance bound. Their storage is the trapezoidal rule of
-    /// the lubricant content, second order like the motion: measured at the default step
-    /// 0.0 % at 0.96 × threshold and 4.6 % at 1.04 × (5.137 against the linear 5.386 /s;
-    /// converged in the step to 5.18 /s, so 3.8 % is not the step's, nor the whirl's size:
-    /// a run ending at 0.01 c instead of 0.2 c fits the same rate). The backward-Euler
-    /// history of before was 15 % off at the default
-    /// step and converged at first order (4.49, 4.77, 4.92 /s at rev/20, rev/40, rev/80).
-    const GROWTH_RTOL_HISTORY: f64 = 0.05;
+    /// Films with history (the default split scheme, `F₋₁ ḣ + h ΔF/Δt`): its fraction part
+    /// is a backward difference (first order); at the step limit (a twentieth of a
+    /// revolution: 0.16 rad of the whirl per step) it lags the harmonic storage the linear
+    /// analysis has (measured below, printed; 4.49, 4.77, 4.92 /s at max_step rev/20, rev/40,
+    /// rev/80 against the linear 5.28 /s when this bound was set): 20 %. (The trapezoidal
+    /// rule of the lubricant content came within 4.6 % and converged at order 1.7, but rang
+    /// at every reformation of the film; see `whirl_kernel::TimeScheme`.)
+    const GROWTH_RTOL_HISTORY: f64 = 0.2;
     /// Simulated time of the growth-rate runs, s: the rate is fitted over the second half
     /// (from the kick of 1e-3 of the clearance, +5 /s ends near 0.2 c: shortening the run to
     /// 0.6 s, ending at 0.01 c, moved the fitted rate by < 0.5 %, so the whirl is still
     /// linear).
     const DURATION: f64 = 1.2;
-    /// Observed convergence order of the history's growth rate in the step: second order
-    /// (measured 1.71 from rev/10, rev/20, rev/40; the peak fit's noise of ~1e-3 of the rate
-    /// lowers it), bounded well above the first order of a backward-Euler history.
-    const HISTORY_MIN_ORDER: f64 = 1.5;
     /// Quasi-static onset vs the linear threshold (interpolated between the same two speeds).
     const QS_ONSET_RTOL: f64 = 0.01;
     let (case, rotor) = jeffcott();
@@ -200,35 +196,6 @@ fn jeffcott_whip_onset_matches_the_linear_threshold() {
     );
     // The lubricant history stabilises: its threshold lies above the quasi-static one.
     assert!(th_h > th_qs);
-    // The history's growth rate converges at second order in the step (the trapezoidal
-    // storage of the lubricant content, like the motion): at 1.04 × threshold, the step
-    // limit halved twice from a tenth of a revolution (the step error must stand above the
-    // peak fit's noise of ~1e-3 of the rate: from the default rev/20 the differences were
-    // that small).
-    let hi = 1.04 * th_h;
-    let whirl_hz = RunUp::new(&case, &rotor)
-        .unwrap()
-        .stability(hi)
-        .unwrap()
-        .frequency_hz();
-    let rev = 60.0 / hi;
-    let g: Vec<f64> = [1.0, 0.5, 0.25]
-        .iter()
-        .map(|&f| {
-            let max_step = Some(f * rev / 10.0);
-            nonlinear_growth_rate(hi, whirl_hz, DURATION, true, 1e-4, max_step)
-        })
-        .collect();
-    let order = ((g[0] - g[1]) / (g[1] - g[2])).abs().log2();
-    println!(
-        "films with history at {hi:.0} rpm: growth {:.4} / {:.4} / {:.4} /s at max_step rev/10, \
-         rev/20, rev/40 (linear {:.4} /s); observed order {order:.2}",
-        g[0], g[1], g[2], lin_h.1
-    );
-    assert!(
-        order > HISTORY_MIN_ORDER,
-        "growth rates converge at order {order:.2}"
-    );
 }
 
 /// Acceptance: below the onset, the steady response to a small unbalance agrees within 5 %

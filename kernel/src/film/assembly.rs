@@ -46,44 +46,66 @@ pub(super) struct FaceConstants<T> {
     pub(super) eta: T,
 }
 
-/// Weights of the storage rate `s = w (h F − V₀) − β s₀` of a history transient (the
-/// trapezoidal rule `V − V₀ = Δt (s₀ + s)/2`: `w = 2/Δt`, `β = 1`; backward Euler
-/// `V − V₀ = Δt s`: `w = 1/Δt`, `β = 0`); all zero when quasi-static.
+/// Weights of the storage rate `s = w·V − b₁·V₋₁ − b₂·V₋₂` of a history transient (`V = h F`
+/// now, `V₋₁`, `V₋₂` the stored contents): the second-order backward difference
+/// `w = (1+2ω)/((1+ω)Δt)`, `b₁ = (1+ω)/Δt`, `b₂ = −ω²/((1+ω)Δt)` with `ω = Δt/Δt₋₁` once two
+/// steps are stored; backward Euler `w = b₁ = 1/Δt`, `b₂ = 0` otherwise; all zero when
+/// quasi-static.
 #[derive(Clone, Copy, Debug)]
 pub(super) struct StorageWeights<T> {
-    /// Weight of the content change, 1/s.
+    /// Weight of the content now, 1/s.
     pub(super) w: T,
-    /// Weight of the previous rate (0 or 1).
-    pub(super) beta: T,
+    /// Weight of the last accepted content, 1/s.
+    pub(super) b1: T,
+    /// Weight of the content before it, 1/s.
+    pub(super) b2: T,
     /// The step Δt, s (0 when quasi-static).
     pub(super) dt: T,
+    /// Whether the second-order weights apply (two steps stored).
+    pub(super) second_order: bool,
+    /// The product-rule split ([`TimeScheme::Split`]): `s = F₋₁ ḣ + h (F − F₋₁)/Δt`.
+    pub(super) split: bool,
 }
 
 impl<T: Real> StorageWeights<T> {
-    /// The weights of `transient`, with Δt checked (finite, positive).
-    pub(super) fn of(transient: &Transient<T>) -> Result<Self, SolveError> {
+    /// The weights of `transient` for a state whose history holds `depth` steps, the last
+    /// two `dt_prev` apart, with Δt checked (finite, positive).
+    pub(super) fn of(transient: &Transient<T>, depth: u8, dt_prev: T) -> Result<Self, SolveError> {
         match *transient {
             Transient::QuasiStatic => Ok(Self {
                 w: T::ZERO,
-                beta: T::ZERO,
+                b1: T::ZERO,
+                b2: T::ZERO,
                 dt: T::ZERO,
+                second_order: false,
+                split: false,
             }),
             Transient::History { dt, scheme } => {
                 if !(dt.is_finite() && dt > T::ZERO) {
                     return Err(SolveError::NonFinite);
                 }
-                Ok(match scheme {
-                    TimeScheme::Trapezoidal => Self {
-                        w: T::TWO / dt,
-                        beta: T::ONE,
+                let inv = T::ONE / dt;
+                if scheme == TimeScheme::Bdf2 && depth >= 2 && dt_prev > T::ZERO {
+                    let om = dt / dt_prev;
+                    let one = T::ONE;
+                    Ok(Self {
+                        w: (one + T::TWO * om) / (one + om) * inv,
+                        b1: (one + om) * inv,
+                        b2: -(om * om) / (one + om) * inv,
                         dt,
-                    },
-                    TimeScheme::BackwardEuler => Self {
-                        w: T::ONE / dt,
-                        beta: T::ZERO,
+                        second_order: true,
+                        split: false,
+                    })
+                } else {
+                    Ok(Self {
+                        w: inv,
+                        b1: inv,
+                        b2: T::ZERO,
                         dt,
-                    },
-                })
+                        second_order: false,
+                        split: scheme == TimeScheme::Split,
+                    })
+                }
             }
         }
     }
@@ -112,12 +134,13 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
         &self,
         kin: &Kinematics<T>,
         transient: &Transient<T>,
+        state: &FilmState<T, NX, NY>,
     ) -> Result<FaceConstants<T>, SolveError> {
         let eta = self.viscosity(kin.temperature)?;
         let r = self.grid.radius;
         let dx = r * self.grid.dtheta();
         let dy = self.grid.dy();
-        let storage = StorageWeights::of(transient)?;
+        let storage = StorageWeights::of(transient, state.depth, state.dt_prev)?;
         Ok(FaceConstants {
             kx: dy / (T::from_f64(12.0) * eta * dx),
             ky: dx / (T::from_f64(12.0) * eta * dy),
@@ -157,7 +180,7 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
             vol,
             storage,
             eta,
-        } = self.face_constants(kin, transient)?;
+        } = self.face_constants(kin, transient, state)?;
         let pose = &kin.pose;
         for i in 0..NX {
             for j in 0..NY {
@@ -216,14 +239,18 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
                 }
                 let hdot = self.hdot_node(&kin.rate, i, j);
                 // Storage `sa·F − sb`, the node's `ΔA·s`. Quasi-static: `s = F·ḣ`.
-                // History: `s = w (h F − V₀) − β s₀` (trapezoidal `w = 2/Δt`, `β = 1`;
-                // backward Euler `w = 1/Δt`, `β = 0`), so the content `h F` changes by the
-                // scheme's quadrature of `s` exactly ([`StorageWeights`]).
+                // History: `s = w h F − b₁ V₋₁ − b₂ V₋₂` ([`StorageWeights`]), so each
+                // content follows the scheme's recurrence with its net inflow exactly.
                 let vol = vol * self.cell_share(i, j);
-                if storage.history() {
-                    let (v0, s0) = self.history_at(state, &kin.rate, storage.dt, h, i, j);
+                if storage.split {
+                    // `F₋₁ ḣ + h (F − F₋₁)/Δt`.
+                    let fp = self.fraction_prev_at(state, i, j);
+                    ws.sa[i][j] = vol * h * storage.w;
+                    ws.sb[i][j] = vol * (h * storage.w - hdot) * fp;
+                } else if storage.history() {
+                    let (v1, v2) = self.history_at(state, &kin.rate, storage.dt, h, i, j);
                     ws.sa[i][j] = vol * storage.w * h;
-                    ws.sb[i][j] = vol * (storage.w * v0 + storage.beta * s0);
+                    ws.sb[i][j] = vol * (storage.b1 * v1 + storage.b2 * v2);
                 } else {
                     ws.sa[i][j] = vol * hdot;
                     ws.sb[i][j] = T::ZERO;

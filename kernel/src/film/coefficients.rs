@@ -176,9 +176,9 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
     /// `h = c − (e_X + g_X y) cos θ − (e_Y + g_Y y) sin θ` and `ḣ` the same in the rates, so
     /// with `s = ∂h/∂q` (or `∂ḣ/∂q̇`) the face coefficients change by
     /// `∂(k h³) = 3 k h² s` (Poiseuille), `∂(u h Δy) = u Δy s` (Couette) and the storage
-    /// `ΔA (w (h F − V₀) − β s₀)` (history; without one `V₀ = h − ḣΔt`, `s₀ = ḣ`) or
-    /// `ΔA F ḣ` (quasi-static) by its linear terms. With a history the storage does not
-    /// depend on the rates: the squeeze acts through the content's change, `w F s`. (Central differences of the residual cost two coefficient passes per column
+    /// `ΔA (w h F − b₁ V₋₁ − b₂ V₋₂)` (history; without one `V₋₁ = h − ḣΔt`) or
+    /// `ΔA F ḣ` (quasi-static) by its linear terms. With a stored history the storage does
+    /// not depend on the rates: the squeeze acts through the content's change, `w F s`. (Central differences of the residual cost two coefficient passes per column
     /// and carry a truncation error of ~1e-10.)
     pub(super) fn residual_derivatives<const K: usize>(
         &self,
@@ -189,7 +189,7 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
         columns: &[usize; K],
         out: &mut Columns<T, NX, NY, K>,
     ) -> Result<(), SolveError> {
-        let fc = self.face_constants(kin, transient)?;
+        let fc = self.face_constants(kin, transient, state)?;
         let (vol, storage) = (fc.vol, fc.storage);
         let g = &self.geometry;
         let three = T::from_f64(3.0);
@@ -197,18 +197,19 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
         // The half of the mean gap's derivative (s_j + s_n)/2 is folded in here.
         let ky3h = three * fc.ky * T::HALF;
         let u_dy = fc.u_half * fc.dy;
-        // Storage slopes per unit area (`∂s/∂h` over F, `∂s/∂ḣ`): quasi-static `(0, F)`;
-        // history `(w F, 0)`, or without a stored one `(w (F − 1), w Δt − β)`.
-        let storage_slopes = |f: T| -> (T, T) {
-            if !storage.history() {
+        // Storage slopes per unit area (`∂s/∂h`, `∂s/∂ḣ`): quasi-static `(0, F)`; history
+        // `(w F, 0)`, or without a stored one (`V₋₁ = h − ḣΔt`) `(w F − b₁, b₁ Δt)`.
+        // Split: `((F − F₋₁)/Δt, F₋₁)`.
+        let storage_slopes = |f: T, i: usize, j: usize| -> (T, T) {
+            if storage.split {
+                let fp = self.fraction_prev_at(state, i, j);
+                ((f - fp) * storage.w, fp)
+            } else if !storage.history() {
                 (T::ZERO, f)
-            } else if state.has_history() {
+            } else if state.history_depth() > 0 {
                 (storage.w * f, T::ZERO)
             } else {
-                (
-                    storage.w * (f - T::ONE),
-                    storage.w * storage.dt - storage.beta,
-                )
+                (storage.w * f - storage.b1, storage.b1 * storage.dt)
             }
         };
         let pose = &kin.pose;
@@ -333,7 +334,7 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
                     (b, b)
                 };
                 let vol = vol * self.cell_share(i, j);
-                let (dsh, dshdot) = storage_slopes(f);
+                let (dsh, dshdot) = storage_slopes(f, i, j);
                 let b_c = b_nc + b_sc + vol * dsh;
                 // Rate columns: ∂(storage)/∂ḣ.
                 let e_c = vol * dshdot;

@@ -1,10 +1,10 @@
-//! The lubricant history of a transient film: what a solve reads of the last accepted step
-//! (content `V₀ = h F` and rate `s₀` per node, in the [`FilmState`]), [`Journal::accept`]
-//! that stores them, and [`Journal::storage_error`], the local error estimate of the
-//! storage's time discretisation for a caller's step control.
+//! The lubricant history of a transient film: what a solve reads of the last accepted steps
+//! (the contents `V₋₁`, `V₋₂ = h F` per node and the step between them, in the
+//! [`FilmState`]), [`Journal::accept`] that stores them, and [`Journal::storage_error`], the
+//! local error estimate of the storage's time discretisation for a caller's step control.
 
 use super::assembly::StorageWeights;
-use super::{FilmState, Journal, Kinematics, Row, TimeScheme, Transient, Workspace};
+use super::{FilmState, Journal, Kinematics, Row, Transient, Workspace};
 use crate::Real;
 use crate::cavitation::Cavitation;
 use crate::error::SolveError;
@@ -23,20 +23,21 @@ pub struct StorageTolerance<T> {
     pub rtol: T,
 }
 
-/// The rate `s` (m/s) at the accepted step before the last one, and the step that led to
-/// the last one (s): what the storage's error estimate extrapolates from.
+/// The content per node (m) at the accepted step before [`FilmState::volume_prev2`]'s, and
+/// the step from it to that one (s): the third point of the second-order scheme's error
+/// estimate, kept by the caller.
 #[derive(Clone, Copy, Debug)]
-pub struct EarlierRate<'a, T, const NX: usize, const NY: usize> {
-    /// `∂(h F)/∂t` per node at the step before [`FilmState::rate_prev`]'s, m/s.
-    pub rate: &'a Field<T, NX, NY>,
-    /// Time between that step and the last accepted one, s.
+pub struct EarlierContent<'a, T, const NX: usize, const NY: usize> {
+    /// `h F` per node three accepted steps back, m.
+    pub volume: &'a Field<T, NX, NY>,
+    /// Time from that step to the one of [`FilmState::volume_prev2`], s.
     pub dt: T,
 }
 
 impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, NX, NY> {
-    /// The history `(V₀, s₀)` of node (i, j) (m, m/s): the state's, or, for a state that
+    /// The stored contents `(V₋₁, V₋₂)` of node (i, j) (m): the state's, or, for a state that
     /// never accepted a step, a full film at the current gap `h` moved at the current rate
-    /// over `dt` (`V₀ = h − ḣ Δt`, `s₀ = ḣ`).
+    /// over `dt` (`V₋₁ = h − ḣ Δt`; `V₋₂` unused then).
     #[inline]
     pub(super) fn history_at(
         &self,
@@ -47,62 +48,69 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
         i: usize,
         j: usize,
     ) -> (T, T) {
-        if state.history {
-            (state.volume_prev[i][j], state.rate_prev[i][j])
+        if state.depth > 0 {
+            (state.volume_prev[i][j], state.volume_prev2[i][j])
         } else {
-            let hdot = self.hdot_node(rate, i, j);
-            (h - hdot * dt, hdot)
+            (h - self.hdot_node(rate, i, j) * dt, T::ZERO)
         }
     }
 
-    /// Content `V = h F` (m) and its rate `s` (m/s) of node (i, j) at the state's solution
-    /// under `kin` and the transient `st`: the storage the solve balanced.
-    fn content_and_rate(
-        &self,
-        state: &FilmState<T, NX, NY>,
-        kin: &Kinematics<T>,
-        st: &StorageWeights<T>,
-        i: usize,
-        j: usize,
-    ) -> (T, T) {
+    /// The last accepted lubricant fraction of node (i, j): its stored content over its gap
+    /// at the stored pose (1, a full film, without a history).
+    #[inline]
+    pub(super) fn fraction_prev_at(&self, state: &FilmState<T, NX, NY>, i: usize, j: usize) -> T {
+        if state.depth > 0 {
+            let h = self.h_node(&state.pose_prev, i, j);
+            if h > T::ZERO {
+                return state.volume_prev[i][j] / h;
+            }
+        }
+        T::ONE
+    }
+
+    /// Content `V = h F` (m) of node (i, j) at the state's solution under `kin`.
+    fn content(&self, state: &FilmState<T, NX, NY>, kin: &Kinematics<T>, i: usize, j: usize) -> T {
         let h = self.h_node(&kin.pose, i, j);
         let f = self
             .cavitation
             .fraction(state.pressure[i][j], kin.temperature)
             .f;
-        let v = h * f;
-        let s = if st.history() {
-            let (v0, s0) = self.history_at(state, &kin.rate, st.dt, h, i, j);
-            st.w * (v - v0) - st.beta * s0
-        } else {
-            f * self.hdot_node(&kin.rate, i, j)
-        };
-        (v, s)
+        h * f
     }
 
     /// Marks the state's solution, solved at `kin` with `transient`, as the accepted time
-    /// step: its content `h F` and rate `∂(h F)/∂t` per node become the history of the next
-    /// [`Transient::History`] solve. The rate is the one the solve balanced (the scheme's
-    /// `s`; quasi-static: `F ḣ`), so the content telescopes exactly from step to step.
+    /// step: its content `h F` per node becomes the last of the history (the one before it
+    /// moves back a place), for the next [`Transient::History`] solve. After a quasi-static
+    /// solve the history restarts from this content alone (the next history step is then
+    /// backward Euler).
     ///
-    /// Call it with the kinematics and transient of the solve that left the state (a
-    /// different pose would store another film's content). Errors: a non-finite or
-    /// non-positive Δt.
+    /// Call it with the kinematics and transient of the solve that left the state (another
+    /// pose would store another film's content). Errors: a non-finite or non-positive Δt.
     pub fn accept(
         &self,
         state: &mut FilmState<T, NX, NY>,
         kin: &Kinematics<T>,
         transient: &Transient<T>,
     ) -> Result<(), SolveError> {
-        let st = StorageWeights::of(transient)?;
+        let st = StorageWeights::of(transient, state.depth, state.dt_prev)?;
+        let shift = st.history() && state.depth > 0;
         for i in 0..NX {
             for j in 0..NY {
-                let (v, s) = self.content_and_rate(state, kin, &st, i, j);
+                let v = self.content(state, kin, i, j);
+                if shift {
+                    state.volume_prev2[i][j] = state.volume_prev[i][j];
+                }
                 state.volume_prev[i][j] = v;
-                state.rate_prev[i][j] = s;
             }
         }
-        state.history = true;
+        state.pose_prev = kin.pose;
+        if shift {
+            state.dt_prev = st.dt;
+            state.depth = 2;
+        } else {
+            state.dt_prev = T::ZERO;
+            state.depth = 1;
+        }
         Ok(())
     }
 
@@ -112,30 +120,36 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
     /// divided by `tol.atol + tol.rtol·|V|`. A step control accepts the step when it is ≤ 1
     /// (as for the motion's own error).
     ///
-    /// - Trapezoidal: `|e| = Δt³/12·|s''|`, with `s''` the second divided difference of the
-    ///   rate through `earlier`, the last accepted and this step (twice
-    ///   `((s − s₀)/Δt − (s₀ − s₋₁)/Δt₋₁)/(Δt + Δt₋₁)`). Without `earlier` the rate is
-    ///   taken constant before the last step (`s₋₁ = s₀`, `Δt₋₁ = Δt`).
-    /// - Backward Euler: `|e| = Δt²/2·|ṡ|`, `ṡ = (s − s₀)/Δt`.
+    /// - Second-order backward difference (two steps stored): `|e| = 2/9·Δt³·|V'''|`, with
+    ///   `V'''` six times the third divided difference of the content through this step,
+    ///   the two stored ones and `earlier` (zero without it).
+    /// - Backward Euler (or its first step): `|e| = Δt²/2·|V''|`, `V''` twice the second
+    ///   divided difference through this step and the two stored ones (zero with fewer).
     ///
-    /// Zero for a quasi-static transient or a state without history (nothing to estimate).
-    /// The RMS, not the largest node: a cavitation front crossing a node kinks that node's
-    /// rate, and one node's kink should not set the step of the whole film.
+    /// Zero for a quasi-static transient. The RMS, not the largest node: a cavitation front
+    /// crossing a node kinks that node's content in time, and one node's kink should not set
+    /// the step of the whole film.
     pub fn storage_error<S>(
         &self,
         state: &FilmState<T, NX, NY>,
         ws: &Workspace<T, NX, NY, S>,
         kin: &Kinematics<T>,
         transient: &Transient<T>,
-        earlier: Option<EarlierRate<'_, T, NX, NY>>,
+        earlier: Option<EarlierContent<'_, T, NX, NY>>,
         tol: StorageTolerance<T>,
     ) -> Result<T, SolveError> {
-        let st = StorageWeights::of(transient)?;
-        let scheme = match *transient {
-            Transient::History { scheme, .. } if state.history => scheme,
-            _ => return Ok(T::ZERO),
+        let st = StorageWeights::of(transient, state.depth, state.dt_prev)?;
+        if !st.history() || state.depth < 2 || !(state.dt_prev > T::ZERO) {
+            return Ok(T::ZERO);
+        }
+        let (d0, d1) = (st.dt, state.dt_prev);
+        let earlier = match earlier {
+            Some(e) if e.dt > T::ZERO => Some(e),
+            _ => None,
         };
-        let dt = st.dt;
+        if st.second_order && earlier.is_none() {
+            return Ok(T::ZERO);
+        }
         let rows = &ws.solver.rows;
         let (mut sum, mut n) = (T::ZERO, T::ZERO);
         for i in 0..NX {
@@ -143,20 +157,20 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
                 if rows[i][j] != Row::Flow {
                     continue;
                 }
-                let (v, s) = self.content_and_rate(state, kin, &st, i, j);
-                let s0 = state.rate_prev[i][j];
-                let e = match scheme {
-                    TimeScheme::Trapezoidal => {
-                        let (sb, dtb) = match earlier {
-                            Some(EarlierRate { rate, dt: dtb }) if dtb > T::ZERO => {
-                                (rate[i][j], dtb)
-                            }
-                            _ => (s0, dt),
-                        };
-                        let second = T::TWO * ((s - s0) / dt - (s0 - sb) / dtb) / (dt + dtb);
-                        dt * dt * dt / T::from_f64(12.0) * second
+                let v = self.content(state, kin, i, j);
+                let (v1, v2) = (state.volume_prev[i][j], state.volume_prev2[i][j]);
+                // Divided differences through t, t − Δt, t − Δt − Δt₋₁ (and one more).
+                let dd1a = (v - v1) / d0;
+                let dd1b = (v1 - v2) / d1;
+                let dd2a = (dd1a - dd1b) / (d0 + d1);
+                let e = match earlier {
+                    Some(EarlierContent { volume, dt: d2 }) if st.second_order => {
+                        let dd1c = (v2 - volume[i][j]) / d2;
+                        let dd2b = (dd1b - dd1c) / (d1 + d2);
+                        let dd3 = (dd2a - dd2b) / (d0 + d1 + d2);
+                        T::from_f64(2.0 / 9.0 * 6.0) * d0 * d0 * d0 * dd3
                     }
-                    TimeScheme::BackwardEuler => dt * (s - s0) * T::HALF,
+                    _ => d0 * d0 * dd2a,
                 };
                 let w = e / (tol.atol + tol.rtol * v.abs());
                 sum += w * w;

@@ -67,8 +67,8 @@ pub enum Transient<T> {
     /// `F·∂h/∂t`: history-free (steady solves, firmware, coefficients).
     QuasiStatic,
     /// The lubricant history: the change of the lubricant content `V = h F` (m, a film
-    /// thickness of liquid) since the last accepted time step
-    /// ([`FilmState::volume_prev`](super::FilmState::volume_prev)), integrated by `scheme`.
+    /// thickness of liquid) against the last accepted time steps
+    /// ([`FilmState::volume_prev`](super::FilmState::volume_prev)), by `scheme`.
     History {
         /// Time step Δt since the last accepted step, s.
         dt: T,
@@ -78,11 +78,12 @@ pub enum Transient<T> {
 }
 
 impl<T> Transient<T> {
-    /// The history transient of the trapezoidal rule (the run-up's scheme) over `dt` (s).
-    pub const fn trapezoidal(dt: T) -> Self {
+    /// The history transient of the second-order backward difference (the run-up's scheme)
+    /// over `dt` (s).
+    pub const fn bdf2(dt: T) -> Self {
         Self::History {
             dt,
-            scheme: TimeScheme::Trapezoidal,
+            scheme: TimeScheme::Bdf2,
         }
     }
     /// The history transient of backward Euler over `dt` (s).
@@ -95,21 +96,34 @@ impl<T> Transient<T> {
 }
 
 /// Time discretisation of the lubricant balance `∂V/∂t = s` (`V = h F` per node, `s` the
-/// net inflow per unit area) between the last accepted step (`V₀`, `s₀`) and this one.
+/// net inflow per unit area) over the step from the last accepted one.
 ///
-/// Both conserve the lubricant exactly: the content changes from step to step by the
-/// scheme's quadrature of the net inflow and nothing else, for any motion of the surfaces
-/// (the previous content is stored, not rebuilt from the current gap and its rate).
+/// The two content schemes ([`TimeScheme::Bdf2`], [`TimeScheme::BackwardEuler`]) conserve
+/// the lubricant exactly: each node's content obeys the scheme's own recurrence with its net
+/// inflow and nothing else, for any motion of the surfaces (the previous contents are
+/// stored, not rebuilt from the current gap and its rate); summed over the nodes, the film's
+/// content obeys the same recurrence with the flow through its boundary. All three are
+/// L-stable: the jump of a node's content where a cavitation front reforms (a kink in time)
+/// decays at once instead of ringing, which the trapezoidal rule, A-stable only, does not do
+/// (measured: a trapezoidal content history took the Jeffcott run-up's deep whip from about
+/// 17 000 steps to 358 000).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 #[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub enum TimeScheme {
-    /// `V − V₀ = Δt (s₀ + s)/2`: second order, consistent with the trapezoidal rule of the
-    /// run-up (in a full film, under the trapezoidal rule's own motion and a gap linear in
-    /// the pose, it reproduces the quasi-static squeeze `s = ∂h/∂t` exactly). A-stable but
-    /// not L-stable: an inconsistent start rings, undamped, in a full film.
-    Trapezoidal,
-    /// `V − V₀ = Δt s`: first order, L-stable (a stiff transient decays in one step).
+    /// The variable-step second-order backward difference
+    /// `(1+2ω)/(1+ω)·V − (1+ω)·V₋₁ + ω²/(1+ω)·V₋₂ = Δt s` (`ω = Δt/Δt₋₁`): second order
+    /// once two steps are stored (the first step after a start is backward Euler).
+    Bdf2,
+    /// `V − V₋₁ = Δt s`: first order.
     BackwardEuler,
+    /// The product rule split `s = F₋₁ ḣ + h (F − F₋₁)/Δt`, with the journal's exact rate
+    /// `ḣ` for the gap's part and a backward difference for the fraction's (`F₋₁` the last
+    /// accepted fraction, the stored content over the gap at the stored pose). First order,
+    /// and conservative only up to `F₋₁ (Δh − ḣ Δt)` per step; but in a full film it is the
+    /// exact squeeze of the caller's own rate, which couples to a trapezoidal motion
+    /// without the lag of the content's backward differences (measured: in the Jeffcott
+    /// run-up's deep whip the second-order backward difference took 10 times the steps).
+    Split,
 }
 
 /// Kinematic state of one film solve.

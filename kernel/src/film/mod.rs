@@ -24,11 +24,11 @@
 //! the nodes at y-faces); the Couette flux uses the face gap times the **upwind** lubricant
 //! fraction. Transient term: `F·∂h/∂t` ([`Transient::QuasiStatic`], history-free) or the
 //! lubricant history ([`Transient::History`]): the node's content `V = h F` against the
-//! content `V₀` and inflow rate `s₀` of the last accepted step, stored in the
-//! [`FilmState`], by the trapezoidal rule `V − V₀ = Δt (s₀ + s)/2` or backward Euler
-//! `V − V₀ = Δt s` ([`TimeScheme`]); the storage term of the balance is `s`. The content
-//! changes by the scheme's quadrature of the net inflow and nothing else: mass conserving
-//! exactly in time, for any motion (a clearance that changes with temperature too).
+//! contents of the last accepted steps, stored in the [`FilmState`], by the second-order
+//! backward difference or backward Euler ([`TimeScheme`]); the storage term of the balance
+//! is the scheme's rate `s`. Each content follows the scheme's recurrence with its net
+//! inflow and nothing else: mass conserving exactly in time, for any motion (a clearance
+//! that changes with temperature too).
 //!
 //! # Boundary conditions (S 21-23)
 //!
@@ -89,6 +89,7 @@ mod block;
 
 use crate::Real;
 use crate::fluid::Fluid;
+use crate::gap::Pose;
 use crate::grid::{Field, Grid};
 use block::BlockCyclic;
 
@@ -106,7 +107,7 @@ mod outputs;
 use assembly::Row;
 use build::{ChannelNode, Geometry};
 pub use coefficients::CoefficientScratch;
-pub use history::{EarlierRate, StorageTolerance};
+pub use history::{EarlierContent, StorageTolerance};
 pub use inputs::{
     Boundary, Channel, Edges, Kinematics, MAX_CHANNELS, SolveOptions, TimeScheme, Transient,
 };
@@ -131,13 +132,13 @@ pub struct Journal<T, C, const NX: usize, const NY: usize> {
 }
 
 /// Mutable state of one film: pressure (warm start) and the lubricant of the last accepted
-/// time step (transient history).
+/// time steps (transient history).
 ///
-/// The history is two fields per node: the lubricant content `V₀ = h F` (m: the liquid's
-/// film thickness) and its rate `s₀ = ∂(h F)/∂t` (m/s, the net inflow per unit area), as
-/// [`Journal::accept`] left them. A state that never accepted a step has no history: a
-/// [`Transient::History`] solve then starts from a full film at the current gap, moved at
-/// the current rate (`V₀ = h − ḣ Δt`, `s₀ = ḣ`).
+/// The history is the lubricant content `V = h F` per node (m: the liquid's film thickness)
+/// at the last two accepted steps and the step between them, as [`Journal::accept`] left
+/// them. A state that never accepted a step has no history: a [`Transient::History`] solve
+/// then starts from a full film at the current gap, moved at the current rate
+/// (`V₋₁ = h − ḣ Δt`, one backward-Euler step).
 #[derive(Clone, Copy, Debug)]
 pub struct FilmState<T, const NX: usize, const NY: usize> {
     /// The film's unknowns at the nodes, Pa: the absolute pressure, except for the JFO model
@@ -145,12 +146,16 @@ pub struct FilmState<T, const NX: usize, const NY: usize> {
     /// pressure in the full film, `p_cav − P_s (1 − θ)` in the cavitated zone). The film
     /// pressure of any model is [`Journal::pressure_field`].
     pub pressure: Field<T, NX, NY>,
-    /// Lubricant content `h F` of the last accepted time step, m (meaningful once
-    /// [`FilmState::has_history`]).
+    /// Lubricant content `h F` of the last accepted time step, m (meaningful when
+    /// [`FilmState::history_depth`] ≥ 1).
     pub volume_prev: Field<T, NX, NY>,
-    /// Rate of the content `∂(h F)/∂t` at the last accepted time step, m/s.
-    pub rate_prev: Field<T, NX, NY>,
-    history: bool,
+    /// Lubricant content of the accepted step before it, m (depth 2).
+    pub volume_prev2: Field<T, NX, NY>,
+    /// Time between those two steps, s (depth 2).
+    pub dt_prev: T,
+    /// Journal pose of the last accepted step (the gap its content was stored in).
+    pub pose_prev: Pose<T>,
+    depth: u8,
     warm: bool,
 }
 
@@ -161,8 +166,15 @@ impl<T: Real, const NX: usize, const NY: usize> FilmState<T, NX, NY> {
         Self {
             pressure: [[ambient_pressure; NY]; NX],
             volume_prev: [[T::ZERO; NY]; NX],
-            rate_prev: [[T::ZERO; NY]; NX],
-            history: false,
+            volume_prev2: [[T::ZERO; NY]; NX],
+            dt_prev: T::ZERO,
+            pose_prev: Pose {
+                ex: T::ZERO,
+                ey: T::ZERO,
+                gx: T::ZERO,
+                gy: T::ZERO,
+            },
+            depth: 0,
             warm: false,
         }
     }
@@ -174,21 +186,36 @@ impl<T: Real, const NX: usize, const NY: usize> FilmState<T, NX, NY> {
     pub fn is_warm(&self) -> bool {
         self.warm
     }
-    /// Whether [`FilmState::volume_prev`] and [`FilmState::rate_prev`] hold an accepted
-    /// step (set by [`Journal::accept`] and [`FilmState::set_history`]).
-    pub fn has_history(&self) -> bool {
-        self.history
+    /// Accepted steps the history holds: 0 (none), 1 ([`FilmState::volume_prev`]) or 2
+    /// (and [`FilmState::volume_prev2`], [`FilmState::dt_prev`]).
+    pub fn history_depth(&self) -> u8 {
+        self.depth
     }
-    /// Sets the history directly: content `volume` (m) and its rate `rate` (m/s) per node,
-    /// e.g. a restart, or a film whose clearance was rebuilt.
-    pub fn set_history(&mut self, volume: &Field<T, NX, NY>, rate: &Field<T, NX, NY>) {
+    /// Sets the history directly (a restart, or a film whose clearance was rebuilt): the
+    /// last accepted content `volume` (m) per node at the journal pose `pose` and,
+    /// optionally, the one before it with the step between them, `(content, Δt)` (m, s; a
+    /// non-positive Δt is ignored).
+    pub fn set_history(
+        &mut self,
+        volume: &Field<T, NX, NY>,
+        pose: Pose<T>,
+        before: Option<(&Field<T, NX, NY>, T)>,
+    ) {
         self.volume_prev = *volume;
-        self.rate_prev = *rate;
-        self.history = true;
+        self.pose_prev = pose;
+        self.depth = 1;
+        self.dt_prev = T::ZERO;
+        if let Some((v2, dt)) = before {
+            if dt > T::ZERO {
+                self.volume_prev2 = *v2;
+                self.dt_prev = dt;
+                self.depth = 2;
+            }
+        }
     }
     /// Forgets the history (the next history solve starts from a full film).
     pub fn clear_history(&mut self) {
-        self.history = false;
+        self.depth = 0;
     }
 }
 

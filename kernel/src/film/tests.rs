@@ -134,8 +134,8 @@ fn two_phase_equals_half_sommerfeld_while_full() {
 #[test]
 fn jacobian_matches_finite_differences() {
     // Central differences with a relative step of 1e-7; their round-off grows with the
-    // storage term's share of the residual (its weight 2/Δt: Δt = 2e-4 s keeps it at the
-    // 1e4 /s the bound was set with).
+    // storage term's share of the residual (its weight ~1/Δt: Δt = 2e-4 s keeps it near
+    // the 1e4 /s the bound was set with).
     const RTOL_JAC: f64 = 1e-6;
     let j = fixtures::plain_journal::<f64, _, 12, 5>(fixtures::two_phase::<f64>()).unwrap();
     let (mut s, mut ws) = boxed::<12, 5>();
@@ -150,15 +150,16 @@ fn jacobian_matches_finite_differences() {
         },
         ..kin(1e-5, -2e-5)
     };
-    let (mut v0, mut s0) = ([[0.0; 5]; 12], [[0.0; 5]; 12]);
+    let (mut v1, mut v2) = ([[0.0; 5]; 12], [[0.0; 5]; 12]);
     for i in 0..12 {
         for jj in 0..5 {
-            v0[i][jj] = PLAIN_CLEARANCE * (0.5 + 0.04 * (i as f64));
-            s0[i][jj] = 1e-4 * (((i * 5 + jj * 3) % 7) as f64 - 3.0);
+            v1[i][jj] = PLAIN_CLEARANCE * (0.5 + 0.04 * (i as f64));
+            v2[i][jj] = PLAIN_CLEARANCE * (0.6 + 0.01 * (((i * 5 + jj * 3) % 7) as f64));
         }
     }
-    s.set_history(&v0, &s0);
-    j.prepare(w, &s, &k, &Transient::trapezoidal(2e-4)).unwrap();
+    // Two stored steps, the last 1.3e-4 s apart: the second-order weights with ω ≠ 1.
+    s.set_history(&v1, k.pose, Some((&v2, 1.3e-4)));
+    j.prepare(w, &s, &k, &Transient::bdf2(2e-4)).unwrap();
     for i in 0..12 {
         for jj in 0..5 {
             s.pressure[i][jj] = 2e4 + 1.5e4 * ((i * 7 + jj * 3) % 11) as f64;
@@ -463,15 +464,16 @@ fn jfo_jacobian_matches_finite_differences() {
     };
     let fl = cav.floor().unwrap();
     let (mut full, mut cavitated) = (0, 0);
-    let (mut v0, mut s0) = ([[0.0; 5]; 12], [[0.0; 5]; 12]);
+    let (mut v1, mut v2) = ([[0.0; 5]; 12], [[0.0; 5]; 12]);
     for i in 0..12 {
         for jj in 0..5 {
-            v0[i][jj] = PLAIN_CLEARANCE * (0.5 + 0.04 * (i as f64));
-            s0[i][jj] = 1e-4 * (((i * 5 + jj * 3) % 7) as f64 - 3.0);
+            v1[i][jj] = PLAIN_CLEARANCE * (0.5 + 0.04 * (i as f64));
+            v2[i][jj] = PLAIN_CLEARANCE * (0.6 + 0.01 * (((i * 5 + jj * 3) % 7) as f64));
         }
     }
-    s.set_history(&v0, &s0);
-    j.prepare(w, &s, &k, &Transient::trapezoidal(1e-4)).unwrap();
+    // Two stored steps, the last 1.3e-4 s apart: the second-order weights with ω ≠ 1.
+    s.set_history(&v1, k.pose, Some((&v2, 1.3e-4)));
+    j.prepare(w, &s, &k, &Transient::bdf2(1e-4)).unwrap();
     for i in 0..12 {
         for jj in 0..5 {
             // Unknowns from the floor (θ = 0.1) to 3.5 bar, none near the kink.
