@@ -20,6 +20,13 @@ pub struct FilmEquilibrium {
 const EQUILIBRIUM_ITERATIONS: usize = 80;
 /// Converged when the Newton step is below this fraction of the clearance.
 const EQUILIBRIUM_STEP_TOL: f64 = 1e-10;
+/// A Newton step beyond this many clearances comes from a stiffness at round-off, not from
+/// the film: a squeeze film at rest carries nothing (forces ~1e-14 N, steps of 1e15
+/// clearances), and the contact alone must carry the net force. (Taken as a film stiffness,
+/// its round-off sent the capped steps on a random walk that reached the contact in 64 of
+/// the 80 iterations for a pinned semi-floating ring's outer film, and missed it in 80 after
+/// a change of the film solve at its tolerance.)
+const NO_STIFFNESS_STEP: f64 = 1e6;
 /// Largest Newton step of a static equilibrium, fraction of the clearance: every host
 /// equilibrium (one film here, the whole run-up model in [`crate::runup`]) limits its steps
 /// so (the kernel's own [`whirl_kernel::Journal::equilibrium`] likewise).
@@ -83,14 +90,23 @@ pub fn film_equilibrium(
             ],
         ];
         let det = k[0][0] * k[1][1] - k[0][1] * k[1][0];
-        let mut de = if det.abs() > 0.0 && det.is_finite() {
-            [
-                (k[1][1] * r[0] - k[0][1] * r[1]) / det,
-                (k[0][0] * r[1] - k[1][0] * r[0]) / det,
-            ]
+        let newton = [
+            (k[1][1] * r[0] - k[0][1] * r[1]) / det,
+            (k[0][0] * r[1] - k[1][0] * r[0]) / det,
+        ];
+        let stiff = det.abs() > 0.0
+            && det.is_finite()
+            && (newton[0] * newton[0] + newton[1] * newton[1]).sqrt()
+                <= NO_STIFFNESS_STEP * clearance;
+        let mut de = if stiff {
+            newton
         } else {
             // No stiffness (a squeeze film at rest, out of contact): go to where the contact
-            // alone carries the net force, `k δ^{3/2} = |r|` along r.
+            // alone carries the net force, `k δ^{3/2} = |r|` along r, with the film's own
+            // smallest gap (the one the contact law sees: on the grid's nodes, not the
+            // bore's): the clearance along e is `h_min + |e|`. (The nominal clearance put
+            // the ring of a pinned semi-floating ring 0.2 µm short of its contact onset on
+            // a 32-cell grid, where no contact held it.)
             let fr = (r[0] * r[0] + r[1] * r[1]).sqrt();
             if fr == 0.0 {
                 film.accept();
@@ -100,7 +116,8 @@ pub fn film_equilibrium(
                     contact: [0.0; 2],
                 });
             }
-            let target = clearance - contact.onset_film + (fr / contact.stiffness).powf(2.0 / 3.0);
+            let reach = load.h_min + (e[0] * e[0] + e[1] * e[1]).sqrt();
+            let target = reach - contact.onset_film + (fr / contact.stiffness).powf(2.0 / 3.0);
             let dir = [r[0] / fr, r[1] / fr];
             [target * dir[0] - e[0], target * dir[1] - e[1]]
         };
