@@ -18,6 +18,12 @@ const CHORD_CONTRACTION: f64 = 0.1;
 const STALL_RESIDUAL_FACTOR: f64 = 1.0e3;
 /// A Newton step below this many ulps of the largest pressure no longer changes the solution.
 const STALL_STEP_ULPS: f64 = 1.0e3;
+/// A step that still cuts the scaled residual below this factor of the one before is
+/// converging, not stalled: in f32, 1e3 ulps is a step of 1.2e-4, which an iteration still
+/// converging at a residual near the tolerance takes (measured: a chord step from 1.9e-4 to
+/// 3.2e-5, 1.6x the tolerance, ended the firmware's cold film solve with the factors of an
+/// iterate 10 % away; the Newton step it skipped reaches 5e-8).
+const STALL_CONTRACTION: f64 = 0.5;
 
 impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, NX, NY> {
     /// Solves the film at the kinematic state `kin`, warm-starting from `state`.
@@ -103,9 +109,10 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
             // Converged: the residual is below the tolerance, or it has stalled at the
             // round-off floor just above it (very thin films: the h³ contrast of the cells
             // lifts the floor of the scaled residual) with a last Newton step that no longer
-            // moves the pressure beyond round-off.
+            // moves the pressure beyond round-off nor reduces the residual.
             let stalled = res <= opts.tolerance * T::from_f64(STALL_RESIDUAL_FACTOR)
-                && last_step <= T::EPSILON * T::from_f64(STALL_STEP_ULPS);
+                && last_step <= T::EPSILON * T::from_f64(STALL_STEP_ULPS)
+                && res >= T::from_f64(STALL_CONTRACTION) * last_res;
             let converged =
                 !full && (res <= opts.tolerance || stalled) && !rows_changed && iterations > 0;
             if converged || (C::TREATMENT == Treatment::Linear && iterations > 0) {
