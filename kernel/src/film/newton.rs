@@ -85,6 +85,8 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
         let mut last_step = T::ONE;
         // Scaled residual before the last step (zero: no step yet).
         let mut last_res = T::ZERO;
+        // The last step was a chord step (old factors).
+        let mut last_chord = false;
         loop {
             self.fractions(ws, &state.pressure, temp, full);
             let old_rows = ws.rows;
@@ -113,8 +115,19 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
             let stalled = res <= opts.tolerance * T::from_f64(STALL_RESIDUAL_FACTOR)
                 && last_step <= T::EPSILON * T::from_f64(STALL_STEP_ULPS)
                 && res >= T::from_f64(STALL_CONTRACTION) * last_res;
-            let converged =
-                !full && (res <= opts.tolerance || stalled) && !rows_changed && iterations > 0;
+            // A chord step converges linearly: the error of its iterate is about ρ/(1 − ρ)
+            // times its step (ρ = res/last_res, the step's contraction), where a Newton
+            // step's is quadratically small. After a chord step that estimate, relative to
+            // the largest pressure as the step, must also be within the tolerance. (Measured
+            // on the firmware's warm film case, f32: two chord steps reached a residual of
+            // 5e-6 with the force 1.3e-4 off the f64 film, a Newton step 8e-8 and 7e-7; the
+            // third chord step 3e-7 and 8e-6.)
+            let settled = !last_chord
+                || (res < last_res && res * last_step <= opts.tolerance * (last_res - res));
+            let converged = !full
+                && ((res <= opts.tolerance && settled) || stalled)
+                && !rows_changed
+                && iterations > 0;
             if converged || (C::TREATMENT == Treatment::Linear && iterations > 0) {
                 let unsettled = if edges_free {
                     0
@@ -148,6 +161,7 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
                 ws.sys.factor()?;
                 ws.factored = true;
             }
+            last_chord = chord && contracting;
             last_res = res;
             for i in 0..NX {
                 for j in 0..NY {
