@@ -13,6 +13,9 @@ use crate::grid::Field;
 /// next step refactors the Jacobian.
 const CHORD_CONTRACTION: f64 = 0.1;
 
+/// Sufficient decrease of the residual 2-norm² per unit step length (Armijo).
+const ARMIJO: f64 = 1.0e-4;
+
 /// A residual up to this many times the tolerance counts as converged when the Newton step
 /// has stalled at round-off ([`STALL_STEP_ULPS`]).
 const STALL_RESIDUAL_FACTOR: f64 = 1.0e3;
@@ -81,14 +84,20 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
         let mut freeze_edges_after = (opts.max_iterations / 2).max(1);
         let mut reopened = false;
         let mut iterations: u16 = 0;
-        // Largest relative pressure change of the last damped Newton step.
+        // Largest relative pressure change of the last step.
         let mut last_step = T::ONE;
         // Scaled residual before the last step (zero: no step yet).
         let mut last_res = T::ZERO;
         // The last step was a chord step (old factors).
         let mut last_chord = false;
+        // The scaled residual and 2-norm² of the current iterate when the last chord step's
+        // trial left its residual in `ws.r` and its fractions in the workspace.
+        let mut at_hand: Option<(T, T)> = None;
         loop {
-            self.fractions(ws, &state.pressure, temp, full);
+            let known = at_hand.take();
+            if known.is_none() {
+                self.fractions(ws, &state.pressure, temp, full);
+            }
             let old_rows = ws.rows;
             let edges_free = iterations < freeze_edges_after || iterations == 0;
             self.decide_rows(ws, &state.pressure, edges_free);
@@ -104,7 +113,14 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
             // a load error 30x the residual: 7e-5 at the f32 tolerance).
             let chord =
                 ws.factored && !full && C::TREATMENT == Treatment::Fraction && !C::PIECEWISE_LINEAR;
-            let (res, norm2, _) = self.assemble(ws, &state.pressure, !chord);
+            // (A chord step means unchanged rows: a change drops the factors.)
+            let (res, norm2) = match known {
+                Some(known) if chord => known,
+                _ => {
+                    let (res, norm2, _) = self.assemble(ws, &state.pressure, !chord);
+                    (res, norm2)
+                }
+            };
             if !(res.is_finite() && norm2.is_finite()) {
                 return Err(SolveError::NonFinite);
             }
@@ -157,18 +173,14 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
             if chord && !contracting {
                 self.assemble(ws, &state.pressure, true);
             }
-            if !(chord && contracting) {
+            let chord_step = chord && contracting;
+            if !chord_step {
                 ws.sys.factor()?;
                 ws.factored = true;
             }
-            last_chord = chord && contracting;
+            last_chord = chord_step;
             last_res = res;
-            for i in 0..NX {
-                for j in 0..NY {
-                    ws.r[i][j] = -ws.r[i][j];
-                }
-            }
-            ws.sys.solve(&mut ws.r);
+            Self::newton_direction(ws);
             iterations += 1;
             if C::TREATMENT != Treatment::Fraction || full || C::PIECEWISE_LINEAR {
                 // Linear in p for the fixed rows (or, for a piecewise-linear model, for the
@@ -188,53 +200,106 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
                 full = false;
                 continue;
             }
+            if chord_step {
+                // A chord step is taken whole, and its trial's residual (assembled into `ws.r`)
+                // starts the next iteration: one residual assembly per chord step, not two.
+                last_step = self.trial_point(ws, &mut state.pressure, T::ONE, floor, temp, true);
+                self.fractions(ws, &state.pressure, temp, false);
+                let (res_t, n2_t, _) = self.assemble(ws, &state.pressure, false);
+                if !(res_t.is_finite() && n2_t.is_finite()) {
+                    state.pressure = ws.trial;
+                    return Err(SolveError::NonFinite);
+                }
+                if n2_t < norm2 * (T::ONE - T::from_f64(ARMIJO)) {
+                    at_hand = Some((res_t, n2_t));
+                    continue;
+                }
+                // The old factors do not even reduce the residual: refactor at this iterate
+                // and take the damped Newton step instead.
+                state.pressure = ws.trial;
+                self.fractions(ws, &state.pressure, temp, false);
+                self.assemble(ws, &state.pressure, true);
+                ws.sys.factor()?;
+                ws.factored = true;
+                last_chord = false;
+                Self::newton_direction(ws);
+            }
             // Damped Newton with backtracking on the residual 2-norm.
             let mut lambda = T::ONE;
             let min_lambda = T::from_f64(1.0 / 64.0);
+            let mut first = true;
             loop {
-                let mut step = T::ZERO;
-                let mut scale = T::ZERO;
-                for i in 0..NX {
-                    for j in 0..NY {
-                        let p0 = state.pressure[i][j];
-                        let dp = ws.r[i][j];
-                        ws.trial[i][j] = if ws.rows[i][j] == Row::Flow {
-                            // Step in the model's universal variable u(p) (the Newton step
-                            // δp maps to δu = u'(p) δp): linear in F in a cavitation zone,
-                            // so Newton does not overshoot the saturating F(p).
-                            let (u, du_dp) = self.cavitation.universal(p0, temp);
-                            let mut v = self.cavitation.pressure_of(u + lambda * du_dp * dp, temp);
-                            if let Some(fl) = floor {
-                                v = v.max(fl);
-                            }
-                            v
-                        } else {
-                            p0 + lambda * dp
-                        };
-                        step = step.max((ws.trial[i][j] - p0).abs());
-                        scale = scale.max(p0.abs());
-                    }
-                }
-                last_step = if scale > T::ZERO {
-                    step / scale
-                } else {
-                    T::ONE
-                };
-                let trial = ws.trial;
-                self.fractions(ws, &trial, temp, false);
-                let n2 = self.residual_norm2(ws, &trial);
-                if n2 < norm2 * (T::ONE - T::from_f64(1e-4) * lambda)
+                last_step = self.trial_point(ws, &mut state.pressure, lambda, floor, temp, first);
+                self.fractions(ws, &state.pressure, temp, false);
+                let n2 = self.residual_norm2(ws, &state.pressure);
+                if n2 < norm2 * (T::ONE - T::from_f64(ARMIJO) * lambda)
                     || lambda <= min_lambda
                     || !n2.is_finite()
                 {
                     if !n2.is_finite() {
+                        state.pressure = ws.trial;
                         return Err(SolveError::NonFinite);
                     }
-                    state.pressure = trial;
                     break;
                 }
+                first = false;
                 lambda *= T::HALF;
             }
+        }
+    }
+
+    /// `ws.r ← J⁻¹(−ws.r)` with the factors in `ws.sys`: the Newton (or chord) step.
+    fn newton_direction(ws: &mut Solver<T, NX, NY>) {
+        for i in 0..NX {
+            for j in 0..NY {
+                ws.r[i][j] = -ws.r[i][j];
+            }
+        }
+        ws.sys.solve(&mut ws.r);
+    }
+
+    /// The trial point: the iterate moved by `lambda` times the step in `ws.r` (flow rows in
+    /// the model's universal variable, projected on its floor), into `p`. The iterate is `p`
+    /// itself when `first` (then kept in `ws.trial`), else `ws.trial` (backtracking). Returns
+    /// the largest change relative to the iterate's largest pressure.
+    fn trial_point(
+        &self,
+        ws: &mut Solver<T, NX, NY>,
+        p: &mut Field<T, NX, NY>,
+        lambda: T,
+        floor: Option<T>,
+        temp: T,
+        first: bool,
+    ) -> T {
+        let mut step = T::ZERO;
+        let mut scale = T::ZERO;
+        for i in 0..NX {
+            for j in 0..NY {
+                let p0 = if first { p[i][j] } else { ws.trial[i][j] };
+                ws.trial[i][j] = p0;
+                let dp = ws.r[i][j];
+                let v = if ws.rows[i][j] == Row::Flow {
+                    // Step in the model's universal variable u(p) (the Newton step δp maps
+                    // to δu = u'(p) δp): linear in F in a cavitation zone, so Newton does
+                    // not overshoot the saturating F(p).
+                    let (u, du_dp) = self.cavitation.universal(p0, temp);
+                    let mut v = self.cavitation.pressure_of(u + lambda * du_dp * dp, temp);
+                    if let Some(fl) = floor {
+                        v = v.max(fl);
+                    }
+                    v
+                } else {
+                    p0 + lambda * dp
+                };
+                p[i][j] = v;
+                step = step.max((v - p0).abs());
+                scale = scale.max(p0.abs());
+            }
+        }
+        if scale > T::ZERO {
+            step / scale
+        } else {
+            T::ONE
         }
     }
 
