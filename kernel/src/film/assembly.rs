@@ -238,13 +238,13 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
         let g = &self.geometry;
         let s = step_share::<T>(share);
         let dth = self.grid.dtheta();
-        let th = self.grid.theta(i);
-        let (land, il, t) = if g.fed[i][j] {
-            (T::ONE - s, east::<NX>(i), (T::ONE + s) * T::HALF)
+        // The land part's middle, off the face's middle (θ_i + Δθ/2) in cells.
+        let (land, il, off) = if g.fed[i][j] {
+            (T::ONE - s, east::<NX>(i), s * T::HALF)
         } else {
-            (s, i, s * T::HALF)
+            (s, i, (s - T::ONE) * T::HALF)
         };
-        let (sin, cos) = (th + t * dth).sin_cos();
+        let (sin, cos) = super::build::rotated((g.sin_f[i], g.cos_f[i]), off * dth);
         FedSegment {
             land,
             clearance: g.c_node[il][j],

@@ -306,6 +306,36 @@ pub(super) fn step_share<T: Real>(k: u8) -> T {
     T::from_usize(usize::from(k)) * T::from_f64(1.0 / 256.0)
 }
 
+/// Terms of [`rotated`]'s series at most: enough for `|φ| ≤ π/3` (half a cell at `NX = 3`)
+/// in f64, whose tenth term is below its rounding there.
+const ROTATION_TERMS: usize = 12;
+
+/// `(sin, cos)` of `θ + φ` from `(sin θ, cos θ)`, for `|φ|` up to half a cell: the angle
+/// addition theorem with `sin φ` and `cos φ` from their Taylor series, summed until a term no
+/// longer changes them (3 to 4 terms at 32 cells in f32). The supply grooves' edges, whose
+/// places on an x-face are pose-independent but not stored, take it off the face's middle
+/// ([`Geometry::sin_f`]): on the Cortex-M4F libm's `sincosf` computes in f64, in software,
+/// 2,400 instructions a call, and a film solve with three axial grooves at 32 × 8 made 36.
+#[inline]
+pub(super) fn rotated<T: Real>((sin0, cos0): (T, T), phi: T) -> (T, T) {
+    let x2 = phi * phi;
+    let (mut sin, mut cos) = (phi, T::ONE);
+    let (mut ts, mut tc) = (phi, T::ONE);
+    // The (2k − 1)th and 2kth factorial's last factors.
+    let mut n = T::ONE;
+    for _ in 0..ROTATION_TERMS {
+        tc = -tc * x2 / (n * (n + T::ONE));
+        ts = -ts * x2 / ((n + T::ONE) * (n + T::TWO));
+        let (s1, c1) = (sin + ts, cos + tc);
+        if s1 == sin && c1 == cos {
+            break;
+        }
+        (sin, cos) = (s1, c1);
+        n += T::TWO;
+    }
+    (sin0 * cos + cos0 * sin, cos0 * cos - sin0 * sin)
+}
+
 /// Where a piecewise-constant bore steps between two nodes: `c(t)` is the bore clearance at
 /// the fraction `t` in [0, 1] of the way from the first node (clearance `ca`) to the second
 /// (`cb`). Returns the share of the interval at `ca` in 256ths, 1..=255, or 0 when the bore

@@ -227,14 +227,15 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
         };
         for i in 0..NX {
             let ie = east::<NX>(i);
-            let th = self.grid.theta(i);
             for j in 1..NY - 1 {
                 let k = g.fed_x[i][j];
                 if k > 0 {
                     let s = super::build::step_share::<T>(k);
                     let first_fed = g.fed[i][j];
-                    let (sa, ca) = (th + s * dth * T::HALF).sin_cos();
-                    let (sb, cb) = (th + (T::ONE + s) * dth * T::HALF).sin_cos();
+                    // The middles of the two parts, off the face's middle θ_i + Δθ/2.
+                    let face = (g.sin_f[i], g.cos_f[i]);
+                    let (sa, ca) = super::build::rotated(face, (s - T::ONE) * dth * T::HALF);
+                    let (sb, cb) = super::build::rotated(face, s * dth * T::HALF);
                     let (c0x, dx_) = rule(s, first_fed, [g.cos_c[i], ca, cb, g.cos_c[ie]], dth);
                     let (c0y, dy_) = rule(s, first_fed, [g.sin_c[i], sa, sb, g.sin_c[ie]], dth);
                     let w = -r * self.grid.y_weight(j);

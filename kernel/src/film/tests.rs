@@ -601,3 +601,35 @@ fn jfo_quasi_static_squeeze_without_spin_converges() {
     let f = j.fraction_field(&s, TEMPERATURE);
     assert!(f.iter().flatten().all(|&v| (0.0..=1.0).contains(&v)));
 }
+
+/// The supply grooves' edge angles by rotation off the face's middle ([`build::rotated`])
+/// against libm's `sin_cos` of the whole angle, over every face and half a cell either side,
+/// at 3 to 160 cells: within a few ε (measured: 2.3 ε in f32, 2 ε in f64).
+#[test]
+fn rotated_angles_match_libm() {
+    fn worst<T: Real>(nx: usize) -> f64 {
+        let dth = T::TAU / T::from_usize(nx);
+        let mut worst: f64 = 0.0;
+        for i in 0..nx {
+            let thf = (T::from_usize(i) + T::ONE) * dth;
+            for k in 0..=16 {
+                let off = (T::from_usize(k) / T::from_usize(16) - T::HALF) * dth;
+                let (s, c) = build::rotated(thf.sin_cos(), off);
+                let (s_ref, c_ref) = (thf + off).sin_cos();
+                let ulp = T::EPSILON.to_f64();
+                worst = worst
+                    .max((s - s_ref).abs().to_f64() / ulp)
+                    .max((c - c_ref).abs().to_f64() / ulp);
+            }
+        }
+        worst
+    }
+    for nx in [3, 8, 32, 160] {
+        let (w32, w64) = (worst::<f32>(nx), worst::<f64>(nx));
+        std::println!("{nx} cells: f32 {w32:.2} ε, f64 {w64:.2} ε");
+        assert!(
+            w32 <= 4.0 && w64 <= 4.0,
+            "{nx} cells: f32 {w32} ε, f64 {w64} ε"
+        );
+    }
+}
