@@ -6,7 +6,7 @@ use super::MAX_CHANNELS;
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub struct SolveInfo {
-    /// Newton iterations (Jacobian factorisations).
+    /// Newton iterations (steps, chord steps with old factors included).
     pub iterations: u16,
     /// Final scaled residual, dimensionless.
     pub residual: f32,
