@@ -196,7 +196,7 @@ const FILM_NY: usize = 8;
 /// holds the Newton memory alone (a full `Workspace` adds the coefficients' scratch, 51 KiB
 /// more at this grid).
 static mut FILM_WORKSPACE: SolveWorkspace<f32, FILM_NX, FILM_NY> = Workspace::solve_only();
-/// State of the demo film (pressure field and lubricant history, 3 KiB in f32: pressure, lubricant content and its rate).
+/// State of the demo film (pressure and the lubricant contents of two steps, 3 KiB in f32).
 static mut FILM_STATE: FilmState<f32, FILM_NX, FILM_NY> = FilmState::new(1.0e5);
 
 /// The film's memory budget (state + workspace at 32 x 8 in f32), checked at compile time.

@@ -205,12 +205,12 @@ impl<T: Real, const NX: usize, const NY: usize> FilmState<T, NX, NY> {
         self.pose_prev = pose;
         self.depth = 1;
         self.dt_prev = T::ZERO;
-        if let Some((v2, dt)) = before {
-            if dt > T::ZERO {
-                self.volume_prev2 = *v2;
-                self.dt_prev = dt;
-                self.depth = 2;
-            }
+        if let Some((v2, dt)) = before
+            && dt > T::ZERO
+        {
+            self.volume_prev2 = *v2;
+            self.dt_prev = dt;
+            self.depth = 2;
         }
     }
     /// Forgets the history (the next history solve starts from a full film).
