@@ -233,7 +233,7 @@ pub struct IntegrationConfig {
     /// Time scheme of the films' lubricant history: `"split"` (default: `F₋₁ ḣ + h ΔF/Δt`
     /// with the motion's own rate, first order, conservative to `F₋₁ (Δh − ḣΔt)` per step),
     /// `"bdf2"` (the content's second-order backward difference: exactly conservative, second
-    /// order, but 10 times the steps in deep whip) or `"euler"` (the content's backward
+    /// order, but 2.4 times the steps in the Jeffcott run-up) or `"euler"` (the content's backward
     /// Euler: exactly conservative, first order).
     #[serde(default)]
     pub history_scheme: HistoryScheme,

@@ -106,7 +106,7 @@ impl<T> Transient<T> {
 /// L-stable: the jump of a node's content where a cavitation front reforms (a kink in time)
 /// decays at once instead of ringing, which the trapezoidal rule, A-stable only, does not do
 /// (measured: a trapezoidal content history took the Jeffcott run-up's deep whip from about
-/// 17 000 steps to 358 000).
+/// 72 000 steps to 358 000).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 #[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub enum TimeScheme {
@@ -122,7 +122,7 @@ pub enum TimeScheme {
     /// and conservative only up to `F₋₁ (Δh − ḣ Δt)` per step; but in a full film it is the
     /// exact squeeze of the caller's own rate, which couples to a trapezoidal motion
     /// without the lag of the content's backward differences (measured: in the Jeffcott
-    /// run-up's deep whip the second-order backward difference took 10 times the steps).
+    /// run-up the second-order backward difference took 172 000 steps against 72 000).
     Split,
 }
 
