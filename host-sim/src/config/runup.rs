@@ -232,9 +232,11 @@ pub struct IntegrationConfig {
     pub film_history: bool,
     /// Time scheme of the films' lubricant history: `"split"` (default: `F₋₁ ḣ + h ΔF/Δt`
     /// with the motion's own rate, first order, conservative to `F₋₁ (Δh − ḣΔt)` per step),
-    /// `"bdf2"` (the content's second-order backward difference: exactly conservative, second
-    /// order, but 2.4 times the steps in the Jeffcott run-up) or `"euler"` (the content's backward
-    /// Euler: exactly conservative, first order).
+    /// `"bdf2"` (the content's second-order backward difference: exactly conservative and
+    /// second order against a prescribed motion, but against the trapezoidal motion its squeeze
+    /// from past contents put the Jeffcott growth rates 20 % off, and the Jeffcott run-up took
+    /// 2.4 times the steps) or `"euler"` (the content's backward Euler: exactly conservative,
+    /// first order).
     #[serde(default)]
     pub history_scheme: HistoryScheme,
     /// Whether the films' lubricant storage error (the history's local error per node, RMS

@@ -154,7 +154,10 @@ struct KernelFilm<C: Cavitation<f64>, const NX: usize, const NY: usize> {
     scheme: TimeScheme,
     /// The lubricant content three accepted steps back and the step from it to the next
     /// (`None` until the history is that deep): the storage error's third point.
-    earlier: Option<(Box<Field<f64, NX, NY>>, f64)>,
+    earlier: Box<Field<f64, NX, NY>>,
+    /// The step of [`KernelFilm::earlier`] (`None`: not that deep, or after a quasi-static
+    /// step).
+    earlier_dt: Option<f64>,
     temperature: f64,
     name: String,
 }
@@ -328,6 +331,7 @@ impl<C: Cavitation<f64> + Send + Copy + 'static, const NX: usize, const NY: usiz
             last: self.last,
             scheme: self.scheme,
             earlier: self.earlier.clone(),
+            earlier_dt: self.earlier_dt,
             temperature: self.temperature,
             name: self.name.clone(),
         })
@@ -341,9 +345,11 @@ impl<C: Cavitation<f64> + Send + Copy + 'static, const NX: usize, const NY: usiz
         let Some((kin, transient)) = self.last else {
             return Ok(());
         };
-        self.earlier = match transient {
+        // Copied in place: no allocation on the time step's path.
+        self.earlier_dt = match transient {
             Transient::History { .. } if self.accepted.history_depth() >= 2 => {
-                Some((Box::new(self.accepted.volume_prev2), self.accepted.dt_prev))
+                *self.earlier = self.accepted.volume_prev2;
+                Some(self.accepted.dt_prev)
             }
             _ => None,
         };
@@ -365,10 +371,10 @@ impl<C: Cavitation<f64> + Send + Copy + 'static, const NX: usize, const NY: usiz
         let Some((kin, transient)) = self.last else {
             return Ok(0.0);
         };
-        let earlier = self
-            .earlier
-            .as_ref()
-            .map(|(volume, dt)| EarlierContent { volume, dt: *dt });
+        let earlier = self.earlier_dt.map(|dt| EarlierContent {
+            volume: &self.earlier,
+            dt,
+        });
         self.journal
             .storage_error(
                 &self.state,
@@ -439,7 +445,8 @@ pub fn build_film(
             ws: Box::new(Workspace::new()),
             last: None,
             scheme: TimeScheme::Split,
-            earlier: None,
+            earlier: Box::new([[0.0; NY]; NX]),
+            earlier_dt: None,
             temperature: spec.fluid.temperature,
             name: name.to_string(),
         }))

@@ -592,8 +592,6 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
     /// takes a third fewer instructions on the Cortex-M4F).
     fn residual(&self, ws: &mut Solver<T, NX, NY>, p: &Field<T, NX, NY>) -> (T, T, T) {
         let p_amb = self.boundary.ambient_pressure;
-        let p_sup = self.boundary.supply_pressure;
-        let p_cav = self.cavitation.floor().unwrap_or(T::ZERO);
         let g0 = ws.g0;
         let mut scale = T::ZERO;
         let mut norm2 = T::ZERO;
@@ -607,13 +605,7 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
                         worst = worst.max(r.abs());
                         r
                     }
-                    Row::Supply => g0 * (p[i][j] - p_sup),
-                    Row::Ambient => g0 * (p[i][j] - p_amb),
-                    Row::Cavitated => g0 * (p[i][j] - p_cav),
-                    Row::Drain => {
-                        let (j1, j2) = if j == 0 { (1, 2) } else { (NY - 2, NY - 3) };
-                        g0 * (T::from_f64(3.0) * p[i][j] - T::from_f64(4.0) * p[i][j1] + p[i][j2])
-                    }
+                    row => self.held_residual(g0, p, i, j, row),
                 };
                 ws.r[i][j] = r;
                 norm2 += r * r;
@@ -621,6 +613,30 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
         }
         let floor = g0 * p_amb * T::EPSILON;
         (worst / scale.max(floor), norm2, scale.max(floor))
+    }
+
+    /// Residual of a row that holds a pressure (every row but [`Row::Flow`], which gives 0):
+    /// supply, ambient or cavitation pressure, or a drained edge's zero gradient
+    /// `3p₀ − 4p₁ + p₂`, scaled by the boundary conductance `g0`.
+    #[inline]
+    pub(super) fn held_residual(
+        &self,
+        g0: T,
+        p: &Field<T, NX, NY>,
+        i: usize,
+        j: usize,
+        row: Row,
+    ) -> T {
+        match row {
+            Row::Flow => T::ZERO,
+            Row::Supply => g0 * (p[i][j] - self.boundary.supply_pressure),
+            Row::Ambient => g0 * (p[i][j] - self.boundary.ambient_pressure),
+            Row::Cavitated => g0 * (p[i][j] - self.cavitation.floor().unwrap_or(T::ZERO)),
+            Row::Drain => {
+                let (j1, j2) = if j == 0 { (1, 2) } else { (NY - 2, NY - 3) };
+                g0 * (T::from_f64(3.0) * p[i][j] - T::from_f64(4.0) * p[i][j1] + p[i][j2])
+            }
+        }
     }
 }
 

@@ -305,22 +305,13 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
 
     /// 2-norm² of the residual with the current rows (no Jacobian, `ws.r` untouched).
     fn residual_norm2(&self, ws: &Solver<T, NX, NY>, p: &Field<T, NX, NY>) -> T {
-        let p_amb = self.boundary.ambient_pressure;
-        let p_sup = self.boundary.supply_pressure;
-        let p_cav = self.cavitation.floor().unwrap_or(T::ZERO);
         let g0 = ws.g0;
         let mut n2 = T::ZERO;
         for i in 0..NX {
             for j in 0..NY {
                 let r = match ws.rows[i][j] {
                     Row::Flow => self.flow_residual(ws, p, i, j).0,
-                    Row::Supply => g0 * (p[i][j] - p_sup),
-                    Row::Ambient => g0 * (p[i][j] - p_amb),
-                    Row::Cavitated => g0 * (p[i][j] - p_cav),
-                    Row::Drain => {
-                        let (j1, j2) = if j == 0 { (1, 2) } else { (NY - 2, NY - 3) };
-                        g0 * (T::from_f64(3.0) * p[i][j] - T::from_f64(4.0) * p[i][j1] + p[i][j2])
-                    }
+                    row => self.held_residual(g0, p, i, j, row),
                 };
                 n2 += r * r;
             }
