@@ -59,6 +59,9 @@ pub enum SolveError {
     NonFinite,
     /// The linear solve met a singular pivot (degenerate film, e.g. no pressure reference).
     Singular,
+    /// The call does not fit the transient's time scheme or the state's stage (e.g. the
+    /// TR-BDF2 step's storage error asked outside its second stage).
+    SchemeMismatch,
 }
 
 impl fmt::Display for SolveError {
@@ -74,6 +77,7 @@ impl fmt::Display for SolveError {
             Self::GapClosed { i, j } => write!(f, "film gap closed at cell ({i}, {j})"),
             Self::NonFinite => write!(f, "non-finite input or iterate in film solve"),
             Self::Singular => write!(f, "singular film Jacobian"),
+            Self::SchemeMismatch => write!(f, "call does not fit the time scheme's stage"),
         }
     }
 }

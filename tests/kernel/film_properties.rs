@@ -13,8 +13,8 @@ use core::f64::consts::{FRAC_PI_2, TAU};
 use whirl_kernel::fixtures::{self, AMBIENT, PLAIN_CLEARANCE, PLAIN_RADIUS, PLAIN_WIDTH};
 use whirl_kernel::{
     AxialGroove, Boundary, Cavitation, CircumferentialGroove, Edges, FilmOutput, FilmState, Grid,
-    Grooved, HalfSommerfeld, Journal, Kinematics, PlainBore, Pose, PoseRate, Real, SolveInfo,
-    SolveOptions, SwiftStieber, TimeScheme, Transient, Workspace,
+    Grooved, HalfSommerfeld, Journal, Kinematics, PlainBore, Pose, PoseRate, Real, SolveError,
+    SolveInfo, SolveOptions, SwiftStieber, TR_BDF2_GAMMA, TimeScheme, Transient, Workspace,
 };
 
 /// Journal speed, rad/s (6000 rpm).
@@ -760,11 +760,13 @@ impl TrapezoidalMotion {
             step: 0,
         }
     }
-    /// Advances by a step of about `dt` (s), varying by ±40 % from step to step; returns
-    /// the step taken.
-    fn advance(&mut self, dt: f64) -> f64 {
+    /// The next step of about `dt` (s), varying by ±40 % from step to step.
+    fn next_step(&mut self, dt: f64) -> f64 {
         self.step += 1;
-        let h = dt * (1.0 + 0.4 * (1.7 * self.step as f64).sin());
+        dt * (1.0 + 0.4 * (1.7 * self.step as f64).sin())
+    }
+    /// Advances by exactly `h` (s); returns it.
+    fn advance_by(&mut self, h: f64) -> f64 {
         let a1 = Self::accel(self.t + h);
         let v1 = [
             self.rate.vy + 0.5 * h * (self.accel[0] + a1[0]),
@@ -838,27 +840,40 @@ fn squeeze_run(scheme: TimeScheme, dt: f64) -> SqueezeRun {
         steps: 0,
     };
     while motion.t < SQ_DURATION * (1.0 - 1e-9) {
-        let h = motion.advance(dt);
-        let k = motion.kinematics(0.0);
-        let transient = Transient::History { dt: h, scheme };
-        let opts = SolveOptions {
-            transient,
-            ..SolveOptions::default()
-        };
-        let o = j.solve(&mut s, &mut ws, &k, &opts).unwrap();
-        j.accept(&mut s, &k, &transient).unwrap();
-        let q = o.supply_flow - o.side_flow;
-        run.closure = run
-            .closure
-            .max((q - o.storage_flow).abs() / o.storage_flow.abs());
-        run.fraction_min = run.fraction_min.min(o.fraction_min);
-        let v = interior_integral(&gap_field(&k.pose, c), &j.fraction_field(&s, T_FILM));
-        run.defect += balance.step(h, v, q).abs();
-        run.volume_change += (v - v_prev).abs();
-        v_prev = v;
+        let step = motion.next_step(dt);
+        for h in stages(scheme, step) {
+            motion.advance_by(h);
+            let k = motion.kinematics(0.0);
+            let transient = Transient::History { dt: h, scheme };
+            let opts = SolveOptions {
+                transient,
+                ..SolveOptions::default()
+            };
+            let o = j.solve(&mut s, &mut ws, &k, &opts).unwrap();
+            j.accept(&mut s, &k, &transient).unwrap();
+            let q = o.supply_flow - o.side_flow;
+            run.closure = run
+                .closure
+                .max((q - o.storage_flow).abs() / o.storage_flow.abs());
+            run.fraction_min = run.fraction_min.min(o.fraction_min);
+            let v = interior_integral(&gap_field(&k.pose, c), &j.fraction_field(&s, T_FILM));
+            run.defect += balance.step(h, v, q).abs();
+            run.volume_change += (v - v_prev).abs();
+            v_prev = v;
+        }
         run.steps += 1;
     }
     run
+}
+
+/// The solves of one step of `dt` (s) under `scheme`: TR-BDF2's two stages, `γΔt` and
+/// `(1 − γ)Δt`, or the one step.
+fn stages(scheme: TimeScheme, dt: f64) -> Vec<f64> {
+    if scheme == TimeScheme::TrBdf2 {
+        vec![TR_BDF2_GAMMA * dt, (1.0 - TR_BDF2_GAMMA) * dt]
+    } else {
+        vec![dt]
+    }
 }
 
 /// Squeeze speed, m/s, and run: ε from 0.6 towards 0.3 in 15 ms, deep film rupture under
@@ -874,13 +889,17 @@ const RTOL_FLUX_CLOSURE: f64 = 1e-9;
 /// missed it by the difference between `ḣΔt` and the step's true `Δh`).
 const RTOL_CONSERVATION: f64 = 1e-9;
 
-/// Both schemes conserve the lubricant exactly under the run-up's own motion (trapezoidal,
+/// The content schemes conserve the lubricant exactly under the run-up's own motion (trapezoidal,
 /// accelerating, variable steps), at two step sizes, through a deep rupture of the film:
 /// the content the test computes from its own gap and the solved fraction field follows the
 /// scheme's recurrence with the flow through the film's boundary.
 #[test]
 fn history_transient_conserves_lubricant_exactly() {
-    for scheme in [TimeScheme::Bdf2, TimeScheme::BackwardEuler] {
+    for scheme in [
+        TimeScheme::Bdf2,
+        TimeScheme::BackwardEuler,
+        TimeScheme::TrBdf2,
+    ] {
         for dt in [5e-4, 2.5e-4] {
             let r = squeeze_run(scheme, dt);
             let defect = r.defect / r.volume_change;
@@ -947,15 +966,20 @@ fn history_is_the_squeeze_in_a_full_film_to_the_scheme_order() {
         let (mut worst, mut fraction_min) = (0.0f64, 1.0f64);
         // Skip the first 2 ms: the start's backward-Euler step.
         while motion.t < 0.01 {
-            let h = motion.advance(dt);
-            let k = motion.kinematics(OMEGA);
-            let transient = Transient::History { dt: h, scheme };
-            let opts = SolveOptions {
-                transient,
-                ..SolveOptions::default()
-            };
-            let o = j.solve(&mut s, &mut ws, &k, &opts).unwrap();
-            j.accept(&mut s, &k, &transient).unwrap();
+            let step = motion.next_step(dt);
+            let mut o = None;
+            for h in stages(scheme, step) {
+                motion.advance_by(h);
+                let k = motion.kinematics(OMEGA);
+                let transient = Transient::History { dt: h, scheme };
+                let opts = SolveOptions {
+                    transient,
+                    ..SolveOptions::default()
+                };
+                o = Some(j.solve(&mut s, &mut ws, &k, &opts).unwrap());
+                j.accept(&mut s, &k, &transient).unwrap();
+            }
+            let (o, k) = (o.unwrap(), motion.kinematics(OMEGA));
             let o_qs = j
                 .solve(&mut sq, &mut ws, &k, &SolveOptions::default())
                 .unwrap();
@@ -969,15 +993,22 @@ fn history_is_the_squeeze_in_a_full_film_to_the_scheme_order() {
         assert_eq!(fraction_min, 1.0, "precondition: full film");
         worst
     };
-    for scheme in [TimeScheme::Bdf2, TimeScheme::BackwardEuler] {
+    for scheme in [
+        TimeScheme::Bdf2,
+        TimeScheme::BackwardEuler,
+        TimeScheme::TrBdf2,
+    ] {
         let (e1, e2) = (worst_deviation(scheme, 2e-4), worst_deviation(scheme, 1e-4));
         let order = (e1 / e2).log2();
         println!(
             "{scheme:?}: history vs quasi-static force in a full film: {e1:.2e} at 0.2 ms, \
              {e2:.2e} at 0.1 ms (order {order:.2})"
         );
-        if scheme == TimeScheme::Bdf2 {
-            assert!(order > FULL_FILM_MIN_ORDER_BDF2, "order {order}");
+        if scheme != TimeScheme::BackwardEuler {
+            assert!(
+                order > FULL_FILM_MIN_ORDER_BDF2,
+                "{scheme:?}: order {order}"
+            );
         } else {
             assert!(
                 order < FULL_FILM_MAX_ORDER_EULER,
@@ -988,14 +1019,21 @@ fn history_is_the_squeeze_in_a_full_film_to_the_scheme_order() {
 }
 
 /// The storage's error estimate is the scheme's local error, `2/9·Δt³·|V'''|` for the
-/// second-order backward difference: a centred journal in a bore whose clearance moves with
-/// the jerk `d³h/dt³ = −A Ω sin(Ω t)`, advanced by the trapezoidal rule on varying steps (the
-/// film rebuilt at each step's clearance, at rest, its content carried by the history), full
-/// film (ambient 5 bar, so every node's content is `h`): the estimate must equal
-/// `2/9·Δt³·A Ω |sin(Ω t)|/atol` from the closed-form jerk. The divided difference spans three
-/// steps and is first order on uneven steps: 10 % at about 200 steps per period, away from
-/// the jerk's zeros.
+/// second-order backward difference and `|C(γ)|·Δt³·|V'''|` (`C = −0.0404`) for a TR-BDF2
+/// step: a centred journal in a bore whose clearance moves with the jerk
+/// `d³h/dt³ = −A Ω sin(Ω t)` (`h = c + A/Ω²·(1 − cos Ω t)`, sampled in closed form on
+/// varying steps: a trapezoidal integration of it would add its own step-to-step local
+/// error to the samples, which a third divided difference of them amplifies back to the
+/// jerk's size), the film rebuilt at each solve's clearance, at rest, its content carried
+/// by the history, full
+/// film (ambient 5 bar, so every node's content is `h`): the estimate must equal the
+/// scheme's constant times `Δt³·A Ω |sin(Ω t)|/atol` from the closed-form jerk. The divided
+/// difference spans four stored contents and is first order on uneven steps: 10 % at about
+/// 200 steps per period, away from the jerk's zeros.
 const RTOL_STORAGE_ERROR: f64 = 0.1;
+/// TR-BDF2's local error constant `|C(γ)| = (3γ² − 4γ + 2)/(12 (2 − γ))` at `γ = 2 − √2`,
+/// from the scheme's Taylor expansion (Hosea and Shampine 1996).
+const TR_BDF2_ERROR_CONSTANT: f64 = 0.040_440_114_519_880_8;
 
 #[test]
 fn storage_error_is_the_scheme_local_error() {
@@ -1004,7 +1042,7 @@ fn storage_error_is_the_scheme_local_error() {
     const NY: usize = 7;
     const P_AMB: f64 = 5e5;
     let (amp, omega) = (2e3 * PLAIN_CLEARANCE, TAU / 0.01);
-    let accel = |t: f64| amp * (omega * t).cos();
+    let gap = |t: f64| PLAIN_CLEARANCE + amp / (omega * omega) * (1.0 - (omega * t).cos());
     let jerk = |t: f64| -amp * omega * (omega * t).sin();
     let b = Boundary {
         ambient_pressure: P_AMB,
@@ -1021,61 +1059,98 @@ fn storage_error_is_the_scheme_local_error() {
         atol: 1e-4 * PLAIN_CLEARANCE,
         rtol: 0.0,
     };
-    let (mut s, mut ws) = boxed::<f64, NX, NY>(P_AMB);
-    let (mut t, mut h, mut hd, mut hdd) = (0.0, PLAIN_CLEARANCE, 0.0, accel(0.0));
-    s.set_history(&[[h; NY]; NX], Pose::default(), None);
-    let mut earlier: Option<([[f64; NY]; NX], f64)> = None;
-    let (mut worst, mut checked) = (0.0f64, 0);
-    for n in 1..=300 {
-        let dt = 0.01 / 200.0 * (1.0 + 0.3 * (1.3 * n as f64).sin());
-        let a1 = accel(t + dt);
-        let hd1 = hd + 0.5 * dt * (hdd + a1);
-        h += 0.5 * dt * (hd + hd1);
-        (hd, hdd, t) = (hd1, a1, t + dt);
-        let j = film(h);
-        let transient = Transient::bdf2(dt);
-        let opts = SolveOptions {
-            transient,
-            ..SolveOptions::default()
-        };
-        let o = j.solve(&mut s, &mut ws, &at_rest, &opts).unwrap();
-        assert_eq!(o.fraction_min, 1.0, "precondition: full film");
-        let e = j
-            .storage_error(
-                &s,
-                &ws,
-                &at_rest,
-                &transient,
-                earlier
-                    .as_ref()
-                    .map(|(v, d)| EarlierContent { volume: v, dt: *d }),
-                tol,
-            )
-            .unwrap();
-        let before = (s.volume_prev2, s.dt_prev, s.history_depth());
-        j.accept(&mut s, &at_rest, &transient).unwrap();
-        // The stored content is the gap (a full film).
-        for v in s.volume_prev.iter().flatten() {
-            assert!((v - h).abs() < 1e-15, "content {v} vs gap {h}");
-        }
-        // The four contents span t − Δt − Δt₋₁ − Δt₋₂ .. t: compare with the jerk at their
-        // middle, away from its zeros, where a relative comparison means something.
-        if let Some((_, d2)) = earlier {
-            let mid = t - 0.5 * (dt + before.1 + d2);
-            if (omega * mid).sin().abs() > 0.3 {
-                let expected = 2.0 / 9.0 * dt * dt * dt * jerk(mid).abs() / tol.atol;
-                worst = worst.max((e / expected - 1.0).abs());
-                checked += 1;
+    for (scheme, constant) in [
+        (TimeScheme::Bdf2, 2.0 / 9.0),
+        (TimeScheme::TrBdf2, TR_BDF2_ERROR_CONSTANT),
+    ] {
+        let (mut s, mut ws) = boxed::<f64, NX, NY>(P_AMB);
+        let (mut t, mut h) = (0.0, gap(0.0));
+        s.set_history(&[[h; NY]; NX], Pose::default(), None);
+        // The oldest content the next estimate reads, and its time.
+        let mut earlier: Option<([[f64; NY]; NX], f64, f64)> = None;
+        let mut times = vec![0.0];
+        let (mut worst, mut checked) = (0.0f64, 0);
+        for n in 1..=300 {
+            let dt = 0.01 / 200.0 * (1.0 + 0.3 * (1.3 * n as f64).sin());
+            let parts = stages(scheme, dt);
+            let last = parts.len() - 1;
+            for (k, &ds) in parts.iter().enumerate() {
+                t += ds;
+                h = gap(t);
+                times.push(t);
+                let j = film(h);
+                let transient = Transient::History { dt: ds, scheme };
+                let opts = SolveOptions {
+                    transient,
+                    ..SolveOptions::default()
+                };
+                let o = j.solve(&mut s, &mut ws, &at_rest, &opts).unwrap();
+                assert_eq!(o.fraction_min, 1.0, "precondition: full film");
+                if k == last {
+                    let e = j
+                        .storage_error(
+                            &s,
+                            &ws,
+                            &at_rest,
+                            &transient,
+                            earlier
+                                .as_ref()
+                                .map(|(v, d, _)| EarlierContent { volume: v, dt: *d }),
+                            tol,
+                        )
+                        .unwrap();
+                    // The third divided difference through the four contents (the earlier
+                    // one's and the last three solves') is `V'''` near their mean time:
+                    // compare with the jerk there, away from its zeros, where a relative
+                    // comparison means something.
+                    if let Some((_, _, t0)) = earlier {
+                        let m = times.len();
+                        let mid = 0.25 * (t0 + times[m - 3] + times[m - 2] + times[m - 1]);
+                        if (omega * mid).sin().abs() > 0.3 {
+                            let expected = constant * dt * dt * dt * jerk(mid).abs() / tol.atol;
+                            worst = worst.max((e / expected - 1.0).abs());
+                            checked += 1;
+                        }
+                    }
+                } else {
+                    assert_eq!(
+                        j.storage_error(&s, &ws, &at_rest, &transient, None, tol),
+                        Err(SolveError::SchemeMismatch),
+                        "a first stage has no error of its own"
+                    );
+                }
+                // Before the accept: the content this accept moves out of the estimate's
+                // reach next time (BDF2: the one two steps back; TR-BDF2 after its second
+                // stage: its first stage's).
+                let next_earlier = if scheme == TimeScheme::TrBdf2 {
+                    (k == last && s.history_depth() >= 2).then(|| {
+                        let tn = times[times.len() - 2];
+                        (s.volume_prev, ds, tn)
+                    })
+                } else {
+                    (s.history_depth() >= 2)
+                        .then(|| (s.volume_prev2, s.dt_prev, times[times.len() - 3]))
+                };
+                j.accept(&mut s, &at_rest, &transient).unwrap();
+                // The stored content is the gap (a full film).
+                for v in s.volume_prev.iter().flatten() {
+                    assert!((v - h).abs() < 1e-15, "content {v} vs gap {h}");
+                }
+                if scheme != TimeScheme::TrBdf2 || k == last {
+                    earlier = next_earlier;
+                }
             }
         }
-        earlier = (before.2 >= 2).then_some((before.0, before.1));
+        println!(
+            "{scheme:?}: storage error estimate vs the scheme's local error: worst {worst:.2e} \
+             over {checked} steps"
+        );
+        assert!(checked > 100, "precondition");
+        assert!(
+            worst < RTOL_STORAGE_ERROR,
+            "{scheme:?}: estimate off by {worst:e}"
+        );
     }
-    println!(
-        "storage error estimate vs the scheme's local error: worst {worst:.2e} over {checked} \
-         steps"
-    );
-    assert!(checked > 100, "precondition");
-    assert!(worst < RTOL_STORAGE_ERROR, "estimate off by {worst:e}");
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -281,7 +281,7 @@ pub fn run(args: &RunUpArgs) -> Result<String, SimError> {
         st.rejected_steps,
         st.film_solves,
         st.storage_over_tolerance,
-        if case.integration.storage_error_control {
+        if case.integration.storage_control() {
             format!("{} limited the step", st.storage_limited)
         } else {
             "not controlled: integration.storage_error_control = false".to_string()

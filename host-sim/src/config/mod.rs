@@ -31,8 +31,8 @@ pub use rotor::{
     ShaftConfig, UnbalanceConfig,
 };
 pub use runup::{
-    AxialLoadConfig, FilmConfig, HistoryScheme, IntegrationConfig, OutputConfig, RunUpCase,
-    SpeedConfig,
+    AxialLoadConfig, FilmConfig, HistoryScheme, IntegrationConfig, IntegrationMethod, OutputConfig,
+    RunUpCase, SpeedConfig,
 };
 
 use crate::SimError;

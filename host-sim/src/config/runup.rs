@@ -230,7 +230,18 @@ pub struct IntegrationConfig {
     /// Mass-conserving film history (`true`) or quasi-static films.
     #[serde(default = "default_true")]
     pub film_history: bool,
-    /// Time scheme of the films' lubricant history: `"split"` (default: `F₋₁ ḣ + h ΔF/Δt`
+    /// Time integrator of the whole system (motion and film contents): `"tr-bdf2"`
+    /// (default: TR-BDF2, Bank et al. 1985, each step a trapezoidal stage over
+    /// `γ = 2 − √2` of it and a second-order backward difference over the rest, for the
+    /// rotor and the film contents alike: second order and L-stable, the films exactly
+    /// conservative; two corrector solves a step, but in the Jeffcott and turbocharger
+    /// run-ups under half the steps of the trapezoidal rule, and a half to a fifth of its
+    /// wall time) or `"trapezoidal"` (the trapezoidal rule for the motion, the films'
+    /// history by `history_scheme`, first order with the default split).
+    #[serde(default)]
+    pub method: IntegrationMethod,
+    /// Time scheme of the films' lubricant history under `method = "trapezoidal"`:
+    /// `"split"` (default: `F₋₁ ḣ + h ΔF/Δt`
     /// with the motion's own rate, first order, conservative to `F₋₁ (Δh − ḣΔt)` per step),
     /// `"bdf2"` (the content's second-order backward difference: exactly conservative and
     /// second order against a prescribed motion, but against the trapezoidal motion its squeeze
@@ -238,13 +249,50 @@ pub struct IntegrationConfig {
     /// 2.4 times the steps) or `"euler"` (the content's backward Euler: exactly conservative,
     /// first order).
     #[serde(default)]
-    pub history_scheme: HistoryScheme,
+    pub history_scheme: Option<HistoryScheme>,
     /// Whether the films' lubricant storage error (the history's local error per node, RMS
     /// over a film) limits the step like the motion's error (`true`), or is only counted
-    /// (`false`, the default: where a cavitation front crosses a node the storage is first
-    /// order, and controlling it forces small steps in deep whip).
+    /// (`false`). Default: `true` under `method = "tr-bdf2"` (measured: 1.7 % more steps in
+    /// the Jeffcott run-up, none in the turbocharger's), `false` under `"trapezoidal"`
+    /// (its first-order split history over a cavitation front forces small steps in deep
+    /// whip).
     #[serde(default)]
-    pub storage_error_control: bool,
+    pub storage_error_control: Option<bool>,
+}
+
+/// `integration.method`.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Deserialize, serde::Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum IntegrationMethod {
+    /// The trapezoidal rule (average acceleration), one corrector a step.
+    Trapezoidal,
+    /// TR-BDF2 for the motion and the film contents together.
+    #[default]
+    TrBdf2,
+}
+
+impl IntegrationConfig {
+    /// Whether the films' storage error limits the step (`storage_error_control`, or its
+    /// default for the method).
+    pub fn storage_control(&self) -> bool {
+        self.storage_error_control
+            .unwrap_or(self.method == IntegrationMethod::TrBdf2)
+    }
+
+    /// The films' history scheme: TR-BDF2's own under `method = "tr-bdf2"`, else
+    /// `history_scheme` (default split). Errors: a `history_scheme` set with
+    /// `method = "tr-bdf2"`.
+    pub fn film_scheme(&self) -> Result<whirl_kernel::TimeScheme, SimError> {
+        match (self.method, self.history_scheme) {
+            (IntegrationMethod::TrBdf2, None) => Ok(whirl_kernel::TimeScheme::TrBdf2),
+            (IntegrationMethod::TrBdf2, Some(_)) => Err(SimError::config(
+                "integration.history_scheme",
+                "applies to method = \"trapezoidal\" only: under \"tr-bdf2\" the film \
+                 contents follow the integrator's own stages (remove the key)",
+            )),
+            (IntegrationMethod::Trapezoidal, s) => Ok(s.unwrap_or_default().kernel()),
+        }
+    }
 }
 
 /// `integration.history_scheme`.
@@ -293,8 +341,9 @@ impl Default for IntegrationConfig {
             interior_modes: default_modes(),
             gravity: default_gravity(),
             film_history: true,
-            history_scheme: HistoryScheme::Split,
-            storage_error_control: false,
+            method: IntegrationMethod::TrBdf2,
+            history_scheme: None,
+            storage_error_control: None,
         }
     }
 }

@@ -345,8 +345,17 @@ impl<C: Cavitation<f64> + Send + Copy + 'static, const NX: usize, const NY: usiz
         let Some((kin, transient)) = self.last else {
             return Ok(());
         };
-        // Copied in place: no allocation on the time step's path.
+        // Copied in place: no allocation on the time step's path. The storage error's
+        // fourth content: the one this accept moves out of the state (for TR-BDF2, after
+        // its second stage, the step's first stage).
         self.earlier_dt = match transient {
+            Transient::History {
+                dt,
+                scheme: TimeScheme::TrBdf2,
+            } => {
+                *self.earlier = self.state.volume_prev;
+                Some(dt)
+            }
             Transient::History { .. } if self.accepted.history_depth() >= 2 => {
                 *self.earlier = self.accepted.volume_prev2;
                 Some(self.accepted.dt_prev)
@@ -361,6 +370,18 @@ impl<C: Cavitation<f64> + Send + Copy + 'static, const NX: usize, const NY: usiz
             })?;
         *self.accepted = *self.state;
         Ok(())
+    }
+
+    fn accept_stage(&mut self) -> Result<(), SimError> {
+        let Some((kin, transient)) = self.last else {
+            return Ok(());
+        };
+        self.journal
+            .accept(&mut self.state, &kin, &transient)
+            .map_err(|e| SimError::Film {
+                context: format!("film {}: accepting a step's first stage", self.name),
+                source: e,
+            })
     }
 
     fn reject(&mut self) {

@@ -121,7 +121,12 @@ pub trait FilmBearing: Send {
     /// Makes the last solution the accepted time step (lubricant history): its lubricant
     /// content and rate per node become the history of the next history solve.
     fn accept(&mut self) -> Result<(), SimError>;
-    /// Keeps the accepted history but restores the accepted pressure field as warm start.
+    /// Makes the last solution the history of the next solve without making it the step
+    /// [`FilmBearing::reject`] returns to: the first stage of a TR-BDF2 step
+    /// ([`whirl_kernel::TimeScheme::TrBdf2`]), whose second stage reads it.
+    fn accept_stage(&mut self) -> Result<(), SimError>;
+    /// Restores the last accepted step (history and pressure field as warm start),
+    /// dropping any stage accepted since.
     fn reject(&mut self);
     /// Local error estimate of the lubricant history over the step of the last solve, in
     /// tolerances (≤ 1: acceptable): the RMS over the film's nodes of the storage's time

@@ -1,13 +1,15 @@
-//! The time integrator: the trapezoidal rule with adaptive steps, advancing a [`State`] and
+//! The time integrator: TR-BDF2 or the trapezoidal rule with adaptive steps, advancing a [`State`] and
 //! its [`Films`] on a [`Model`] (see the module doc of [`crate::runup`] for the method).
 
 use super::Model;
 use super::state::{Films, State};
 use super::statics::matvec;
 use crate::SimError;
+use crate::config::IntegrationMethod;
 use crate::rotor::faer::Mat;
 use crate::rotor::faer::linalg::solvers::Solve;
 use crate::units::rpm;
+use whirl_kernel::TR_BDF2_GAMMA;
 
 /// The step's Newton iteration stops when its last displacement correction on the film nodes
 /// is below this fraction of the absolute error tolerance `atol·c`: the iteration error is
@@ -20,6 +22,58 @@ const NEWTON_ITERATIONS: usize = 8;
 const NEWTON_SLOW_CONTRACTION: f64 = 0.2;
 /// Smallest step, s: below it the run stops with [`SimError::StepTooSmall`].
 const MIN_STEP: f64 = 1e-10;
+/// TR-BDF2's local error constant `|C(γ)| = (3γ² − 4γ + 2)/(12 (2 − γ))` at `γ = 2 − √2`
+/// (the trapezoidal rule's is 1/12): the step's error is `|C| h³ |z'''|`, with
+/// `z''' ≈ (z̈₁ − z̈₀)/h`.
+const TR_BDF2_ERROR: f64 = 0.040_440_114_519_880_8;
+
+/// A stage's motion `(z₁, ż₁)` from its end acceleration `z̈₁`: `motion(a1, z1, v1)`.
+type StageMotion<'a> = dyn Fn(&[f64], &mut [f64], &mut [f64]) + 'a;
+
+/// The linear part of the equations of motion at one time: `C_b + Ω G` and
+/// `K + K_b + Ω̇ K_a`.
+struct LinearPart {
+    damping: Mat<f64>,
+    stiffness: Mat<f64>,
+}
+
+impl LinearPart {
+    fn at(model: &Model, omega: f64, alpha: f64) -> Result<Self, SimError> {
+        let (k_lin, c_lin) = model.linear_bearings(omega)?;
+        Ok(Self {
+            damping: &c_lin + &model.g_all * omega,
+            stiffness: &model.k_all + &k_lin + &model.ka_all * alpha,
+        })
+    }
+}
+
+/// The films' linearisation and the LU of the iteration matrix
+/// `M + c_v (D + C_f) + c_z (K + K_f)` a corrector iterates with.
+struct Iteration {
+    kf: Mat<f64>,
+    cf: Mat<f64>,
+    lu: crate::rotor::faer::linalg::solvers::PartialPivLu<f64>,
+    /// `∂ż/∂z̈` and `∂z/∂z̈` of the stage.
+    cv: f64,
+    cz: f64,
+}
+
+impl Iteration {
+    fn new(model: &Model, lin: &LinearPart, kf: Mat<f64>, cf: Mat<f64>, cv: f64, cz: f64) -> Self {
+        let lu = Self::factor(model, lin, &kf, &cf, cv, cz);
+        Self { kf, cf, lu, cv, cz }
+    }
+    fn factor(
+        model: &Model,
+        lin: &LinearPart,
+        kf: &Mat<f64>,
+        cf: &Mat<f64>,
+        cv: f64,
+        cz: f64,
+    ) -> crate::rotor::faer::linalg::solvers::PartialPivLu<f64> {
+        (&model.m_all + (&lin.damping + cf) * cv + (&lin.stiffness + kf) * cz).partial_piv_lu()
+    }
+}
 
 /// Counters of a run.
 #[derive(Clone, Copy, Debug, Default, serde::Serialize)]
@@ -87,7 +141,11 @@ impl Integrator {
                 .min(model.max_step)
                 .min(model.speed.next_break(state.t) - state.t)
                 .max(1e-12);
-            match self.attempt(model, state, films, h)? {
+            let attempt = match model.opts.method {
+                IntegrationMethod::Trapezoidal => self.attempt(model, state, films, h)?,
+                IntegrationMethod::TrBdf2 => self.attempt_tr_bdf2(model, state, films, h)?,
+            };
+            match attempt {
                 Ok(err) => {
                     let grow = if err > 0.0 {
                         (0.8 * err.powf(-1.0 / 3.0)).clamp(0.3, 1.5)
@@ -148,6 +206,121 @@ impl Integrator {
         }
     }
 
+    /// The corrector of one stage ending at `t1`: Newton on the end acceleration `a1` (from
+    /// its guess in `a1`) of `f(z1, v1) − M a1 − D v1 − K z1 = 0`, the stage's motion
+    /// `(z1, v1) = motion(a1)` affine in `a1` with the slopes of `it`. `f` holds the forces
+    /// at the guess when `f_ready`. Film linearisations are refreshed on slow contraction.
+    /// `Ok(Ok(()))` converged (z1, v1 at a1), `Ok(Err(why))` rejected.
+    #[allow(clippy::too_many_arguments)]
+    fn corrector(
+        &mut self,
+        model: &Model,
+        films: &mut Films,
+        t1: f64,
+        dt: Option<f64>,
+        lin: &LinearPart,
+        it: &mut Iteration,
+        motion: &StageMotion<'_>,
+        f: &mut [f64],
+        f_ready: bool,
+        (a1, z1, v1): (&mut [f64], &mut [f64], &mut [f64]),
+    ) -> Result<Result<(), Rejected>, SimError> {
+        let n = a1.len();
+        let m = &model.m_all;
+        let mut tmp = vec![0.0; n];
+        let mut prev_worst = f64::INFINITY;
+        let mut refresh = false;
+        for k in 0..NEWTON_ITERATIONS {
+            motion(a1, z1, v1);
+            if k > 0 || !f_ready {
+                let jac = if refresh {
+                    it.kf.fill(0.0);
+                    it.cf.fill(0.0);
+                    Some((&mut it.kf, &mut it.cf))
+                } else {
+                    None
+                };
+                if let Some(r) = Self::retry(model.forces(films, t1, z1, v1, dt, f, jac))? {
+                    return Ok(Err(Rejected::Film(r)));
+                }
+                if refresh {
+                    it.lu = Iteration::factor(model, lin, &it.kf, &it.cf, it.cv, it.cz);
+                    self.stats.jacobian_refreshes += 1;
+                    refresh = false;
+                }
+            }
+            // r = f − M a − D v − K z.
+            let mut r = f.to_vec();
+            matvec(m, a1, &mut tmp);
+            for i in 0..n {
+                r[i] -= tmp[i];
+            }
+            matvec(&lin.damping, v1, &mut tmp);
+            for i in 0..n {
+                r[i] -= tmp[i];
+            }
+            matvec(&lin.stiffness, z1, &mut tmp);
+            for i in 0..n {
+                r[i] -= tmp[i];
+            }
+            let rhs = Mat::from_fn(n, 1, |i, _| r[i]);
+            let da = it.lu.solve(&rhs);
+            self.stats.newton_iterations += 1;
+            let mut worst: f64 = 0.0;
+            for i in 0..n {
+                a1[i] += da[(i, 0)];
+            }
+            for s in &model.sites {
+                for &d in &s.watch {
+                    worst = worst.max(it.cz * da[(d, 0)].abs());
+                }
+            }
+            if !a1.iter().all(|x| x.is_finite()) {
+                break;
+            }
+            if worst <= NEWTON_FRACTION * model.opts.atol * model.c_ref {
+                motion(a1, z1, v1);
+                return Ok(Ok(()));
+            }
+            // Slow contraction: the films' (or contacts') linearisation at the predictor is
+            // too far off (a ring squeezing its film near contact): re-linearise at the
+            // iterate for the next correction.
+            if worst > NEWTON_SLOW_CONTRACTION * prev_worst {
+                refresh = true;
+            }
+            prev_worst = worst;
+        }
+        Ok(Err(Rejected::Newton))
+    }
+
+    /// The rows of the error control: the film sites' watched DOFs and the record node.
+    fn error_rows(model: &Model) -> Vec<usize> {
+        let mut rows: Vec<usize> = model
+            .sites
+            .iter()
+            .flat_map(|s| s.watch.iter().copied())
+            .collect();
+        rows.extend(model.record_rows);
+        rows
+    }
+
+    /// The films' storage error over the step just solved (counted; with
+    /// `integration.storage_error_control` it raises `err`).
+    fn storage_check(
+        &mut self,
+        model: &Model,
+        films: &Films,
+        err: &mut f64,
+    ) -> Result<(), SimError> {
+        let storage = films.storage_error(model.opts.atol * model.c_ref, model.opts.rtol)?;
+        self.stats.storage_over_tolerance += u64::from(storage > 1.0);
+        if model.opts.storage_control() {
+            self.stats.storage_limited += u64::from(storage > *err);
+            *err = err.max(storage);
+        }
+        Ok(())
+    }
+
     /// One trapezoidal step of size h: `Ok(Ok(err))` if accepted (state advanced, except its
     /// next step size), `Ok(Err(why))` if rejected (state unchanged). [`Integrator::step`]
     /// sets the next step size from either.
@@ -167,11 +340,7 @@ impl Integrator {
             .map(|i| state.z[i] + h * state.v[i] + 0.5 * h * h * state.a[i])
             .collect();
         let vp: Vec<f64> = (0..n).map(|i| state.v[i] + h * state.a[i]).collect();
-        let dt = if model.opts.film_history {
-            Some(h)
-        } else {
-            None
-        };
+        let dt = model.opts.film_history.then_some(h);
         // Film linearisation at the predictor.
         let mut kf = Mat::<f64>::zeros(n, n);
         let mut cf = Mat::<f64>::zeros(n, n);
@@ -181,100 +350,35 @@ impl Integrator {
         {
             return Ok(Err(Rejected::Film(r)));
         }
-        let m = &model.m_all;
-        let (k_lin, c_lin) = model.linear_bearings(omega)?;
-        let damping = &c_lin + &model.g_all * omega;
-        let stiffness = &model.k_all + &k_lin + &model.ka_all * alpha;
-        let iteration_matrix = |kf: &Mat<f64>, cf: &Mat<f64>| {
-            (m + (&damping + cf) * (0.5 * h) + (&stiffness + kf) * (0.25 * h * h)).partial_piv_lu()
+        let lin = LinearPart::at(model, omega, alpha)?;
+        let mut it = Iteration::new(model, &lin, kf, cf, 0.5 * h, 0.25 * h * h);
+        let (z0, v0, a0) = (&state.z, &state.v, &state.a);
+        let motion = |a1: &[f64], z1: &mut [f64], v1: &mut [f64]| {
+            for i in 0..a1.len() {
+                z1[i] = z0[i] + h * v0[i] + 0.25 * h * h * (a0[i] + a1[i]);
+                v1[i] = v0[i] + 0.5 * h * (a0[i] + a1[i]);
+            }
         };
-        let mut lu = iteration_matrix(&kf, &cf);
         let mut a1 = state.a.clone();
         let mut z1 = zp.clone();
         let mut v1 = vp.clone();
-        let mut converged = false;
-        let mut tmp = vec![0.0; n];
-        let mut prev_worst = f64::INFINITY;
-        let mut refresh = false;
-        for k in 0..NEWTON_ITERATIONS {
-            for i in 0..n {
-                z1[i] = state.z[i] + h * state.v[i] + 0.25 * h * h * (state.a[i] + a1[i]);
-                v1[i] = state.v[i] + 0.5 * h * (state.a[i] + a1[i]);
-            }
-            if k > 0 {
-                let jac = if refresh {
-                    kf.fill(0.0);
-                    cf.fill(0.0);
-                    Some((&mut kf, &mut cf))
-                } else {
-                    None
-                };
-                if let Some(r) = Self::retry(model.forces(films, t1, &z1, &v1, dt, &mut f, jac))? {
-                    return Ok(Err(Rejected::Film(r)));
-                }
-                if refresh {
-                    lu = iteration_matrix(&kf, &cf);
-                    self.stats.jacobian_refreshes += 1;
-                    refresh = false;
-                }
-            }
-            // r = f − M a − D v − K z.
-            let mut r = f.clone();
-            matvec(m, &a1, &mut tmp);
-            for i in 0..n {
-                r[i] -= tmp[i];
-            }
-            matvec(&damping, &v1, &mut tmp);
-            for i in 0..n {
-                r[i] -= tmp[i];
-            }
-            matvec(&stiffness, &z1, &mut tmp);
-            for i in 0..n {
-                r[i] -= tmp[i];
-            }
-            let rhs = Mat::from_fn(n, 1, |i, _| r[i]);
-            let da = lu.solve(&rhs);
-            self.stats.newton_iterations += 1;
-            let mut worst: f64 = 0.0;
-            for i in 0..n {
-                a1[i] += da[(i, 0)];
-            }
-            for s in &model.sites {
-                for &d in &s.watch {
-                    worst = worst.max(0.25 * h * h * da[(d, 0)].abs());
-                }
-            }
-            if !a1.iter().all(|x| x.is_finite()) {
-                break;
-            }
-            if worst <= NEWTON_FRACTION * model.opts.atol * model.c_ref {
-                converged = true;
-                break;
-            }
-            // Slow contraction: the films' (or contacts') linearisation at the predictor is
-            // too far off (a ring squeezing its film near contact): re-linearise at the
-            // iterate for the next correction.
-            if worst > NEWTON_SLOW_CONTRACTION * prev_worst {
-                refresh = true;
-            }
-            prev_worst = worst;
-        }
-        if !converged {
-            return Ok(Err(Rejected::Newton));
-        }
-        for i in 0..n {
-            z1[i] = state.z[i] + h * state.v[i] + 0.25 * h * h * (state.a[i] + a1[i]);
-            v1[i] = state.v[i] + 0.5 * h * (state.a[i] + a1[i]);
+        if let Err(why) = self.corrector(
+            model,
+            films,
+            t1,
+            dt,
+            &lin,
+            &mut it,
+            &motion,
+            &mut f,
+            true,
+            (&mut a1, &mut z1, &mut v1),
+        )? {
+            return Ok(Err(why));
         }
         // Local error on the film and record nodes.
         let mut err: f64 = 0.0;
-        let mut rows: Vec<usize> = model
-            .sites
-            .iter()
-            .flat_map(|s| s.watch.iter().copied())
-            .collect();
-        rows.extend(model.record_rows);
-        for &d in &rows {
+        for d in Self::error_rows(model) {
             let tol = model.opts.atol * model.c_ref + model.opts.rtol * z1[d].abs();
             err = err.max((z1[d] - zp[d]).abs() / 3.0 / tol);
         }
@@ -286,18 +390,138 @@ impl Integrator {
         if let Some(r) = Self::retry(model.forces(films, t1, &z1, &v1, dt, &mut f, None))? {
             return Ok(Err(Rejected::Film(r)));
         }
-        // The lubricant history's own local error (the films' storage, trapezoidal like the
-        // motion), in the same tolerances: content errors against atol·c + rtol·content.
-        // Counted always; it limits the step when `integration.storage_error_control` is set.
+        // The lubricant history's own local error (the films' storage), in the same
+        // tolerances: content errors against atol·c + rtol·content.
         if dt.is_some() {
-            let storage = films.storage_error(model.opts.atol * model.c_ref, model.opts.rtol)?;
-            self.stats.storage_over_tolerance += u64::from(storage > 1.0);
-            if model.opts.storage_error_control {
-                self.stats.storage_limited += u64::from(storage > err);
-                err = err.max(storage);
-                if err > 1.0 {
-                    return Ok(Err(Rejected::Error(err)));
-                }
+            self.storage_check(model, films, &mut err)?;
+            if err > 1.0 {
+                return Ok(Err(Rejected::Error(err)));
+            }
+        }
+        state.t = t1;
+        state.z = z1;
+        state.v = v1;
+        state.a = a1;
+        Ok(Ok(err))
+    }
+
+    /// One TR-BDF2 step of size h (Bank et al. 1985; `integration.method = "tr-bdf2"`),
+    /// results as [`Integrator::attempt`]. Stage 1: the trapezoidal rule over `γh`
+    /// (`γ = 2 − √2`) to `(z_γ, ż_γ, z̈_γ)`, its films accepted as a stage. Stage 2: the
+    /// variable-step second-order backward difference through `t`, `t + γh`, `t + h` for
+    /// `z` and `ż`, `w ż₁ = z̈₁ + b₁ ż_γ + b₂ ż₀` and `w z₁ = ż₁ + b₁ z_γ + b₂ z₀`, the films'
+    /// contents by the same difference ([`whirl_kernel::TimeScheme::TrBdf2`]). With this
+    /// `γ`, `1/w = γh/2`: both stages share the iteration matrix
+    /// `M + γh/2 (D + C_f) + (γh/2)² (K + K_f)` (one factorisation a step). Local error
+    /// `|C| h² |z̈₁ − z̈₀|` ([`TR_BDF2_ERROR`]) on the same rows and tolerances as the
+    /// trapezoidal rule's.
+    fn attempt_tr_bdf2(
+        &mut self,
+        model: &Model,
+        state: &mut State,
+        films: &mut Films,
+        h: f64,
+    ) -> Result<Result<f64, Rejected>, SimError> {
+        let n = state.z.len();
+        let hg = TR_BDF2_GAMMA * h;
+        let (tg, t1) = (state.t + hg, state.t + h);
+        // Steps end at the profile's breakpoints: one acceleration per step.
+        let alpha = model.speed.acceleration(0.5 * (state.t + t1));
+        let history = model.opts.film_history;
+        let (dt1, dt2) = (history.then_some(hg), history.then_some(h - hg));
+        // Stage 1: the trapezoidal rule over γh, films linearised at its predictor.
+        let zp: Vec<f64> = (0..n)
+            .map(|i| state.z[i] + hg * state.v[i] + 0.5 * hg * hg * state.a[i])
+            .collect();
+        let vp: Vec<f64> = (0..n).map(|i| state.v[i] + hg * state.a[i]).collect();
+        let mut kf = Mat::<f64>::zeros(n, n);
+        let mut cf = Mat::<f64>::zeros(n, n);
+        let mut f = vec![0.0; n];
+        if let Some(r) =
+            Self::retry(model.forces(films, tg, &zp, &vp, dt1, &mut f, Some((&mut kf, &mut cf))))?
+        {
+            return Ok(Err(Rejected::Film(r)));
+        }
+        let lin = LinearPart::at(model, model.speed.speed(tg), alpha)?;
+        let cv = 0.5 * hg;
+        let mut it = Iteration::new(model, &lin, kf, cf, cv, cv * cv);
+        let (z0, v0, a0) = (&state.z, &state.v, &state.a);
+        let trapezoid = |ag: &[f64], zg: &mut [f64], vg: &mut [f64]| {
+            for i in 0..ag.len() {
+                zg[i] = z0[i] + hg * v0[i] + 0.25 * hg * hg * (a0[i] + ag[i]);
+                vg[i] = v0[i] + 0.5 * hg * (a0[i] + ag[i]);
+            }
+        };
+        let (mut ag, mut zg, mut vg) = (state.a.clone(), zp, vp);
+        if let Err(why) = self.corrector(
+            model,
+            films,
+            tg,
+            dt1,
+            &lin,
+            &mut it,
+            &trapezoid,
+            &mut f,
+            true,
+            (&mut ag, &mut zg, &mut vg),
+        )? {
+            return Ok(Err(why));
+        }
+        // The films' last solve at the stage's end, accepted as the stage (the caller's
+        // rejection drops it).
+        if let Some(r) = Self::retry(model.forces(films, tg, &zg, &vg, dt1, &mut f, None))? {
+            return Ok(Err(Rejected::Film(r)));
+        }
+        if history {
+            films.accept_stage()?;
+        }
+        // Stage 2: the backward difference through t, t + γh, t + h.
+        let d0 = h - hg;
+        let om = d0 / hg;
+        let w = (1.0 + 2.0 * om) / ((1.0 + om) * d0);
+        let b1 = (1.0 + om) / d0;
+        let b2 = -om * om / ((1.0 + om) * d0);
+        let bdf2 = |a1: &[f64], z1: &mut [f64], v1: &mut [f64]| {
+            for i in 0..a1.len() {
+                v1[i] = (a1[i] + b1 * vg[i] + b2 * v0[i]) / w;
+                z1[i] = (v1[i] + b1 * zg[i] + b2 * z0[i]) / w;
+            }
+        };
+        let lin = LinearPart::at(model, model.speed.speed(t1), alpha)?;
+        // `1/w = γh/2` to round-off: the stage-1 matrix serves (set the slopes exactly).
+        (it.cv, it.cz) = (1.0 / w, 1.0 / (w * w));
+        // Guess: z̈ extrapolated linearly from the step's start and its first stage.
+        let mut a1: Vec<f64> = (0..n).map(|i| ag[i] + om * (ag[i] - a0[i])).collect();
+        let (mut z1, mut v1) = (vec![0.0; n], vec![0.0; n]);
+        if let Err(why) = self.corrector(
+            model,
+            films,
+            t1,
+            dt2,
+            &lin,
+            &mut it,
+            &bdf2,
+            &mut f,
+            false,
+            (&mut a1, &mut z1, &mut v1),
+        )? {
+            return Ok(Err(why));
+        }
+        let mut err: f64 = 0.0;
+        for d in Self::error_rows(model) {
+            let tol = model.opts.atol * model.c_ref + model.opts.rtol * z1[d].abs();
+            err = err.max(TR_BDF2_ERROR * h * h * (a1[d] - a0[d]).abs() / tol);
+        }
+        if err > 1.0 {
+            return Ok(Err(Rejected::Error(err)));
+        }
+        if let Some(r) = Self::retry(model.forces(films, t1, &z1, &v1, dt2, &mut f, None))? {
+            return Ok(Err(Rejected::Film(r)));
+        }
+        if history {
+            self.storage_check(model, films, &mut err)?;
+            if err > 1.0 {
+                return Ok(Err(Rejected::Error(err)));
             }
         }
         state.t = t1;

@@ -20,23 +20,31 @@
 //!
 //! # Integration
 //!
-//! Trapezoidal rule (Newmark average acceleration: implicit, A-stable, second order — the
-//! method of MATLAB's `ode23t` used by the seed) with adaptive steps. Each step solves for the
-//! end acceleration by Newton with the iteration matrix
-//! `M + h/2 (C + Ω G + C_f) + h²/4 (K + Ω̇ K_a + K_f)`, where `K_f`, `C_f` are the films'
-//! linearised coefficients at the predictor (kernel sensitivity solves, refreshed every step).
-//! Local error: the difference of corrector and second-order Taylor predictor divided by 3
-//! (Milne's device for this pair), measured on the film and record nodes' displacements and
-//! scaled by the smallest clearance: `err = max |Δ|/3 / (atol c + rtol |x|)`. Steps with
-//! `err > 1` are rejected; the next step is `h · clamp(0.8 err^(−1/3), 0.3, 1.5)`. The films'
-//! lubricant history is advanced on accepted steps only, by `integration.history_scheme`
+//! TR-BDF2 by default (`integration.method = "tr-bdf2"`; Bank et al. 1985): each step of
+//! size h is a trapezoidal stage over γh (γ = 2 − √2) and a variable-step second-order
+//! backward difference through t, t + γh, t + h, for the coordinates and rates and for the
+//! films' lubricant contents ([`whirl_kernel::TimeScheme::TrBdf2`]) alike: second order,
+//! L-stable, the films exactly conservative. Each stage solves for its end acceleration by
+//! Newton with the iteration matrix `M + γh/2 (C + Ω G + C_f) + (γh/2)² (K + Ω̇ K_a + K_f)`
+//! (the same for both stages with this γ), where `K_f`, `C_f` are the films' linearised
+//! coefficients at the first stage's predictor (kernel sensitivity solves, refreshed every
+//! step and when a correction contracts slowly). Local error `|C| h² |z̈₁ − z̈₀|` with the
+//! scheme's error constant |C| = 0.0404, measured on the film and record nodes'
+//! displacements and scaled by the smallest clearance: `err = max |e| / (atol c + rtol |x|)`.
+//! Steps with `err > 1` are rejected; the next step is `h · clamp(0.8 err^(−1/3), 0.3, 1.5)`.
+//!
+//! `method = "trapezoidal"`: the trapezoidal rule (Newmark average acceleration, the method
+//! of MATLAB's `ode23t` used by the seed), iteration matrix `M + h/2 (…) + h²/4 (…)`, local
+//! error the difference of corrector and second-order Taylor predictor divided by 3
+//! (Milne's device for this pair); the films' history then by `integration.history_scheme`
 //! ([`whirl_kernel::TimeScheme`]): the split `F₋₁ ḣ + h ΔF/Δt` with the motion's own rate
-//! (default, first order), or the content's second-order backward difference (exactly
-//! conservative, second order, many more steps in deep whip) or backward Euler. The history's
-//! local error ([`whirl_kernel::Journal::storage_error`], RMS over a film's nodes against
-//! `atol c + rtol V`) is counted, and enters `err` when `integration.storage_error_control` is
-//! set (off by default: first order where a cavitation front crosses a node, it forces small
-//! steps in deep whip).
+//! (default there, first order), the content's second-order backward difference or backward
+//! Euler.
+//!
+//! The films' lubricant history is advanced on accepted steps (and stages) only. Its local
+//! error ([`whirl_kernel::Journal::storage_error`], RMS over a film's nodes against
+//! `atol c + rtol V`) is counted, and enters `err` when `integration.storage_error_control`
+//! is set.
 //!
 //! # Speed
 //!
@@ -50,7 +58,7 @@
 //! | `state.rs` | [`State`] (one plain value: t, z, ż, z̈, next step) and [`Films`] (the sites' films with their kernel states and histories) |
 //! | `forces.rs` | the forces on the model at a state, the films solved in parallel |
 //! | `statics.rs` | the static equilibrium at a constant speed (rings through [`crate::ring`]'s statics), the consistent initial acceleration |
-//! | `integrator.rs` | [`Integrator`]: the trapezoidal rule with adaptive steps |
+//! | `integrator.rs` | [`Integrator`]: TR-BDF2 or the trapezoidal rule with adaptive steps |
 //! | `linear.rs` | linear stability, threshold and unbalance response: functions of a model and an [`OperatingPoint`] |
 //! | `speed.rs` | [`SpeedProfile`] |
 //! | `sample.rs` | [`Sample`]: what observers see after each step |

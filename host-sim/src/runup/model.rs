@@ -160,7 +160,7 @@ impl Model {
                 .map(|p| (p[0], p[1] * rad))
                 .collect(),
         );
-        let films = build_films(&case.film, case.integration.history_scheme.kernel())?;
+        let films = build_films(&case.film, case.integration.film_scheme()?)?;
         let mut sites = Vec::new();
         let mut rings = Vec::new();
         let mut n_all = n;
@@ -313,7 +313,7 @@ impl Model {
     pub fn films(&self) -> Result<Films, SimError> {
         Ok(Films::new(build_films(
             &self.film_cases,
-            self.opts.history_scheme.kernel(),
+            self.opts.film_scheme()?,
         )?))
     }
 

@@ -84,6 +84,15 @@ impl Films {
         Ok(())
     }
 
+    /// Makes every film's last solution the history of its next solve, as the first stage
+    /// of a TR-BDF2 step ([`FilmBearing::accept_stage`]); [`Films::reject`] drops it.
+    pub(crate) fn accept_stage(&mut self) -> Result<(), SimError> {
+        for f in &mut self.films {
+            f.accept_stage()?;
+        }
+        Ok(())
+    }
+
     /// The largest of the films' storage error estimates over the step of their last
     /// solves, in tolerances ([`FilmBearing::storage_error`]).
     pub(crate) fn storage_error(&self, atol: f64, rtol: f64) -> Result<f64, SimError> {
@@ -94,7 +103,7 @@ impl Films {
         Ok(worst)
     }
 
-    /// Restores every film's accepted history.
+    /// Restores every film's accepted history (dropping a stage accepted since).
     pub(crate) fn reject(&mut self) {
         for f in &mut self.films {
             f.reject();

@@ -3,6 +3,7 @@
 //! vs the linear unbalance response).
 
 use crate::support::{example, example_text, examples_dir, temp_dir};
+use whirl_sim::config::IntegrationMethod;
 use whirl_sim::runup::{RunUp, RunUpCase};
 
 fn jeffcott() -> (RunUpCase, whirl_sim::rotor::RotorConfig) {
@@ -57,9 +58,11 @@ fn nonlinear_growth_rate(
     history: bool,
     tol: f64,
     max_step: Option<f64>,
+    method: IntegrationMethod,
 ) -> f64 {
     let (mut case, rotor) = jeffcott();
     case.integration.max_step = max_step;
+    case.integration.method = method;
     case.unbalance.clear();
     let mut rotor = rotor;
     rotor.unbalance.clear();
@@ -128,14 +131,15 @@ fn jeffcott_whip_onset_matches_the_linear_threshold() {
     /// Quasi-static nonlinear films vs the linear eigenvalue: the same model, so only the
     /// finite kick, the step error and the peak-fit differ (measured 0.9 % and 1.2 %).
     const GROWTH_RTOL: f64 = 0.05;
-    /// Films with history (the default split scheme, `F₋₁ ḣ + h ΔF/Δt`): its fraction part
-    /// is a backward difference (first order); at the step limit (a twentieth of a
-    /// revolution: 0.16 rad of the whirl per step) it lags the harmonic storage the linear
-    /// analysis has (measured below, printed; 4.49, 4.77, 4.92 /s at max_step rev/20, rev/40,
-    /// rev/80 against the linear 5.28 /s when this bound was set): 20 %. (The trapezoidal
-    /// rule of the lubricant content came within 4.6 % and converged at order 1.7, but rang
-    /// at every reformation of the film; see `whirl_kernel::TimeScheme`.)
-    const GROWTH_RTOL_HISTORY: f64 = 0.2;
+    /// Films with history under the default integrator (TR-BDF2, the film contents by its
+    /// stages), the acceptance's 5 %: measured +0.43 % below and −4.41 % above the
+    /// threshold at the default step, where the rates have converged with the step to
+    /// 0.3 % (`jeffcott_growth_rates_with_history_converge_at_second_order`): the 4 % left
+    /// above is not the step's, and the first-order split converges to the same rate; the
+    /// finite amplitude is not it either (the fit over a run half as long, ending at 0.01 c,
+    /// moved it by < 0.5 %). (The trapezoidal rule with the split history was 5.8 % and
+    /// 15 % off at the default step.)
+    const GROWTH_RTOL_HISTORY: f64 = 0.05;
     /// Simulated time of the growth-rate runs, s: the rate is fitted over the second half
     /// (from the kick of 1e-3 of the clearance, +5 /s ends near 0.2 c: shortening the run to
     /// 0.6 s, ending at 0.01 c, moved the fitted rate by < 0.5 %, so the whirl is still
@@ -159,7 +163,15 @@ fn jeffcott_whip_onset_matches_the_linear_threshold() {
             lin.stability(hi).unwrap().growth_rate(),
         );
         let grow = |rpm, duration| {
-            nonlinear_growth_rate(rpm, th.frequency_hz, duration, history, 1e-4, None)
+            nonlinear_growth_rate(
+                rpm,
+                th.frequency_hz,
+                duration,
+                history,
+                1e-4,
+                None,
+                IntegrationMethod::default(),
+            )
         };
         let nl_g = (grow(lo, DURATION), grow(hi, DURATION));
         let onset = lo + (hi - lo) * nl_g.0 / (nl_g.0 - nl_g.1);
@@ -314,4 +326,64 @@ fn turbocharger_whip_onset_converges_with_the_tolerance() {
     );
     assert!((loose / tight - 1.0).abs() < ONSET_TOL_RTOL);
     let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// Acceptance (lubricant history): the nonlinear growth rates with the films' history
+/// converge at second order with the step under the run-up's default integrator (TR-BDF2:
+/// the motion and the film contents by the same L-stable second-order scheme), and at first
+/// order under the trapezoidal rule with the split history (the check can fail). The step
+/// refined as a whole: the step limit at 1/20, 1/40, 1/80 of a revolution with the
+/// tolerances divided by 8 each time (a third-order local error), at the speeds 4 % below and
+/// above the linear threshold. Observed order `log2((g₁ − g₂)/(g₂ − g₃))`; measured 1.51
+/// (below) and 2.22 (above) for TR-BDF2, whose three rates lie within 0.3 % of each other;
+/// 0.06 and 0.88 for the split (at rev/20 5.8 % and 15 % off the linear rates).
+#[test]
+fn jeffcott_growth_rates_with_history_converge_at_second_order() {
+    /// Smallest observed order of TR-BDF2's rates (measured 1.51 and 2.22: the rates below
+    /// the threshold differ by 0.2 % and 0.07 %, where the peak fit's own noise enters).
+    const MIN_ORDER: f64 = 1.4;
+    /// Largest observed order of the split scheme (measured 0.06 and 0.88).
+    const MAX_ORDER_SPLIT: f64 = 1.3;
+    let (case, rotor) = jeffcott();
+    let lin = RunUp::new(&case, &rotor).unwrap();
+    let th = lin
+        .stability_threshold(2000.0, 12000.0, 21, THRESHOLD_TOL_RPM)
+        .unwrap()
+        .unwrap();
+    for method in [IntegrationMethod::TrBdf2, IntegrationMethod::Trapezoidal] {
+        for factor in [0.96, 1.04] {
+            let rpm = factor * th.speed_rpm;
+            let linear = lin.stability(rpm).unwrap().growth_rate();
+            let rev = 60.0 / rpm;
+            let g: Vec<f64> = [(20.0, 1e-4), (40.0, 1.25e-5), (80.0, 1.5625e-6)]
+                .iter()
+                .map(|&(div, tol)| {
+                    nonlinear_growth_rate(
+                        rpm,
+                        th.frequency_hz,
+                        1.2,
+                        true,
+                        tol,
+                        Some(rev / div),
+                        method,
+                    )
+                })
+                .collect();
+            let order = ((g[0] - g[1]) / (g[1] - g[2])).abs().log2();
+            println!(
+                "{method:?} at {rpm:.0} rpm: growth {:.4}, {:.4}, {:.4} /s at rev/20, /40, /80 \
+                 (linear {linear:.4} /s, rev/20 {:+.2} %): observed order {order:.2}",
+                g[0],
+                g[1],
+                g[2],
+                100.0 * (g[0] / linear - 1.0)
+            );
+            match method {
+                IntegrationMethod::TrBdf2 => assert!(order > MIN_ORDER, "order {order}"),
+                IntegrationMethod::Trapezoidal => {
+                    assert!(order < MAX_ORDER_SPLIT, "the check can fail: {order}")
+                }
+            }
+        }
+    }
 }

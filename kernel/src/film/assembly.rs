@@ -49,15 +49,17 @@ pub(super) struct FaceConstants<T> {
 /// Weights of the storage rate `s = w·V − b₁·V₋₁ − b₂·V₋₂` of a history transient (`V = h F`
 /// now, `V₋₁`, `V₋₂` the stored contents): the second-order backward difference
 /// `w = (1+2ω)/((1+ω)Δt)`, `b₁ = (1+ω)/Δt`, `b₂ = −ω²/((1+ω)Δt)` with `ω = Δt/Δt₋₁` once two
-/// steps are stored; backward Euler `w = b₁ = 1/Δt`, `b₂ = 0` otherwise; all zero when
-/// quasi-static.
+/// steps are stored; backward Euler `w = b₁ = 1/Δt`, `b₂ = 0` otherwise; the trapezoidal
+/// stage of TR-BDF2 `w = b₁ = 2/Δt` and `b₂ = 1` on the stored rate `V₋₂ = s₋₁` (then
+/// dimensionless); all zero when quasi-static.
 #[derive(Clone, Copy, Debug)]
 pub(super) struct StorageWeights<T> {
     /// Weight of the content now, 1/s.
     pub(super) w: T,
     /// Weight of the last accepted content, 1/s.
     pub(super) b1: T,
-    /// Weight of the content before it, 1/s.
+    /// Weight of the content before it, 1/s (of the stored rate, 1, for the trapezoidal
+    /// stage).
     pub(super) b2: T,
     /// The step Δt, s (0 when quasi-static).
     pub(super) dt: T,
@@ -65,12 +67,27 @@ pub(super) struct StorageWeights<T> {
     pub(super) second_order: bool,
     /// The product-rule split ([`TimeScheme::Split`]): `s = F₋₁ ḣ + h (F − F₋₁)/Δt`.
     pub(super) split: bool,
+    /// The TR-BDF2 stage this solve is, if the scheme is [`TimeScheme::TrBdf2`].
+    pub(super) stage: Option<Stage>,
+}
+
+/// The stage of a [`TimeScheme::TrBdf2`] solve.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(super) enum Stage {
+    /// The first (trapezoidal, or backward Euler without a stored rate).
+    First,
+    /// The second (the backward difference through the step's start and first stage).
+    Second,
 }
 
 impl<T: Real> StorageWeights<T> {
-    /// The weights of `transient` for a state whose history holds `depth` steps, the last
-    /// two `dt_prev` apart, with Δt checked (finite, positive).
-    pub(super) fn of(transient: &Transient<T>, depth: u8, dt_prev: T) -> Result<Self, SolveError> {
+    /// The weights of `transient` for the history `state` holds, with Δt checked (finite,
+    /// positive).
+    pub(super) fn of<const NX: usize, const NY: usize>(
+        transient: &Transient<T>,
+        state: &FilmState<T, NX, NY>,
+    ) -> Result<Self, SolveError> {
+        let (depth, dt_prev) = (state.depth, state.dt_prev);
         match *transient {
             Transient::QuasiStatic => Ok(Self {
                 w: T::ZERO,
@@ -79,15 +96,29 @@ impl<T: Real> StorageWeights<T> {
                 dt: T::ZERO,
                 second_order: false,
                 split: false,
+                stage: None,
             }),
             Transient::History { dt, scheme } => {
                 if !(dt.is_finite() && dt > T::ZERO) {
                     return Err(SolveError::NonFinite);
                 }
                 let inv = T::ONE / dt;
-                if scheme == TimeScheme::Bdf2 && depth >= 2 && dt_prev > T::ZERO {
+                let one = T::ONE;
+                let stage = (scheme == TimeScheme::TrBdf2).then_some(if state.mid_step {
+                    Stage::Second
+                } else {
+                    Stage::First
+                });
+                // The stored second slot: a content `dt_prev` back, or a rate.
+                let content2 = depth >= 2 && !state.rate && dt_prev > T::ZERO;
+                let bdf2 = match scheme {
+                    TimeScheme::Bdf2 => content2,
+                    TimeScheme::TrBdf2 => stage == Some(Stage::Second) && content2,
+                    _ => false,
+                };
+                let trapezoid = stage == Some(Stage::First) && depth >= 2 && state.rate;
+                if bdf2 {
                     let om = dt / dt_prev;
-                    let one = T::ONE;
                     Ok(Self {
                         w: (one + T::TWO * om) / (one + om) * inv,
                         b1: (one + om) * inv,
@@ -95,6 +126,17 @@ impl<T: Real> StorageWeights<T> {
                         dt,
                         second_order: true,
                         split: false,
+                        stage,
+                    })
+                } else if trapezoid {
+                    Ok(Self {
+                        w: T::TWO * inv,
+                        b1: T::TWO * inv,
+                        b2: one,
+                        dt,
+                        second_order: true,
+                        split: false,
+                        stage,
                     })
                 } else {
                     Ok(Self {
@@ -104,6 +146,7 @@ impl<T: Real> StorageWeights<T> {
                         dt,
                         second_order: false,
                         split: scheme == TimeScheme::Split,
+                        stage,
                     })
                 }
             }
@@ -140,7 +183,7 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
         let r = self.grid.radius;
         let dx = r * self.grid.dtheta();
         let dy = self.grid.dy();
-        let storage = StorageWeights::of(transient, state.depth, state.dt_prev)?;
+        let storage = StorageWeights::of(transient, state)?;
         Ok(FaceConstants {
             kx: dy / (T::from_f64(12.0) * eta * dx),
             ky: dx / (T::from_f64(12.0) * eta * dy),

@@ -3,7 +3,7 @@
 //! [`FilmState`]), [`Journal::accept`] that stores them, and [`Journal::storage_error`], the
 //! local error estimate of the storage's time discretisation for a caller's step control.
 
-use super::assembly::StorageWeights;
+use super::assembly::{Stage, StorageWeights};
 use super::{FilmState, Journal, Kinematics, Row, Transient, Workspace};
 use crate::Real;
 use crate::cavitation::Cavitation;
@@ -82,7 +82,9 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
     /// step: its content `h F` per node becomes the last of the history (the one before it
     /// moves back a place), for the next [`Transient::History`] solve. After a quasi-static
     /// solve the history restarts from this content alone (the next history step is then
-    /// backward Euler).
+    /// backward Euler). The second stage of a [`TimeScheme::TrBdf2`](super::TimeScheme)
+    /// step stores the content's rate at its end instead of the content before it (the
+    /// first stage of the next step reads it).
     ///
     /// Call it with the kinematics and transient of the solve that left the state (another
     /// pose would store another film's content). Errors: a non-finite or non-positive Δt.
@@ -92,7 +94,31 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
         kin: &Kinematics<T>,
         transient: &Transient<T>,
     ) -> Result<(), SolveError> {
-        let st = StorageWeights::of(transient, state.depth, state.dt_prev)?;
+        let st = StorageWeights::of(transient, state)?;
+        if st.stage == Some(Stage::Second) {
+            // The rate at the step's end, `s = w V − b₁ V₋₁ − b₂ V₋₂`: the net inflow per
+            // unit area the solve balanced.
+            for i in 0..NX {
+                for j in 0..NY {
+                    let v = self.content(state, kin, i, j);
+                    let h = self.h_node(&kin.pose, i, j);
+                    let (v1, v2) = self.history_at(state, &kin.rate, st.dt, h, i, j);
+                    let b2v2 = if st.b2 == T::ZERO {
+                        T::ZERO
+                    } else {
+                        st.b2 * v2
+                    };
+                    state.volume_prev2[i][j] = st.w * v - st.b1 * v1 - b2v2;
+                    state.volume_prev[i][j] = v;
+                }
+            }
+            state.pose_prev = kin.pose;
+            state.dt_prev = st.dt;
+            state.depth = 2;
+            state.rate = true;
+            state.mid_step = false;
+            return Ok(());
+        }
         let shift = st.history() && state.depth > 0;
         for i in 0..NX {
             for j in 0..NY {
@@ -111,6 +137,8 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
             state.dt_prev = T::ZERO;
             state.depth = 1;
         }
+        state.rate = false;
+        state.mid_step = st.stage == Some(Stage::First);
         Ok(())
     }
 
@@ -126,6 +154,13 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
     /// - Backward Euler (or its first step): `|e| = Δt²/2·|V''|`, `V''` twice the second
     ///   divided difference through this step and the two stored ones (zero with fewer).
     ///
+    /// - TR-BDF2, after a step's second stage (the stored contents are then the step's
+    ///   start and its first stage, `earlier` the previous step's first stage):
+    ///   `|e| = |C(γ)|·Δt³·|V'''|` of the whole step `Δt`, with the scheme's error
+    ///   constant `C(γ) = (−3γ² + 4γ − 2)/(12 (2 − γ))` (−0.0404 at `γ = 2 − √2`) and
+    ///   `V'''` from the same third divided difference. After a first stage:
+    ///   [`SolveError::SchemeMismatch`] (the error is the whole step's).
+    ///
     /// Zero for a quasi-static transient. The RMS, not the largest node: a cavitation front
     /// crossing a node kinks that node's content in time, and one node's kink should not set
     /// the step of the whole film.
@@ -138,11 +173,25 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
         earlier: Option<EarlierContent<'_, T, NX, NY>>,
         tol: StorageTolerance<T>,
     ) -> Result<T, SolveError> {
-        let st = StorageWeights::of(transient, state.depth, state.dt_prev)?;
+        let st = StorageWeights::of(transient, state)?;
+        if st.stage == Some(Stage::First) {
+            return Err(SolveError::SchemeMismatch);
+        }
         if !st.history() || state.depth < 2 || !(state.dt_prev > T::ZERO) {
             return Ok(T::ZERO);
         }
         let (d0, d1) = (st.dt, state.dt_prev);
+        // `|e| = k·V'''`: the backward difference's `2/9·Δt³`, or TR-BDF2's `|C(γ)|·Δt³` of
+        // the whole step `Δt = d0 + d1` (its first stage took `γ = d1/Δt` of it).
+        let k = if st.stage == Some(Stage::Second) {
+            let step = d0 + d1;
+            let g = d1 / step;
+            let c = (T::from_f64(-3.0) * g * g + T::from_f64(4.0) * g - T::TWO)
+                / (T::from_f64(12.0) * (T::TWO - g));
+            c.abs() * step * step * step
+        } else {
+            T::from_f64(2.0 / 9.0) * d0 * d0 * d0
+        };
         let earlier = match earlier {
             Some(e) if e.dt > T::ZERO => Some(e),
             _ => None,
@@ -168,7 +217,7 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
                         let dd1c = (v2 - volume[i][j]) / d2;
                         let dd2b = (dd1b - dd1c) / (d1 + d2);
                         let dd3 = (dd2a - dd2b) / (d0 + d1 + d2);
-                        T::from_f64(2.0 / 9.0 * 6.0) * d0 * d0 * d0 * dd3
+                        T::from_f64(6.0) * k * dd3
                     }
                     _ => d0 * d0 * dd2a,
                 };
@@ -177,15 +226,20 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
                 n += T::ONE;
             }
         }
-        if n > T::ZERO {
-            let rms = (sum / n).sqrt();
-            if rms.is_finite() {
-                Ok(rms)
-            } else {
-                Err(SolveError::NonFinite)
-            }
+        rms(sum, n)
+    }
+}
+
+/// `√(sum/n)` of `n` squared errors (zero without any), checked finite.
+fn rms<T: Real>(sum: T, n: T) -> Result<T, SolveError> {
+    if n > T::ZERO {
+        let rms = (sum / n).sqrt();
+        if rms.is_finite() {
+            Ok(rms)
         } else {
-            Ok(T::ZERO)
+            Err(SolveError::NonFinite)
         }
+    } else {
+        Ok(T::ZERO)
     }
 }

@@ -78,7 +78,7 @@ pub enum Transient<T> {
 }
 
 impl<T> Transient<T> {
-    /// The history transient of the second-order backward difference (the run-up's scheme)
+    /// The history transient of the second-order backward difference
     /// over `dt` (s).
     pub const fn bdf2(dt: T) -> Self {
         Self::History {
@@ -98,11 +98,12 @@ impl<T> Transient<T> {
 /// Time discretisation of the lubricant balance `∂V/∂t = s` (`V = h F` per node, `s` the
 /// net inflow per unit area) over the step from the last accepted one.
 ///
-/// The two content schemes ([`TimeScheme::Bdf2`], [`TimeScheme::BackwardEuler`]) conserve
+/// The content schemes ([`TimeScheme::Bdf2`], [`TimeScheme::BackwardEuler`],
+/// [`TimeScheme::TrBdf2`]) conserve
 /// the lubricant exactly: each node's content obeys the scheme's own recurrence with its net
 /// inflow and nothing else, for any motion of the surfaces (the previous contents are
 /// stored, not rebuilt from the current gap and its rate); summed over the nodes, the film's
-/// content obeys the same recurrence with the flow through its boundary. All three are
+/// content obeys the same recurrence with the flow through its boundary. All four are
 /// L-stable: the jump of a node's content where a cavitation front reforms (a kink in time)
 /// decays at once instead of ringing, which the trapezoidal rule, A-stable only, does not do
 /// (measured: a trapezoidal content history took the Jeffcott run-up's deep whip from about
@@ -124,7 +125,27 @@ pub enum TimeScheme {
     /// without the lag of the content's backward differences (measured: in the Jeffcott
     /// run-up the second-order backward difference took 172 000 steps against 72 000).
     Split,
+    /// The content's share of a TR-BDF2 step of the whole system (Bank et al. 1985): a
+    /// step `Δt` is two solves, each accepted. The first stage, over `γΔt`
+    /// (`γ = 2 − √2`, [`TR_BDF2_GAMMA`]), is the trapezoidal rule
+    /// `V − V₋₁ = γΔt (s + s₋₁)/2` with the rate `s₋₁` the last step stored; the second,
+    /// over `(1 − γ)Δt`, is the variable-step second-order backward difference through the
+    /// step's start, its first stage and its end, whose rate at the end is stored for the
+    /// next step. Second order, L-stable (a reforming node's content jump decays within
+    /// the step instead of ringing as under the trapezoidal rule alone), and exactly
+    /// conservative like the other content schemes. With `γ = 2 − √2` both stages have the
+    /// same storage weight `2/(γΔt)`, so a caller's iteration matrix serves both.
+    ///
+    /// The stage is the state's ([`FilmState::is_mid_step`](super::FilmState::is_mid_step)):
+    /// the caller solves and accepts the first stage with `dt = γΔt`, then the second with
+    /// `dt = (1 − γ)Δt`. Without a stored rate (the first step, or after another scheme)
+    /// the first stage is backward Euler.
+    TrBdf2,
 }
+
+/// `γ = 2 − √2` of [`TimeScheme::TrBdf2`]: the share of a step taken by its trapezoidal
+/// stage (the value that makes the scheme L-stable with equal iteration matrices).
+pub const TR_BDF2_GAMMA: f64 = 2.0 - core::f64::consts::SQRT_2;
 
 /// Kinematic state of one film solve.
 #[derive(Clone, Copy, Debug, PartialEq)]

@@ -24,8 +24,9 @@
 //! the nodes at y-faces); the Couette flux uses the face gap times the **upwind** lubricant
 //! fraction. Transient term: `F·∂h/∂t` ([`Transient::QuasiStatic`], history-free) or the
 //! lubricant history ([`Transient::History`]): the node's content `V = h F` against the
-//! contents of the last accepted steps, stored in the [`FilmState`], by the second-order
-//! backward difference or backward Euler ([`TimeScheme`]); the storage term of the balance
+//! contents of the last accepted steps (or the last content and its rate), stored in the
+//! [`FilmState`], by the stages of TR-BDF2, the second-order backward difference or
+//! backward Euler ([`TimeScheme`]); the storage term of the balance
 //! is the scheme's rate `s`. Each content follows the scheme's recurrence with its net
 //! inflow and nothing else: mass conserving exactly in time, for any motion (a clearance
 //! that changes with temperature too).
@@ -109,7 +110,8 @@ use build::{ChannelNode, Geometry};
 pub use coefficients::CoefficientScratch;
 pub use history::{EarlierContent, StorageTolerance};
 pub use inputs::{
-    Boundary, Channel, Edges, Kinematics, MAX_CHANNELS, SolveOptions, TimeScheme, Transient,
+    Boundary, Channel, Edges, Kinematics, MAX_CHANNELS, SolveOptions, TR_BDF2_GAMMA, TimeScheme,
+    Transient,
 };
 pub use outputs::{Coefficients, FilmOutput, SolveInfo};
 
@@ -149,13 +151,22 @@ pub struct FilmState<T, const NX: usize, const NY: usize> {
     /// Lubricant content `h F` of the last accepted time step, m (meaningful when
     /// [`FilmState::history_depth`] ≥ 1).
     pub volume_prev: Field<T, NX, NY>,
-    /// Lubricant content of the accepted step before it, m (depth 2).
+    /// Lubricant content of the accepted step before it, m (depth 2); or, when
+    /// [`FilmState::holds_rate`], the content's rate `dV/dt` at the last accepted step, m/s
+    /// (the net inflow per unit area there: what the trapezoidal stage of
+    /// [`TimeScheme::TrBdf2`] reads).
     pub volume_prev2: Field<T, NX, NY>,
     /// Time between those two steps, s (depth 2).
     pub dt_prev: T,
     /// Journal pose of the last accepted step (the gap its content was stored in).
     pub pose_prev: Pose<T>,
     depth: u8,
+    /// `volume_prev2` holds the content's rate, not a content ([`TimeScheme::TrBdf2`]
+    /// after its second stage).
+    rate: bool,
+    /// The last accepted solve was the first stage of a [`TimeScheme::TrBdf2`] step: the
+    /// next such solve is the step's second stage.
+    mid_step: bool,
     warm: bool,
 }
 
@@ -175,6 +186,8 @@ impl<T: Real, const NX: usize, const NY: usize> FilmState<T, NX, NY> {
                 gy: T::ZERO,
             },
             depth: 0,
+            rate: false,
+            mid_step: false,
             warm: false,
         }
     }
@@ -191,6 +204,17 @@ impl<T: Real, const NX: usize, const NY: usize> FilmState<T, NX, NY> {
     pub fn history_depth(&self) -> u8 {
         self.depth
     }
+    /// Whether [`FilmState::volume_prev2`] holds the content's rate at the last accepted
+    /// step (m/s) rather than the content before it: set by the second stage of a
+    /// [`TimeScheme::TrBdf2`] step, the first stage of the next reads it.
+    pub fn holds_rate(&self) -> bool {
+        self.rate && self.depth >= 2
+    }
+    /// Whether the last accepted solve was the first stage of a [`TimeScheme::TrBdf2`] step
+    /// (the next TR-BDF2 solve is then its second stage).
+    pub fn is_mid_step(&self) -> bool {
+        self.mid_step
+    }
     /// Sets the history directly (a restart, or a film whose clearance was rebuilt): the
     /// last accepted content `volume` (m) per node at the journal pose `pose` and,
     /// optionally, the one before it with the step between them, `(content, Δt)` (m, s; a
@@ -205,6 +229,8 @@ impl<T: Real, const NX: usize, const NY: usize> FilmState<T, NX, NY> {
         self.pose_prev = pose;
         self.depth = 1;
         self.dt_prev = T::ZERO;
+        self.rate = false;
+        self.mid_step = false;
         if let Some((v2, dt)) = before
             && dt > T::ZERO
         {
@@ -213,9 +239,28 @@ impl<T: Real, const NX: usize, const NY: usize> FilmState<T, NX, NY> {
             self.depth = 2;
         }
     }
+    /// Sets the history of a step boundary of [`TimeScheme::TrBdf2`] directly (a restart):
+    /// the last accepted content `volume` (m) per node at the journal pose `pose` and its
+    /// rate `rate` (m/s) there.
+    pub fn set_history_with_rate(
+        &mut self,
+        volume: &Field<T, NX, NY>,
+        rate: &Field<T, NX, NY>,
+        pose: Pose<T>,
+    ) {
+        self.volume_prev = *volume;
+        self.volume_prev2 = *rate;
+        self.pose_prev = pose;
+        self.depth = 2;
+        self.dt_prev = T::ZERO;
+        self.rate = true;
+        self.mid_step = false;
+    }
     /// Forgets the history (the next history solve starts from a full film).
     pub fn clear_history(&mut self) {
         self.depth = 0;
+        self.rate = false;
+        self.mid_step = false;
     }
 }
 
