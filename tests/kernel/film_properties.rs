@@ -1226,9 +1226,12 @@ const RTOL_GROOVE_EDGE_POSITION: f64 = 0.01;
 /// parts: the grid's own sub-cell rotation error, which the grooves do not cause (turning
 /// the journal alone in the plain bore moves the force by 0.7 % two-phase and 1.2 %
 /// half-Sommerfeld there: the minimum film and the rupture line between nodes), and the
-/// groove's corners, where an axial end meets a circumferential edge: the axial ends'
-/// corrections count each fed column whole, though the edge cells are fed over part of
-/// their width only. Bound with a third of margin; left open in the film-fidelity work.
+/// solution near grooves 1.8 cells wide, held at the supply pressure on one or two nodes
+/// of a row as their edges move. Not the quadrature's: without the axial end corrections
+/// the spread is 2.7 % as well, and moving a share of an edge column's end corrections to
+/// its neighbour (the strip between the groove's edge and the cell boundary) moved it by
+/// ±0.1 % only (measured, then dropped). Bound with a third of margin; left open in the
+/// film-fidelity work.
 const RTOL_GROOVE_EDGE_POSITION_32X8: f64 = 0.035;
 
 fn grooved_pair_force<C: Cavitation<f64>, const NX: usize, const NY: usize>(

@@ -138,11 +138,12 @@ impl Recorder {
                 );
                 for (a, b) in p.films.iter().zip(&s.films) {
                     line += &format!(
-                        ",{:.9e},{:.9e},{:.6e},{:.6e},{:.6e},{:.6e},{:.6e},{:.6e},{:.6e}",
+                        ",{:.9e},{:.9e},{:.6e},{:.6e},{:.6e},{:.6e},{:.6e},{:.6e},{:.6e},{:.6e}",
                         lin(a.position[0], b.position[0]),
                         lin(a.position[1], b.position[1]),
                         lin(a.eccentricity, b.eccentricity),
                         lin(a.fraction_min, b.fraction_min),
+                        lin(a.fraction_min_interior, b.fraction_min_interior),
                         lin(a.force[0], b.force[0]),
                         lin(a.force[1], b.force[1]),
                         lin(a.h_min, b.h_min),
@@ -340,7 +341,7 @@ fn summary_table(s: &crate::post::Summary, out: &Path) -> String {
         let reynolds = s.run.modified_reynolds.clone().unwrap_or_default();
         let _ = writeln!(
             t,
-            "\n  {:<w$}   eps max (f_Rot)    F_min (f_Rot)    Re* (max speed)",
+            "\n  {:<w$}   eps max (f_Rot)    F_min (f_Rot)    interior (f_Rot)   Re* (max speed)",
             "film"
         );
         for (name, e) in &s.film_extremes {
@@ -349,8 +350,15 @@ fn summary_table(s: &crate::post::Summary, out: &Path) -> String {
                 .map_or("-".to_string(), |r| format!("{r:.3}"));
             let _ = writeln!(
                 t,
-                "  {name:<w$}   {:.3} ({:.3})      {:.3} ({:.3})      {re}",
-                e.eps_max, e.eps_max_f_rot, e.fmin_min, e.fmin_min_f_rot
+                "  {name:<w$}   {:.3} ({:.3})      {:.3} ({:.3})      {}   {re}",
+                e.eps_max,
+                e.eps_max_f_rot,
+                e.fmin_min,
+                e.fmin_min_f_rot,
+                match (e.fmin_interior_min, e.fmin_interior_min_f_rot) {
+                    (Some(f), Some(r)) => format!("{f:.3} ({r:.3})"),
+                    _ => "-            ".to_string(),
+                }
             );
         }
         for (name, r) in reynolds.iter().filter(|(_, r)| **r > REYNOLDS_WARNING) {

@@ -135,6 +135,10 @@ pub struct FilmExtremes {
     pub fmin_min: f64,
     /// `f_Rot` at the lowest `fmin`.
     pub fmin_min_f_rot: f64,
+    /// Lowest interior minimum `fmin_interior` (`None`: a recording without the column).
+    pub fmin_interior_min: Option<f64>,
+    /// `f_Rot` at the lowest `fmin_interior`.
+    pub fmin_interior_min_f_rot: Option<f64>,
 }
 
 /// Where an orbit was taken (`summary.json` key `orbits`).
@@ -251,6 +255,9 @@ pub fn report_recording(
             argmax(eps),
             argmax(&fmin.iter().map(|v| -v).collect::<Vec<_>>()),
         );
+        let interior = rec.try_column(&column::fmin_interior(film)).and_then(|c| {
+            argmax(&c.iter().map(|v| -v).collect::<Vec<_>>()).map(|k| (c[k], f_rot[k]))
+        });
         if let (Some(i), Some(j)) = (i_eps, i_f) {
             film_extremes.insert(
                 film.clone(),
@@ -259,6 +266,8 @@ pub fn report_recording(
                     eps_max_f_rot: f_rot[i],
                     fmin_min: fmin[j],
                     fmin_min_f_rot: f_rot[j],
+                    fmin_interior_min: interior.map(|x| x.0),
+                    fmin_interior_min_f_rot: interior.map(|x| x.1),
                 },
             );
         }

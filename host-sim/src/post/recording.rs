@@ -39,6 +39,12 @@ pub mod column {
     pub fn fmin(film: &str) -> String {
         format!("fmin_{film}")
     }
+    /// Minimum lubricant fraction F over the interior (flux-balance) nodes of film `film`,
+    /// dimensionless: the minimum without the edge rows, where a free-draining edge's
+    /// zero-gradient condition can leave the fraction near zero.
+    pub fn fmin_interior(film: &str) -> String {
+        format!("fmin_interior_{film}")
+    }
     /// Horizontal film force of film `film` on the journal, N.
     pub fn fx(film: &str) -> String {
         format!("fx_{film}_N")
@@ -61,12 +67,13 @@ pub mod column {
     }
 
     /// The columns of film `film`, in the order the run-up writes them.
-    pub fn film(film: &str) -> [String; 9] {
+    pub fn film(film: &str) -> [String; 10] {
         [
             ex(film),
             ey(film),
             eps(film),
             fmin(film),
+            fmin_interior(film),
             fx(film),
             fy(film),
             hmin(film),

@@ -30,8 +30,10 @@ pub struct FilmSample {
     pub position: [f64; 2],
     /// Normalised eccentricity |e|/c.
     pub eccentricity: f64,
-    /// Minimum lubricant fraction.
+    /// Minimum lubricant fraction over the whole film (edges included).
     pub fraction_min: f64,
+    /// Minimum lubricant fraction over the interior (flux-balance) nodes.
+    pub fraction_min_interior: f64,
     /// Film force on the journal, N.
     pub force: [f64; 2],
     /// Minimum film thickness, m.
@@ -72,6 +74,7 @@ impl Model {
                         position: [ex, ey],
                         eccentricity: (ex * ex + ey * ey).sqrt() / s.clearance,
                         fraction_min: last.fraction_min,
+                        fraction_min_interior: last.fraction_min_interior,
                         force: [last.force[0], last.force[1]],
                         h_min: last.h_min,
                         power_loss: last.power_loss,
