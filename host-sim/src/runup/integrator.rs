@@ -47,6 +47,17 @@ impl LinearPart {
     }
 }
 
+/// The converged end of a trapezoidal stage: its state, its predictor, the forces at its
+/// last iterate and the iteration it ran with.
+struct StageEnd {
+    z: Vec<f64>,
+    v: Vec<f64>,
+    a: Vec<f64>,
+    zp: Vec<f64>,
+    f: Vec<f64>,
+    it: Iteration,
+}
+
 /// The films' linearisation and the LU of the iteration matrix
 /// `M + c_v (D + C_f) + c_z (K + K_f)` a corrector iterates with.
 struct Iteration {
@@ -321,6 +332,63 @@ impl Integrator {
         Ok(())
     }
 
+    /// A trapezoidal stage of length `d` from `state` to `t_end = state.t + d`, the films'
+    /// history over `dt`: the second-order Taylor predictor, the films linearised there, the
+    /// iteration matrix `M + d/2 (…) + d²/4 (…)` and the corrector. `Ok(Ok(end))` converged.
+    #[allow(clippy::too_many_arguments)]
+    fn trapezoidal_stage(
+        &mut self,
+        model: &Model,
+        state: &State,
+        films: &mut Films,
+        d: f64,
+        alpha: f64,
+        dt: Option<f64>,
+    ) -> Result<Result<StageEnd, Rejected>, SimError> {
+        let n = state.z.len();
+        let t_end = state.t + d;
+        let zp: Vec<f64> = (0..n)
+            .map(|i| state.z[i] + d * state.v[i] + 0.5 * d * d * state.a[i])
+            .collect();
+        let vp: Vec<f64> = (0..n).map(|i| state.v[i] + d * state.a[i]).collect();
+        // Film linearisation at the predictor.
+        let mut kf = Mat::<f64>::zeros(n, n);
+        let mut cf = Mat::<f64>::zeros(n, n);
+        let mut f = vec![0.0; n];
+        if let Some(r) =
+            Self::retry(model.forces(films, t_end, &zp, &vp, dt, &mut f, Some((&mut kf, &mut cf))))?
+        {
+            return Ok(Err(Rejected::Film(r)));
+        }
+        let lin = LinearPart::at(model, model.speed.speed(t_end), alpha)?;
+        let cv = 0.5 * d;
+        let mut it = Iteration::new(model, &lin, kf, cf, cv, cv * cv);
+        let (z0, v0, a0) = (&state.z, &state.v, &state.a);
+        let motion = |a1: &[f64], z1: &mut [f64], v1: &mut [f64]| {
+            for i in 0..a1.len() {
+                z1[i] = z0[i] + d * v0[i] + 0.25 * d * d * (a0[i] + a1[i]);
+                v1[i] = v0[i] + 0.5 * d * (a0[i] + a1[i]);
+            }
+        };
+        let mut a = state.a.clone();
+        let (mut z, mut v) = (zp.clone(), vp);
+        if let Err(why) = self.corrector(
+            model,
+            films,
+            t_end,
+            dt,
+            &lin,
+            &mut it,
+            &motion,
+            &mut f,
+            true,
+            (&mut a, &mut z, &mut v),
+        )? {
+            return Ok(Err(why));
+        }
+        Ok(Ok(StageEnd { z, v, a, zp, f, it }))
+    }
+
     /// One trapezoidal step of size h: `Ok(Ok(err))` if accepted (state advanced, except its
     /// next step size), `Ok(Err(why))` if rejected (state unchanged). [`Integrator::step`]
     /// sets the next step size from either.
@@ -331,63 +399,49 @@ impl Integrator {
         films: &mut Films,
         h: f64,
     ) -> Result<Result<f64, Rejected>, SimError> {
-        let n = state.z.len();
         let t1 = state.t + h;
-        let omega = model.speed.speed(t1);
         // Steps end at the profile's breakpoints: one acceleration per step.
         let alpha = model.speed.acceleration(0.5 * (state.t + t1));
-        let zp: Vec<f64> = (0..n)
-            .map(|i| state.z[i] + h * state.v[i] + 0.5 * h * h * state.a[i])
-            .collect();
-        let vp: Vec<f64> = (0..n).map(|i| state.v[i] + h * state.a[i]).collect();
         let dt = model.opts.film_history.then_some(h);
-        // Film linearisation at the predictor.
-        let mut kf = Mat::<f64>::zeros(n, n);
-        let mut cf = Mat::<f64>::zeros(n, n);
-        let mut f = vec![0.0; n];
-        if let Some(r) =
-            Self::retry(model.forces(films, t1, &zp, &vp, dt, &mut f, Some((&mut kf, &mut cf))))?
-        {
-            return Ok(Err(Rejected::Film(r)));
-        }
-        let lin = LinearPart::at(model, omega, alpha)?;
-        let mut it = Iteration::new(model, &lin, kf, cf, 0.5 * h, 0.25 * h * h);
-        let (z0, v0, a0) = (&state.z, &state.v, &state.a);
-        let motion = |a1: &[f64], z1: &mut [f64], v1: &mut [f64]| {
-            for i in 0..a1.len() {
-                z1[i] = z0[i] + h * v0[i] + 0.25 * h * h * (a0[i] + a1[i]);
-                v1[i] = v0[i] + 0.5 * h * (a0[i] + a1[i]);
-            }
+        let mut end = match self.trapezoidal_stage(model, state, films, h, alpha, dt)? {
+            Ok(end) => end,
+            Err(why) => return Ok(Err(why)),
         };
-        let mut a1 = state.a.clone();
-        let mut z1 = zp.clone();
-        let mut v1 = vp.clone();
-        if let Err(why) = self.corrector(
-            model,
-            films,
-            t1,
-            dt,
-            &lin,
-            &mut it,
-            &motion,
-            &mut f,
-            true,
-            (&mut a1, &mut z1, &mut v1),
-        )? {
-            return Ok(Err(why));
-        }
-        // Local error on the film and record nodes.
+        // Milne's device: corrector minus predictor, over 3.
+        let local: Vec<f64> = (0..end.z.len())
+            .map(|i| (end.z[i] - end.zp[i]).abs() / 3.0)
+            .collect();
+        let StageEnd { z, v, a, f, .. } = &mut end;
+        let (z, v, a) = (std::mem::take(z), std::mem::take(v), std::mem::take(a));
+        self.conclude(model, state, films, t1, dt, (z, v, a), f, &local)
+    }
+
+    /// The end of a step attempt whose corrector converged to `(z1, v1, a1)` at `t1`: the
+    /// local error from each DOF's estimate `local` (m) on the film and record nodes, the
+    /// films' last solve at the step's end (so the accepted lubricant history and the
+    /// recorded film values belong to it), their storage error, and on success the state
+    /// advanced. Results as [`Integrator::attempt`].
+    #[allow(clippy::too_many_arguments)]
+    fn conclude(
+        &mut self,
+        model: &Model,
+        state: &mut State,
+        films: &mut Films,
+        t1: f64,
+        dt: Option<f64>,
+        (z1, v1, a1): (Vec<f64>, Vec<f64>, Vec<f64>),
+        f: &mut [f64],
+        local: &[f64],
+    ) -> Result<Result<f64, Rejected>, SimError> {
         let mut err: f64 = 0.0;
         for d in Self::error_rows(model) {
             let tol = model.opts.atol * model.c_ref + model.opts.rtol * z1[d].abs();
-            err = err.max((z1[d] - zp[d]).abs() / 3.0 / tol);
+            err = err.max(local[d] / tol);
         }
         if err > 1.0 {
             return Ok(Err(Rejected::Error(err)));
         }
-        // The films' last evaluation is at (z1, v1) only after a corrector pass: make it so,
-        // so the accepted lubricant history and the recorded film values belong to the step.
-        if let Some(r) = Self::retry(model.forces(films, t1, &z1, &v1, dt, &mut f, None))? {
+        if let Some(r) = Self::retry(model.forces(films, t1, &z1, &v1, dt, f, None))? {
             return Ok(Err(Rejected::Film(r)));
         }
         // The lubricant history's own local error (the films' storage), in the same
@@ -429,44 +483,19 @@ impl Integrator {
         let alpha = model.speed.acceleration(0.5 * (state.t + t1));
         let history = model.opts.film_history;
         let (dt1, dt2) = (history.then_some(hg), history.then_some(h - hg));
-        // Stage 1: the trapezoidal rule over γh, films linearised at its predictor.
-        let zp: Vec<f64> = (0..n)
-            .map(|i| state.z[i] + hg * state.v[i] + 0.5 * hg * hg * state.a[i])
-            .collect();
-        let vp: Vec<f64> = (0..n).map(|i| state.v[i] + hg * state.a[i]).collect();
-        let mut kf = Mat::<f64>::zeros(n, n);
-        let mut cf = Mat::<f64>::zeros(n, n);
-        let mut f = vec![0.0; n];
-        if let Some(r) =
-            Self::retry(model.forces(films, tg, &zp, &vp, dt1, &mut f, Some((&mut kf, &mut cf))))?
-        {
-            return Ok(Err(Rejected::Film(r)));
-        }
-        let lin = LinearPart::at(model, model.speed.speed(tg), alpha)?;
-        let cv = 0.5 * hg;
-        let mut it = Iteration::new(model, &lin, kf, cf, cv, cv * cv);
-        let (z0, v0, a0) = (&state.z, &state.v, &state.a);
-        let trapezoid = |ag: &[f64], zg: &mut [f64], vg: &mut [f64]| {
-            for i in 0..ag.len() {
-                zg[i] = z0[i] + hg * v0[i] + 0.25 * hg * hg * (a0[i] + ag[i]);
-                vg[i] = v0[i] + 0.5 * hg * (a0[i] + ag[i]);
-            }
+        // Stage 1: the trapezoidal rule over γh.
+        let StageEnd {
+            z: zg,
+            v: vg,
+            a: ag,
+            mut f,
+            mut it,
+            ..
+        } = match self.trapezoidal_stage(model, state, films, hg, alpha, dt1)? {
+            Ok(end) => end,
+            Err(why) => return Ok(Err(why)),
         };
-        let (mut ag, mut zg, mut vg) = (state.a.clone(), zp, vp);
-        if let Err(why) = self.corrector(
-            model,
-            films,
-            tg,
-            dt1,
-            &lin,
-            &mut it,
-            &trapezoid,
-            &mut f,
-            true,
-            (&mut ag, &mut zg, &mut vg),
-        )? {
-            return Ok(Err(why));
-        }
+        let (z0, v0, a0) = (&state.z, &state.v, &state.a);
         // The films' last solve at the stage's end, accepted as the stage (the caller's
         // rejection drops it).
         if let Some(r) = Self::retry(model.forces(films, tg, &zg, &vg, dt1, &mut f, None))? {
@@ -507,27 +536,9 @@ impl Integrator {
         )? {
             return Ok(Err(why));
         }
-        let mut err: f64 = 0.0;
-        for d in Self::error_rows(model) {
-            let tol = model.opts.atol * model.c_ref + model.opts.rtol * z1[d].abs();
-            err = err.max(TR_BDF2_ERROR * h * h * (a1[d] - a0[d]).abs() / tol);
-        }
-        if err > 1.0 {
-            return Ok(Err(Rejected::Error(err)));
-        }
-        if let Some(r) = Self::retry(model.forces(films, t1, &z1, &v1, dt2, &mut f, None))? {
-            return Ok(Err(Rejected::Film(r)));
-        }
-        if history {
-            self.storage_check(model, films, &mut err)?;
-            if err > 1.0 {
-                return Ok(Err(Rejected::Error(err)));
-            }
-        }
-        state.t = t1;
-        state.z = z1;
-        state.v = v1;
-        state.a = a1;
-        Ok(Ok(err))
+        let local: Vec<f64> = (0..n)
+            .map(|i| TR_BDF2_ERROR * h * h * (a1[i] - a0[i]).abs())
+            .collect();
+        self.conclude(model, state, films, t1, dt2, (z1, v1, a1), &mut f, &local)
     }
 }
