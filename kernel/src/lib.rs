@@ -25,7 +25,8 @@ pub use error::{ParamError, SolveError};
 pub use film::{
     Boundary, Channel, CoefficientScratch, Coefficients, EarlierContent, Edges, FilmOutput,
     FilmState, Journal, Kinematics, MAX_CHANNELS, SolveInfo, SolveOnly, SolveOptions,
-    SolveWorkspace, StorageTolerance, TR_BDF2_GAMMA, TimeScheme, Transient, Workspace,
+    SolveWorkspace, StorageTolerance, TR_BDF2_ERROR_CONSTANT, TR_BDF2_GAMMA, TimeScheme, Transient,
+    Workspace,
 };
 pub use fluid::{Fluid, Viscosity};
 pub use gap::{

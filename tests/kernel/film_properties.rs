@@ -1032,7 +1032,7 @@ fn history_is_the_squeeze_in_a_full_film_to_the_scheme_order() {
 /// 200 steps per period, away from the jerk's zeros.
 const RTOL_STORAGE_ERROR: f64 = 0.1;
 /// TR-BDF2's local error constant `|C(γ)| = (3γ² − 4γ + 2)/(12 (2 − γ))` at `γ = 2 − √2`,
-/// from the scheme's Taylor expansion (Hosea and Shampine 1996).
+/// from the scheme's Taylor expansion (Hosea and Shampine 1996): `√2/2 − 2/3`.
 const TR_BDF2_ERROR_CONSTANT: f64 = 0.040_440_114_519_880_8;
 
 #[test]
@@ -1059,6 +1059,11 @@ fn storage_error_is_the_scheme_local_error() {
         atol: 1e-4 * PLAIN_CLEARANCE,
         rtol: 0.0,
     };
+    // The kernel's constant, which the run-up's step control uses, is the same number.
+    assert!(
+        (whirl_kernel::TR_BDF2_ERROR_CONSTANT - TR_BDF2_ERROR_CONSTANT).abs() < 1e-17,
+        "kernel TR-BDF2 error constant"
+    );
     for (scheme, constant) in [
         (TimeScheme::Bdf2, 2.0 / 9.0),
         (TimeScheme::TrBdf2, TR_BDF2_ERROR_CONSTANT),

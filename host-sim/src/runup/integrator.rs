@@ -9,7 +9,7 @@ use crate::config::IntegrationMethod;
 use crate::rotor::faer::Mat;
 use crate::rotor::faer::linalg::solvers::Solve;
 use crate::units::rpm;
-use whirl_kernel::TR_BDF2_GAMMA;
+use whirl_kernel::{TR_BDF2_ERROR_CONSTANT, TR_BDF2_GAMMA};
 
 /// The step's Newton iteration stops when its last displacement correction on the film nodes
 /// is below this fraction of the absolute error tolerance `atol·c`: the iteration error is
@@ -22,10 +22,6 @@ const NEWTON_ITERATIONS: usize = 8;
 const NEWTON_SLOW_CONTRACTION: f64 = 0.2;
 /// Smallest step, s: below it the run stops with [`SimError::StepTooSmall`].
 const MIN_STEP: f64 = 1e-10;
-/// TR-BDF2's local error constant `|C(γ)| = (3γ² − 4γ + 2)/(12 (2 − γ))` at `γ = 2 − √2`
-/// (the trapezoidal rule's is 1/12): the step's error is `|C| h³ |z'''|`, with
-/// `z''' ≈ (z̈₁ − z̈₀)/h`.
-const TR_BDF2_ERROR: f64 = 0.040_440_114_519_880_8;
 
 /// A stage's motion `(z₁, ż₁)` from its end acceleration `z̈₁`: `motion(a1, z1, v1)`.
 type StageMotion<'a> = dyn Fn(&[f64], &mut [f64], &mut [f64]) + 'a;
@@ -467,8 +463,8 @@ impl Integrator {
     /// contents by the same difference ([`whirl_kernel::TimeScheme::TrBdf2`]). With this
     /// `γ`, `1/w = γh/2`: both stages share the iteration matrix
     /// `M + γh/2 (D + C_f) + (γh/2)² (K + K_f)` (one factorisation a step). Local error
-    /// `|C| h² |z̈₁ − z̈₀|` ([`TR_BDF2_ERROR`]) on the same rows and tolerances as the
-    /// trapezoidal rule's.
+    /// `|C| h² |z̈₁ − z̈₀|` ([`TR_BDF2_ERROR_CONSTANT`], with `z''' ≈ (z̈₁ − z̈₀)/h`) on the
+    /// same rows and tolerances as the trapezoidal rule's.
     fn attempt_tr_bdf2(
         &mut self,
         model: &Model,
@@ -537,7 +533,7 @@ impl Integrator {
             return Ok(Err(why));
         }
         let local: Vec<f64> = (0..n)
-            .map(|i| TR_BDF2_ERROR * h * h * (a1[i] - a0[i]).abs())
+            .map(|i| TR_BDF2_ERROR_CONSTANT * h * h * (a1[i] - a0[i]).abs())
             .collect();
         self.conclude(model, state, films, t1, dt2, (z1, v1, a1), &mut f, &local)
     }

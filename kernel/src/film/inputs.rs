@@ -147,6 +147,11 @@ pub enum TimeScheme {
 /// stage (the value that makes the scheme L-stable with equal iteration matrices).
 pub const TR_BDF2_GAMMA: f64 = 2.0 - core::f64::consts::SQRT_2;
 
+/// `|C|` of [`TimeScheme::TrBdf2`]'s local error `|C|·Δt³·|y'''|` at `γ = 2 − √2`:
+/// `C(γ) = (−3γ² + 4γ − 2)/(12 (2 − γ)) = 2/3 − √2/2 = −0.040 440 114 519 880 8…` (the
+/// trapezoidal rule's is 1/12), to the last digit of an `f64`.
+pub const TR_BDF2_ERROR_CONSTANT: f64 = 0.040_440_114_519_880_8;
+
 /// Kinematic state of one film solve.
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[cfg_attr(feature = "defmt", derive(defmt::Format))]

@@ -110,8 +110,8 @@ use build::{ChannelNode, Geometry};
 pub use coefficients::CoefficientScratch;
 pub use history::{EarlierContent, StorageTolerance};
 pub use inputs::{
-    Boundary, Channel, Edges, Kinematics, MAX_CHANNELS, SolveOptions, TR_BDF2_GAMMA, TimeScheme,
-    Transient,
+    Boundary, Channel, Edges, Kinematics, MAX_CHANNELS, SolveOptions, TR_BDF2_ERROR_CONSTANT,
+    TR_BDF2_GAMMA, TimeScheme, Transient,
 };
 pub use outputs::{Coefficients, FilmOutput, SolveInfo};
 
