@@ -177,7 +177,9 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
         if st.stage == Some(Stage::First) {
             return Err(SolveError::SchemeMismatch);
         }
-        if !st.history() || state.depth < 2 || !(state.dt_prev > T::ZERO) {
+        // (A stored rate is not a content: after TR-BDF2, another scheme's first step has
+        // one content only.)
+        if !st.history() || state.depth < 2 || state.rate || !(state.dt_prev > T::ZERO) {
             return Ok(T::ZERO);
         }
         let (d0, d1) = (st.dt, state.dt_prev);
