@@ -1,4 +1,5 @@
-//! `whirl runup` end to end: the summary table, `--json`, and a missing case file.
+//! `whirl runup` end to end: the summary table, `--json`, a missing case file and a history
+//! scheme set under TR-BDF2.
 
 use crate::support::{example, example_text, temp_dir, whirl};
 
@@ -62,6 +63,39 @@ fn whirl_runup_prints_the_summary_table_or_json() {
         );
     }
     assert!(table.contains("Re* (max speed)"), "{table}");
+    assert!(table.contains("interior (f_Rot)"), "{table}");
+    // A history scheme of the trapezoidal rule set under TR-BDF2 is an error naming the key.
+    let mixed = dir.join("mixed.toml");
+    let text = std::fs::read_to_string(&case).unwrap();
+    std::fs::write(
+        &mixed,
+        text.replace(
+            "[integration]\n",
+            "[integration]\nhistory_scheme = \"bdf2\"\n",
+        ),
+    )
+    .unwrap();
+    assert!(
+        std::fs::read_to_string(&mixed)
+            .unwrap()
+            .contains("history_scheme"),
+        "precondition: key set"
+    );
+    let o = whirl()
+        .arg("runup")
+        .arg(&mixed)
+        .args(["--quiet", "--out"])
+        .arg(dir.join("mixed"))
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(!o.status.success(), "mixed schemes must fail");
+    assert!(
+        err.contains("integration.history_scheme")
+            && err.contains("tr-bdf2")
+            && !err.contains("panicked"),
+        "{err}"
+    );
     let missing = whirl()
         .args(["runup", "no-such-case.toml", "--quiet", "--out"])
         .arg(dir.join("missing"))
