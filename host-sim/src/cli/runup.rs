@@ -43,7 +43,7 @@ pub struct RunUpArgs {
 /// Resolution presets.
 #[derive(Clone, Copy, Debug, ValueEnum, PartialEq, Eq)]
 pub enum Preset {
-    /// Coarse and short, for a first look (the built-in turbocharger: a few minutes on 2
+    /// Coarse and short, for a first look (the built-in turbocharger: about a minute on 2
     /// cores).
     Quick,
     /// The seed paper's discretisation and tolerances (the built-in turbocharger: over half an
