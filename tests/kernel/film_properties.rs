@@ -244,13 +244,14 @@ fn coefficients_match_finite_differences_two_phase_grooved() {
 /// Two histories: one accepted at a nearby pose (the content schemes' storage then depends on
 /// the pose alone, `w F ∂h/∂q`: the rate columns vanish, in the re-solved films too), and
 /// none (the full film at the current gap moved at the current rate: the rates enter through
-/// `V₋₁ = h − ḣΔt`); and the split scheme, whose storage `F₋₁ ḣ + h (F − F₋₁)/Δt` has rate
-/// columns of its own.
+/// `V₋₁ = h − ḣΔt`); the split scheme, whose storage `F₋₁ ḣ + h (F − F₋₁)/Δt` has rate
+/// columns of its own; and TR-BDF2's trapezoidal stage from a stored content and rate.
 #[test]
 fn coefficients_of_a_tilted_journal_with_history_match_finite_differences() {
     tilted_history_case(true, TimeScheme::Bdf2);
     tilted_history_case(false, TimeScheme::Bdf2);
     tilted_history_case(true, TimeScheme::Split);
+    tilted_history_case(true, TimeScheme::TrBdf2);
 }
 
 fn tilted_history_case(stored: bool, scheme: TimeScheme) {
@@ -280,6 +281,19 @@ fn tilted_history_case(stored: bool, scheme: TimeScheme) {
     j.accept(&mut s, &kp, &Transient::QuasiStatic).unwrap();
     if !stored {
         s.clear_history();
+    }
+    if scheme == TimeScheme::TrBdf2 {
+        // A step boundary with a stored rate: the trapezoidal stage, whose storage adds the
+        // rate as a constant (m/s, a smooth field of the squeeze's size).
+        let mut rate = [[0.0; 10]; 48];
+        for (i, ri) in rate.iter_mut().enumerate() {
+            for (jj, r) in ri.iter_mut().enumerate() {
+                *r = 0.02 * c * OMEGA * (0.3 * i as f64 + 0.5 * jj as f64).sin();
+            }
+        }
+        let v = s.volume_prev;
+        s.set_history_with_rate(&v, &rate, kp.pose);
+        assert!(s.holds_rate(), "precondition: the trapezoidal stage");
     }
     let o = j.solve(&mut s, &mut ws, &k0, &history).unwrap();
     let full = j.coefficients(&s, &mut ws, &k0, &history).unwrap();
@@ -926,9 +940,9 @@ fn history_transient_conserves_lubricant_exactly() {
 /// backward difference approximates it: the force of the history film against the
 /// quasi-static film's along the same trapezoidal motion (accelerating, variable steps), at
 /// two step sizes over the same 10 ms. The largest deviation must fall at second order for
-/// the second-order scheme (measured ratio printed) and at first order for backward Euler;
-/// the bounds leave room for the uneven steps.
-const FULL_FILM_MIN_ORDER_BDF2: f64 = 1.7;
+/// the second-order schemes, BDF2 and TR-BDF2 (measured 2.00 and 1.96, printed), and at
+/// first order for backward Euler; the bounds leave room for the uneven steps.
+const FULL_FILM_MIN_ORDER_SECOND: f64 = 1.7;
 const FULL_FILM_MAX_ORDER_EULER: f64 = 1.3;
 
 #[test]
@@ -1006,7 +1020,7 @@ fn history_is_the_squeeze_in_a_full_film_to_the_scheme_order() {
         );
         if scheme != TimeScheme::BackwardEuler {
             assert!(
-                order > FULL_FILM_MIN_ORDER_BDF2,
+                order > FULL_FILM_MIN_ORDER_SECOND,
                 "{scheme:?}: order {order}"
             );
         } else {
@@ -1025,8 +1039,8 @@ fn history_is_the_squeeze_in_a_full_film_to_the_scheme_order() {
 /// varying steps: a trapezoidal integration of it would add its own step-to-step local
 /// error to the samples, which a third divided difference of them amplifies back to the
 /// jerk's size), the film rebuilt at each solve's clearance, at rest, its content carried
-/// by the history, full
-/// film (ambient 5 bar, so every node's content is `h`): the estimate must equal the
+/// by the history, full film (ambient 5 bar, so every node's content is `h`): the estimate
+/// must equal the
 /// scheme's constant times `Δt³·A Ω |sin(Ω t)|/atol` from the closed-form jerk. The divided
 /// difference spans four stored contents and is first order on uneven steps: 10 % at about
 /// 200 steps per period, away from the jerk's zeros.

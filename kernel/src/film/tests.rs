@@ -150,13 +150,7 @@ fn jacobian_matches_finite_differences() {
         },
         ..kin(1e-5, -2e-5)
     };
-    let (mut v1, mut v2) = ([[0.0; 5]; 12], [[0.0; 5]; 12]);
-    for i in 0..12 {
-        for jj in 0..5 {
-            v1[i][jj] = PLAIN_CLEARANCE * (0.5 + 0.04 * (i as f64));
-            v2[i][jj] = PLAIN_CLEARANCE * (0.6 + 0.01 * (((i * 5 + jj * 3) % 7) as f64));
-        }
-    }
+    let (v1, v2) = stored_contents();
     // Two stored steps, the last 1.3e-4 s apart: the second-order weights with ω ≠ 1.
     s.set_history(&v1, k.pose, Some((&v2, 1.3e-4)));
     j.prepare(w, &s, &k, &Transient::bdf2(2e-4)).unwrap();
@@ -464,13 +458,7 @@ fn jfo_jacobian_matches_finite_differences() {
     };
     let fl = cav.floor().unwrap();
     let (mut full, mut cavitated) = (0, 0);
-    let (mut v1, mut v2) = ([[0.0; 5]; 12], [[0.0; 5]; 12]);
-    for i in 0..12 {
-        for jj in 0..5 {
-            v1[i][jj] = PLAIN_CLEARANCE * (0.5 + 0.04 * (i as f64));
-            v2[i][jj] = PLAIN_CLEARANCE * (0.6 + 0.01 * (((i * 5 + jj * 3) % 7) as f64));
-        }
-    }
+    let (v1, v2) = stored_contents();
     // Two stored steps, the last 1.3e-4 s apart: the second-order weights with ω ≠ 1.
     s.set_history(&v1, k.pose, Some((&v2, 1.3e-4)));
     j.prepare(w, &s, &k, &Transient::bdf2(1e-4)).unwrap();
@@ -649,4 +637,17 @@ fn rotated_angles_match_libm() {
             "{nx} cells: f32 {w32} ε, f64 {w64} ε"
         );
     }
+}
+
+/// Two stored lubricant contents of a 12 × 5 film (m), uneven across the nodes, for the
+/// second-order weights' checks.
+fn stored_contents() -> ([[f64; 5]; 12], [[f64; 5]; 12]) {
+    let (mut v1, mut v2) = ([[0.0; 5]; 12], [[0.0; 5]; 12]);
+    for i in 0..12 {
+        for jj in 0..5 {
+            v1[i][jj] = PLAIN_CLEARANCE * (0.5 + 0.04 * (i as f64));
+            v2[i][jj] = PLAIN_CLEARANCE * (0.6 + 0.01 * (((i * 5 + jj * 3) % 7) as f64));
+        }
+    }
+    (v1, v2)
 }
