@@ -17,6 +17,7 @@ pub mod gap;
 pub mod grid;
 pub mod real;
 pub mod thermal;
+pub mod thrust;
 
 pub use cavitation::{
     Cavitation, ElrodAdams, Fraction, HalfSommerfeld, SwiftStieber, Treatment, TwoPhase,
@@ -35,3 +36,4 @@ pub use gap::{
 pub use grid::{Field, Grid};
 pub use real::Real;
 pub use thermal::{LumpedFilm, ThermalClearance};
+pub use thrust::{Thrust, ThrustCoefficients, ThrustKinematics, ThrustOutput, ThrustPads};

@@ -11,3 +11,4 @@ mod film_dynamic;
 mod film_jfo;
 mod film_properties;
 mod random_poses;
+mod thrust;

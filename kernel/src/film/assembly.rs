@@ -44,6 +44,9 @@ pub(super) struct FaceConstants<T> {
     pub(super) storage: StorageWeights<T>,
     /// Viscosity at the film temperature, Pa·s.
     pub(super) eta: T,
+    /// Centrifugal factor `ρ ω² Δθ/(40 η)` of the polar form, 1/(m²·s) (times `r² h³`: the
+    /// radial flux of a face, m³/s); 0 without it.
+    pub(super) kc: T,
 }
 
 /// Weights of the storage rate `s = w·V − b₁·V₋₁ − b₂·V₋₂` of a history transient (`V = h F`
@@ -184,6 +187,14 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
         let dx = r * self.grid.dtheta();
         let dy = self.grid.dy();
         let storage = StorageWeights::of(transient, state)?;
+        // The radial flux the runner's rotation drives (polar form): with the runner at
+        // ω and the pad at rest, `q_r = ρ ω² r h³/(40 η)` per unit arc (physics notes §4).
+        let kc = if self.geometry.centrifugal {
+            let w = kin.omega_journal - kin.omega_bushing;
+            self.fluid.density * w * w * self.grid.dtheta() / (T::from_f64(40.0) * eta)
+        } else {
+            T::ZERO
+        };
         Ok(FaceConstants {
             kx: dy / (T::from_f64(12.0) * eta * dx),
             ky: dx / (T::from_f64(12.0) * eta * dy),
@@ -192,10 +203,15 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
             vol: dx * dy,
             storage,
             eta,
+            kc,
         })
     }
 
     /// Fills the pose-dependent face coefficients of the workspace.
+    ///
+    /// Polar form (a thrust face): the conductances, the surface speed and the volume carry
+    /// the metric of the row ([`super::build::Geometry::mx`]), and the radial faces the
+    /// centrifugal flux `k_c r² h³` (`ws.cy`, with the face gap of the Poiseuille term).
     ///
     /// Poiseuille conductance of a face `k h³`: with `h` at the face (x) or the mean of the
     /// two nodes (y) where the bore is smooth; across a step of the bore (a groove's edge,
@@ -223,10 +239,15 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
             vol,
             storage,
             eta,
+            kc,
         } = self.face_constants(kin, transient, state)?;
         let pose = &kin.pose;
+        let metric = &self.geometry;
         for i in 0..NX {
             for j in 0..NY {
+                // The row's metric (ones for a journal: the products are exact).
+                let (kx, ky, u_half) =
+                    (kx * metric.mx[j], ky * metric.my[j], u_half * metric.mu[j]);
                 let h = self.h_node(pose, i, j);
                 let hf = self.h_face(pose, i, j);
                 if !(h > T::ZERO && hf > T::ZERO) {
@@ -262,7 +283,9 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
                     let hn = self.h_node(pose, i, j + 1);
                     let ky_step = self.geometry.step_y[i][j];
                     let ky_fed = self.geometry.fed_y[i][j];
-                    ws.gy[i][j] = if ky_fed > 0 {
+                    // The face's `h³` (of the land part across a groove's edge, per unit
+                    // land share: a conductance) and the `h³` of its centrifugal flux.
+                    let (cube, flux_cube) = if ky_fed > 0 {
                         let seg = self.fed_segment_y(i, j, ky_fed);
                         let hl = seg.gap(pose);
                         if !(hl > T::ZERO) {
@@ -271,20 +294,25 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
                                 j: j as u16,
                             });
                         }
-                        ky * hl.cube() / seg.land
+                        (hl.cube() / seg.land, hl.cube())
                     } else if ky_step > 0 {
-                        ky * stepped_cube(h, hn, step_share(ky_step))
+                        let c = stepped_cube(h, hn, step_share(ky_step));
+                        (c, c)
                     } else {
-                        ky * ((h + hn) * T::HALF).cube()
+                        let c = ((h + hn) * T::HALF).cube();
+                        (c, c)
                     };
+                    ws.gy[i][j] = ky * cube;
+                    ws.cy[i][j] = kc * metric.rf2[j] * flux_cube;
                 } else {
                     ws.gy[i][j] = T::ZERO;
+                    ws.cy[i][j] = T::ZERO;
                 }
                 let hdot = self.hdot_node(&kin.rate, i, j);
                 // Storage `sa·F − sb`, the node's `ΔA·s`. Quasi-static: `s = F·ḣ`.
                 // History: `s = w h F − b₁ V₋₁ − b₂ V₋₂` ([`StorageWeights`]), so each
                 // content follows the scheme's recurrence with its net inflow exactly.
-                let vol = vol * self.cell_share(i, j);
+                let vol = vol * metric.mu[j] * self.cell_share(i, j);
                 if storage.split {
                     // `F₋₁ ḣ + h (F − F₋₁)/Δt`.
                     let fp = self.fraction_prev_at(state, i, j);
@@ -303,6 +331,7 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
         ws.g0 = T::TWO * (kx + ky) * self.geometry.c_mean.cube();
         ws.inv_eta = T::ONE / eta;
         ws.forward = u_half >= T::ZERO;
+        ws.centrifugal = kc != T::ZERO;
         Ok(())
     }
 
@@ -363,6 +392,7 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
             cos,
             sin,
             y: g.y[j],
+            radius: self.polar_radius(),
         }
     }
 
@@ -384,7 +414,14 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
             cos: g.cos_c[i],
             sin: g.sin_c[i],
             y: g.y[j] + t * dy,
+            radius: self.polar_radius(),
         }
+    }
+
+    /// The mean radius R of a polar form (`r = R + y`), `None` for a journal.
+    #[inline]
+    pub(super) fn polar_radius(&self) -> Option<T> {
+        self.geometry.polar.then_some(self.grid.radius)
     }
 
     /// Lubricant fraction and derivative of every node into the workspace.
@@ -445,6 +482,12 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
         let mut r = t_e + t_w + t_n + t_s + q_e - q_w + st;
         let mut mag =
             t_e.abs() + t_w.abs() + t_n.abs() + t_s.abs() + q_e.abs() + q_w.abs() + st.abs();
+        if ws.centrifugal {
+            // The outward radial flux, upwind (from the inner node) on both faces.
+            let (q_n, q_s) = (ws.cy[i][j] * ws.f[i][j], ws.cy[i][js] * ws.f[i][js]);
+            r += q_n - q_s;
+            mag += q_n.abs() + q_s.abs();
+        }
         let ch = self.geometry.channel[i][j];
         if ch != 0 {
             let q = self.channel_inflow(ch, pc, ws.inv_eta);
@@ -573,6 +616,10 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
                                 ws.sys.upper[i][j] += ws.cx[i][j] * ws.df[ie][j];
                                 d[j][j] -= ws.cx[iw][j] * ws.df[i][j];
                             }
+                            if ws.centrifugal {
+                                d[j][j] += ws.cy[i][j] * ws.df[i][j];
+                                d[j][js] -= ws.cy[i][js] * ws.df[i][js];
+                            }
                             // A JFO cavitated node (dc = 0) whose outflow does not grow with
                             // its own θ has no usable diagonal: none where there is no Couette
                             // outflow and no storage (quasi-static, no sliding, ∂h/∂t = 0), a
@@ -694,12 +741,18 @@ pub(super) struct FedSegment<T> {
     pub(super) cos: T,
     pub(super) sin: T,
     pub(super) y: T,
+    /// The mean radius of a polar form (`r = R + y`), `None` for a journal.
+    pub(super) radius: Option<T>,
 }
 
 impl<T: Real> FedSegment<T> {
     /// The gap at the middle of the land part for `pose`, m.
     #[inline]
     pub(super) fn gap(&self, pose: &crate::gap::Pose<T>) -> T {
+        if let Some(r0) = self.radius {
+            return self.clearance
+                + super::build::pose_gap_polar(pose, r0 + self.y, self.sin, self.cos);
+        }
         self.clearance
             - (pose.ex + pose.gx * self.y) * self.cos
             - (pose.ey + pose.gy * self.y) * self.sin

@@ -51,6 +51,38 @@ pub(super) struct Geometry<T, const NX: usize, const NY: usize> {
     pub(super) channel: [[u8; NY]; NX],
     pub(super) y: [T; NY],
     pub(super) c_mean: T,
+    /// A thrust face ([`Form::Polar`]): θ is the angle around the collar, y the radial
+    /// offset from the mean radius, and the gap is the collar's
+    /// `h = C + z + r (β_X sin θ − β_Y cos θ)` with the internal pose
+    /// `(e_X, g_X, g_Y) = (z, β_X, β_Y)` ([`Journal::h_node`]).
+    pub(super) polar: bool,
+    /// The polar form's centrifugal radial flux is on.
+    pub(super) centrifugal: bool,
+    /// Node radius `r_j`, m (polar; the film radius R for a journal).
+    pub(super) rad: [T; NY],
+    /// Metric of the circumferential conductance at node row j, `R/r_j` (1 for a journal).
+    pub(super) mx: [T; NY],
+    /// Metric of the radial conductance of the face between j and j + 1, `r_{j+½}/R`
+    /// (1 for a journal).
+    pub(super) my: [T; NY],
+    /// Metric of the surface speed and the volume at node row j, `r_j/R` (1 for a journal).
+    pub(super) mu: [T; NY],
+    /// `r_{j+½}²` of the face between j and j + 1, m² (polar, the centrifugal flux; 0 for a
+    /// journal).
+    pub(super) rf2: [T; NY],
+}
+
+/// The shape of a film's surfaces: what θ and y are and how the gap depends on the pose.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum Form {
+    /// A journal in a bore: θ around the circumference at radius R, y axial.
+    Cylindrical,
+    /// A thrust face on a collar: θ around the axis, y radial from the mean radius R
+    /// (`r = R + y`), the runner's axial position and tilt as the pose.
+    Polar {
+        /// Include the centrifugal radial flux of the rotating runner.
+        centrifugal: bool,
+    },
 }
 
 impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, NX, NY> {
@@ -75,6 +107,27 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
         fluid: Fluid<T>,
         boundary: Boundary<T>,
         channels: &[Channel<T>],
+    ) -> Result<Self, ParamError> {
+        Self::build(
+            grid,
+            gap,
+            cavitation,
+            fluid,
+            boundary,
+            channels,
+            Form::Cylindrical,
+        )
+    }
+
+    /// Builds a film of either form ([`Form`]): see [`Journal::with_channels`].
+    pub(crate) fn build(
+        grid: Grid<T, NX, NY>,
+        gap: &impl Gap<T>,
+        cavitation: C,
+        fluid: Fluid<T>,
+        boundary: Boundary<T>,
+        channels: &[Channel<T>],
+        form: Form,
     ) -> Result<Self, ParamError> {
         positive(boundary.ambient_pressure, "ambient pressure (Pa, absolute)")?;
         positive(boundary.supply_pressure, "supply pressure (Pa, absolute)")?;
@@ -111,9 +164,41 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
             channel: [[0; NY]; NX],
             y: [T::ZERO; NY],
             c_mean: T::ZERO,
+            polar: false,
+            centrifugal: false,
+            rad: [grid.radius; NY],
+            mx: [T::ONE; NY],
+            my: [T::ONE; NY],
+            mu: [T::ONE; NY],
+            rf2: [T::ZERO; NY],
         };
         for j in 0..NY {
             g.y[j] = grid.y(j);
+        }
+        if let Form::Polar { centrifugal } = form {
+            // An annulus from R − B/2 to R + B/2: the inner radius must be positive.
+            if !(grid.width * T::HALF < grid.radius) {
+                return Err(ParamError::OutOfRange(
+                    "inner radius of the thrust face (m, positive: mean radius > width/2)",
+                ));
+            }
+            g.polar = true;
+            g.centrifugal = centrifugal;
+            let r0 = grid.radius;
+            let dy = grid.dy();
+            for j in 0..NY {
+                let r = r0 + g.y[j];
+                let rf = r + dy * T::HALF;
+                g.rad[j] = r;
+                g.mx[j] = r0 / r;
+                g.mu[j] = r / r0;
+                if j + 1 < NY {
+                    g.my[j] = rf / r0;
+                    g.rf2[j] = rf * rf;
+                } else {
+                    g.my[j] = T::ZERO;
+                }
+            }
         }
         let mut sum = T::ZERO;
         for i in 0..NX {
@@ -247,6 +332,9 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
     #[inline]
     pub(super) fn h_node(&self, pose: &Pose<T>, i: usize, j: usize) -> T {
         let g = &self.geometry;
+        if g.polar {
+            return g.c_node[i][j] + pose_gap_polar(pose, g.rad[j], g.sin_c[i], g.cos_c[i]);
+        }
         let y = g.y[j];
         g.c_node[i][j] - (pose.ex + pose.gx * y) * g.cos_c[i] - (pose.ey + pose.gy * y) * g.sin_c[i]
     }
@@ -255,6 +343,9 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
     #[inline]
     pub(super) fn h_face(&self, pose: &Pose<T>, i: usize, j: usize) -> T {
         let g = &self.geometry;
+        if g.polar {
+            return g.c_face[i][j] + pose_gap_polar(pose, g.rad[j], g.sin_f[i], g.cos_f[i]);
+        }
         let y = g.y[j];
         g.c_face[i][j] - (pose.ex + pose.gx * y) * g.cos_f[i] - (pose.ey + pose.gy * y) * g.sin_f[i]
     }
@@ -263,9 +354,40 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
     #[inline]
     pub(super) fn hdot_node(&self, rate: &PoseRate<T>, i: usize, j: usize) -> T {
         let g = &self.geometry;
+        if g.polar {
+            let r = g.rad[j];
+            return rate.vx + r * (rate.wx * g.sin_c[i] - rate.wy * g.cos_c[i]);
+        }
         let y = g.y[j];
         -(rate.vx + rate.wx * y) * g.cos_c[i] - (rate.vy + rate.wy * y) * g.sin_c[i]
     }
+
+    /// `∂h/∂q` of the pose coordinate `q` (0..4: e_X, e_Y, g_X, g_Y; for the polar form
+    /// z, unused, β_X, β_Y; 4..8 their rates, the same shapes) at the grid's `y` (axial; polar:
+    /// radial from the mean radius) and angle `(sin, cos)`.
+    #[inline]
+    pub(super) fn gap_shape(&self, q: usize, y: T, sin: T, cos: T) -> T {
+        if self.geometry.polar {
+            let r = self.grid.radius + y;
+            match q % 4 {
+                0 => T::ONE,
+                1 => T::ZERO,
+                2 => r * sin,
+                _ => -(r * cos),
+            }
+        } else {
+            let t = if q.is_multiple_of(2) { cos } else { sin };
+            let w = if q % 4 >= 2 { y } else { T::ONE };
+            -(w * t)
+        }
+    }
+}
+
+/// The pose's part of a thrust face's gap, `z + r (β_X sin θ − β_Y cos θ)` with the
+/// internal pose `(e_X, g_X, g_Y) = (z, β_X, β_Y)` ([`Geometry::polar`]), m.
+#[inline]
+pub(super) fn pose_gap_polar<T: Real>(pose: &Pose<T>, r: T, sin: T, cos: T) -> T {
+    pose.ex + r * (pose.gx * sin - pose.gy * cos)
 }
 
 /// A bore clearance change between two neighbouring nodes larger than this fraction of the

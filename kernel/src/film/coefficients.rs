@@ -97,6 +97,21 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
         )
     }
 
+    /// `(K, C)` of the first pose coordinate on the first generalised force alone (the
+    /// columns `e_X` and `v_X`; a thrust face's `z`, [`crate::thrust`]): one sensitivity
+    /// solve of two columns.
+    pub(crate) fn axial_pair(
+        &self,
+        state: &FilmState<T, NX, NY>,
+        ws: &mut Workspace<T, NX, NY>,
+        kin: &Kinematics<T>,
+        opts: &SolveOptions<T>,
+    ) -> Result<(T, T), SolveError> {
+        let Workspace { solver, scratch } = ws;
+        let c = self.coefficients_of(state, solver, &mut scratch.pair, kin, opts, [0, 4])?;
+        Ok((c.stiffness[0][0], c.damping[0][0]))
+    }
+
     /// The coefficient columns `columns` (indices as [`Journal::residual_derivatives`]):
     /// one factorisation, the analytic right-hand sides and one multi-right-hand-side solve.
     /// The right-hand sides `rhs` are the workspace's scratch for `K` columns.
@@ -193,10 +208,7 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
         let (vol, storage) = (fc.vol, fc.storage);
         let g = &self.geometry;
         let three = T::from_f64(3.0);
-        let kx3 = three * fc.kx;
-        // The half of the mean gap's derivative (s_j + s_n)/2 is folded in here.
-        let ky3h = three * fc.ky * T::HALF;
-        let u_dy = fc.u_half * fc.dy;
+        let centrifugal = ws.centrifugal;
         // Storage slopes per unit area (`∂s/∂h`, `∂s/∂ḣ`): quasi-static `(0, F)`; history
         // `(w F, 0)`, or without a stored one (`V₋₁ = h − ḣΔt`) `(w F − b₁, b₁ Δt)`.
         // Split: `((F − F₋₁)/Δt, F₋₁)`.
@@ -224,6 +236,13 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
                 // Flow rows are interior (1 <= j <= NY - 2); the clamps keep every index
                 // provably in range.
                 let (jn, js) = ((j + 1).min(NY - 1), j.saturating_sub(1));
+                // The row's metric (polar form; ones for a journal).
+                let kx = fc.kx * g.mx[j];
+                let (ky_n, ky_s) = (fc.ky * g.my[j], fc.ky * g.my[js]);
+                let kx3 = three * kx;
+                let u_dy = fc.u_half * g.mu[j] * fc.dy;
+                // Centrifugal flux factors `k_c r²` of the north and south faces.
+                let (kc_n, kc_s) = (fc.kc * g.rf2[j], fc.kc * g.rf2[js]);
                 // Poiseuille pressure differences: film pressures of the unknowns.
                 let pf = |u: T| self.cavitation.film_pressure(u).0;
                 let pc = pf(p[i][j]);
@@ -251,12 +270,14 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
                 // face is fed): `k h³/land` and `u h Δy` at this node's gap alone.
                 // The gap of such a face is the land part's ([`FedSegment`]): its slope
                 // `∂R/∂h` goes with the trigonometric and axial weights of that part.
+                // (The last argument: the centrifugal flux's `k_c r² F` of a radial face,
+                // whose slope is `3 h²` times it.)
                 let mut fed = [(T::ZERO, T::ZERO, T::ZERO, T::ZERO); 4];
                 let mut n_fed = 0;
-                let mut push = |seg: FedSegment<T>, k: T, dp: T, couette: T| {
+                let mut push = |seg: FedSegment<T>, k: T, dp: T, couette: T, flux: T| {
                     let h = seg.gap(pose);
                     fed[n_fed % 4] = (
-                        k * three * h.sq() / seg.land * dp + couette,
+                        k * three * h.sq() / seg.land * dp + couette + flux * three * h.sq(),
                         seg.cos,
                         seg.sin,
                         seg.y,
@@ -265,26 +286,33 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
                 };
                 let (kx_e, kx_w) = (g.fed_x[i][j], g.fed_x[iw][j]);
                 if kx_e > 0 {
-                    push(self.fed_segment_x(i, j, kx_e), fc.kx, pe, u_dy * fe);
+                    push(self.fed_segment_x(i, j, kx_e), kx, pe, u_dy * fe, T::ZERO);
                 }
                 if kx_w > 0 {
-                    push(self.fed_segment_x(iw, j, kx_w), fc.kx, pw, -u_dy * fw);
+                    push(self.fed_segment_x(iw, j, kx_w), kx, pw, -u_dy * fw, T::ZERO);
                 }
-                let (ky_n, ky_s) = (g.fed_y[i][j], g.fed_y[i][js]);
-                if ky_n > 0 {
+                let (kf_n, kf_s) = (g.fed_y[i][j], g.fed_y[i][js]);
+                let (cf_n, cf_s) = if centrifugal {
+                    (kc_n * f, -(kc_s * ws.f[i][js]))
+                } else {
+                    (T::ZERO, T::ZERO)
+                };
+                if kf_n > 0 {
                     push(
-                        self.fed_segment_y(i, j, ky_n),
-                        fc.ky,
+                        self.fed_segment_y(i, j, kf_n),
+                        ky_n,
                         pc - pf(p[i][jn]),
                         T::ZERO,
+                        cf_n,
                     );
                 }
-                if ky_s > 0 {
+                if kf_s > 0 {
                     push(
-                        self.fed_segment_y(i, js, ky_s),
-                        fc.ky,
+                        self.fed_segment_y(i, js, kf_s),
+                        ky_s,
                         pc - pf(p[i][js]),
                         T::ZERO,
+                        cf_s,
                     );
                 }
                 let fed = &fed[..n_fed.min(4)];
@@ -295,7 +323,7 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
                     let (dc, de) = stepped_cube_slopes(hc, he, sx_e);
                     let (uc, ue) = stepped_couette_slopes(hc, he, sx_e);
                     let uf = u_dy * fe;
-                    xe = (fc.kx * dc * pe + uf * uc, fc.kx * de * pe + uf * ue);
+                    xe = (kx * dc * pe + uf * uc, kx * de * pe + uf * ue);
                     T::ZERO
                 } else {
                     kx3 * hf_e.sq() * pe + u_dy * fe
@@ -307,67 +335,67 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
                     let (dw, dc) = stepped_cube_slopes(hw, hc, sx_w);
                     let (uw, uc) = stepped_couette_slopes(hw, hc, sx_w);
                     let uf = u_dy * fw;
-                    xw = (fc.kx * dc * pw - uf * uc, fc.kx * dw * pw - uf * uw);
+                    xw = (kx * dc * pw - uf * uc, kx * dw * pw - uf * uw);
                     T::ZERO
                 } else {
                     kx3 * hf_w.sq() * pw - u_dy * fw
                 };
                 let stepped_x = sx_e > T::ZERO || sx_w > T::ZERO;
-                let (b_nc, b_nn) = if ky_n > 0 {
+                // The radial faces' `∂R/∂h` (to this node, to the neighbour): Poiseuille
+                // `k h³ Δp` and the centrifugal outflow `k_c r² h³ F` (north) and inflow
+                // (south) of the polar form, on the same face gap.
+                let (b_nc, b_nn) = if kf_n > 0 {
                     (T::ZERO, T::ZERO)
                 } else if sy_n > T::ZERO {
                     let (dc, dn) = stepped_cube_slopes(hc, self.h_node(pose, i, jn), sy_n);
-                    let dp = pc - pf(p[i][jn]);
-                    (fc.ky * dc * dp, fc.ky * dn * dp)
+                    let w = ky_n * (pc - pf(p[i][jn])) + cf_n;
+                    (w * dc, w * dn)
                 } else {
-                    let b = ky3h * hm_n.sq() * (pc - pf(p[i][jn]));
+                    // The half of the mean gap's derivative (s_j + s_n)/2.
+                    let b = three * T::HALF * hm_n.sq() * (ky_n * (pc - pf(p[i][jn])) + cf_n);
                     (b, b)
                 };
-                let (b_sc, b_ss) = if ky_s > 0 {
+                let (b_sc, b_ss) = if kf_s > 0 {
                     (T::ZERO, T::ZERO)
                 } else if sy_s > T::ZERO {
                     let (ds, dc) = stepped_cube_slopes(self.h_node(pose, i, js), hc, sy_s);
-                    let dp = pc - pf(p[i][js]);
-                    (fc.ky * dc * dp, fc.ky * ds * dp)
+                    let w = ky_s * (pc - pf(p[i][js])) + cf_s;
+                    (w * dc, w * ds)
                 } else {
-                    let b = ky3h * hm_s.sq() * (pc - pf(p[i][js]));
+                    let b = three * T::HALF * hm_s.sq() * (ky_s * (pc - pf(p[i][js])) + cf_s);
                     (b, b)
                 };
-                let vol = vol * self.cell_share(i, j);
+                let vol = vol * g.mu[j] * self.cell_share(i, j);
                 let (dsh, dshdot) = storage_slopes(f, i, j);
                 let b_c = b_nc + b_sc + vol * dsh;
                 // Rate columns: ∂(storage)/∂ḣ.
                 let e_c = vol * dshdot;
                 let (yc, yn, ys) = (g.y[j], g.y[jn], g.y[js]);
+                let node = |q: usize, y: T, k: usize| self.gap_shape(q, y, g.sin_c[k], g.cos_c[k]);
                 for (o, &q) in oij.iter_mut().zip(columns.iter()) {
-                    let tilt = q % 4 >= 2;
-                    let (wc, wn, ws_) = if tilt {
-                        (yc, yn, ys)
-                    } else {
-                        (T::ONE, T::ONE, T::ONE)
-                    };
-                    let trig = if q % 2 == 0 { &g.cos_c } else { &g.sin_c };
-                    let (tf_e, tf_w, tc) = if q % 2 == 0 {
-                        (g.cos_f[i], g.cos_f[iw], g.cos_c[i])
-                    } else {
-                        (g.sin_f[i], g.sin_f[iw], g.sin_c[i])
-                    };
-                    // s = −w·trig, so −∂R = w·trig·(…).
+                    // −∂R/∂q = −Σ (∂R/∂h_k) s_k with the gap's shapes s_k = ∂h_k/∂q at the
+                    // faces and nodes the row reads ([`Journal::gap_shape`]).
+                    let s_c = node(q, yc, i);
                     *o = if q < 4 {
-                        let mut v = wc * (a_e * tf_e + a_w * tf_w + b_c * tc)
-                            + (wn * b_nn + ws_ * b_ss) * tc;
+                        let s_e = self.gap_shape(q, yc, g.sin_f[i], g.cos_f[i]);
+                        let s_w = self.gap_shape(q, yc, g.sin_f[iw], g.cos_f[iw]);
+                        let mut v = a_e * s_e
+                            + a_w * s_w
+                            + b_c * s_c
+                            + b_nn * node(q, yn, i)
+                            + b_ss * node(q, ys, i);
                         for &(slope, cos, sin, y) in fed {
-                            let t = if q % 2 == 0 { cos } else { sin };
-                            v += slope * if tilt { y * t } else { t };
+                            v += slope * self.gap_shape(q, y, sin, cos);
                         }
                         if stepped_x {
                             // Stepped x-faces: the nodes' own angles.
-                            v + wc * ((xe.0 + xw.0) * tc + xe.1 * trig[ie] + xw.1 * trig[iw])
-                        } else {
-                            v
+                            v += (xe.0 + xw.0) * s_c
+                                + xe.1 * node(q, yc, ie)
+                                + xw.1 * node(q, yc, iw);
                         }
+                        -v
                     } else {
-                        wc * e_c * tc
+                        -(e_c * s_c)
                     };
                 }
             }
@@ -421,9 +449,16 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
         let p_amb = self.boundary.ambient_pressure;
         for i in 0..NX {
             for j in 0..NY {
-                let a = r * dth * self.grid.y_weight(j) * self.load_slope(state, i, j, p_amb);
-                let (dfx, dfy) = (-g.cos_c[i] * a, -g.sin_c[i] * a);
-                f(i, j, [dfx, dfy, g.y[j] * dfx, g.y[j] * dfy]);
+                let a =
+                    g.rad[j] * dth * self.grid.y_weight(j) * self.load_slope(state, i, j, p_amb);
+                if g.polar {
+                    // (F_z, 0, M_X, M_Y) = ∬ p (1, 0, r sin θ, −r cos θ) dA.
+                    let m = g.rad[j] * a;
+                    f(i, j, [a, T::ZERO, m * g.sin_c[i], -(m * g.cos_c[i])]);
+                } else {
+                    let (dfx, dfy) = (-g.cos_c[i] * a, -g.sin_c[i] * a);
+                    f(i, j, [dfx, dfy, g.y[j] * dfx, g.y[j] * dfy]);
+                }
             }
         }
         // (The clamps are no-ops that keep every index provably in range.)
@@ -432,7 +467,8 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
             let slope = self.load_slope(state, i, j, p_amb);
             f(i, j, d.map(|dk| dk * slope));
         });
-        for i in 0..NX {
+        // (A journal's: a thrust face's radial integrals are the trapezoidal rule.)
+        for i in 0..if g.polar { 0 } else { NX } {
             let w = -r * dth;
             let (c, s) = (g.cos_c[i] * w, g.sin_c[i] * w);
             self.axial_end_corrections(i, |node, wf, wm| {

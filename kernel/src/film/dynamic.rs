@@ -310,7 +310,12 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
         for i in 0..NX {
             for j in 0..NY {
                 d.weights[i][j] = if ws.rows[i][j] == Row::Flow {
-                    whirl * vol * self.cell_share(i, j) * self.h_node(&kin.pose, i, j) * ws.df[i][j]
+                    whirl
+                        * vol
+                        * self.geometry.mu[j]
+                        * self.cell_share(i, j)
+                        * self.h_node(&kin.pose, i, j)
+                        * ws.df[i][j]
                 } else {
                     T::ZERO
                 };

@@ -41,9 +41,7 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
         let g = &self.geometry;
         let r = self.grid.radius;
         let dth = self.grid.dtheta();
-        let dx = r * dth;
         let eta = self.fluid.viscosity.at(kin.temperature);
-        let (us, uh) = (kin.omega_journal * r, kin.omega_bushing * r);
         let mut fx = T::ZERO;
         let mut fy = T::ZERO;
         let mut qx = T::ZERO; // ∬ y dF_X
@@ -55,6 +53,8 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
         let mut tj = T::ZERO;
         let mut tb = T::ZERO;
         let mut side = T::ZERO;
+        // Out through the edges j = 0 and j = NY − 1, m³/s.
+        let mut edge_flows = [T::ZERO; 2];
         let mut supply = T::ZERO;
         let mut storage = T::ZERO;
         let mut source = T::ZERO;
@@ -73,14 +73,25 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
             let (ie, iw) = (east::<NX>(i), west::<NX>(i));
             for j in 0..NY {
                 let w = self.grid.y_weight(j);
-                let da = r * dth * w;
+                // The node's radius: R for a journal, r_j on a thrust face.
+                let rj = g.rad[j];
+                let da = rj * dth * w;
                 let pl = self.load(p[i][j]);
-                let dfx = -pl * g.cos_c[i] * da;
-                let dfy = -pl * g.sin_c[i] * da;
-                fx += dfx;
-                fy += dfy;
-                qx += g.y[j] * dfx;
-                qy += g.y[j] * dfy;
+                if g.polar {
+                    // (F_z, 0, M_X, M_Y) = ∬ p_load (1, 0, r sin θ, −r cos θ) dA: the
+                    // generalised forces of (z, β_X, β_Y), on the runner.
+                    let dfz = pl * da;
+                    fx += dfz;
+                    qx += rj * g.sin_c[i] * dfz;
+                    qy -= rj * g.cos_c[i] * dfz;
+                } else {
+                    let dfx = -pl * g.cos_c[i] * da;
+                    let dfy = -pl * g.sin_c[i] * da;
+                    fx += dfx;
+                    fy += dfy;
+                    qx += g.y[j] * dfx;
+                    qy += g.y[j] * dfy;
+                }
                 let h = self.h_node(&kin.pose, i, j);
                 h_min = h_min.min(h);
                 p_max = p_max.max(self.fp(p[i][j]));
@@ -103,10 +114,11 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
                 } else {
                     T::ONE
                 };
-                let dpdx = (self.load(p[ie][j]) - self.load(p[iw][j])) / (T::TWO * dx);
+                let (us, uh) = (kin.omega_journal * rj, kin.omega_bushing * rj);
+                let dpdx = (self.load(p[ie][j]) - self.load(p[iw][j])) / (T::TWO * rj * dth);
                 let couette = eta * f_shear * (uh - us) / h;
-                tj += r * (couette - h * T::HALF * dpdx) * da;
-                tb += r * (-couette - h * T::HALF * dpdx) * da;
+                tj += rj * (couette - h * T::HALF * dpdx) * da;
+                tb += rj * (-couette - h * T::HALF * dpdx) * da;
                 if interior {
                     let (rf, _) = self.flow_residual(ws, p, i, j);
                     storage += ws.sa[i][j] * ws.f[i][j] - ws.sb[i][j];
@@ -117,8 +129,16 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
                     }
                 }
             }
-            side += ws.gy[i][0] * (self.fp(p[i][1]) - self.fp(p[i][0]))
-                + ws.gy[i][NY - 2] * (self.fp(p[i][NY - 2]) - self.fp(p[i][NY - 1]));
+            let mut inner = ws.gy[i][0] * (self.fp(p[i][1]) - self.fp(p[i][0]));
+            let mut outer = ws.gy[i][NY - 2] * (self.fp(p[i][NY - 2]) - self.fp(p[i][NY - 1]));
+            if ws.centrifugal {
+                // The outward centrifugal flux: in at the inner edge, out at the outer.
+                inner -= ws.cy[i][0] * ws.f[i][0];
+                outer += ws.cy[i][NY - 2] * ws.f[i][NY - 2];
+            }
+            edge_flows[0] += inner;
+            edge_flows[1] += outer;
+            side += inner + outer;
         }
         // The supply grooves' true footprint (see [`Journal::fed_edges`]).
         let p_sup = self.load(self.boundary.supply_pressure);
@@ -131,8 +151,9 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
             qx += p_sup * c0[2] + pl * d[2];
             qy += p_sup * c0[3] + pl * d[3];
         });
-        // The axial profile's curvature ([`Journal::axial_end_corrections`]).
-        for i in 0..NX {
+        // The axial profile's curvature ([`Journal::axial_end_corrections`]; a journal's:
+        // a thrust face's radial integrals are the trapezoidal rule).
+        for i in 0..if g.polar { 0 } else { NX } {
             let w = -r * dth;
             let (c, s) = (g.cos_c[i] * w, g.sin_c[i] * w);
             self.axial_end_corrections(i, |node, wf, wm| {
@@ -167,9 +188,15 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
         } else {
             T::ZERO
         };
+        let (force, moment) = if g.polar {
+            ([fx, T::ZERO], [qx, qy])
+        } else {
+            ([fx, fy], [-qy, qx])
+        };
         FilmOutput {
-            force: [fx, fy],
-            moment: [-qy, qx],
+            force,
+            moment,
+            edge_flows,
             h_min,
             p_max,
             fraction_min: f_min,
@@ -238,15 +265,29 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
                     let (sb, cb) = super::build::rotated(face, s * dth * T::HALF);
                     let (c0x, dx_) = rule(s, first_fed, [g.cos_c[i], ca, cb, g.cos_c[ie]], dth);
                     let (c0y, dy_) = rule(s, first_fed, [g.sin_c[i], sa, sb, g.sin_c[ie]], dth);
-                    let w = -r * self.grid.y_weight(j);
-                    let y = g.y[j];
                     let land = if first_fed { ie } else { i };
-                    f(
-                        land,
-                        j,
-                        [w * c0x, w * c0y, y * w * c0x, y * w * c0y],
-                        [w * dx_, w * dy_, y * w * dx_, y * w * dy_],
-                    );
+                    if g.polar {
+                        // (F_z, 0, M_X, M_Y): weights 1, r sin θ, −r cos θ over r dθ dr.
+                        let rj = g.rad[j];
+                        let w = rj * self.grid.y_weight(j);
+                        let (c01, d1) = rule(s, first_fed, [T::ONE; 4], dth);
+                        let (m, z) = (rj * w, T::ZERO);
+                        f(
+                            land,
+                            j,
+                            [w * c01, z, m * c0y, -(m * c0x)],
+                            [w * d1, z, m * dy_, -(m * dx_)],
+                        );
+                    } else {
+                        let w = -r * self.grid.y_weight(j);
+                        let y = g.y[j];
+                        f(
+                            land,
+                            j,
+                            [w * c0x, w * c0y, y * w * c0x, y * w * c0y],
+                            [w * dx_, w * dy_, y * w * dx_, y * w * dy_],
+                        );
+                    }
                 }
                 let k = g.fed_y[i][j];
                 if k > 0 && j + 2 < NY {
@@ -255,16 +296,31 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
                     let (y0, y1) = (g.y[j], g.y[j + 1]);
                     let ya = y0 + s * dy * T::HALF;
                     let yb = y0 + (T::ONE + s) * dy * T::HALF;
-                    let (c0, d) = rule(s, first_fed, [T::ONE; 4], dy);
-                    let (c0m, dm) = rule(s, first_fed, [y0, ya, yb, y1], dy);
-                    let (wx, wy) = (-r * dth * g.cos_c[i], -r * dth * g.sin_c[i]);
                     let land = if first_fed { j + 1 } else { j };
-                    f(
-                        i,
-                        land,
-                        [wx * c0, wy * c0, wx * c0m, wy * c0m],
-                        [wx * d, wy * d, wx * dm, wy * dm],
-                    );
+                    if g.polar {
+                        // ∫ p r dr (force) and ∫ p r² dr (moments) across the edge.
+                        let r0 = self.grid.radius;
+                        let t1 = [r0 + y0, r0 + ya, r0 + yb, r0 + y1];
+                        let (c0, d) = rule(s, first_fed, t1, dy);
+                        let (c0m, dm) = rule(s, first_fed, t1.map(|v| v * v), dy);
+                        let (ws, wc) = (dth * g.sin_c[i], -(dth * g.cos_c[i]));
+                        f(
+                            i,
+                            land,
+                            [dth * c0, T::ZERO, ws * c0m, wc * c0m],
+                            [dth * d, T::ZERO, ws * dm, wc * dm],
+                        );
+                    } else {
+                        let (c0, d) = rule(s, first_fed, [T::ONE; 4], dy);
+                        let (c0m, dm) = rule(s, first_fed, [y0, ya, yb, y1], dy);
+                        let (wx, wy) = (-r * dth * g.cos_c[i], -r * dth * g.sin_c[i]);
+                        f(
+                            i,
+                            land,
+                            [wx * c0, wy * c0, wx * c0m, wy * c0m],
+                            [wx * d, wy * d, wx * dm, wy * dm],
+                        );
+                    }
                 }
             }
         }

@@ -106,6 +106,7 @@ mod newton;
 mod outputs;
 
 use assembly::Row;
+pub(crate) use build::Form;
 use build::{ChannelNode, Geometry};
 pub use coefficients::CoefficientScratch;
 pub use history::{EarlierContent, StorageTolerance};
@@ -357,8 +358,13 @@ struct Solver<T, const NX: usize, const NY: usize> {
     g0: T,
     /// 1/η at the solve's temperature, 1/(Pa·s) (channel conductances).
     inv_eta: T,
+    /// Centrifugal radial flux coefficient of the y-face between j and j+1 (polar form), m³/s
+    /// (times the inner node's lubricant fraction).
+    cy: Field<T, NX, NY>,
     /// Couette velocity sign (true: u_S + u_H ≥ 0).
     forward: bool,
+    /// `cy` is in use (a polar form with the centrifugal flux, spinning).
+    centrifugal: bool,
     /// `sys` holds a valid factorisation (of an earlier iterate, or of the previous solve)
     /// for the current rows: chord steps may reuse it.
     factored: bool,
@@ -372,6 +378,7 @@ impl<T: Real, const NX: usize, const NY: usize> Solver<T, NX, NY> {
             gx: z,
             gy: z,
             cx: z,
+            cy: z,
             sa: z,
             sb: z,
             f: z,
@@ -384,6 +391,7 @@ impl<T: Real, const NX: usize, const NY: usize> Solver<T, NX, NY> {
             g0: T::ZERO,
             inv_eta: T::ZERO,
             forward: false,
+            centrifugal: false,
             factored: false,
         }
     }

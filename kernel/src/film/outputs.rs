@@ -43,6 +43,9 @@ pub struct FilmOutput<T> {
     pub fraction_min_interior: T,
     /// Net volume flow out through both edges, m³/s (negative where a held edge draws in).
     pub side_flow: T,
+    /// The same through each edge, m³/s: `[j = 0, j = NY − 1]` (a journal's `y = −B/2` and
+    /// `+B/2` edges; a thrust face's inner and outer radius).
+    pub edge_flows: [T; 2],
     /// Volume flow supplied by the grooves and holes, m³/s.
     pub supply_flow: T,
     /// Volume flow into the film through its connecting channels, m³/s (negative: out).

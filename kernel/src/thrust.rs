@@ -1,0 +1,476 @@
+//! Thrust bearings (physics notes §4): the film between a rotating collar face (the runner)
+//! and a fixed ring of sector pads, each tapered over part of its arc and flat over the rest,
+//! separated by feed grooves at the supply pressure.
+//!
+//! # Model
+//!
+//! The thrust film is the journal film's solver in polar form: the same finite volumes,
+//! cavitation models, lubricant history, row logic, Newton iteration and periodic block
+//! solver ([`Journal`]), on a grid whose `θ` runs around the collar (periodic, `NX` cells for
+//! all pads and grooves together) and whose `y` runs across the pads from the inner radius
+//! `r_i` (node `j = 0`) to the outer `r_o` (`j = NY − 1`), `r = R + y` with the mean radius
+//! `R = (r_i + r_o)/2`. The feed grooves are supply regions (their edges located to 1/256 of
+//! a cell, as a journal's grooves); inner and outer radius carry the edge conditions of the
+//! [`Boundary`] (ambient, or free-draining for the mass-conserving models).
+//!
+//! Gap: `h = C(θ) + z + r (β_X sin θ − β_Y cos θ)`, with `C` the pads' profile
+//! ([`ThrustPads`]: the land gap plus the taper), `z` the runner's axial displacement away
+//! from the pads and `β` its tilt relative to the pads, signed so that a positive `β_X`
+//! opens the gap at +Y (θ = 90°). The runner rotates from +X towards +Y at `ω`.
+//!
+//! Fluxes per unit length (liquid density divided out), the pads at rest, `u = ω r`:
+//!
+//! - circumferential: `q_θ = −h³/(12 η r) ∂p/∂θ + u h F/2`;
+//! - radial: `q_r = −h³/(12 η) ∂p/∂r + ρ ω² r h³ F/(40 η)`.
+//!
+//! The second term of `q_r` is the centrifugal flow. Derivation: the radial momentum
+//! balance of the thin film with the fluid's inertia kept in its centripetal term only is
+//! `η ∂²u_r/∂z² = ∂p/∂r − ρ v_θ²/r`, with the circumferential velocity of the Couette flow
+//! `v_θ = ω r ζ/h` (`ζ` across the film, 0 at the pad, `h` at the runner). With `u_r = 0`
+//! on both surfaces, `u_r = (∂p/∂r)(ζ² − ζh)/(2η) − ρ ω² r (ζ⁴ − ζ h³)/(12 η h²)`, and
+//! `∫₀ʰ u_r dζ = −h³/(12η) ∂p/∂r + ρ ω² r h³ (1/2 − 1/5)/(12 η) = … + ρ ω² r h³/(40 η)`. In a
+//! cavitated zone the term carries the lubricant fraction `F` as the Couette flux does (the
+//! physics notes' form): upwind, from the inner node.
+//!
+//! # Results and signs
+//!
+//! Forces and moments act **on the runner**, about the bearing centre: `F_z = ∬ p dA`
+//! (positive pushes the runner away from the pads), `M_X = ∬ p r sin θ dA`,
+//! `M_Y = −∬ p r cos θ dA`: the generalised forces of `(z, β_X, β_Y)`. A tilt `β_X > 0`
+//! opens the gap at +Y, so a restoring `M_X` is negative. Stiffness and damping
+//! `K_ab = −∂Q_a/∂q_b` in the order `(z, β_X, β_Y)`.
+
+use crate::Real;
+use crate::cavitation::Cavitation;
+use crate::error::{ParamError, SolveError, in_range, positive};
+use crate::film::{
+    Boundary, EarlierContent, FilmOutput, FilmState, Journal, Kinematics, SolveInfo, SolveOptions,
+    StorageTolerance, Transient, Workspace,
+};
+use crate::fluid::Fluid;
+use crate::gap::{Gap, Pose, PoseRate};
+use crate::grid::{Field, Grid};
+
+/// The pads of a thrust bearing: `pads` equal segments around the collar, each a feed groove
+/// then a pad; groove `k` is centred at `k·360°/N` from +X, so pad `k` starts (its leading
+/// edge, where the runner's surface enters it) at `k·360°/N + groove/2`.
+///
+/// Profile of a pad, `ψ` from its leading edge: `C = h_land + d (1 − ψ/(τ ψ_pad))` on the
+/// taper (`ψ < τ ψ_pad`), `C = h_land` on the flat; `C = h_land + d_groove` in a groove,
+/// which is held at the supply pressure.
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
+pub struct ThrustPads<T> {
+    /// Number of pads N (2..=255).
+    pub pads: u8,
+    /// Angular width of each groove, rad (0 < groove < 360°/N).
+    pub groove: T,
+    /// Share τ of the pad arc that is tapered, dimensionless (0 ≤ τ ≤ 1).
+    pub taper_fraction: T,
+    /// Taper depth d: extra gap at the pad's leading edge, m (≥ 0).
+    pub taper_depth: T,
+    /// Land gap h_land: the film at the flat land for the runner at `z = 0` untilted, m.
+    pub land_gap: T,
+    /// Groove depth d_groove below the land, m (sets the groove's shear; the groove's
+    /// pressure is the supply pressure).
+    pub groove_depth: T,
+}
+
+impl<T: Real> ThrustPads<T> {
+    /// Validated pads.
+    pub fn new(
+        pads: u8,
+        groove: T,
+        taper_fraction: T,
+        taper_depth: T,
+        land_gap: T,
+        groove_depth: T,
+    ) -> Result<Self, ParamError> {
+        if pads < 2 {
+            return Err(ParamError::OutOfRange("number of pads (2..=255)"));
+        }
+        let pitch = T::TAU / T::from_usize(pads as usize);
+        positive(groove, "groove angular width (rad)")?;
+        if !(groove < pitch) {
+            return Err(ParamError::OutOfRange(
+                "groove angular width (rad, less than the pad pitch 360 deg/N)",
+            ));
+        }
+        in_range(taper_fraction, T::ZERO, T::ONE, "taper fraction (-)")?;
+        in_range(taper_depth, T::ZERO, T::from_f64(1.0), "taper depth (m)")?;
+        positive(land_gap, "land gap (m)")?;
+        positive(groove_depth, "groove depth (m)")?;
+        Ok(Self {
+            pads,
+            groove,
+            taper_fraction,
+            taper_depth,
+            land_gap,
+            groove_depth,
+        })
+    }
+    /// Angle between neighbouring grooves, 360°/N in rad.
+    pub fn pitch(&self) -> T {
+        T::TAU / T::from_usize(self.pads as usize)
+    }
+    /// Arc of one pad, rad (the pitch less a groove).
+    pub fn pad_arc(&self) -> T {
+        self.pitch() - self.groove
+    }
+    /// Angle of pad `k`'s leading edge, rad.
+    pub fn pad_start(&self, k: usize) -> T {
+        T::from_usize(k) * self.pitch() + self.groove * T::HALF
+    }
+    /// `ψ`: the angle from the leading edge of the pad whose segment holds `theta` (rad),
+    /// in `[0, pitch)`; the groove is `ψ ≥` [`ThrustPads::pad_arc`].
+    fn local(&self, theta: T) -> T {
+        let pitch = self.pitch();
+        let d = (theta - self.groove * T::HALF).to_f64() / pitch.to_f64();
+        let frac = d - libm::floor(d);
+        T::from_f64(frac) * pitch
+    }
+}
+
+impl<T: Real> Gap<T> for ThrustPads<T> {
+    fn clearance(&self, theta: T, _y: T) -> T {
+        let psi = self.local(theta);
+        let arc = self.pad_arc();
+        if psi >= arc {
+            return self.land_gap + self.groove_depth;
+        }
+        let taper = self.taper_fraction * arc;
+        if psi < taper {
+            self.land_gap + self.taper_depth * (T::ONE - psi / taper)
+        } else {
+            self.land_gap
+        }
+    }
+    fn fed(&self, theta: T, _y: T) -> bool {
+        self.local(theta) >= self.pad_arc()
+    }
+}
+
+/// Kinematic state of a thrust film: the runner relative to the pads.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
+pub struct ThrustKinematics<T> {
+    /// Axial displacement z of the runner away from the pads, m (the flat-land film is
+    /// `h_land + z`).
+    pub axial: T,
+    /// Tilt `[β_X, β_Y]` of the runner relative to the pads, rad (β_X > 0 opens the gap at
+    /// +Y).
+    pub tilt: [T; 2],
+    /// dz/dt, m/s.
+    pub axial_rate: T,
+    /// dβ/dt, rad/s.
+    pub tilt_rate: [T; 2],
+    /// Runner spin ω, rad/s (from +X towards +Y).
+    pub omega: T,
+    /// Film temperature, K.
+    pub temperature: T,
+}
+
+impl<T: Real> ThrustKinematics<T> {
+    /// A runner at axial displacement `axial` (m), untilted, at rest except for its spin
+    /// `omega` (rad/s), at `temperature` (K).
+    pub fn steady(axial: T, omega: T, temperature: T) -> Self {
+        Self {
+            axial,
+            omega,
+            temperature,
+            ..Self::default()
+        }
+    }
+    /// The film solver's kinematics: the internal pose `(e_X, g_X, g_Y) = (z, β_X, β_Y)`.
+    fn film(&self) -> Kinematics<T> {
+        Kinematics {
+            pose: Pose {
+                ex: self.axial,
+                ey: T::ZERO,
+                gx: self.tilt[0],
+                gy: self.tilt[1],
+            },
+            rate: PoseRate {
+                vx: self.axial_rate,
+                vy: T::ZERO,
+                wx: self.tilt_rate[0],
+                wy: self.tilt_rate[1],
+            },
+            omega_journal: self.omega,
+            omega_bushing: T::ZERO,
+            temperature: self.temperature,
+        }
+    }
+}
+
+/// Results of a thrust film solve. Forces and moments act on the runner.
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
+pub struct ThrustOutput<T> {
+    /// Axial force F_z on the runner, N (positive pushes it away from the pads: the load the
+    /// film carries).
+    pub axial_force: T,
+    /// Moments `[M_X, M_Y]` on the runner about the bearing centre, N·m.
+    pub moment: [T; 2],
+    /// Torque the film exerts against the runner's spin, N·m (about −z for ω > 0: the drive
+    /// supplies it; positive for a braking film).
+    pub friction_torque: T,
+    /// Power dissipated in the film, W.
+    pub power_loss: T,
+    /// Minimum film thickness, m.
+    pub min_film: T,
+    /// Maximum absolute pressure, Pa.
+    pub max_pressure: T,
+    /// Minimum lubricant fraction over the whole film (edge nodes included; see
+    /// [`FilmOutput::fraction_min`]), dimensionless.
+    pub min_fraction: T,
+    /// Minimum lubricant fraction over the interior nodes, dimensionless.
+    pub min_fraction_interior: T,
+    /// Volume flow out through the inner radius, m³/s (negative: drawn in).
+    pub inner_flow: T,
+    /// Volume flow out through the outer radius, m³/s.
+    pub outer_flow: T,
+    /// Volume flow supplied by the grooves, m³/s.
+    pub supply_flow: T,
+    /// Rate of change of the film's lubricant volume, m³/s.
+    pub storage_flow: T,
+    /// Relative closure error of supply = inner + outer + storage, dimensionless.
+    pub mass_balance_error: T,
+    /// Solver diagnostics.
+    pub info: SolveInfo,
+}
+
+impl<T: Real> ThrustOutput<T> {
+    fn of(out: &FilmOutput<T>, omega: T) -> Self {
+        let torque = -out.torque_journal;
+        Self {
+            axial_force: out.force[0],
+            moment: out.moment,
+            friction_torque: if omega < T::ZERO { -torque } else { torque },
+            power_loss: out.power_loss,
+            min_film: out.h_min,
+            max_pressure: out.p_max,
+            min_fraction: out.fraction_min,
+            min_fraction_interior: out.fraction_min_interior,
+            inner_flow: out.edge_flows[0],
+            outer_flow: out.edge_flows[1],
+            supply_flow: out.supply_flow,
+            storage_flow: out.storage_flow,
+            mass_balance_error: out.mass_balance_error,
+            info: out.info,
+        }
+    }
+}
+
+/// Linearised thrust film coefficients in `(z, β_X, β_Y)`: `stiffness[a][b] = −∂Q_a/∂q_b`,
+/// `damping[a][b] = −∂Q_a/∂q̇_b` with `Q = (F_z, M_X, M_Y)`; N/m, N/rad, N·m/m, N·m/rad
+/// (damping per unit rate). The fixed-boundary derivative of the discrete film, as the
+/// journal's [`Coefficients`](crate::Coefficients).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ThrustCoefficients<T> {
+    /// Stiffness K.
+    pub stiffness: [[T; 3]; 3],
+    /// Damping C.
+    pub damping: [[T; 3]; 3],
+}
+
+/// The internal coordinates of `(z, β_X, β_Y)` in the film's pose columns.
+const COLUMNS: [usize; 3] = [0, 2, 3];
+
+/// A thrust film: the pads of one bearing face against the runner. Built once, solved many
+/// times (`&self`); [`FilmState`] and [`Workspace`] as for a journal film, `NX` cells around
+/// the whole collar (a multiple of the pads keeps every pad's grid alike), `NY` nodes from
+/// the inner to the outer radius.
+#[derive(Clone, Copy, Debug)]
+pub struct Thrust<T, C, const NX: usize, const NY: usize> {
+    film: Journal<T, C, NX, NY>,
+    /// The pads.
+    pub pads: ThrustPads<T>,
+    /// Inner radius r_i of the pads, m.
+    pub inner_radius: T,
+    /// Outer radius r_o of the pads, m.
+    pub outer_radius: T,
+}
+
+impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Thrust<T, C, NX, NY> {
+    /// Builds a thrust film: pads from `inner_radius` to `outer_radius` (m), the fluid and
+    /// the boundary pressures (the grooves at the supply pressure, inner and outer radius at
+    /// the edge condition), with or without the centrifugal flux (`centrifugal`).
+    pub fn new(
+        inner_radius: T,
+        outer_radius: T,
+        pads: ThrustPads<T>,
+        cavitation: C,
+        fluid: Fluid<T>,
+        boundary: Boundary<T>,
+        centrifugal: bool,
+    ) -> Result<Self, ParamError> {
+        positive(inner_radius, "inner radius of the pads (m)")?;
+        positive(outer_radius, "outer radius of the pads (m)")?;
+        if !(outer_radius > inner_radius) {
+            return Err(ParamError::OutOfRange(
+                "outer radius of the pads (m, larger than the inner radius)",
+            ));
+        }
+        let grid = Grid::new(
+            (inner_radius + outer_radius) * T::HALF,
+            outer_radius - inner_radius,
+        )?;
+        let film = Journal::build(
+            grid,
+            &pads,
+            cavitation,
+            fluid,
+            boundary,
+            &[],
+            crate::film::Form::Polar { centrifugal },
+        )?;
+        Ok(Self {
+            film,
+            pads,
+            inner_radius,
+            outer_radius,
+        })
+    }
+
+    /// The underlying film (its grid, cavitation model, fluid and boundary).
+    pub fn film(&self) -> &Journal<T, C, NX, NY> {
+        &self.film
+    }
+
+    /// Radius of node row `j`, m.
+    pub fn radius(&self, j: usize) -> T {
+        self.film.grid.radius + self.film.grid.y(j)
+    }
+
+    /// Solves the film at `kin`, warm-starting from `state` (see [`Journal::solve`]).
+    pub fn solve<S>(
+        &self,
+        state: &mut FilmState<T, NX, NY>,
+        ws: &mut Workspace<T, NX, NY, S>,
+        kin: &ThrustKinematics<T>,
+        opts: &SolveOptions<T>,
+    ) -> Result<ThrustOutput<T>, SolveError> {
+        let out = self.film.solve(state, ws, &kin.film(), opts)?;
+        Ok(ThrustOutput::of(&out, kin.omega))
+    }
+
+    /// Linearised coefficients at the converged state of the last solve with the same
+    /// `kin` ([`Journal::coefficients`]).
+    pub fn coefficients(
+        &self,
+        state: &FilmState<T, NX, NY>,
+        ws: &mut Workspace<T, NX, NY>,
+        kin: &ThrustKinematics<T>,
+        opts: &SolveOptions<T>,
+    ) -> Result<ThrustCoefficients<T>, SolveError> {
+        let c = self.film.coefficients(state, ws, &kin.film(), opts)?;
+        let mut out = ThrustCoefficients {
+            stiffness: [[T::ZERO; 3]; 3],
+            damping: [[T::ZERO; 3]; 3],
+        };
+        for (a, &qa) in COLUMNS.iter().enumerate() {
+            for (b, &qb) in COLUMNS.iter().enumerate() {
+                out.stiffness[a][b] = c.stiffness[qa][qb];
+                out.damping[a][b] = c.damping[qa][qb];
+            }
+        }
+        Ok(out)
+    }
+
+    /// The axial stiffness and damping `(K_zz, C_zz)` alone (one sensitivity solve of two
+    /// columns), N/m and N·s/m.
+    pub fn axial_coefficients(
+        &self,
+        state: &FilmState<T, NX, NY>,
+        ws: &mut Workspace<T, NX, NY>,
+        kin: &ThrustKinematics<T>,
+        opts: &SolveOptions<T>,
+    ) -> Result<(T, T), SolveError> {
+        self.film.axial_pair(state, ws, &kin.film(), opts)
+    }
+
+    /// Marks the state's solution as the accepted time step ([`Journal::accept`]).
+    pub fn accept(
+        &self,
+        state: &mut FilmState<T, NX, NY>,
+        kin: &ThrustKinematics<T>,
+        transient: &Transient<T>,
+    ) -> Result<(), SolveError> {
+        self.film.accept(state, &kin.film(), transient)
+    }
+
+    /// The storage's local error estimate over the step just solved
+    /// ([`Journal::storage_error`]).
+    pub fn storage_error<S>(
+        &self,
+        state: &FilmState<T, NX, NY>,
+        ws: &Workspace<T, NX, NY, S>,
+        kin: &ThrustKinematics<T>,
+        transient: &Transient<T>,
+        earlier: Option<EarlierContent<'_, T, NX, NY>>,
+        tol: StorageTolerance<T>,
+    ) -> Result<T, SolveError> {
+        self.film
+            .storage_error(state, ws, &kin.film(), transient, earlier, tol)
+    }
+
+    /// Film pressure field of a solved state, Pa (absolute).
+    pub fn pressure_field(&self, state: &FilmState<T, NX, NY>) -> Field<T, NX, NY> {
+        self.film.pressure_field(state)
+    }
+
+    /// Lubricant fraction field of a solved state, dimensionless.
+    pub fn fraction_field(&self, state: &FilmState<T, NX, NY>, temperature: T) -> Field<T, NX, NY> {
+        self.film.fraction_field(state, temperature)
+    }
+
+    /// Axial equilibrium: the displacement `z` where the film carries the axial `load` (N,
+    /// pressing the runner towards the pads; positive), by Newton with the film's axial
+    /// stiffness, each step limited to half the minimum film (the film cannot close). Tilt,
+    /// spin and temperature come from `kin`, rates are taken as zero. Returns the kinematics
+    /// at equilibrium and the output there.
+    pub fn equilibrium(
+        &self,
+        state: &mut FilmState<T, NX, NY>,
+        ws: &mut Workspace<T, NX, NY>,
+        load: T,
+        kin: &ThrustKinematics<T>,
+        opts: &SolveOptions<T>,
+    ) -> Result<(ThrustKinematics<T>, ThrustOutput<T>), SolveError> {
+        if !(load.is_finite() && load > T::ZERO) {
+            return Err(SolveError::NonFinite);
+        }
+        let mut k = *kin;
+        k.axial_rate = T::ZERO;
+        k.tilt_rate = [T::ZERO; 2];
+        // The force is a smooth function of z: stop at a relative error well above the
+        // film's own tolerance.
+        let tol = opts.tolerance.sqrt() * T::from_f64(1e-2);
+        for _ in 0..EQUILIBRIUM_ITERATIONS {
+            let out = self.solve(state, ws, &k, opts)?;
+            let r = out.axial_force - load;
+            if r.abs() <= tol * load {
+                return Ok((k, out));
+            }
+            let (kzz, _) = self.axial_coefficients(state, ws, &k, opts)?;
+            let limit = out.min_film * T::HALF;
+            let step = if kzz > T::ZERO {
+                (r / kzz).max(-limit).min(limit)
+            } else if r > T::ZERO {
+                // No stiffness (a film that carries nothing): open or close by the limit.
+                limit
+            } else {
+                -limit
+            };
+            k.axial += step;
+        }
+        Err(SolveError::NotConverged {
+            iterations: EQUILIBRIUM_ITERATIONS,
+            residual: f32::INFINITY,
+        })
+    }
+}
+
+/// Newton steps of [`Thrust::equilibrium`] at most.
+const EQUILIBRIUM_ITERATIONS: u16 = 60;
