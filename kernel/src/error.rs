@@ -62,6 +62,13 @@ pub enum SolveError {
     /// The call does not fit the transient's time scheme or the state's stage (e.g. the
     /// TR-BDF2 step's storage error asked outside its second stage).
     SchemeMismatch,
+    /// A thrust film was given a number of film states other than its number of pads.
+    StateCount {
+        /// The pads.
+        expected: u16,
+        /// The states given.
+        given: u16,
+    },
 }
 
 impl fmt::Display for SolveError {
@@ -78,6 +85,10 @@ impl fmt::Display for SolveError {
             Self::NonFinite => write!(f, "non-finite input or iterate in film solve"),
             Self::Singular => write!(f, "singular film Jacobian"),
             Self::SchemeMismatch => write!(f, "call does not fit the time scheme's stage"),
+            Self::StateCount { expected, given } => write!(
+                f,
+                "thrust film needs one film state per pad: {expected} pads, {given} states"
+            ),
         }
     }
 }

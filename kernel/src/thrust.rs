@@ -6,12 +6,20 @@
 //!
 //! The thrust film is the journal film's solver in polar form: the same finite volumes,
 //! cavitation models, lubricant history, row logic, Newton iteration and periodic block
-//! solver ([`Journal`]), on a grid whose `θ` runs around the collar (periodic, `NX` cells for
-//! all pads and grooves together) and whose `y` runs across the pads from the inner radius
-//! `r_i` (node `j = 0`) to the outer `r_o` (`j = NY − 1`), `r = R + y` with the mean radius
-//! `R = (r_i + r_o)/2`. The feed grooves are supply regions (their edges located to 1/256 of
-//! a cell, as a journal's grooves); inner and outer radius carry the edge conditions of the
-//! [`Boundary`] (ambient, or free-draining for the mass-conserving models).
+//! solver ([`Journal`]), on a grid of one pad pitch (`NX` cells from the middle of groove 0
+//! to the middle of groove 1, periodic across the groove) whose `y` runs across the pad from
+//! the inner radius `r_i` (node `j = 0`) to the outer `r_o` (`j = NY − 1`), `r = R + y` with
+//! the mean radius `R = (r_i + r_o)/2`. The feed groove is a supply region (its edges located
+//! to 1/256 of a cell, as a journal's grooves); inner and outer radius carry the edge
+//! conditions of the [`Boundary`] (ambient, or free-draining for the mass-conserving models).
+//!
+//! The grooves hold the supply pressure across the whole pad width, so the pads do not
+//! exchange lubricant except through them: each pad is its own film, and the bearing is the
+//! sum of its pads. All pads have one profile, so one grid serves them all: pad `k`, turned
+//! by `θ_k = k·360°/N` from pad 0, is pad 0 with the runner's tilt turned by `−θ_k`, and its
+//! moments are turned back by `+θ_k`. The caller keeps one [`FilmState`] per pad (its warm
+//! start and lubricant history) and one [`Workspace`] of one pad's size for all of them: at
+//! the seed's 8 pads of 30 × 12 that is 8 states of 360 nodes.
 //!
 //! Gap: `h = C(θ) + z + r (β_X sin θ − β_Y cos θ)`, with `C` the pads' profile
 //! ([`ThrustPads`]: the land gap plus the taper), `z` the runner's axial displacement away
@@ -241,6 +249,34 @@ pub struct ThrustOutput<T> {
 }
 
 impl<T: Real> ThrustOutput<T> {
+    /// Two sets of pads together: forces, torques and flows add, extremes are the extremes of
+    /// both, the diagnostics as [`Thrust::solve`] says.
+    fn plus(&self, o: &Self) -> Self {
+        let (a, b) = (&self.info, &o.info);
+        Self {
+            axial_force: self.axial_force + o.axial_force,
+            moment: [self.moment[0] + o.moment[0], self.moment[1] + o.moment[1]],
+            friction_torque: self.friction_torque + o.friction_torque,
+            power_loss: self.power_loss + o.power_loss,
+            min_film: self.min_film.min(o.min_film),
+            max_pressure: self.max_pressure.max(o.max_pressure),
+            min_fraction: self.min_fraction.min(o.min_fraction),
+            min_fraction_interior: self.min_fraction_interior.min(o.min_fraction_interior),
+            inner_flow: self.inner_flow + o.inner_flow,
+            outer_flow: self.outer_flow + o.outer_flow,
+            supply_flow: self.supply_flow + o.supply_flow,
+            storage_flow: self.storage_flow + o.storage_flow,
+            mass_balance_error: self.mass_balance_error.max(o.mass_balance_error),
+            info: SolveInfo {
+                iterations: a.iterations.max(b.iterations),
+                residual: a.residual.max(b.residual),
+                cavitated_nodes: a.cavitated_nodes.saturating_add(b.cavitated_nodes),
+                draining_edges: a.draining_edges.saturating_add(b.draining_edges),
+                unsettled_edges: a.unsettled_edges.saturating_add(b.unsettled_edges),
+            },
+        }
+    }
+
     fn of(out: &FilmOutput<T>, omega: T) -> Self {
         let torque = -out.torque_journal;
         Self {
@@ -278,18 +314,31 @@ pub struct ThrustCoefficients<T> {
 const COLUMNS: [usize; 3] = [0, 2, 3];
 
 /// A thrust film: the pads of one bearing face against the runner. Built once, solved many
-/// times (`&self`); [`FilmState`] and [`Workspace`] as for a journal film, `NX` cells around
-/// the whole collar (a multiple of the pads keeps every pad's grid alike), `NY` nodes from
-/// the inner to the outer radius.
+/// times (`&self`); one [`FilmState`] per pad and one [`Workspace`] (as for a journal film,
+/// of one pad's grid: `NX` cells over a pad pitch, `NY` nodes from the inner to the outer
+/// radius).
 #[derive(Clone, Copy, Debug)]
 pub struct Thrust<T, C, const NX: usize, const NY: usize> {
-    film: Journal<T, C, NX, NY>,
+    film: Journal<T, C, NX, NY, true>,
     /// The pads.
     pub pads: ThrustPads<T>,
     /// Inner radius r_i of the pads, m.
     pub inner_radius: T,
     /// Outer radius r_o of the pads, m.
     pub outer_radius: T,
+}
+
+/// `(sin, cos)` of pad `k`'s turn `θ_k` and the runner's kinematics in its frame.
+fn pad_frame<T: Real>(kin: &ThrustKinematics<T>, turn: T) -> ((T, T), Kinematics<T>) {
+    let (s, c) = turn.sin_cos();
+    // β' = R(−θ_k) β: the tilt as pad 0 sees it.
+    let rot = |b: [T; 2]| [c * b[0] + s * b[1], c * b[1] - s * b[0]];
+    let k = ThrustKinematics {
+        tilt: rot(kin.tilt),
+        tilt_rate: rot(kin.tilt_rate),
+        ..*kin
+    };
+    ((s, c), k.film())
 }
 
 impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Thrust<T, C, NX, NY> {
@@ -323,8 +372,16 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Thrust<T, C, N
             fluid,
             boundary,
             &[],
-            crate::film::Form::Polar { centrifugal },
+            Some(crate::film::Polar {
+                centrifugal,
+                sector: pads.pitch(),
+            }),
         )?;
+        if film.fed_nodes() == 0 {
+            return Err(ParamError::OutOfRange(
+                "groove angular width (rad): narrower than a cell of the pad grid, it holds no node (refine the grid or widen the groove)",
+            ));
+        }
         Ok(Self {
             film,
             pads,
@@ -333,9 +390,14 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Thrust<T, C, N
         })
     }
 
-    /// The underlying film (its grid, cavitation model, fluid and boundary).
-    pub fn film(&self) -> &Journal<T, C, NX, NY> {
+    /// The film of one pad (pad 0: its grid, cavitation model, fluid and boundary).
+    pub fn film(&self) -> &Journal<T, C, NX, NY, true> {
         &self.film
+    }
+
+    /// Number of pads (of film states a solve takes).
+    pub fn n_pads(&self) -> usize {
+        self.pads.pads as usize
     }
 
     /// Radius of node row `j`, m.
@@ -343,84 +405,175 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Thrust<T, C, N
         self.film.grid.radius + self.film.grid.y(j)
     }
 
-    /// Solves the film at `kin`, warm-starting from `state` (see [`Journal::solve`]).
+    /// Angle of the centre of cell `i` of pad `k`, rad (from +X towards +Y).
+    pub fn angle(&self, k: usize, i: usize) -> T {
+        self.turn(k) + (T::from_usize(i) + T::HALF) * self.pads.pitch() / T::from_usize(NX)
+    }
+
+    fn turn(&self, k: usize) -> T {
+        T::from_usize(k) * self.pads.pitch()
+    }
+
+    fn check(&self, n: usize) -> Result<(), SolveError> {
+        if n == self.n_pads() {
+            Ok(())
+        } else {
+            Err(SolveError::StateCount {
+                expected: self.pads.pads as u16,
+                given: n.min(u16::MAX as usize) as u16,
+            })
+        }
+    }
+
+    /// Solves the pads at `kin`, each warm-starting from its state in `states` (one per pad,
+    /// pad `k` at `states[k]`; see [`Journal::solve`]). The diagnostics are the pads'
+    /// together: the most iterations and the largest residual of any pad, the cavitated
+    /// and draining nodes of all; the mass-balance error is the largest pad's.
     pub fn solve<S>(
         &self,
-        state: &mut FilmState<T, NX, NY>,
+        states: &mut [FilmState<T, NX, NY>],
         ws: &mut Workspace<T, NX, NY, S>,
         kin: &ThrustKinematics<T>,
         opts: &SolveOptions<T>,
     ) -> Result<ThrustOutput<T>, SolveError> {
-        let out = self.film.solve(state, ws, &kin.film(), opts)?;
-        Ok(ThrustOutput::of(&out, kin.omega))
+        self.check(states.len())?;
+        let mut total: Option<ThrustOutput<T>> = None;
+        for (k, state) in states.iter_mut().enumerate() {
+            let ((s, c), pk) = pad_frame(kin, self.turn(k));
+            let out = self.film.solve(state, ws, &pk, opts)?;
+            let mut o = ThrustOutput::of(&out, kin.omega);
+            // M = R(θ_k) M'.
+            let m = o.moment;
+            o.moment = [c * m[0] - s * m[1], s * m[0] + c * m[1]];
+            total = Some(match total {
+                None => o,
+                Some(t) => t.plus(&o),
+            });
+        }
+        total.ok_or(SolveError::StateCount {
+            expected: self.pads.pads as u16,
+            given: 0,
+        })
     }
 
-    /// Linearised coefficients at the converged state of the last solve with the same
-    /// `kin` ([`Journal::coefficients`]).
+    /// Linearised coefficients at the converged states of the last solve with the same
+    /// `kin` ([`Journal::coefficients`] of each pad, turned into the bearing's frame and
+    /// summed).
     pub fn coefficients(
         &self,
-        state: &FilmState<T, NX, NY>,
+        states: &[FilmState<T, NX, NY>],
         ws: &mut Workspace<T, NX, NY>,
         kin: &ThrustKinematics<T>,
         opts: &SolveOptions<T>,
     ) -> Result<ThrustCoefficients<T>, SolveError> {
-        let c = self.film.coefficients(state, ws, &kin.film(), opts)?;
+        self.check(states.len())?;
         let mut out = ThrustCoefficients {
             stiffness: [[T::ZERO; 3]; 3],
             damping: [[T::ZERO; 3]; 3],
         };
-        for (a, &qa) in COLUMNS.iter().enumerate() {
-            for (b, &qb) in COLUMNS.iter().enumerate() {
-                out.stiffness[a][b] = c.stiffness[qa][qb];
-                out.damping[a][b] = c.damping[qa][qb];
+        for (k, state) in states.iter().enumerate() {
+            let ((s, c), pk) = pad_frame(kin, self.turn(k));
+            let cf = self.film.coefficients(state, ws, &pk, opts)?;
+            // K = T K' Tᵀ with T = diag(1, R(θ_k)): the pad's (z, β') to the bearing's.
+            let t = [
+                [T::ONE, T::ZERO, T::ZERO],
+                [T::ZERO, c, -s],
+                [T::ZERO, s, c],
+            ];
+            for (m, pad) in [
+                (&mut out.stiffness, &cf.stiffness),
+                (&mut out.damping, &cf.damping),
+            ] {
+                let mut local = [[T::ZERO; 3]; 3];
+                for (a, &qa) in COLUMNS.iter().enumerate() {
+                    for (b, &qb) in COLUMNS.iter().enumerate() {
+                        local[a][b] = pad[qa][qb];
+                    }
+                }
+                for a in 0..3 {
+                    for b in 0..3 {
+                        let mut v = T::ZERO;
+                        for p in 0..3 {
+                            for q in 0..3 {
+                                v += t[a][p] * local[p][q] * t[b][q];
+                            }
+                        }
+                        m[a][b] += v;
+                    }
+                }
             }
         }
         Ok(out)
     }
 
     /// The axial stiffness and damping `(K_zz, C_zz)` alone (one sensitivity solve of two
-    /// columns), N/m and N·s/m.
+    /// columns per pad), N/m and N·s/m.
     pub fn axial_coefficients(
         &self,
-        state: &FilmState<T, NX, NY>,
+        states: &[FilmState<T, NX, NY>],
         ws: &mut Workspace<T, NX, NY>,
         kin: &ThrustKinematics<T>,
         opts: &SolveOptions<T>,
     ) -> Result<(T, T), SolveError> {
-        self.film.axial_pair(state, ws, &kin.film(), opts)
+        self.check(states.len())?;
+        let (mut k, mut c) = (T::ZERO, T::ZERO);
+        for (n, state) in states.iter().enumerate() {
+            let (_, pk) = pad_frame(kin, self.turn(n));
+            let (kp, cp) = self.film.axial_pair(state, ws, &pk, opts)?;
+            k += kp;
+            c += cp;
+        }
+        Ok((k, c))
     }
 
-    /// Marks the state's solution as the accepted time step ([`Journal::accept`]).
+    /// Marks the states' solutions as the accepted time step ([`Journal::accept`]).
     pub fn accept(
         &self,
-        state: &mut FilmState<T, NX, NY>,
+        states: &mut [FilmState<T, NX, NY>],
         kin: &ThrustKinematics<T>,
         transient: &Transient<T>,
     ) -> Result<(), SolveError> {
-        self.film.accept(state, &kin.film(), transient)
+        self.check(states.len())?;
+        for (k, state) in states.iter_mut().enumerate() {
+            let (_, pk) = pad_frame(kin, self.turn(k));
+            self.film.accept(state, &pk, transient)?;
+        }
+        Ok(())
     }
 
     /// The storage's local error estimate over the step just solved
-    /// ([`Journal::storage_error`]).
+    /// ([`Journal::storage_error`]): the root mean square over all pads' flow nodes, pad
+    /// `k`'s earlier content at `earlier[k]` (an empty slice: none). The workspace must hold
+    /// the last pad's solve (as [`Thrust::solve`] leaves it): the pads' row kinds are
+    /// alike but for cavitation, so each pad counts its own flow nodes as the states say.
     pub fn storage_error<S>(
         &self,
-        state: &FilmState<T, NX, NY>,
+        states: &[FilmState<T, NX, NY>],
         ws: &Workspace<T, NX, NY, S>,
         kin: &ThrustKinematics<T>,
         transient: &Transient<T>,
-        earlier: Option<EarlierContent<'_, T, NX, NY>>,
+        earlier: &[EarlierContent<'_, T, NX, NY>],
         tol: StorageTolerance<T>,
     ) -> Result<T, SolveError> {
-        self.film
-            .storage_error(state, ws, &kin.film(), transient, earlier, tol)
+        self.check(states.len())?;
+        let mut sum = T::ZERO;
+        for (k, state) in states.iter().enumerate() {
+            let (_, pk) = pad_frame(kin, self.turn(k));
+            let e =
+                self.film
+                    .storage_error(state, ws, &pk, transient, earlier.get(k).copied(), tol)?;
+            sum += e * e;
+        }
+        Ok((sum / T::from_usize(states.len())).sqrt())
     }
 
-    /// Film pressure field of a solved state, Pa (absolute).
+    /// Film pressure field of pad `k`'s solved state, Pa (absolute): `[i][j]` at the angle
+    /// [`Thrust::angle`]`(k, i)` and radius [`Thrust::radius`]`(j)`.
     pub fn pressure_field(&self, state: &FilmState<T, NX, NY>) -> Field<T, NX, NY> {
         self.film.pressure_field(state)
     }
 
-    /// Lubricant fraction field of a solved state, dimensionless.
+    /// Lubricant fraction field of a pad's solved state, dimensionless.
     pub fn fraction_field(&self, state: &FilmState<T, NX, NY>, temperature: T) -> Field<T, NX, NY> {
         self.film.fraction_field(state, temperature)
     }
@@ -432,7 +585,7 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Thrust<T, C, N
     /// at equilibrium and the output there.
     pub fn equilibrium(
         &self,
-        state: &mut FilmState<T, NX, NY>,
+        states: &mut [FilmState<T, NX, NY>],
         ws: &mut Workspace<T, NX, NY>,
         load: T,
         kin: &ThrustKinematics<T>,
@@ -448,12 +601,12 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Thrust<T, C, N
         // film's own tolerance.
         let tol = opts.tolerance.sqrt() * T::from_f64(1e-2);
         for _ in 0..EQUILIBRIUM_ITERATIONS {
-            let out = self.solve(state, ws, &k, opts)?;
+            let out = self.solve(states, ws, &k, opts)?;
             let r = out.axial_force - load;
             if r.abs() <= tol * load {
                 return Ok((k, out));
             }
-            let (kzz, _) = self.axial_coefficients(state, ws, &k, opts)?;
+            let (kzz, _) = self.axial_coefficients(states, ws, &k, opts)?;
             let limit = out.min_film * T::HALF;
             let step = if kzz > T::ZERO {
                 (r / kzz).max(-limit).min(limit)

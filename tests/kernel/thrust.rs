@@ -69,10 +69,12 @@ fn reference<const NX: usize, const NY: usize>(
     .unwrap()
 }
 
-fn boxed<const NX: usize, const NY: usize>()
--> (Box<FilmState<f64, NX, NY>>, Box<Workspace<f64, NX, NY>>) {
+/// One film state per pad (cold) and a workspace of one pad's grid.
+fn boxed<const NX: usize, const NY: usize>(
+    pads: usize,
+) -> (Vec<FilmState<f64, NX, NY>>, Box<Workspace<f64, NX, NY>>) {
     (
-        Box::new(FilmState::new(AMBIENT)),
+        vec![FilmState::new(AMBIENT); pads],
         Box::new(Workspace::new()),
     )
 }
@@ -89,7 +91,7 @@ fn solve<C: Cavitation<f64>, const NX: usize, const NY: usize>(
     t: &Thrust<f64, C, NX, NY>,
     kin: &ThrustKinematics<f64>,
 ) -> ThrustOutput<f64> {
-    let (mut st, mut ws) = boxed::<NX, NY>();
+    let (mut st, mut ws) = boxed::<NX, NY>(t.n_pads());
     t.solve(&mut st, &mut ws, kin, &tight()).unwrap()
 }
 
@@ -151,14 +153,12 @@ const WIDE_PADS: u8 = 200;
 /// (Measured: the inclined slider, whose pressure peaks next to its trailing edge, is 0.70 %
 /// low with 18 pad cells and 0.17 % with 38: second order.)
 const WIDE_CELLS: usize = 30;
-const WIDE_NX: usize = WIDE_PADS as usize * WIDE_CELLS;
 /// Radial nodes (odd: one row on the mean radius).
 const WIDE_NY: usize = 21;
 /// Load of the mid-radius line against the closed form: the acceptance bound. What is left
 /// is the discretisation over 28 cells of the pad (second order, ~0.3 % for the inclined
-/// slider), the radial
-/// curvature of the polar film, relative `4 ψ_pad²/π²` ~ 4e-4, and the side leakage at
-/// the mid radius, `exp(−π b/(2 L))` ~ 1e-7.
+/// slider), the radial curvature of the polar film, relative `4 ψ_pad²/π²` ~ 4e-4, and the
+/// side leakage at the mid radius, `exp(−π b/(2 L))` ~ 1e-7.
 const SLIDER_RTOL: f64 = 5e-3;
 
 /// Mid-radius line load of the wide-pad collar (N/m) and the closed form's, for taper
@@ -166,10 +166,10 @@ const SLIDER_RTOL: f64 = 5e-3;
 fn wide_pad_line_load(tau: f64) -> (f64, f64) {
     let (h0, d, omega, eta) = (50e-6, 50e-6, 10.0, 0.02);
     let pitch = TAU / WIDE_PADS as f64;
-    let cell = TAU / WIDE_NX as f64;
+    let cell = pitch / WIDE_CELLS as f64;
     let groove = 2.0 * cell;
     let p = ThrustPads::new(WIDE_PADS, groove, tau, d, h0, 1e-3).unwrap();
-    let t: Thrust<f64, HalfSommerfeld, WIDE_NX, WIDE_NY> = Thrust::new(
+    let t: Thrust<f64, HalfSommerfeld, WIDE_CELLS, WIDE_NY> = Thrust::new(
         0.85,
         1.15,
         p,
@@ -183,40 +183,27 @@ fn wide_pad_line_load(tau: f64) -> (f64, f64) {
         false,
     )
     .unwrap();
-    let (mut st, mut ws): (Box<FilmState<f64, WIDE_NX, WIDE_NY>>, _) = (
-        Box::new(FilmState::new(AMBIENT)),
-        Box::new(Workspace::solve_only()),
-    );
+    let (mut st, mut ws) = boxed::<WIDE_CELLS, WIDE_NY>(t.n_pads());
     t.solve(&mut st, &mut ws, &kin(0.0, [0.0; 2], omega), &tight())
         .unwrap();
-    let pf = t.pressure_field(&st);
+    let pf = t.pressure_field(&st[0]);
     let jm = WIDE_NY / 2;
     let r = t.radius(jm);
     assert!((r - 1.0).abs() < 1e-12);
     // Pad 0's cells: from the groove's edge (a face) over the pad arc; the midpoint rule with
     // the gauge pressure zero at the pad's ends.
-    let first = 1;
     let cells = WIDE_CELLS - 2;
-    let load: f64 = (first..first + cells)
+    let load: f64 = (1..1 + cells)
         .map(|i| (pf[i][jm] - AMBIENT) * r * cell)
         .sum();
     let l = r * (pitch - groove);
     (load, taper_flat_line_load(l, tau, h0, d, omega * r, eta))
 }
 
-fn big_stack<F: FnOnce() -> R + Send + 'static, R: Send + 'static>(f: F) -> R {
-    std::thread::Builder::new()
-        .stack_size(256 << 20)
-        .spawn(f)
-        .unwrap()
-        .join()
-        .unwrap()
-}
-
 #[test]
 fn wide_pad_carries_the_taper_flat_slider_load() {
     for tau in [0.5, 1.0] {
-        let (load, exact) = big_stack(move || wide_pad_line_load(tau));
+        let (load, exact) = wide_pad_line_load(tau);
         let err = (load - exact).abs() / exact;
         println!(
             "taper fraction {tau}: line load {load:.6e} N/m, closed form {exact:.6e} (rel {err:.2e})"
@@ -228,7 +215,7 @@ fn wide_pad_carries_the_taper_flat_slider_load() {
 #[test]
 fn pads_without_taper_carry_nothing() {
     // A parallel film: no wedge, no pressure (supply at ambient), at the reference grid.
-    let t: Thrust<f64, HalfSommerfeld, 96, 9> = Thrust::new(
+    let t: Thrust<f64, HalfSommerfeld, 12, 9> = Thrust::new(
         INNER,
         OUTER,
         pads(TAPER_FRACTION, 0.0),
@@ -260,9 +247,9 @@ fn generalised<const NX: usize, const NY: usize>() -> [f64; 3] {
 
 #[test]
 fn force_and_moments_converge_with_the_grid() {
-    let q1 = generalised::<{ 8 * 12 }, 5>();
-    let q2 = generalised::<{ 8 * 24 }, 9>();
-    let q3 = generalised::<{ 8 * 48 }, 17>();
+    let q1 = generalised::<12, 5>();
+    let q2 = generalised::<24, 9>();
+    let q3 = generalised::<48, 17>();
     for (k, name) in ["F_z", "M_X", "M_Y"].iter().enumerate() {
         let order = ((q1[k] - q2[k]).abs() / (q2[k] - q3[k]).abs()).log2();
         println!(
@@ -289,16 +276,16 @@ fn coefficients_vs_differences<C: Cavitation<f64> + Copy, const NX: usize, const
         transient,
         ..tight()
     };
-    let (mut st, mut ws) = boxed::<NX, NY>();
+    let (mut st, mut ws) = boxed::<NX, NY>(t.n_pads());
     // A history solve needs a stored content: accept a quasi-static solve first.
     let base_opts = tight();
     t.solve(&mut st, &mut ws, &k0, &base_opts).unwrap();
     t.accept(&mut st, &k0, &Transient::QuasiStatic).unwrap();
-    let history = *st;
+    let history = st.clone();
     t.solve(&mut st, &mut ws, &k0, &opts).unwrap();
     let c: ThrustCoefficients<f64> = t.coefficients(&st, &mut ws, &k0, &opts).unwrap();
     let mut q = |k: &ThrustKinematics<f64>| {
-        let mut s = Box::new(history);
+        let mut s = history.clone();
         let out = t.solve(&mut s, &mut ws, k, &opts).unwrap();
         [out.axial_force, out.moment[0], out.moment[1]]
     };
@@ -346,7 +333,7 @@ fn coefficients_vs_differences<C: Cavitation<f64> + Copy, const NX: usize, const
 
 #[test]
 fn coefficients_match_finite_differences() {
-    let t = reference::<{ 8 * 16 }, 7>(true);
+    let t = reference::<16, 7>(true);
     let k0 = kin(1e-6, [3e-4, -2e-4], OMEGA);
     coefficients_vs_differences(&t, k0, Transient::QuasiStatic);
     coefficients_vs_differences(
@@ -358,7 +345,7 @@ fn coefficients_match_finite_differences() {
         },
     );
     // Half-Sommerfeld, ambient edges.
-    let hs: Thrust<f64, HalfSommerfeld, { 8 * 16 }, 7> = Thrust::new(
+    let hs: Thrust<f64, HalfSommerfeld, 16, 7> = Thrust::new(
         INNER,
         OUTER,
         pads(TAPER_FRACTION, TAPER_DEPTH),
@@ -382,9 +369,9 @@ const BALANCE_TOL: f64 = 1e-9;
 
 #[test]
 fn lubricant_balance_closes_in_steady_and_history_solves() {
-    let t = reference::<{ 8 * 16 }, 7>(true);
+    let t = reference::<16, 7>(true);
     let k0 = kin(0.0, [2e-4, 1e-4], OMEGA);
-    let (mut st, mut ws) = boxed();
+    let (mut st, mut ws) = boxed(t.n_pads());
     let opts = tight();
     let out = t.solve(&mut st, &mut ws, &k0, &opts).unwrap();
     println!(
@@ -422,7 +409,7 @@ const ALIGNED_MOMENT_TOL: f64 = 1e-12;
 
 #[test]
 fn aligned_collar_has_no_moment_and_a_tilt_is_restored() {
-    let t = reference::<{ 8 * 16 }, 7>(true);
+    let t = reference::<16, 7>(true);
     let aligned = solve(&t, &kin(0.0, [0.0; 2], OMEGA));
     let scale = aligned.axial_force * OUTER;
     println!(
@@ -443,7 +430,7 @@ fn aligned_collar_has_no_moment_and_a_tilt_is_restored() {
     );
     assert!(tx.moment[0] < 0.0 && ty.moment[1] < 0.0);
     // ... and the film is stiff against it: K_ββ > 0 on the diagonal.
-    let (mut st, mut ws) = boxed();
+    let (mut st, mut ws) = boxed(t.n_pads());
     let k0 = kin(0.0, [0.0; 2], OMEGA);
     t.solve(&mut st, &mut ws, &k0, &tight()).unwrap();
     let c = t.coefficients(&st, &mut ws, &k0, &tight()).unwrap();
@@ -459,8 +446,8 @@ fn aligned_collar_has_no_moment_and_a_tilt_is_restored() {
 
 #[test]
 fn centrifugal_flow_leaves_at_the_outer_rim_and_vanishes_at_rest() {
-    let with = reference::<{ 8 * 16 }, 7>(true);
-    let without = reference::<{ 8 * 16 }, 7>(false);
+    let with = reference::<16, 7>(true);
+    let without = reference::<16, 7>(false);
     let k0 = kin(0.0, [0.0; 2], OMEGA);
     let (a, b) = (solve(&with, &k0), solve(&without, &k0));
     println!(
@@ -479,8 +466,8 @@ fn centrifugal_flow_leaves_at_the_outer_rim_and_vanishes_at_rest() {
 
 #[test]
 fn axial_equilibrium_carries_the_load() {
-    let t = reference::<{ 8 * 16 }, 7>(true);
-    let (mut st, mut ws) = boxed();
+    let t = reference::<16, 7>(true);
+    let (mut st, mut ws) = boxed(t.n_pads());
     let load = 200.0;
     let (k, out) = t
         .equilibrium(&mut st, &mut ws, load, &kin(0.0, [0.0; 2], OMEGA), &tight())

@@ -44,9 +44,10 @@ pub(super) struct FaceConstants<T> {
     pub(super) storage: StorageWeights<T>,
     /// Viscosity at the film temperature, Pa·s.
     pub(super) eta: T,
-    /// Centrifugal factor `ρ ω² Δθ/(40 η)` of the polar form, 1/(m²·s) (times `r² h³`: the
-    /// radial flux of a face, m³/s); 0 without it.
-    pub(super) kc: T,
+    /// Centrifugal factor `0.3 ρ ω² Δr` of the polar form, Pa/m: times the face radius
+    /// `r_{j+½}` the centrifugal pressure `λ_j` of the radial face ([`Journal::prepare`]); 0
+    /// without it.
+    pub(super) kl: T,
 }
 
 /// Weights of the storage rate `s = w·V − b₁·V₋₁ − b₂·V₋₂` of a history transient (`V = h F`
@@ -162,7 +163,9 @@ impl<T: Real> StorageWeights<T> {
     }
 }
 
-impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, NX, NY> {
+impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize, const P: bool>
+    Journal<T, C, NX, NY, P>
+{
     /// Viscosity at the film temperature, checked.
     fn viscosity(&self, temperature: T) -> Result<T, SolveError> {
         let eta = self.fluid.viscosity.at(temperature);
@@ -184,14 +187,15 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
     ) -> Result<FaceConstants<T>, SolveError> {
         let eta = self.viscosity(kin.temperature)?;
         let r = self.grid.radius;
-        let dx = r * self.grid.dtheta();
+        let dx = r * self.geometry.dth;
         let dy = self.grid.dy();
         let storage = StorageWeights::of(transient, state)?;
         // The radial flux the runner's rotation drives (polar form): with the runner at
-        // ω and the pad at rest, `q_r = ρ ω² r h³/(40 η)` per unit arc (physics notes §4).
-        let kc = if self.geometry.centrifugal {
+        // ω and the pad at rest, `q_r = ρ ω² r h³/(40 η)` per unit arc (physics notes §4),
+        // the Poiseuille flux of a pressure gradient `0.3 ρ ω² r`.
+        let kl = if P && self.geometry.centrifugal {
             let w = kin.omega_journal - kin.omega_bushing;
-            self.fluid.density * w * w * self.grid.dtheta() / (T::from_f64(40.0) * eta)
+            T::from_f64(0.3) * self.fluid.density * w * w * dy
         } else {
             T::ZERO
         };
@@ -203,15 +207,18 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
             vol: dx * dy,
             storage,
             eta,
-            kc,
+            kl,
         })
     }
 
     /// Fills the pose-dependent face coefficients of the workspace.
     ///
     /// Polar form (a thrust face): the conductances, the surface speed and the volume carry
-    /// the metric of the row ([`super::build::Geometry::mx`]), and the radial faces the
-    /// centrifugal flux `k_c r² h³` (`ws.cy`, with the face gap of the Poiseuille term).
+    /// the metric of the row ([`Journal::metric`]), and each radial face the centrifugal flux
+    /// `ρ ω² r h³ F/(40 η)` per unit arc: on the face's own conductance `g_y` (the same face
+    /// gap as the Poiseuille term), `g_y λ_j F` with the centrifugal pressure
+    /// `λ_j = 0.3 ρ ω² r_{j+½} Δr` (`ws.lam`) and the inner node's fraction `F` (upwind: the
+    /// flux is outward).
     ///
     /// Poiseuille conductance of a face `k h³`: with `h` at the face (x) or the mean of the
     /// two nodes (y) where the bore is smooth; across a step of the bore (a groove's edge,
@@ -239,15 +246,17 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
             vol,
             storage,
             eta,
-            kc,
+            kl,
         } = self.face_constants(kin, transient, state)?;
         let pose = &kin.pose;
-        let metric = &self.geometry;
+        for j in 0..NY {
+            ws.lam[j] = kl * (self.radius_at(j) + dy * T::HALF);
+        }
         for i in 0..NX {
             for j in 0..NY {
                 // The row's metric (ones for a journal: the products are exact).
-                let (kx, ky, u_half) =
-                    (kx * metric.mx[j], ky * metric.my[j], u_half * metric.mu[j]);
+                let (mx, my, mu) = self.metric(j);
+                let (kx, ky, u_half) = (kx * mx, ky * my, u_half * mu);
                 let h = self.h_node(pose, i, j);
                 let hf = self.h_face(pose, i, j);
                 if !(h > T::ZERO && hf > T::ZERO) {
@@ -284,35 +293,31 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
                     let ky_step = self.geometry.step_y[i][j];
                     let ky_fed = self.geometry.fed_y[i][j];
                     // The face's `h³` (of the land part across a groove's edge, per unit
-                    // land share: a conductance) and the `h³` of its centrifugal flux.
-                    let (cube, flux_cube) = if ky_fed > 0 {
-                        let seg = self.fed_segment_y(i, j, ky_fed);
-                        let hl = seg.gap(pose);
-                        if !(hl > T::ZERO) {
-                            return Err(SolveError::GapClosed {
-                                i: i as u16,
-                                j: j as u16,
-                            });
-                        }
-                        (hl.cube() / seg.land, hl.cube())
-                    } else if ky_step > 0 {
-                        let c = stepped_cube(h, hn, step_share(ky_step));
-                        (c, c)
-                    } else {
-                        let c = ((h + hn) * T::HALF).cube();
-                        (c, c)
-                    };
-                    ws.gy[i][j] = ky * cube;
-                    ws.cy[i][j] = kc * metric.rf2[j] * flux_cube;
+                    // land share: a conductance).
+                    ws.gy[i][j] = ky
+                        * if ky_fed > 0 {
+                            let seg = self.fed_segment_y(i, j, ky_fed);
+                            let hl = seg.gap(pose);
+                            if !(hl > T::ZERO) {
+                                return Err(SolveError::GapClosed {
+                                    i: i as u16,
+                                    j: j as u16,
+                                });
+                            }
+                            hl.cube() / seg.land
+                        } else if ky_step > 0 {
+                            stepped_cube(h, hn, step_share(ky_step))
+                        } else {
+                            ((h + hn) * T::HALF).cube()
+                        };
                 } else {
                     ws.gy[i][j] = T::ZERO;
-                    ws.cy[i][j] = T::ZERO;
                 }
                 let hdot = self.hdot_node(&kin.rate, i, j);
                 // Storage `sa·F − sb`, the node's `ΔA·s`. Quasi-static: `s = F·ḣ`.
                 // History: `s = w h F − b₁ V₋₁ − b₂ V₋₂` ([`StorageWeights`]), so each
                 // content follows the scheme's recurrence with its net inflow exactly.
-                let vol = vol * metric.mu[j] * self.cell_share(i, j);
+                let vol = vol * mu * self.cell_share(i, j);
                 if storage.split {
                     // `F₋₁ ḣ + h (F − F₋₁)/Δt`.
                     let fp = self.fraction_prev_at(state, i, j);
@@ -331,7 +336,7 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
         ws.g0 = T::TWO * (kx + ky) * self.geometry.c_mean.cube();
         ws.inv_eta = T::ONE / eta;
         ws.forward = u_half >= T::ZERO;
-        ws.centrifugal = kc != T::ZERO;
+        ws.centrifugal = kl != T::ZERO;
         Ok(())
     }
 
@@ -378,7 +383,7 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
     pub(super) fn fed_segment_x(&self, i: usize, j: usize, share: u8) -> FedSegment<T> {
         let g = &self.geometry;
         let s = step_share::<T>(share);
-        let dth = self.grid.dtheta();
+        let dth = self.geometry.dth;
         // The land part's middle, off the face's middle (θ_i + Δθ/2) in cells.
         let (land, il, off) = if g.fed[i][j] {
             (T::ONE - s, east::<NX>(i), s * T::HALF)
@@ -421,7 +426,7 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
     /// The mean radius R of a polar form (`r = R + y`), `None` for a journal.
     #[inline]
     pub(super) fn polar_radius(&self) -> Option<T> {
-        self.geometry.polar.then_some(self.grid.radius)
+        P.then_some(self.grid.radius)
     }
 
     /// Lubricant fraction and derivative of every node into the workspace.
@@ -482,9 +487,10 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
         let mut r = t_e + t_w + t_n + t_s + q_e - q_w + st;
         let mut mag =
             t_e.abs() + t_w.abs() + t_n.abs() + t_s.abs() + q_e.abs() + q_w.abs() + st.abs();
-        if ws.centrifugal {
+        if P && ws.centrifugal {
             // The outward radial flux, upwind (from the inner node) on both faces.
-            let (q_n, q_s) = (ws.cy[i][j] * ws.f[i][j], ws.cy[i][js] * ws.f[i][js]);
+            let q_n = ws.gy[i][j] * ws.lam[j] * ws.f[i][j];
+            let q_s = ws.gy[i][js] * ws.lam[js] * ws.f[i][js];
             r += q_n - q_s;
             mag += q_n.abs() + q_s.abs();
         }
@@ -616,9 +622,9 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
                                 ws.sys.upper[i][j] += ws.cx[i][j] * ws.df[ie][j];
                                 d[j][j] -= ws.cx[iw][j] * ws.df[i][j];
                             }
-                            if ws.centrifugal {
-                                d[j][j] += ws.cy[i][j] * ws.df[i][j];
-                                d[j][js] -= ws.cy[i][js] * ws.df[i][js];
+                            if P && ws.centrifugal {
+                                d[j][j] += gn * ws.lam[j] * ws.df[i][j];
+                                d[j][js] -= gs * ws.lam[js] * ws.df[i][js];
                             }
                             // A JFO cavitated node (dc = 0) whose outflow does not grow with
                             // its own θ has no usable diagonal: none where there is no Couette

@@ -51,38 +51,23 @@ pub(super) struct Geometry<T, const NX: usize, const NY: usize> {
     pub(super) channel: [[u8; NY]; NX],
     pub(super) y: [T; NY],
     pub(super) c_mean: T,
-    /// A thrust face ([`Form::Polar`]): θ is the angle around the collar, y the radial
-    /// offset from the mean radius, and the gap is the collar's
-    /// `h = C + z + r (β_X sin θ − β_Y cos θ)` with the internal pose
-    /// `(e_X, g_X, g_Y) = (z, β_X, β_Y)` ([`Journal::h_node`]).
-    pub(super) polar: bool,
-    /// The polar form's centrifugal radial flux is on.
+    /// The polar form's centrifugal radial flux is on ([`Polar`]).
     pub(super) centrifugal: bool,
-    /// Node radius `r_j`, m (polar; the film radius R for a journal).
-    pub(super) rad: [T; NY],
-    /// Metric of the circumferential conductance at node row j, `R/r_j` (1 for a journal).
-    pub(super) mx: [T; NY],
-    /// Metric of the radial conductance of the face between j and j + 1, `r_{j+½}/R`
-    /// (1 for a journal).
-    pub(super) my: [T; NY],
-    /// Metric of the surface speed and the volume at node row j, `r_j/R` (1 for a journal).
-    pub(super) mu: [T; NY],
-    /// `r_{j+½}²` of the face between j and j + 1, m² (polar, the centrifugal flux; 0 for a
-    /// journal).
-    pub(super) rf2: [T; NY],
+    /// Cell angle Δθ, rad: `2π/NX` around a journal; a polar form's sector over `NX`.
+    pub(super) dth: T,
 }
 
-/// The shape of a film's surfaces: what θ and y are and how the gap depends on the pose.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub(crate) enum Form {
-    /// A journal in a bore: θ around the circumference at radius R, y axial.
-    Cylindrical,
-    /// A thrust face on a collar: θ around the axis, y radial from the mean radius R
-    /// (`r = R + y`), the runner's axial position and tilt as the pose.
-    Polar {
-        /// Include the centrifugal radial flux of the rotating runner.
-        centrifugal: bool,
-    },
+/// The polar form of a film (`Journal<…, true>`): a thrust face on a collar, θ around the
+/// axis, y radial from the mean radius R (`r = R + y`), the runner's axial position and tilt
+/// as the pose: `h = C + z + r (β_X sin θ − β_Y cos θ)` with the internal pose
+/// `(e_X, g_X, g_Y) = (z, β_X, β_Y)` ([`Journal::h_node`]).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct Polar<T> {
+    /// Include the centrifugal radial flux of the rotating runner.
+    pub(crate) centrifugal: bool,
+    /// The angle the grid spans, rad (`2π` for the whole face; one pad's pitch for a grid of
+    /// one pad, periodic across its groove): cell `i` is centred at `(i + ½)·sector/NX`.
+    pub(crate) sector: T,
 }
 
 impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, NX, NY> {
@@ -108,18 +93,15 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
         boundary: Boundary<T>,
         channels: &[Channel<T>],
     ) -> Result<Self, ParamError> {
-        Self::build(
-            grid,
-            gap,
-            cavitation,
-            fluid,
-            boundary,
-            channels,
-            Form::Cylindrical,
-        )
+        Self::build(grid, gap, cavitation, fluid, boundary, channels, None)
     }
+}
 
-    /// Builds a film of either form ([`Form`]): see [`Journal::with_channels`].
+impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize, const P: bool>
+    Journal<T, C, NX, NY, P>
+{
+    /// Builds a film of either form (`polar` given exactly when `P`): see
+    /// [`Journal::with_channels`].
     pub(crate) fn build(
         grid: Grid<T, NX, NY>,
         gap: &impl Gap<T>,
@@ -127,8 +109,13 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
         fluid: Fluid<T>,
         boundary: Boundary<T>,
         channels: &[Channel<T>],
-        form: Form,
+        polar: Option<Polar<T>>,
     ) -> Result<Self, ParamError> {
+        if polar.is_some() != P {
+            return Err(ParamError::OutOfRange(
+                "film form (a polar film needs its sector, a journal none)",
+            ));
+        }
         positive(boundary.ambient_pressure, "ambient pressure (Pa, absolute)")?;
         positive(boundary.supply_pressure, "supply pressure (Pa, absolute)")?;
         positive(fluid.density, "fluid density (kg/m^3)")?;
@@ -148,7 +135,18 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
                 return Err(ParamError::OutOfRange(name));
             }
         }
-        let dth = grid.dtheta();
+        let dth = match polar {
+            None => grid.dtheta(),
+            Some(Polar { sector, .. }) => {
+                if !(sector > T::ZERO && sector <= T::TAU * (T::ONE + T::EPSILON)) {
+                    return Err(ParamError::OutOfRange(
+                        "angular sector of the film grid (rad, 0 < sector <= 2 pi)",
+                    ));
+                }
+                sector / T::from_usize(NX)
+            }
+        };
+        let theta = |i: usize| (T::from_usize(i) + T::HALF) * dth;
         let mut g = Geometry {
             cos_c: [T::ZERO; NX],
             sin_c: [T::ZERO; NX],
@@ -164,45 +162,24 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
             channel: [[0; NY]; NX],
             y: [T::ZERO; NY],
             c_mean: T::ZERO,
-            polar: false,
             centrifugal: false,
-            rad: [grid.radius; NY],
-            mx: [T::ONE; NY],
-            my: [T::ONE; NY],
-            mu: [T::ONE; NY],
-            rf2: [T::ZERO; NY],
+            dth,
         };
         for j in 0..NY {
             g.y[j] = grid.y(j);
         }
-        if let Form::Polar { centrifugal } = form {
+        if let Some(Polar { centrifugal, .. }) = polar {
             // An annulus from R − B/2 to R + B/2: the inner radius must be positive.
             if !(grid.width * T::HALF < grid.radius) {
                 return Err(ParamError::OutOfRange(
                     "inner radius of the thrust face (m, positive: mean radius > width/2)",
                 ));
             }
-            g.polar = true;
             g.centrifugal = centrifugal;
-            let r0 = grid.radius;
-            let dy = grid.dy();
-            for j in 0..NY {
-                let r = r0 + g.y[j];
-                let rf = r + dy * T::HALF;
-                g.rad[j] = r;
-                g.mx[j] = r0 / r;
-                g.mu[j] = r / r0;
-                if j + 1 < NY {
-                    g.my[j] = rf / r0;
-                    g.rf2[j] = rf * rf;
-                } else {
-                    g.my[j] = T::ZERO;
-                }
-            }
         }
         let mut sum = T::ZERO;
         for i in 0..NX {
-            let th = grid.theta(i);
+            let th = theta(i);
             let thf = th + dth * T::HALF;
             (g.sin_c[i], g.cos_c[i]) = th.sin_cos();
             (g.sin_f[i], g.cos_f[i]) = thf.sin_cos();
@@ -220,7 +197,7 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
         g.c_mean = sum / T::from_usize(NX * NY);
         let dy = grid.dy();
         for i in 0..NX {
-            let th = grid.theta(i);
+            let th = theta(i);
             let ie = super::east::<NX>(i);
             for j in 0..NY {
                 let y = g.y[j];
@@ -311,6 +288,38 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
         })
     }
 
+    /// Radius of node row `j`, m: `R + y_j` in the polar form, the film radius R for a
+    /// journal.
+    #[inline]
+    pub(super) fn radius_at(&self, j: usize) -> T {
+        if P {
+            self.grid.radius + self.geometry.y[j % NY]
+        } else {
+            self.grid.radius
+        }
+    }
+
+    /// The metric of node row `j` in the polar form, relative to the mean radius R:
+    /// `(R/r_j, r_{j+½}/R, r_j/R)`, the factors of the circumferential conductance, of the
+    /// radial conductance of the face to row `j + 1`, and of the surface speed and the
+    /// volume. `(1, 1, 1)` for a journal (products with them are exact).
+    #[inline]
+    pub(super) fn metric(&self, j: usize) -> (T, T, T) {
+        if P {
+            let r0 = self.grid.radius;
+            let r = self.radius_at(j);
+            let rf = r + self.grid.dy() * T::HALF;
+            (r0 / r, rf / r0, r / r0)
+        } else {
+            (T::ONE, T::ONE, T::ONE)
+        }
+    }
+
+    /// Number of interior nodes held at the supply pressure (in supply grooves).
+    pub fn fed_nodes(&self) -> usize {
+        self.geometry.fed.iter().flatten().filter(|&&f| f).count()
+    }
+
     /// Number of connecting channels.
     pub fn n_channels(&self) -> usize {
         self.n_channels as usize
@@ -332,8 +341,9 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
     #[inline]
     pub(super) fn h_node(&self, pose: &Pose<T>, i: usize, j: usize) -> T {
         let g = &self.geometry;
-        if g.polar {
-            return g.c_node[i][j] + pose_gap_polar(pose, g.rad[j], g.sin_c[i], g.cos_c[i]);
+        if P {
+            let r = self.radius_at(j);
+            return g.c_node[i][j] + pose_gap_polar(pose, r, g.sin_c[i], g.cos_c[i]);
         }
         let y = g.y[j];
         g.c_node[i][j] - (pose.ex + pose.gx * y) * g.cos_c[i] - (pose.ey + pose.gy * y) * g.sin_c[i]
@@ -343,8 +353,9 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
     #[inline]
     pub(super) fn h_face(&self, pose: &Pose<T>, i: usize, j: usize) -> T {
         let g = &self.geometry;
-        if g.polar {
-            return g.c_face[i][j] + pose_gap_polar(pose, g.rad[j], g.sin_f[i], g.cos_f[i]);
+        if P {
+            let r = self.radius_at(j);
+            return g.c_face[i][j] + pose_gap_polar(pose, r, g.sin_f[i], g.cos_f[i]);
         }
         let y = g.y[j];
         g.c_face[i][j] - (pose.ex + pose.gx * y) * g.cos_f[i] - (pose.ey + pose.gy * y) * g.sin_f[i]
@@ -354,8 +365,8 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
     #[inline]
     pub(super) fn hdot_node(&self, rate: &PoseRate<T>, i: usize, j: usize) -> T {
         let g = &self.geometry;
-        if g.polar {
-            let r = g.rad[j];
+        if P {
+            let r = self.radius_at(j);
             return rate.vx + r * (rate.wx * g.sin_c[i] - rate.wy * g.cos_c[i]);
         }
         let y = g.y[j];
@@ -367,7 +378,7 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
     /// radial from the mean radius) and angle `(sin, cos)`.
     #[inline]
     pub(super) fn gap_shape(&self, q: usize, y: T, sin: T, cos: T) -> T {
-        if self.geometry.polar {
+        if P {
             let r = self.grid.radius + y;
             match q % 4 {
                 0 => T::ONE,

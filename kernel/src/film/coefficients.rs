@@ -56,7 +56,9 @@ impl<T: Real, const NX: usize, const NY: usize> Default for CoefficientScratch<T
     }
 }
 
-impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, NX, NY> {
+impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize, const P: bool>
+    Journal<T, C, NX, NY, P>
+{
     /// Linearised coefficients at the converged state of the last [`Journal::solve`] with the
     /// same `kin` (sensitivity solves with the Newton Jacobian; row kinds frozen): the
     /// fixed-boundary derivative of the discrete film. How it compares with the derivative of
@@ -237,12 +239,11 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
                 // provably in range.
                 let (jn, js) = ((j + 1).min(NY - 1), j.saturating_sub(1));
                 // The row's metric (polar form; ones for a journal).
-                let kx = fc.kx * g.mx[j];
-                let (ky_n, ky_s) = (fc.ky * g.my[j], fc.ky * g.my[js]);
+                let (mx, my, mu) = self.metric(j);
+                let kx = fc.kx * mx;
+                let (ky_n, ky_s) = (fc.ky * my, fc.ky * self.metric(js).1);
                 let kx3 = three * kx;
-                let u_dy = fc.u_half * g.mu[j] * fc.dy;
-                // Centrifugal flux factors `k_c r²` of the north and south faces.
-                let (kc_n, kc_s) = (fc.kc * g.rf2[j], fc.kc * g.rf2[js]);
+                let u_dy = fc.u_half * mu * fc.dy;
                 // Poiseuille pressure differences: film pressures of the unknowns.
                 let pf = |u: T| self.cavitation.film_pressure(u).0;
                 let pc = pf(p[i][j]);
@@ -270,14 +271,12 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
                 // face is fed): `k h³/land` and `u h Δy` at this node's gap alone.
                 // The gap of such a face is the land part's ([`FedSegment`]): its slope
                 // `∂R/∂h` goes with the trigonometric and axial weights of that part.
-                // (The last argument: the centrifugal flux's `k_c r² F` of a radial face,
-                // whose slope is `3 h²` times it.)
                 let mut fed = [(T::ZERO, T::ZERO, T::ZERO, T::ZERO); 4];
                 let mut n_fed = 0;
-                let mut push = |seg: FedSegment<T>, k: T, dp: T, couette: T, flux: T| {
+                let mut push = |seg: FedSegment<T>, k: T, dp: T, couette: T| {
                     let h = seg.gap(pose);
                     fed[n_fed % 4] = (
-                        k * three * h.sq() / seg.land * dp + couette + flux * three * h.sq(),
+                        k * three * h.sq() / seg.land * dp + couette,
                         seg.cos,
                         seg.sin,
                         seg.y,
@@ -286,14 +285,17 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
                 };
                 let (kx_e, kx_w) = (g.fed_x[i][j], g.fed_x[iw][j]);
                 if kx_e > 0 {
-                    push(self.fed_segment_x(i, j, kx_e), kx, pe, u_dy * fe, T::ZERO);
+                    push(self.fed_segment_x(i, j, kx_e), kx, pe, u_dy * fe);
                 }
                 if kx_w > 0 {
-                    push(self.fed_segment_x(iw, j, kx_w), kx, pw, -u_dy * fw, T::ZERO);
+                    push(self.fed_segment_x(iw, j, kx_w), kx, pw, -u_dy * fw);
                 }
                 let (kf_n, kf_s) = (g.fed_y[i][j], g.fed_y[i][js]);
-                let (cf_n, cf_s) = if centrifugal {
-                    (kc_n * f, -(kc_s * ws.f[i][js]))
+                // The centrifugal flux `g_y λ F` of the radial faces drives like a pressure
+                // difference `λ F` on the same conductance: out of the north face, in
+                // through the south.
+                let (cf_n, cf_s) = if P && centrifugal {
+                    (ws.lam[j] * f, -(ws.lam[js] * ws.f[i][js]))
                 } else {
                     (T::ZERO, T::ZERO)
                 };
@@ -301,18 +303,16 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
                     push(
                         self.fed_segment_y(i, j, kf_n),
                         ky_n,
-                        pc - pf(p[i][jn]),
+                        pc - pf(p[i][jn]) + cf_n,
                         T::ZERO,
-                        cf_n,
                     );
                 }
                 if kf_s > 0 {
                     push(
                         self.fed_segment_y(i, js, kf_s),
                         ky_s,
-                        pc - pf(p[i][js]),
+                        pc - pf(p[i][js]) + cf_s,
                         T::ZERO,
-                        cf_s,
                     );
                 }
                 let fed = &fed[..n_fed.min(4)];
@@ -348,24 +348,24 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
                     (T::ZERO, T::ZERO)
                 } else if sy_n > T::ZERO {
                     let (dc, dn) = stepped_cube_slopes(hc, self.h_node(pose, i, jn), sy_n);
-                    let w = ky_n * (pc - pf(p[i][jn])) + cf_n;
+                    let w = ky_n * (pc - pf(p[i][jn]) + cf_n);
                     (w * dc, w * dn)
                 } else {
                     // The half of the mean gap's derivative (s_j + s_n)/2.
-                    let b = three * T::HALF * hm_n.sq() * (ky_n * (pc - pf(p[i][jn])) + cf_n);
+                    let b = three * T::HALF * hm_n.sq() * ky_n * (pc - pf(p[i][jn]) + cf_n);
                     (b, b)
                 };
                 let (b_sc, b_ss) = if kf_s > 0 {
                     (T::ZERO, T::ZERO)
                 } else if sy_s > T::ZERO {
                     let (ds, dc) = stepped_cube_slopes(self.h_node(pose, i, js), hc, sy_s);
-                    let w = ky_s * (pc - pf(p[i][js])) + cf_s;
+                    let w = ky_s * (pc - pf(p[i][js]) + cf_s);
                     (w * dc, w * ds)
                 } else {
-                    let b = three * T::HALF * hm_s.sq() * (ky_s * (pc - pf(p[i][js])) + cf_s);
+                    let b = three * T::HALF * hm_s.sq() * ky_s * (pc - pf(p[i][js]) + cf_s);
                     (b, b)
                 };
-                let vol = vol * g.mu[j] * self.cell_share(i, j);
+                let vol = vol * mu * self.cell_share(i, j);
                 let (dsh, dshdot) = storage_slopes(f, i, j);
                 let b_c = b_nc + b_sc + vol * dsh;
                 // Rate columns: ∂(storage)/∂ḣ.
@@ -445,15 +445,17 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
     fn force_weights(&self, state: &FilmState<T, NX, NY>, mut f: impl FnMut(usize, usize, [T; 4])) {
         let g = &self.geometry;
         let r = self.grid.radius;
-        let dth = self.grid.dtheta();
+        let dth = self.geometry.dth;
         let p_amb = self.boundary.ambient_pressure;
         for i in 0..NX {
             for j in 0..NY {
-                let a =
-                    g.rad[j] * dth * self.grid.y_weight(j) * self.load_slope(state, i, j, p_amb);
-                if g.polar {
+                let a = self.radius_at(j)
+                    * dth
+                    * self.grid.y_weight(j)
+                    * self.load_slope(state, i, j, p_amb);
+                if P {
                     // (F_z, 0, M_X, M_Y) = ∬ p (1, 0, r sin θ, −r cos θ) dA.
-                    let m = g.rad[j] * a;
+                    let m = self.radius_at(j) * a;
                     f(i, j, [a, T::ZERO, m * g.sin_c[i], -(m * g.cos_c[i])]);
                 } else {
                     let (dfx, dfy) = (-g.cos_c[i] * a, -g.sin_c[i] * a);
@@ -468,7 +470,7 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
             f(i, j, d.map(|dk| dk * slope));
         });
         // (A journal's: a thrust face's radial integrals are the trapezoidal rule.)
-        for i in 0..if g.polar { 0 } else { NX } {
+        for i in 0..if P { 0 } else { NX } {
             let w = -r * dth;
             let (c, s) = (g.cos_c[i] * w, g.sin_c[i] * w);
             self.axial_end_corrections(i, |node, wf, wm| {

@@ -86,7 +86,9 @@ fn apply<T: Real, const NX: usize, const NY: usize>(
     }
 }
 
-impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, NX, NY> {
+impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize, const P: bool>
+    Journal<T, C, NX, NY, P>
+{
     /// Solves `(J + i W) x = b_r + i b_i` (W = diag(`d.weights`), `b = d.rhs`, J factored in
     /// `sys`) by GMRES(GMRES_RESTART) on the left-preconditioned system
     /// `(I + i J⁻¹W) x = J⁻¹ b`; the solution is left in `d.x`.
@@ -305,14 +307,14 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
         } = ws;
         self.factor_at(state, ws, kin, &qs)?;
         // Storage weights S = ΔA·h·F'(p) of the flow rows (ws.df is F' at the state).
-        let dx = self.grid.radius * self.grid.dtheta();
+        let dx = self.grid.radius * self.geometry.dth;
         let vol = dx * self.grid.dy();
         for i in 0..NX {
             for j in 0..NY {
                 d.weights[i][j] = if ws.rows[i][j] == Row::Flow {
                     whirl
                         * vol
-                        * self.geometry.mu[j]
+                        * self.metric(j).2
                         * self.cell_share(i, j)
                         * self.h_node(&kin.pose, i, j)
                         * ws.df[i][j]

@@ -6,7 +6,9 @@ use crate::cavitation::Cavitation;
 use crate::error::SolveError;
 use crate::gap::PoseRate;
 
-impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, NX, NY> {
+impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize, const P: bool>
+    Journal<T, C, NX, NY, P>
+{
     /// Static equilibrium: finds the journal position (e_X, e_Y) where the film carries the
     /// external `load` (N, on the journal), by Newton with the film stiffness. Tilt, spin and
     /// temperature come from `kin`; velocities are taken as zero. Returns the kinematics at

@@ -34,7 +34,9 @@ pub struct EarlierContent<'a, T, const NX: usize, const NY: usize> {
     pub dt: T,
 }
 
-impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, NX, NY> {
+impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize, const P: bool>
+    Journal<T, C, NX, NY, P>
+{
     /// The stored contents `(V₋₁, V₋₂)` of node (i, j) (m): the state's, or, for a state that
     /// never accepted a step, a full film at the current gap `h` moved at the current rate
     /// over `dt` (`V₋₁ = h − ḣ Δt`; `V₋₂` unused then).

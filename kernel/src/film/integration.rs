@@ -8,7 +8,9 @@ use crate::Real;
 use crate::cavitation::Cavitation;
 use crate::grid::Field;
 
-impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, NX, NY> {
+impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize, const P: bool>
+    Journal<T, C, NX, NY, P>
+{
     /// Gauge load pressure of the node whose unknown is `u`, Pa.
     #[inline]
     fn load(&self, u: T) -> T {
@@ -40,7 +42,7 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
         let p = &state.pressure;
         let g = &self.geometry;
         let r = self.grid.radius;
-        let dth = self.grid.dtheta();
+        let dth = self.geometry.dth;
         let eta = self.fluid.viscosity.at(kin.temperature);
         let mut fx = T::ZERO;
         let mut fy = T::ZERO;
@@ -74,10 +76,10 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
             for j in 0..NY {
                 let w = self.grid.y_weight(j);
                 // The node's radius: R for a journal, r_j on a thrust face.
-                let rj = g.rad[j];
+                let rj = self.radius_at(j);
                 let da = rj * dth * w;
                 let pl = self.load(p[i][j]);
-                if g.polar {
+                if P {
                     // (F_z, 0, M_X, M_Y) = ∬ p_load (1, 0, r sin θ, −r cos θ) dA: the
                     // generalised forces of (z, β_X, β_Y), on the runner.
                     let dfz = pl * da;
@@ -131,10 +133,10 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
             }
             let mut inner = ws.gy[i][0] * (self.fp(p[i][1]) - self.fp(p[i][0]));
             let mut outer = ws.gy[i][NY - 2] * (self.fp(p[i][NY - 2]) - self.fp(p[i][NY - 1]));
-            if ws.centrifugal {
+            if P && ws.centrifugal {
                 // The outward centrifugal flux: in at the inner edge, out at the outer.
-                inner -= ws.cy[i][0] * ws.f[i][0];
-                outer += ws.cy[i][NY - 2] * ws.f[i][NY - 2];
+                inner -= ws.gy[i][0] * ws.lam[0] * ws.f[i][0];
+                outer += ws.gy[i][NY - 2] * ws.lam[NY - 2] * ws.f[i][NY - 2];
             }
             edge_flows[0] += inner;
             edge_flows[1] += outer;
@@ -153,7 +155,7 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
         });
         // The axial profile's curvature ([`Journal::axial_end_corrections`]; a journal's:
         // a thrust face's radial integrals are the trapezoidal rule).
-        for i in 0..if g.polar { 0 } else { NX } {
+        for i in 0..if P { 0 } else { NX } {
             let w = -r * dth;
             let (c, s) = (g.cos_c[i] * w, g.sin_c[i] * w);
             self.axial_end_corrections(i, |node, wf, wm| {
@@ -188,7 +190,7 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
         } else {
             T::ZERO
         };
-        let (force, moment) = if g.polar {
+        let (force, moment) = if P {
             ([fx, T::ZERO], [qx, qy])
         } else {
             ([fx, fy], [-qy, qx])
@@ -232,7 +234,7 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
     pub(super) fn fed_edges(&self, mut f: impl FnMut(usize, usize, [T; 4], [T; 4])) {
         let g = &self.geometry;
         let r = self.grid.radius;
-        let dth = self.grid.dtheta();
+        let dth = self.geometry.dth;
         let dy = self.grid.dy();
         // Per unit pressure: (constant part, land part) of `∫ p t` over the interval minus
         // the trapezoid, for weights `t` at the first node, the middle of each part and the
@@ -266,9 +268,9 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
                     let (c0x, dx_) = rule(s, first_fed, [g.cos_c[i], ca, cb, g.cos_c[ie]], dth);
                     let (c0y, dy_) = rule(s, first_fed, [g.sin_c[i], sa, sb, g.sin_c[ie]], dth);
                     let land = if first_fed { ie } else { i };
-                    if g.polar {
+                    if P {
                         // (F_z, 0, M_X, M_Y): weights 1, r sin θ, −r cos θ over r dθ dr.
-                        let rj = g.rad[j];
+                        let rj = self.radius_at(j);
                         let w = rj * self.grid.y_weight(j);
                         let (c01, d1) = rule(s, first_fed, [T::ONE; 4], dth);
                         let (m, z) = (rj * w, T::ZERO);
@@ -297,7 +299,7 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, 
                     let ya = y0 + s * dy * T::HALF;
                     let yb = y0 + (T::ONE + s) * dy * T::HALF;
                     let land = if first_fed { j + 1 } else { j };
-                    if g.polar {
+                    if P {
                         // ∫ p r dr (force) and ∫ p r² dr (moments) across the edge.
                         let r0 = self.grid.radius;
                         let t1 = [r0 + y0, r0 + ya, r0 + yb, r0 + y1];

@@ -106,7 +106,7 @@ mod newton;
 mod outputs;
 
 use assembly::Row;
-pub(crate) use build::Form;
+pub(crate) use build::Polar;
 use build::{ChannelNode, Geometry};
 pub use coefficients::CoefficientScratch;
 pub use history::{EarlierContent, StorageTolerance};
@@ -118,8 +118,11 @@ pub use outputs::{Coefficients, FilmOutput, SolveInfo};
 
 /// A film between a journal and a bore: geometry, cavitation model, fluid and boundary
 /// pressures. Built once, solved many times (`&self`).
+///
+/// `P` selects the polar form of a thrust face ([`crate::thrust`]; `false`, the default: a
+/// journal): a type parameter, so a journal's solver carries none of the polar form's terms.
 #[derive(Clone, Copy, Debug)]
-pub struct Journal<T, C, const NX: usize, const NY: usize> {
+pub struct Journal<T, C, const NX: usize, const NY: usize, const P: bool = false> {
     /// Grid (radius, width).
     pub grid: Grid<T, NX, NY>,
     /// Cavitation model.
@@ -358,9 +361,10 @@ struct Solver<T, const NX: usize, const NY: usize> {
     g0: T,
     /// 1/η at the solve's temperature, 1/(Pa·s) (channel conductances).
     inv_eta: T,
-    /// Centrifugal radial flux coefficient of the y-face between j and j+1 (polar form), m³/s
-    /// (times the inner node's lubricant fraction).
-    cy: Field<T, NX, NY>,
+    /// Centrifugal pressure of the y-face between j and j+1 (polar form), Pa: the face's
+    /// centrifugal flux is `gy·λ·F` with the inner node's lubricant fraction `F`
+    /// ([`Journal::prepare`]).
+    lam: [T; NY],
     /// Couette velocity sign (true: u_S + u_H ≥ 0).
     forward: bool,
     /// `cy` is in use (a polar form with the centrifugal flux, spinning).
@@ -378,7 +382,7 @@ impl<T: Real, const NX: usize, const NY: usize> Solver<T, NX, NY> {
             gx: z,
             gy: z,
             cx: z,
-            cy: z,
+            lam: [T::ZERO; NY],
             sa: z,
             sb: z,
             f: z,

@@ -28,7 +28,9 @@ const STALL_STEP_ULPS: f64 = 1.0e3;
 /// iterate 10 % away; the Newton step it skipped reaches 5e-8).
 const STALL_CONTRACTION: f64 = 0.5;
 
-impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Journal<T, C, NX, NY> {
+impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize, const P: bool>
+    Journal<T, C, NX, NY, P>
+{
     /// Solves the film at the kinematic state `kin`, warm-starting from `state`.
     ///
     /// On success `state.pressure` holds the converged field. On error the state keeps the
