@@ -23,6 +23,10 @@ enum Command {
     /// Post-process a run-up folder: spectrogram, envelope, eccentricities, orbits and
     /// summary.json (resonance, oil whip onset and frequency).
     Report(whirl_sim::cli::report::ReportArgs),
+    /// One thrust-bearing face (tapered sector pads, feed grooves): the film at a gap or the
+    /// axial equilibrium under a load, tilting moments, friction, flows and the 3x3
+    /// coefficients in (z, beta_X, beta_Y).
+    Thrust(whirl_sim::cli::thrust::ThrustArgs),
     /// Nonlinear run-up through the speed range on oil films solved at every step; without a
     /// case, the built-in reference turbocharger at the quick preset.
     Runup(whirl_sim::cli::runup::RunUpArgs),
@@ -36,6 +40,7 @@ fn main() -> std::process::ExitCode {
             Command::Bearing(args) => println!("{}", whirl_sim::cli::bearing::run(&args)?),
             Command::Report(args) => whirl_sim::cli::report::run(&args)?,
             Command::Runup(args) => println!("{}", whirl_sim::cli::runup::run(&args)?),
+            Command::Thrust(args) => println!("{}", whirl_sim::cli::thrust::run(&args)?),
         }
         Ok(())
     })();

@@ -5,3 +5,4 @@ pub mod bearing;
 pub mod modes;
 pub mod report;
 pub mod runup;
+pub mod thrust;

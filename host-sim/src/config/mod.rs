@@ -12,6 +12,7 @@
 //! | `ring.rs` | `[ring]` / `[film.ring]`: ring body, outer film, channels, contact |
 //! | `rotor.rs` | `[material]`, `[[shaft]]`, `[[disk]]`, `[[bearing]]`, `[[unbalance]]`, `whirl modes` cases |
 //! | `runup.rs` | run-up cases: `[[film]]`, `[speed]`, `[axial_load]`, `[integration]`, `[output]` |
+//! | `thrust.rs` | `whirl thrust` cases and a thrust face's tables: `[geometry]` (pads), `[operating]`, `[grid]` |
 //! | `check.rs` | the value checks ([`check::positive`], [`check::non_negative`], [`check::finite`]) |
 
 mod bearing;
@@ -19,6 +20,7 @@ pub mod check;
 mod ring;
 mod rotor;
 mod runup;
+mod thrust;
 
 pub use bearing::{
     BearingCase, CavitationConfig, CavitationModel, CircumferentialGrooveConfig, EdgeConfig,
@@ -33,6 +35,10 @@ pub use rotor::{
 pub use runup::{
     AxialLoadConfig, FilmConfig, HistoryScheme, IntegrationConfig, IntegrationMethod, OutputConfig,
     RunUpCase, SpeedConfig,
+};
+pub use thrust::{
+    THRUST_GRIDS, ThrustCase, ThrustGeometryConfig, ThrustGridConfig, ThrustOperatingConfig,
+    check_grid as check_thrust_grid,
 };
 
 use crate::SimError;

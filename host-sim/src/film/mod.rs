@@ -14,6 +14,7 @@
 //! | `contact.rs` | the contact law of a film's surfaces (floating rings) |
 //! | `equilibrium.rs` | the static equilibrium of one film's journal under a load (the host's one Newton-equilibrium helper) |
 //! | `report.rs` | the engineering figures of one film at equilibrium ([`FilmReport`]) |
+//! | `thrust.rs` | the kernel-backed thrust film (one state per pad) behind [`ThrustBearing`], its grid x cavitation dispatch |
 //!
 //! Layer: uses [`crate::config`] and the kernel; used by [`crate::bearing`], [`crate::ring`],
 //! [`crate::runup`] and the CLI.
@@ -22,6 +23,7 @@ mod contact;
 mod equilibrium;
 mod journal;
 mod report;
+mod thrust;
 
 pub use contact::{Contact, ContactLoad};
 pub use equilibrium::{
@@ -29,6 +31,7 @@ pub use equilibrium::{
 };
 pub use journal::{FilmSpec, build_film};
 pub use report::{FilmReport, REYNOLDS_WARNING, modified_reynolds};
+pub use thrust::{ThrustBearing, ThrustLoad, ThrustMotion, ThrustSpec, build_thrust};
 
 use crate::SimError;
 

@@ -10,3 +10,4 @@ mod bearing;
 mod modes;
 mod report;
 mod runup;
+mod thrust;

@@ -1,0 +1,478 @@
+//! The kernel-backed thrust film: case tables -> kernel [`Thrust`] (one pad's grid, one film
+//! state per pad), its states and workspace behind [`ThrustBearing`], and the thrust film's
+//! grid x cavitation dispatch ([`build_thrust`]).
+//!
+//! Grids offered per pad (`[cells over one pad pitch, radial nodes]`): 8x6, 15x8, 30x12 (the
+//! seed's), 60x24.
+
+use crate::SimError;
+use crate::config::{
+    CavitationConfig, CavitationModel, EdgeConfig, FluidConfig, ThrustGeometryConfig,
+};
+use whirl_kernel::{
+    Boundary, Cavitation, EarlierContent, Edges, ElrodAdams, Field, FilmState, HalfSommerfeld,
+    SolveOptions, StorageTolerance, SwiftStieber, Thrust, ThrustKinematics, ThrustOutput,
+    ThrustPads, TimeScheme, Transient, TwoPhase, Workspace,
+};
+
+/// The keys that define one thrust face, shared by `whirl thrust` and the run-up.
+#[derive(Clone, Copy, Debug)]
+pub struct ThrustSpec<'a> {
+    /// Pads and profile.
+    pub geometry: &'a ThrustGeometryConfig,
+    /// Lubricant.
+    pub fluid: &'a FluidConfig,
+    /// Cavitation model and edges.
+    pub cavitation: &'a CavitationConfig,
+    /// Film at the flat land for the runner at axial displacement 0, m.
+    pub land_gap: f64,
+    /// Ambient pressure at the inner and outer radius, Pa absolute.
+    pub ambient_pressure: f64,
+    /// Supply pressure in the grooves, Pa absolute.
+    pub supply_pressure: f64,
+    /// Include the centrifugal radial flow.
+    pub centrifugal: bool,
+}
+
+/// The runner relative to the pads of one face (the kernel's [`ThrustKinematics`] without
+/// the temperature, which the film holds).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct ThrustMotion {
+    /// Axial displacement of the runner away from the pads, m (the flat-land film is the land
+    /// gap plus it).
+    pub axial: f64,
+    /// Tilt `[β_X, β_Y]` of the runner relative to the pads, rad.
+    pub tilt: [f64; 2],
+    /// Rate of `axial`, m/s.
+    pub axial_rate: f64,
+    /// Rate of `tilt`, rad/s.
+    pub tilt_rate: [f64; 2],
+    /// Runner spin, rad/s.
+    pub omega: f64,
+}
+
+/// A thrust film's loads and figures at one state, SI.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct ThrustLoad {
+    /// Generalised forces on the runner conjugate to `(z, β_X, β_Y)`: `(F_z, M_X, M_Y)`, N and
+    /// N·m.
+    pub force: [f64; 3],
+    /// Stiffness `−∂Q/∂q` in `(z, β_X, β_Y)` (when requested).
+    pub stiffness: [[f64; 3]; 3],
+    /// Damping `−∂Q/∂q̇`.
+    pub damping: [[f64; 3]; 3],
+    /// Minimum film, m.
+    pub min_film: f64,
+    /// Maximum absolute pressure, Pa.
+    pub max_pressure: f64,
+    /// Minimum lubricant fraction, whole film.
+    pub min_fraction: f64,
+    /// Minimum lubricant fraction, interior nodes.
+    pub min_fraction_interior: f64,
+    /// Torque against the runner's spin, N·m.
+    pub friction_torque: f64,
+    /// Power dissipated, W.
+    pub power_loss: f64,
+    /// Flow out through the inner radius, m³/s.
+    pub inner_flow: f64,
+    /// Flow out through the outer radius, m³/s.
+    pub outer_flow: f64,
+    /// Flow from the grooves, m³/s.
+    pub supply_flow: f64,
+    /// Rate of change of the lubricant volume, m³/s.
+    pub storage_flow: f64,
+    /// Relative closure error of the oil balance (the worst pad's).
+    pub mass_balance_error: f64,
+    /// Kernel Newton iterations (the most of any pad).
+    pub iterations: u16,
+    /// Edge nodes left unsettled on the free-draining switch (all pads).
+    pub unsettled_edges: u16,
+}
+
+impl ThrustLoad {
+    fn of(o: &ThrustOutput<f64>) -> Self {
+        Self {
+            force: [o.axial_force, o.moment[0], o.moment[1]],
+            min_film: o.min_film,
+            max_pressure: o.max_pressure,
+            min_fraction: o.min_fraction,
+            min_fraction_interior: o.min_fraction_interior,
+            friction_torque: o.friction_torque,
+            power_loss: o.power_loss,
+            inner_flow: o.inner_flow,
+            outer_flow: o.outer_flow,
+            supply_flow: o.supply_flow,
+            storage_flow: o.storage_flow,
+            mass_balance_error: o.mass_balance_error,
+            iterations: o.info.iterations,
+            unsettled_edges: o.info.unsettled_edges,
+            ..Self::default()
+        }
+    }
+}
+
+/// A thrust film of `whirl thrust` or the run-up, as the journal's
+/// [`FilmBearing`](super::FilmBearing) is for journals: solves, lubricant history, temperature.
+pub trait ThrustBearing: Send {
+    /// Solves the film at `motion`; `dt` the time since the last accepted step (history) or
+    /// `None` (quasi-static); `linearise` fills in the 3x3 coefficients.
+    fn evaluate(
+        &mut self,
+        motion: &ThrustMotion,
+        dt: Option<f64>,
+        linearise: bool,
+    ) -> Result<ThrustLoad, SimError>;
+    /// Axial equilibrium under `load` (N, positive: pressing the runner onto the pads) from
+    /// the start `motion` (quasi-static); returns the motion there and the load, with the
+    /// coefficients when `linearise`.
+    fn equilibrium(
+        &mut self,
+        load: f64,
+        motion: &ThrustMotion,
+        linearise: bool,
+    ) -> Result<(ThrustMotion, ThrustLoad), SimError>;
+    /// The time scheme of history solves.
+    fn set_history_scheme(&mut self, scheme: TimeScheme);
+    /// Makes the last solution the accepted time step.
+    fn accept(&mut self) -> Result<(), SimError>;
+    /// Makes the last solution the history of the next solve (a TR-BDF2 first stage) without
+    /// making it the step [`ThrustBearing::reject`] returns to.
+    fn accept_stage(&mut self) -> Result<(), SimError>;
+    /// Restores the last accepted step.
+    fn reject(&mut self);
+    /// Local error estimate of the lubricant history over the last solve's step, in
+    /// tolerances ([`Thrust::storage_error`]).
+    fn storage_error(&self, atol: f64, rtol: f64) -> Result<f64, SimError>;
+    /// The film at the flat land for the runner at axial displacement 0, m.
+    fn land_gap(&self) -> f64;
+    /// A copy with the same states and history and a fresh workspace.
+    fn boxed_clone(&self) -> Box<dyn ThrustBearing>;
+    /// Film temperature of the next solves, K.
+    fn temperature(&self) -> f64;
+    /// Sets the film temperature of the next solves, K.
+    fn set_temperature(&mut self, kelvin: f64);
+}
+
+struct KernelThrust<C: Cavitation<f64>, const NX: usize, const NY: usize> {
+    thrust: Thrust<f64, C, NX, NY>,
+    states: Vec<FilmState<f64, NX, NY>>,
+    accepted: Vec<FilmState<f64, NX, NY>>,
+    ws: Box<Workspace<f64, NX, NY>>,
+    last: Option<(ThrustKinematics<f64>, Transient<f64>)>,
+    scheme: TimeScheme,
+    /// Per pad: the content three accepted steps back (the storage error's fourth point).
+    earlier: Vec<Field<f64, NX, NY>>,
+    earlier_dt: Option<f64>,
+    temperature: f64,
+    name: String,
+}
+
+impl<C: Cavitation<f64>, const NX: usize, const NY: usize> KernelThrust<C, NX, NY> {
+    fn kinematics(&self, m: &ThrustMotion) -> ThrustKinematics<f64> {
+        ThrustKinematics {
+            axial: m.axial,
+            tilt: m.tilt,
+            axial_rate: m.axial_rate,
+            tilt_rate: m.tilt_rate,
+            omega: m.omega,
+            temperature: self.temperature,
+        }
+    }
+
+    fn error(&self, what: &str, e: whirl_kernel::SolveError) -> SimError {
+        SimError::Film {
+            context: format!("thrust film {}: {what}", self.name),
+            source: e,
+        }
+    }
+
+    fn linearise(
+        &mut self,
+        kin: &ThrustKinematics<f64>,
+        opts: &SolveOptions<f64>,
+        load: &mut ThrustLoad,
+    ) -> Result<(), SimError> {
+        let c = self
+            .thrust
+            .coefficients(&self.states, &mut self.ws, kin, opts)
+            .map_err(|e| self.error("linearised coefficients", e))?;
+        load.stiffness = c.stiffness;
+        load.damping = c.damping;
+        Ok(())
+    }
+}
+
+impl<C: Cavitation<f64> + Send + Copy + 'static, const NX: usize, const NY: usize> ThrustBearing
+    for KernelThrust<C, NX, NY>
+{
+    fn evaluate(
+        &mut self,
+        m: &ThrustMotion,
+        dt: Option<f64>,
+        linearise: bool,
+    ) -> Result<ThrustLoad, SimError> {
+        let kin = self.kinematics(m);
+        let opts = SolveOptions {
+            transient: match dt {
+                Some(dt) => Transient::History {
+                    dt,
+                    scheme: self.scheme,
+                },
+                None => Transient::QuasiStatic,
+            },
+            ..SolveOptions::default()
+        };
+        let out = match self
+            .thrust
+            .solve(&mut self.states, &mut self.ws, &kin, &opts)
+        {
+            Ok(o) => o,
+            Err(_) => {
+                // Retry once from cold starts (a large step can leave the warm starts poor).
+                for s in self.states.iter_mut() {
+                    s.reset();
+                }
+                self.thrust
+                    .solve(&mut self.states, &mut self.ws, &kin, &opts)
+                    .map_err(|e| {
+                        self.error(
+                            &format!("solve at z = {:e} m, tilt {:?} rad", m.axial, m.tilt),
+                            e,
+                        )
+                    })?
+            }
+        };
+        self.last = Some((kin, opts.transient));
+        let mut load = ThrustLoad::of(&out);
+        if linearise {
+            self.linearise(&kin, &opts, &mut load)?;
+        }
+        Ok(load)
+    }
+
+    fn equilibrium(
+        &mut self,
+        load: f64,
+        m: &ThrustMotion,
+        linearise: bool,
+    ) -> Result<(ThrustMotion, ThrustLoad), SimError> {
+        let opts = SolveOptions::default();
+        let start = self.kinematics(m);
+        let (kin, out) = self
+            .thrust
+            .equilibrium(&mut self.states, &mut self.ws, load, &start, &opts)
+            .map_err(|e| self.error(&format!("axial equilibrium under {load} N"), e))?;
+        self.last = Some((kin, opts.transient));
+        let mut l = ThrustLoad::of(&out);
+        if linearise {
+            self.linearise(&kin, &opts, &mut l)?;
+        }
+        Ok((
+            ThrustMotion {
+                axial: kin.axial,
+                axial_rate: 0.0,
+                tilt_rate: [0.0; 2],
+                ..*m
+            },
+            l,
+        ))
+    }
+
+    fn set_history_scheme(&mut self, scheme: TimeScheme) {
+        self.scheme = scheme;
+    }
+
+    fn accept(&mut self) -> Result<(), SimError> {
+        let Some((kin, transient)) = self.last else {
+            return Ok(());
+        };
+        self.earlier_dt = match transient {
+            Transient::History {
+                dt,
+                scheme: TimeScheme::TrBdf2,
+            } => {
+                for (e, s) in self.earlier.iter_mut().zip(self.states.iter()) {
+                    *e = s.volume_prev;
+                }
+                Some(dt)
+            }
+            Transient::History { .. } if self.accepted[0].history_depth() >= 2 => {
+                for (e, s) in self.earlier.iter_mut().zip(self.accepted.iter()) {
+                    *e = s.volume_prev2;
+                }
+                Some(self.accepted[0].dt_prev)
+            }
+            _ => None,
+        };
+        self.thrust
+            .accept(&mut self.states, &kin, &transient)
+            .map_err(|e| self.error("accepting the time step", e))?;
+        self.accepted.clone_from(&self.states);
+        Ok(())
+    }
+
+    fn accept_stage(&mut self) -> Result<(), SimError> {
+        let Some((kin, transient)) = self.last else {
+            return Ok(());
+        };
+        self.thrust
+            .accept(&mut self.states, &kin, &transient)
+            .map_err(|e| self.error("accepting a step's first stage", e))
+    }
+
+    fn reject(&mut self) {
+        self.states.clone_from(&self.accepted);
+    }
+
+    fn storage_error(&self, atol: f64, rtol: f64) -> Result<f64, SimError> {
+        let Some((kin, transient)) = self.last else {
+            return Ok(0.0);
+        };
+        let earlier: Vec<EarlierContent<'_, f64, NX, NY>> = match self.earlier_dt {
+            Some(dt) => self
+                .earlier
+                .iter()
+                .map(|volume| EarlierContent { volume, dt })
+                .collect(),
+            None => Vec::new(),
+        };
+        self.thrust
+            .storage_error(
+                &self.states,
+                &self.ws,
+                &kin,
+                &transient,
+                &earlier,
+                StorageTolerance { atol, rtol },
+            )
+            .map_err(|e| self.error("storage error estimate", e))
+    }
+
+    fn land_gap(&self) -> f64 {
+        self.thrust.pads.land_gap
+    }
+
+    fn boxed_clone(&self) -> Box<dyn ThrustBearing> {
+        Box::new(Self {
+            thrust: self.thrust,
+            states: self.states.clone(),
+            accepted: self.accepted.clone(),
+            ws: Box::new(Workspace::new()),
+            last: self.last,
+            scheme: self.scheme,
+            earlier: self.earlier.clone(),
+            earlier_dt: self.earlier_dt,
+            temperature: self.temperature,
+            name: self.name.clone(),
+        })
+    }
+
+    fn temperature(&self) -> f64 {
+        self.temperature
+    }
+
+    fn set_temperature(&mut self, kelvin: f64) {
+        self.temperature = kelvin;
+    }
+}
+
+/// Builds the thrust film of `spec` at the per-pad grid `per_pad` with the configured model.
+/// `prefix` is the key path of the face's tables (error messages), `name` the film's name.
+pub fn build_thrust(
+    spec: &ThrustSpec<'_>,
+    per_pad: [usize; 2],
+    name: &str,
+    prefix: &str,
+) -> Result<Box<dyn ThrustBearing>, SimError> {
+    fn make<C: Cavitation<f64> + Send + Copy + 'static, const NX: usize, const NY: usize>(
+        spec: &ThrustSpec<'_>,
+        cav: C,
+        name: &str,
+        prefix: &str,
+    ) -> Result<Box<dyn ThrustBearing>, SimError> {
+        let g = spec.geometry;
+        let key = |k: &str| format!("{prefix}geometry.{k}");
+        let pads = ThrustPads::new(
+            g.pads,
+            g.groove_deg.to_radians(),
+            g.taper_fraction,
+            g.taper_depth,
+            spec.land_gap,
+            g.groove_depth,
+        )
+        .map_err(|e| SimError::config(key("pads"), e.to_string()))?;
+        let boundary = Boundary {
+            ambient_pressure: spec.ambient_pressure,
+            supply_pressure: spec.supply_pressure,
+            edges: match spec.cavitation.edges() {
+                EdgeConfig::Ambient => Edges::Ambient,
+                EdgeConfig::FreeDraining => Edges::FreeDraining,
+            },
+        };
+        let thrust = Thrust::<f64, C, NX, NY>::new(
+            g.inner_radius,
+            g.outer_radius,
+            pads,
+            cav,
+            spec.fluid.kernel(),
+            boundary,
+            spec.centrifugal,
+        )
+        .map_err(|e| SimError::config(format!("{prefix}geometry"), e.to_string()))?;
+        let n = thrust.n_pads();
+        let states = vec![FilmState::new(spec.ambient_pressure); n];
+        Ok(Box::new(KernelThrust {
+            thrust,
+            accepted: states.clone(),
+            states,
+            ws: Box::new(Workspace::new()),
+            last: None,
+            scheme: TimeScheme::TrBdf2,
+            earlier: vec![[[0.0; NY]; NX]; n],
+            earlier_dt: None,
+            temperature: spec.fluid.temperature,
+            name: name.to_string(),
+        }))
+    }
+    fn with_grid<const NX: usize, const NY: usize>(
+        spec: &ThrustSpec<'_>,
+        name: &str,
+        prefix: &str,
+    ) -> Result<Box<dyn ThrustBearing>, SimError> {
+        let c = spec.cavitation;
+        let cav_err = |e: whirl_kernel::ParamError| {
+            SimError::config(format!("{prefix}cavitation"), e.to_string())
+        };
+        match c.model {
+            CavitationModel::TwoPhase => {
+                let m = TwoPhase::new(
+                    c.reference_pressure,
+                    c.reference_temperature,
+                    c.bubble_content,
+                    c.bunsen,
+                )
+                .map_err(cav_err)?;
+                make::<_, NX, NY>(spec, m, name, prefix)
+            }
+            CavitationModel::HalfSommerfeld => {
+                make::<_, NX, NY>(spec, HalfSommerfeld, name, prefix)
+            }
+            CavitationModel::SwiftStieber => {
+                let p_cav = c.cavitation_pressure.unwrap_or(spec.ambient_pressure);
+                make::<_, NX, NY>(spec, SwiftStieber { p_cav }, name, prefix)
+            }
+            CavitationModel::Jfo => {
+                let p_cav = c.cavitation_pressure.unwrap_or(spec.ambient_pressure);
+                let m = ElrodAdams::new(p_cav).map_err(cav_err)?;
+                make::<_, NX, NY>(spec, m, name, prefix)
+            }
+        }
+    }
+    crate::config::check_thrust_grid(&format!("{prefix}grid.per_pad"), per_pad)?;
+    match per_pad {
+        [8, 6] => with_grid::<8, 6>(spec, name, prefix),
+        [15, 8] => with_grid::<15, 8>(spec, name, prefix),
+        [30, 12] => with_grid::<30, 12>(spec, name, prefix),
+        _ => with_grid::<60, 24>(spec, name, prefix),
+    }
+}
