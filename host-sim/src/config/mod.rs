@@ -33,8 +33,8 @@ pub use rotor::{
     ShaftConfig, UnbalanceConfig,
 };
 pub use runup::{
-    AxialLoadConfig, FilmConfig, HistoryScheme, IntegrationConfig, IntegrationMethod, OutputConfig,
-    RunUpCase, SpeedConfig,
+    AxialLoadConfig, FaceDirection, FilmConfig, HistoryScheme, IntegrationConfig,
+    IntegrationMethod, OutputConfig, RunUpCase, SpeedConfig, ThrustFaceConfig,
 };
 pub use thrust::{
     THRUST_GRIDS, ThrustCase, ThrustGeometryConfig, ThrustGridConfig, ThrustOperatingConfig,

@@ -33,6 +33,9 @@ pub struct RunUpCase {
     pub unbalance: Vec<UnbalanceConfig>,
     /// Nonlinear journal films between rotor nodes and the housing.
     pub film: Vec<FilmConfig>,
+    /// Thrust-bearing faces at rotor nodes (thrust collars), one table per face.
+    #[serde(default)]
+    pub thrust: Vec<ThrustFaceConfig>,
     /// Speed ramp.
     pub speed: SpeedConfig,
     /// Speed-dependent axial force on the rotor (`[axial_load]`).
@@ -46,6 +49,70 @@ pub struct RunUpCase {
     /// Set when a speed table came with ramp keys (an error reported by `validate`).
     #[serde(skip)]
     speed_table_with_ramp: bool,
+}
+
+/// Which way a thrust face carries the collar.
+#[derive(Clone, Copy, Debug, Deserialize, PartialEq, Eq)]
+pub enum FaceDirection {
+    /// The pads sit on the collar's −z side: the film pushes the rotor towards +z, and the
+    /// rotor's +z displacement opens it.
+    #[serde(rename = "+z")]
+    PlusZ,
+    /// The pads sit on the collar's +z side: the film pushes towards −z.
+    #[serde(rename = "-z")]
+    MinusZ,
+}
+
+impl FaceDirection {
+    /// +1 or −1: the face's film coordinates are this times the rotor's `(z, θ_x, θ_y)`.
+    pub fn sign(self) -> f64 {
+        match self {
+            Self::PlusZ => 1.0,
+            Self::MinusZ => -1.0,
+        }
+    }
+}
+
+/// `[[thrust]]`: one face of a thrust bearing at a rotor node (the collar), coupling the
+/// rotor's axial DOF and the node's tilts (docs/runup.md, docs/thrust.md).
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ThrustFaceConfig {
+    /// Name used in output columns (letters, digits, `-`, `_`).
+    pub name: String,
+    /// Rotor node of the collar.
+    pub node: u16,
+    /// `"+z"`: the film pushes the collar towards +z; `"-z"`: towards −z.
+    pub direction: FaceDirection,
+    /// Film at the flat land with the rotor at z = 0, untilted, m (half the axial play of a
+    /// double-acting bearing).
+    pub land_gap: f64,
+    /// Pads (as in `whirl thrust`).
+    pub geometry: super::ThrustGeometryConfig,
+    /// Lubricant.
+    pub fluid: FluidConfig,
+    /// Cavitation model.
+    #[serde(default)]
+    pub cavitation: CavitationConfig,
+    /// Grid of one pad (default `[15, 8]`).
+    #[serde(default = "default_thrust_grid")]
+    pub grid: super::ThrustGridConfig,
+    /// Ambient pressure at the inner and outer radius, Pa absolute (default 1e5).
+    #[serde(default = "default_ambient")]
+    pub ambient_pressure: f64,
+    /// Supply pressure in the feed grooves, Pa absolute (default: ambient).
+    pub supply_pressure: Option<f64>,
+    /// The runner's centrifugal radial flow (default true).
+    #[serde(default = "default_tilt")]
+    pub centrifugal: bool,
+    /// Film temperature against speed, `[[rev/min, K], ...]` increasing in speed, linear
+    /// between points and constant beyond (default: `fluid.temperature` throughout).
+    #[serde(default)]
+    pub temperature_table: Vec<[f64; 2]>,
+}
+
+fn default_thrust_grid() -> super::ThrustGridConfig {
+    super::ThrustGridConfig { per_pad: [15, 8] }
 }
 
 /// `[[film]]`: a journal film at a rotor node.
@@ -417,21 +484,41 @@ impl RunUpCase {
                 r.unbalance.extend(self.unbalance.iter().cloned());
                 Ok(r)
             }
-            None => Ok(RotorConfig {
-                material: self.material.clone(),
-                shaft: self.shaft.clone(),
-                disk: self.disk.clone(),
-                bearing: self.bearing.clone(),
-                unbalance: self.unbalance.clone(),
-            }),
+            None => {
+                let mut r = RotorConfig {
+                    material: self.material.clone(),
+                    shaft: self.shaft.clone(),
+                    disk: self.disk.clone(),
+                    bearing: self.bearing.clone(),
+                    unbalance: self.unbalance.clone(),
+                };
+                self.replace_thrust_springs(&mut r);
+                Ok(r)
+            }
         }
     }
 
     /// Drops the rotor file's linear bearings at film nodes: there the film replaces the
-    /// linearised bearing the modal analysis used.
+    /// linearised bearing the modal analysis used. At a thrust face's node the film replaces
+    /// the bearing's tilt and axial springs and dampers (its lateral coefficients stay).
     pub fn replace_film_bearings(&self, rotor: &mut RotorConfig) {
         let film_nodes: Vec<u32> = self.film.iter().map(|f| u32::from(f.node)).collect();
         rotor.bearing.retain(|b| !film_nodes.contains(&b.node));
+        self.replace_thrust_springs(rotor);
+    }
+
+    /// At a thrust face's node the film replaces the tilt and axial springs and dampers of
+    /// the linear bearings there (their lateral coefficients stay).
+    pub fn replace_thrust_springs(&self, rotor: &mut RotorConfig) {
+        let thrust_nodes: Vec<u32> = self.thrust.iter().map(|f| u32::from(f.node)).collect();
+        for b in &mut rotor.bearing {
+            if thrust_nodes.contains(&b.node) {
+                b.tilt_stiffness = 0.0;
+                b.tilt_damping = 0.0;
+                b.kzz = 0.0;
+                b.czz = 0.0;
+            }
+        }
     }
 
     /// Checks the run-up tables (the rotor validates itself when built).
@@ -509,6 +596,60 @@ impl RunUpCase {
                 f.ambient_pressure,
                 "Pa absolute",
             )?;
+        }
+        for (i, t) in self.thrust.iter().enumerate() {
+            let prefix = format!("thrust[{i}].");
+            if usize::from(t.node) >= n_nodes {
+                return Err(SimError::config(
+                    format!("{prefix}node"),
+                    format!("node {} does not exist (rotor has {n_nodes} nodes)", t.node),
+                ));
+            }
+            let names = self.film.iter().map(|f| &f.name).chain(self.thrust[..i].iter().map(|t| &t.name));
+            if t.name.is_empty()
+                || !t
+                    .name
+                    .chars()
+                    .all(|c| c.is_ascii_alphanumeric() || c == '-' || c == '_')
+            {
+                return Err(SimError::config(
+                    format!("{prefix}name"),
+                    "use letters, digits, '-' and '_'",
+                ));
+            }
+            for n in names {
+                if *n == t.name {
+                    return Err(SimError::config(
+                        format!("{prefix}name"),
+                        format!("`{n}` is already the name of a film"),
+                    ));
+                }
+            }
+            positive(&format!("{prefix}land_gap"), t.land_gap, "m")?;
+            t.geometry.validate(&format!("{prefix}geometry."))?;
+            t.fluid.validate(&prefix)?;
+            t.cavitation.validate(&prefix, true, t.ambient_pressure)?;
+            positive(
+                &format!("{prefix}ambient_pressure"),
+                t.ambient_pressure,
+                "Pa absolute",
+            )?;
+            if let Some(p) = t.supply_pressure {
+                positive(&format!("{prefix}supply_pressure"), p, "Pa absolute")?;
+            }
+            super::check_thrust_grid(&format!("{prefix}grid.per_pad"), t.grid.per_pad)?;
+            for (n, p) in t.temperature_table.iter().enumerate() {
+                let key = format!("{prefix}temperature_table[{n}]");
+                if !(p[0].is_finite() && p[0] >= 0.0 && p[1].is_finite() && p[1] > 0.0) {
+                    return Err(SimError::config(
+                        key,
+                        "needs a speed >= 0 (rev/min) and a temperature > 0 (K)",
+                    ));
+                }
+                if n > 0 && p[0] <= t.temperature_table[n - 1][0] {
+                    return Err(SimError::config(key, "speeds must increase (rev/min)"));
+                }
+            }
         }
         if let Some(n) = self.output.record_node
             && usize::from(n) >= n_nodes

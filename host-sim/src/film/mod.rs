@@ -31,7 +31,7 @@ pub use equilibrium::{
 };
 pub use journal::{FilmSpec, build_film};
 pub use report::{FilmReport, REYNOLDS_WARNING, modified_reynolds};
-pub use thrust::{ThrustBearing, ThrustLoad, ThrustMotion, ThrustSpec, build_thrust};
+pub use thrust::{ThrustAsFilm, ThrustBearing, ThrustLoad, ThrustMotion, ThrustSpec, build_thrust};
 
 use crate::SimError;
 

@@ -476,3 +476,151 @@ pub fn build_thrust(
         _ => with_grid::<60, 24>(spec, name, prefix),
     }
 }
+
+/// A thrust face as a film of the run-up ([`FilmBearing`](super::FilmBearing)): the run-up's
+/// film coordinates `(e_X, e_Y, g_X, g_Y)` carry the face's `(z, –, β_X, β_Y)` (the second
+/// unused: zero motion, zero force), its generalised forces `(F_z, 0, M_X, M_Y)`, its
+/// coefficients padded to 4x4 alike. The film temperature follows a speed table if one is
+/// given (a speed-dependent temperature until a thermal model sets it).
+pub struct ThrustAsFilm {
+    film: Box<dyn ThrustBearing>,
+    /// `(speed, temperature)` points, rev/min and K, increasing in speed.
+    temperature_table: Vec<[f64; 2]>,
+}
+
+/// The run-up coordinate of each thrust coordinate `(z, β_X, β_Y)`.
+const THRUST_SLOTS: [usize; 3] = [0, 2, 3];
+
+impl ThrustAsFilm {
+    /// The face `film`, its temperature from `temperature_table` (`(rev/min, K)` points,
+    /// increasing in speed; empty: the film's own temperature).
+    pub fn new(film: Box<dyn ThrustBearing>, temperature_table: Vec<[f64; 2]>) -> Self {
+        Self {
+            film,
+            temperature_table,
+        }
+    }
+
+    fn thrust_motion(m: &super::FilmMotion) -> ThrustMotion {
+        ThrustMotion {
+            axial: m.pose[0],
+            tilt: [m.pose[2], m.pose[3]],
+            axial_rate: m.rate[0],
+            tilt_rate: [m.rate[2], m.rate[3]],
+            omega: m.omega - m.omega_bushing,
+        }
+    }
+
+    /// The table's temperature at `omega` (rad/s), linear between points, constant beyond.
+    fn table_temperature(&self, omega: f64) -> Option<f64> {
+        let t = &self.temperature_table;
+        let rpm = crate::units::rpm(omega.abs());
+        let (first, last) = (t.first()?, t.last()?);
+        if rpm <= first[0] {
+            return Some(first[1]);
+        }
+        if rpm >= last[0] {
+            return Some(last[1]);
+        }
+        t.windows(2).find(|w| rpm <= w[1][0]).map(|w| {
+            let s = (rpm - w[0][0]) / (w[1][0] - w[0][0]);
+            w[0][1] + s * (w[1][1] - w[0][1])
+        })
+    }
+
+    fn film_load(l: &ThrustLoad) -> super::FilmLoad {
+        let mut out = super::FilmLoad {
+            fraction_min: l.min_fraction,
+            fraction_min_interior: l.min_fraction_interior,
+            h_min: l.min_film,
+            p_max: l.max_pressure,
+            torque_journal: -l.friction_torque,
+            power_loss: l.power_loss,
+            side_flow: l.inner_flow + l.outer_flow,
+            supply_flow: l.supply_flow,
+            storage_flow: l.storage_flow,
+            mass_balance_error: l.mass_balance_error,
+            iterations: l.iterations,
+            unsettled_edges: l.unsettled_edges,
+            ..super::FilmLoad::default()
+        };
+        for (a, &sa) in THRUST_SLOTS.iter().enumerate() {
+            out.force[sa] = l.force[a];
+            for (b, &sb) in THRUST_SLOTS.iter().enumerate() {
+                out.stiffness[sa][sb] = l.stiffness[a][b];
+                out.damping[sa][sb] = l.damping[a][b];
+            }
+        }
+        out
+    }
+}
+
+impl super::FilmBearing for ThrustAsFilm {
+    fn evaluate(
+        &mut self,
+        motion: &super::FilmMotion,
+        dt: Option<f64>,
+        linearise: super::Linearise,
+    ) -> Result<super::FilmLoad, SimError> {
+        if let Some(t) = self.table_temperature(motion.omega) {
+            self.film.set_temperature(t);
+        }
+        let l = self.film.evaluate(
+            &Self::thrust_motion(motion),
+            dt,
+            linearise != super::Linearise::No,
+        )?;
+        Ok(Self::film_load(&l))
+    }
+    fn set_history_scheme(&mut self, scheme: TimeScheme) {
+        self.film.set_history_scheme(scheme);
+    }
+    fn accept(&mut self) -> Result<(), SimError> {
+        self.film.accept()
+    }
+    fn accept_stage(&mut self) -> Result<(), SimError> {
+        self.film.accept_stage()
+    }
+    fn reject(&mut self) {
+        self.film.reject();
+    }
+    fn storage_error(&self, atol: f64, rtol: f64) -> Result<f64, SimError> {
+        self.film.storage_error(atol, rtol)
+    }
+    /// The quasi-static coefficients: the thrust film's lubricant storage is left out of the
+    /// frequency-dependent analysis (its pads run full in a thrust bearing's normal state).
+    fn dynamic_coefficients(
+        &mut self,
+        motion: &super::FilmMotion,
+        _whirl: f64,
+    ) -> Result<super::Matrices4, SimError> {
+        let l = self.evaluate(motion, None, super::Linearise::Full)?;
+        Ok((l.stiffness, l.damping))
+    }
+    fn equilibrium(
+        &mut self,
+        _load: [f64; 2],
+        _motion: &super::FilmMotion,
+        _linearise: super::Linearise,
+    ) -> Result<(super::FilmMotion, super::FilmLoad), SimError> {
+        Err(SimError::Numerics(
+            "a thrust film has no lateral equilibrium (its axial one is ThrustBearing::equilibrium)"
+                .into(),
+        ))
+    }
+    fn mean_clearance(&self) -> f64 {
+        self.film.land_gap()
+    }
+    fn boxed_clone(&self) -> Box<dyn super::FilmBearing> {
+        Box::new(Self {
+            film: self.film.boxed_clone(),
+            temperature_table: self.temperature_table.clone(),
+        })
+    }
+    fn temperature(&self) -> f64 {
+        self.film.temperature()
+    }
+    fn set_temperature(&mut self, kelvin: f64) {
+        self.film.set_temperature(kelvin);
+    }
+}

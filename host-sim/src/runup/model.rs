@@ -8,9 +8,11 @@ use super::state::Films;
 use crate::SimError;
 use crate::config::{
     AxialLoadConfig, FilmConfig, IntegrationConfig, RingKind, RotorConfig, RunUpCase,
+    ThrustFaceConfig,
 };
 use crate::film::{
-    Contact, FilmBearing, FilmLoad, FilmMotion, FilmSpec, build_film, modified_reynolds,
+    Contact, FilmBearing, FilmLoad, FilmMotion, FilmSpec, ThrustAsFilm, ThrustSpec, build_film,
+    build_thrust, modified_reynolds,
 };
 use crate::ring::build_ring;
 use crate::rotor::faer::Mat;
@@ -96,6 +98,8 @@ pub struct Model {
     record_name: String,
     /// The case's `[[film]]` tables, from which [`Model::films`] builds the films.
     film_cases: Vec<FilmConfig>,
+    /// The case's `[[thrust]]` faces (their sites follow the journal films').
+    thrust_cases: Vec<ThrustFaceConfig>,
 }
 
 /// The film spec of a `[[film]]` table.
@@ -110,10 +114,11 @@ fn film_spec(f: &FilmConfig) -> FilmSpec<'_> {
     }
 }
 
-/// The films of the `[[film]]` tables in site order: a journal film, or a ring's inner and
-/// outer films.
+/// The films of the `[[film]]` tables in site order (a journal film, or a ring's inner and
+/// outer films), then the `[[thrust]]` faces'.
 fn build_films(
     cases: &[FilmConfig],
+    thrusts: &[ThrustFaceConfig],
     scheme: whirl_kernel::TimeScheme,
 ) -> Result<Vec<Box<dyn FilmBearing>>, SimError> {
     let mut films = Vec::new();
@@ -129,6 +134,23 @@ fn build_films(
                 films.push(fr.outer);
             }
         }
+    }
+    for (i, t) in thrusts.iter().enumerate() {
+        let prefix = format!("thrust[{i}].");
+        let spec = ThrustSpec {
+            geometry: &t.geometry,
+            fluid: &t.fluid,
+            cavitation: &t.cavitation,
+            land_gap: t.land_gap,
+            ambient_pressure: t.ambient_pressure,
+            supply_pressure: t.supply_pressure.unwrap_or(t.ambient_pressure),
+            centrifugal: t.centrifugal,
+        };
+        let film = build_thrust(&spec, t.grid.per_pad, &t.name, &prefix)?;
+        films.push(Box::new(ThrustAsFilm::new(
+            film,
+            t.temperature_table.clone(),
+        )));
     }
     for f in &mut films {
         f.set_history_scheme(scheme);
@@ -146,6 +168,7 @@ impl Model {
         case.validate(rotor.n_nodes())?;
         let record = NodeId(case.output.record_node.unwrap_or(case.film[0].node));
         let mut boundary: Vec<NodeId> = case.film.iter().map(|f| NodeId(f.node)).collect();
+        boundary.extend(case.thrust.iter().map(|t| NodeId(t.node)));
         boundary.push(record);
         for b in rotor.bearings() {
             boundary.push(b.node);
@@ -160,7 +183,7 @@ impl Model {
                 .map(|p| (p[0], p[1] * rad))
                 .collect(),
         );
-        let films = build_films(&case.film, case.integration.film_scheme()?)?;
+        let films = build_films(&case.film, &case.thrust, case.integration.film_scheme()?)?;
         let mut sites = Vec::new();
         let mut rings = Vec::new();
         let mut n_all = n;
@@ -248,10 +271,42 @@ impl Model {
                 reynolds_per_omega: reynolds(o.clearance),
             });
         }
+        // The error control's length: the journal films' clearances (a thrust face's land
+        // gap scales its axial Newton steps only).
         let c_ref = sites
             .iter()
             .map(|s| s.clearance)
             .fold(f64::INFINITY, f64::min);
+        // Thrust faces: film coordinates (z, –, β_X, β_Y) = sign·(z, –, θ_x, θ_y) of the
+        // collar node (docs/runup.md: the face's frame is the rotor's, mirrored in z for a
+        // −z face), the generalised forces back with the same signs.
+        let axial = red.axial_index();
+        for (i, t) in case.thrust.iter().enumerate() {
+            let dofs = red.node_dofs(NodeId(t.node)).ok_or_else(|| {
+                SimError::config(
+                    format!("thrust[{i}].node"),
+                    "not a physical node of the reduced model",
+                )
+            })?;
+            let d = t.direction.sign();
+            let eta = t.fluid.kernel().viscosity.at(t.fluid.temperature);
+            sites.push(Site {
+                name: t.name.clone(),
+                terms: vec![
+                    vec![(axial, d)],
+                    vec![],
+                    vec![(dofs[2], d)],
+                    vec![(dofs[3], d)],
+                ],
+                watch: vec![axial],
+                clearance: t.land_gap,
+                journal_spin: Spin::Shaft,
+                bore_spin: Spin::Fixed,
+                petroff: 0.0,
+                contact: None,
+                reynolds_per_omega: modified_reynolds(t.fluid.density, 1.0, t.land_gap, eta),
+            });
+        }
         let rec = red
             .node_dofs(record)
             .ok_or_else(|| SimError::config("output.record_node", "not a physical node"))?;
@@ -304,6 +359,7 @@ impl Model {
             max_step,
             record_name,
             film_cases: case.film.clone(),
+            thrust_cases: case.thrust.clone(),
         };
         Ok((model, films))
     }
@@ -313,6 +369,7 @@ impl Model {
     pub fn films(&self) -> Result<Films, SimError> {
         Ok(Films::new(build_films(
             &self.film_cases,
+            &self.thrust_cases,
             self.opts.film_scheme()?,
         )?))
     }
@@ -380,9 +437,13 @@ impl Model {
     }
 
     /// DOFs without static stiffness that the static problems hold: the rotor's axial DOF
-    /// (it floats axially) and the rings' spin angles.
+    /// (it floats axially, unless thrust faces hold it) and the rings' spin angles.
     pub(crate) fn held_dofs(&self) -> Vec<usize> {
-        let mut h = vec![self.red.axial_index()];
+        let mut h = if self.thrust_cases.is_empty() {
+            vec![self.red.axial_index()]
+        } else {
+            Vec::new()
+        };
         h.extend(self.rings.iter().filter_map(|r| r.spin));
         h
     }
