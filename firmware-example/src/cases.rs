@@ -11,8 +11,9 @@
 use core::fmt;
 
 use whirl_kernel::{
-    Cavitation, FilmState, Fluid, Kinematics, ParamError, Pose, PoseRate, SolveError,
-    SolveOptions, SolveWorkspace, ThermalClearance, TwoPhase, Viscosity, Workspace,
+    Boundary, Cavitation, Edges, FilmState, Fluid, Kinematics, ParamError, Pose, PoseRate,
+    SolveError, SolveOptions, SolveWorkspace, ThermalClearance, Thrust, ThrustKinematics,
+    ThrustPads, TwoPhase, Viscosity, Workspace,
 };
 
 /// Number of input and of output slots of a case (unused slots are zero).
@@ -129,6 +130,24 @@ pub const CASES: &[Case] = &[
         inputs: pad([0.202, -0.505, 2.0e4, OIL_TEMPERATURE]),
         outputs: &["F_X (N)", "F_Y (N)", "h_min (m)", "F_min (-)", "iterations"],
         eval: film_solve_warm,
+    },
+    Case {
+        name: "thrust_new",
+        inputs: pad([0.0]),
+        outputs: &["c_mean (m)"],
+        eval: thrust_new,
+    },
+    Case {
+        name: "thrust_solve_cold",
+        inputs: pad([0.0, 2.0e-4, -1.0e-4, THRUST_OMEGA, THRUST_TEMPERATURE]),
+        outputs: THRUST_OUTPUTS,
+        eval: thrust_solve_cold,
+    },
+    Case {
+        name: "thrust_solve_warm",
+        inputs: pad([0.12e-6, 2.02e-4, -1.01e-4, THRUST_OMEGA, THRUST_TEMPERATURE]),
+        outputs: THRUST_OUTPUTS,
+        eval: thrust_solve_warm,
     },
 ];
 
@@ -267,4 +286,142 @@ fn film_solve_cold(x: &Values) -> Result<Values, KernelError> {
 /// [`film_solve`] warm-started from the previous case's solution after a 1 % journal move.
 fn film_solve_warm(x: &Values) -> Result<Values, KernelError> {
     film_solve(x, false)
+}
+
+/// Pads of the demo thrust bearing.
+const THRUST_PADS: usize = 8;
+/// Cells of the demo thrust film over one pad pitch of 45°: 4.5° each, so the 10° feed
+/// groove holds 2 nodes and the pad 8 cells (the seed's grid has 30 cells per pitch).
+const THRUST_NX: usize = 10;
+/// Radial nodes of the demo thrust film (the seed's grid has 12).
+const THRUST_NY: usize = 6;
+/// Runner speed of the demo thrust bearing, rad/s (60 000 rpm).
+const THRUST_OMEGA: f32 = 6283.1855;
+/// Film temperature of the demo thrust bearing, K (that of the kernel's test fixtures; the
+/// oil is isoviscous, so it sets the two-phase model's saturation pressure only).
+const THRUST_TEMPERATURE: f32 = 323.15;
+/// Outputs of the thrust solves.
+const THRUST_OUTPUTS: &[&str] = &[
+    "F_z (N)",
+    "M_X (N m)",
+    "M_Y (N m)",
+    "T_f (N m)",
+    "P_loss (W)",
+    "h_min (m)",
+    "F_min (-)",
+    "iterations",
+];
+
+/// Scratch memory of the demo thrust film, one pad's grid (5.5 KiB in f32 at 10 x 6): a
+/// `static` in .bss as [`FILM_WORKSPACE`], one for all pads (they are solved one after the
+/// other), solve-only (a full `Workspace` adds 12 KiB of coefficient scratch).
+static mut THRUST_WORKSPACE: SolveWorkspace<f32, THRUST_NX, THRUST_NY> = Workspace::solve_only();
+/// States of the demo thrust film, one per pad (744 B each in f32 at 10 x 6, 5.8 KiB for the
+/// 8 pads; .data, as [`FILM_STATE`]).
+static mut THRUST_STATES: [FilmState<f32, THRUST_NX, THRUST_NY>; THRUST_PADS] =
+    [FilmState::new(1.0e5); THRUST_PADS];
+
+/// The thrust film's memory budget (8 states + one workspace at 10 x 6 in f32, 11.4 KiB),
+/// checked at compile time.
+const THRUST_MEMORY_BUDGET: usize = 12 * 1024;
+const _: () = assert!(
+    core::mem::size_of::<SolveWorkspace<f32, THRUST_NX, THRUST_NY>>()
+        + THRUST_PADS * core::mem::size_of::<FilmState<f32, THRUST_NX, THRUST_NY>>()
+        <= THRUST_MEMORY_BUDGET
+);
+
+/// The demo thrust bearing: the reference bearing of the kernel's thrust tests
+/// (`tests/kernel/thrust.rs`, a small turbocharger-like face) on a reduced grid of 10 x 6 per
+/// pad: 8 pads from r = 8 mm to 16 mm, 10° feed grooves 0.2 mm deep at 3 bar, the leading
+/// 60 % of each pad tapered by 25 µm, a 12 µm land gap, η = 0.01 Pa s (isoviscous), two-phase
+/// cavitation, free-draining edges, centrifugal flow.
+fn thrust_bearing() -> Result<Thrust<f32, TwoPhase<f32>, THRUST_NX, THRUST_NY>, KernelError> {
+    let pads = ThrustPads::new(
+        THRUST_PADS as u8,
+        10.0 * core::f32::consts::PI / 180.0,
+        0.6,
+        25.0e-6,
+        12.0e-6,
+        2.0e-4,
+    )?;
+    let fluid = Fluid {
+        density: whirl_kernel::fixtures::OIL_DENSITY as f32,
+        specific_heat: 1900.0,
+        viscosity: Viscosity::Constant(0.01),
+    };
+    let boundary = Boundary {
+        ambient_pressure: 1.0e5,
+        supply_pressure: 3.0e5,
+        edges: Edges::FreeDraining,
+    };
+    Ok(Thrust::new(
+        8.0e-3,
+        16.0e-3,
+        pads,
+        whirl_kernel::fixtures::two_phase(),
+        fluid,
+        boundary,
+        true,
+    )?)
+}
+
+/// Builds the demo thrust film alone (validation, the pad profile sampled on one pad's grid,
+/// the groove edges located), to separate its cost from the solves'. Output: the mean gap of
+/// a pad pitch.
+fn thrust_new(_: &Values) -> Result<Values, KernelError> {
+    Ok(pad([thrust_bearing()?.film().mean_clearance()]))
+}
+
+/// The demo thrust bearing (8 pads, 10 x 6 each) solved quasi-statically with the runner at
+/// axial displacement `x0` (m) and tilt `(β_X, β_Y) = (x1, x2)` (rad), spinning at `x3`
+/// (rad/s), film temperature `x4` (K), from the states left by the previous thrust case
+/// (`cold`: from reset states).
+/// Outputs: axial force (N), moments M_X, M_Y (N m), friction torque (N m), power loss (W),
+/// smallest gap (m), smallest lubricant fraction, most Newton iterations of any pad.
+fn thrust_solve(x: &Values, cold: bool) -> Result<Values, KernelError> {
+    let bearing = thrust_bearing()?;
+    #[allow(
+        unsafe_code,
+        reason = "the one mutable borrow of the static thrust film memory: the firmware and the \
+                  build script are single-threaded and run the cases one at a time, so no other \
+                  reference to THRUST_STATES or THRUST_WORKSPACE is live while these are"
+    )]
+    // SAFETY: see the reason above; the borrows end when this function returns.
+    let (states, ws) = unsafe {
+        (
+            &mut *core::ptr::addr_of_mut!(THRUST_STATES),
+            &mut *core::ptr::addr_of_mut!(THRUST_WORKSPACE),
+        )
+    };
+    if cold {
+        for state in states.iter_mut() {
+            state.reset();
+        }
+    }
+    let kin = ThrustKinematics {
+        tilt: [x[1], x[2]],
+        ..ThrustKinematics::steady(x[0], x[3], x[4])
+    };
+    let out = bearing.solve(states, ws, &kin, &SolveOptions::default())?;
+    Ok(pad([
+        out.axial_force,
+        out.moment[0],
+        out.moment[1],
+        out.friction_torque,
+        out.power_loss,
+        out.min_film,
+        out.min_fraction,
+        f32::from(out.info.iterations),
+    ]))
+}
+
+/// [`thrust_solve`] from reset (cold) states.
+fn thrust_solve_cold(x: &Values) -> Result<Values, KernelError> {
+    thrust_solve(x, true)
+}
+
+/// [`thrust_solve`] warm-started from the previous case's solution after the runner moved
+/// axially by 1 % of the land gap and tilted 1 % further.
+fn thrust_solve_warm(x: &Values) -> Result<Values, KernelError> {
+    thrust_solve(x, false)
 }
