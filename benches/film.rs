@@ -8,14 +8,26 @@
 //! - `film_32x8_f32`: the same film in single precision on a firmware-sized grid, warm.
 //! - `film_ci`: the same three cases with a short measurement, for quick runs
 //!   (`cargo bench --bench film -- film_ci`).
+//! - `thrust_8x30x12_f64`: the 8-pad thrust film of the kernel's thrust tests
+//!   (`tests/kernel/thrust.rs`: r 8-16 mm, 10° feed grooves at 3 bar, 60 % taper of 25 µm,
+//!   12 µm land gap, 60 000 rpm, two-phase, free-draining edges, centrifugal flow) on the
+//!   seed's pad grid, 30 × 12 per pad, all 8 pads per solve; the runner tilted by
+//!   (2, −1)·10⁻⁴ rad. `cold` forgets every pad's warm start before each solve; `warm_1pct`
+//!   alternates between that pose and one moved axially by 1 % of the land gap and tilted
+//!   1 % further, each solve warm-started from the other's solution
+//!   (`cargo bench --bench film -- thrust`).
 //!
-//! Targets (not asserted): 80 × 13 f64 warm ≤ 1 ms, cold ≤ 5 ms; 32 × 8 f32 warm ≤ 50 µs.
+//! Targets (not asserted): 80 × 13 f64 warm ≤ 1 ms, cold ≤ 5 ms; 32 × 8 f32 warm ≤ 50 µs;
+//! thrust 8 × 30 × 12 f64 (all pads) warm ≤ 1 ms, cold ≤ 10 ms.
 
 use core::hint::black_box;
 use core::time::Duration;
 use criterion::{BenchmarkGroup, Criterion, criterion_main, measurement::WallTime};
 use whirl_kernel::fixtures::{self, AMBIENT, TEMPERATURE};
-use whirl_kernel::{FilmState, Journal, Kinematics, Pose, Real, SolveOptions, TwoPhase, Workspace};
+use whirl_kernel::{
+    Boundary, Edges, FilmState, Fluid, Journal, Kinematics, Pose, Real, SolveOptions, Thrust,
+    ThrustKinematics, ThrustPads, TwoPhase, Viscosity, Workspace,
+};
 
 /// Journal speed of the seed-like inner film, rad/s (1500 Hz).
 const OMEGA: f64 = 1500.0 * core::f64::consts::TAU;
@@ -142,9 +154,110 @@ fn film_ci(cr: &mut Criterion) {
     g.finish();
 }
 
+/// Cells per pad pitch of the seed's thrust grid.
+const THRUST_NX: usize = 30;
+/// Radial nodes of the seed's thrust grid.
+const THRUST_NY: usize = 12;
+
+/// The 8-pad reference thrust film of `tests/kernel/thrust.rs` (with centrifugal flow), its
+/// states (one per pad) and workspace on the heap, warmed up at the base pose.
+struct ThrustCase {
+    bearing: Thrust<f64, TwoPhase<f64>, THRUST_NX, THRUST_NY>,
+    states: Vec<FilmState<f64, THRUST_NX, THRUST_NY>>,
+    ws: Box<Workspace<f64, THRUST_NX, THRUST_NY>>,
+    kin: [ThrustKinematics<f64>; 2],
+    opts: SolveOptions<f64>,
+}
+
+impl ThrustCase {
+    fn new() -> Self {
+        let land_gap = 12e-6;
+        let pads =
+            ThrustPads::new(8, 10f64.to_radians(), 0.6, 25e-6, land_gap, 2e-4).expect("pads");
+        let bearing = Thrust::new(
+            0.008,
+            0.016,
+            pads,
+            fixtures::two_phase(),
+            Fluid {
+                density: fixtures::OIL_DENSITY,
+                specific_heat: 1900.0,
+                viscosity: Viscosity::Constant(0.01),
+            },
+            Boundary {
+                ambient_pressure: AMBIENT,
+                supply_pressure: 3e5,
+                edges: Edges::FreeDraining,
+            },
+            true,
+        )
+        .expect("reference thrust film");
+        let omega = 60_000.0 / 60.0 * core::f64::consts::TAU;
+        let pose = |axial: f64, tilt: [f64; 2]| ThrustKinematics {
+            tilt,
+            ..ThrustKinematics::steady(axial, omega, TEMPERATURE)
+        };
+        let tilt = [2e-4, -1e-4];
+        let moved = [tilt[0] * (1.0 + STEP), tilt[1] * (1.0 + STEP)];
+        let mut c = Self {
+            states: vec![FilmState::new(AMBIENT); bearing.n_pads()],
+            bearing,
+            ws: Box::new(Workspace::new()),
+            kin: [pose(0.0, tilt), pose(STEP * land_gap, moved)],
+            opts: SolveOptions::default(),
+        };
+        c.solve(0);
+        c
+    }
+
+    fn solve(&mut self, which: usize) -> f64 {
+        self.bearing
+            .solve(
+                &mut self.states,
+                &mut self.ws,
+                black_box(&self.kin[which]),
+                black_box(&self.opts),
+            )
+            .expect("thrust film solve")
+            .axial_force
+    }
+}
+
+fn thrust_8x30x12_f64(cr: &mut Criterion) {
+    let mut g = cr.benchmark_group("thrust_8x30x12_f64");
+    {
+        let mut c = ThrustCase::new();
+        g.bench_function("cold", |b| {
+            b.iter(|| {
+                for s in c.states.iter_mut() {
+                    s.reset();
+                }
+                c.solve(0)
+            })
+        });
+    }
+    {
+        let mut c = ThrustCase::new();
+        let mut which = 0;
+        g.bench_function("warm_1pct", |b| {
+            b.iter(|| {
+                which ^= 1;
+                c.solve(which)
+            })
+        });
+    }
+    g.finish();
+}
+
 /// The macro's generated function has no doc comment: keep it out of the crate's public items.
 mod groups {
-    use super::{film_32x8_f32, film_80x13_f64, film_ci};
-    criterion::criterion_group!(benches, film_80x13_f64, film_32x8_f32, film_ci);
+    use super::{film_32x8_f32, film_80x13_f64, film_ci, thrust_8x30x12_f64};
+    criterion::criterion_group!(
+        benches,
+        film_80x13_f64,
+        film_32x8_f32,
+        film_ci,
+        thrust_8x30x12_f64
+    );
 }
 criterion_main!(groups::benches);
