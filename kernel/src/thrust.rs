@@ -440,6 +440,11 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Thrust<T, C, N
         let mut total: Option<ThrustOutput<T>> = None;
         for (k, state) in states.iter_mut().enumerate() {
             let ((s, c), pk) = pad_frame(kin, self.turn(k));
+            // The workspace's factors are the previous pad's: a chord step on them rarely
+            // contracts enough, and the refactorisation after it costs a second iteration
+            // (measured: warm solves 2 iterations per pad instead of 1, 919 against 793 us
+            // for the 8 pads at 30 x 12).
+            ws.forget_factors();
             let out = self.film.solve(state, ws, &pk, opts)?;
             let mut o = ThrustOutput::of(&out, kin.omega);
             // M = R(θ_k) M'.

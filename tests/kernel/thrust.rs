@@ -483,3 +483,119 @@ fn axial_equilibrium_carries_the_load() {
         .unwrap();
     assert!(k2.axial < k.axial);
 }
+
+/// Every cavitation model solves the reference face: the pads run nearly full (the grooves
+/// feed them at 3 bar, the tapers converge), so the models' loads agree closely; the
+/// mass-conserving ones close their oil balance.
+#[test]
+fn every_cavitation_model_solves_the_reference_face() {
+    /// Spread of the axial force over the models, relative: they differ in the few cavitated
+    /// or drained nodes at the rims and the trailing edges.
+    const MODEL_SPREAD: f64 = 0.02;
+    let b = |edges| Boundary {
+        ambient_pressure: AMBIENT,
+        supply_pressure: SUPPLY,
+        edges,
+    };
+    let k0 = kin(0.0, [2e-4, -1e-4], OMEGA);
+    let p = pads(TAPER_FRACTION, TAPER_DEPTH);
+    let two_phase = solve(&reference::<16, 7>(true), &k0);
+    let hs: Thrust<f64, HalfSommerfeld, 16, 7> = Thrust::new(
+        INNER,
+        OUTER,
+        p,
+        HalfSommerfeld,
+        oil(ETA),
+        b(Edges::Ambient),
+        true,
+    )
+    .unwrap();
+    let ss: Thrust<f64, whirl_kernel::SwiftStieber<f64>, 16, 7> = Thrust::new(
+        INNER,
+        OUTER,
+        p,
+        whirl_kernel::SwiftStieber { p_cav: AMBIENT },
+        oil(ETA),
+        b(Edges::Ambient),
+        true,
+    )
+    .unwrap();
+    let jfo: Thrust<f64, whirl_kernel::ElrodAdams<f64>, 16, 7> = Thrust::new(
+        INNER,
+        OUTER,
+        p,
+        whirl_kernel::ElrodAdams::new(AMBIENT).unwrap(),
+        oil(ETA),
+        b(Edges::FreeDraining),
+        true,
+    )
+    .unwrap();
+    let outs = [
+        ("two-phase", two_phase),
+        ("half-Sommerfeld", solve(&hs, &k0)),
+        ("Swift-Stieber", solve(&ss, &k0)),
+        ("JFO", solve(&jfo, &k0)),
+    ];
+    for (name, o) in &outs {
+        println!(
+            "{name}: F_z {:.5e} N, M {:.4e} {:.4e} N m, F_min {:.3}, balance {:.1e}",
+            o.axial_force, o.moment[0], o.moment[1], o.min_fraction, o.mass_balance_error
+        );
+        let spread = (o.axial_force - outs[0].1.axial_force).abs() / outs[0].1.axial_force;
+        assert!(spread <= MODEL_SPREAD, "{name}: {spread}");
+    }
+    for (_, o) in [&outs[0], &outs[3]] {
+        assert!(o.mass_balance_error <= BALANCE_TOL);
+    }
+    // A cavitating face: flat pads under a tilted runner, fed at ambient pressure. The
+    // runner's tilt makes a converging wedge on some pads and a diverging one on the others,
+    // where the film ruptures; the mass-conserving models (two-phase, JFO) close their oil
+    // balance through the cavities and carry the same load to the spread of their cavity
+    // models: the two-phase film holds 3 % free gas even at ambient pressure (F = 0.97 at the
+    // rims), so its mixture is compressible where JFO's liquid is not and it builds a little
+    // less pressure (measured: 6.4 % less load).
+    const CAVITATING_SPREAD: f64 = 0.10;
+    let flat = pads(TAPER_FRACTION, 0.0);
+    let amb = Boundary {
+        ambient_pressure: AMBIENT,
+        supply_pressure: AMBIENT,
+        edges: Edges::FreeDraining,
+    };
+    let tp: Thrust<f64, TwoPhase<f64>, 16, 7> = Thrust::new(
+        INNER,
+        OUTER,
+        flat,
+        fixtures::two_phase(),
+        oil(ETA),
+        amb,
+        true,
+    )
+    .unwrap();
+    let jf: Thrust<f64, whirl_kernel::ElrodAdams<f64>, 16, 7> = Thrust::new(
+        INNER,
+        OUTER,
+        flat,
+        whirl_kernel::ElrodAdams::new(AMBIENT).unwrap(),
+        oil(ETA),
+        amb,
+        true,
+    )
+    .unwrap();
+    let kt = kin(0.0, [4e-4, 0.0], OMEGA);
+    let (a, b) = (solve(&tp, &kt), solve(&jf, &kt));
+    for (name, o) in [("two-phase", &a), ("JFO", &b)] {
+        println!(
+            "cavitating, {name}: F_z {:.5e} N, M {:.4e} {:.4e} N m, F_min {:.3}, {} cavitated nodes, balance {:.1e}",
+            o.axial_force,
+            o.moment[0],
+            o.moment[1],
+            o.min_fraction_interior,
+            o.info.cavitated_nodes,
+            o.mass_balance_error
+        );
+        assert!(o.info.cavitated_nodes > 0 && o.min_fraction_interior < 0.9);
+        assert!(o.mass_balance_error <= BALANCE_TOL);
+    }
+    let spread = (a.axial_force - b.axial_force).abs() / b.axial_force;
+    assert!(spread <= CAVITATING_SPREAD, "{spread}");
+}

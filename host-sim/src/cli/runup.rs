@@ -27,8 +27,9 @@ pub struct RunUpArgs {
     /// Output folder (created).
     #[arg(long, default_value = "out/runup")]
     pub out: PathBuf,
-    /// Resolution preset: `quick` (32 x 8 films, ramp shortened to at most 2 s, tolerances
-    /// 1e-3) or `seed` (80 x 13 films, 10 s ramp, rtol = atol = 1e-4 as the seed paper).
+    /// Resolution preset: `quick` (32 x 8 journal films, 8 x 6 thrust pads, ramp shortened to
+    /// at most 2 s, tolerances 1e-3) or `seed` (80 x 13 journal films, 30 x 12 thrust pads,
+    /// 10 s ramp, rtol = atol = 1e-4 as the seed paper).
     /// Default: the case as written, or `quick` for the built-in case.
     #[arg(long, value_enum)]
     pub preset: Option<Preset>,
@@ -43,11 +44,12 @@ pub struct RunUpArgs {
 /// Resolution presets.
 #[derive(Clone, Copy, Debug, ValueEnum, PartialEq, Eq)]
 pub enum Preset {
-    /// Coarse and short, for a first look (the built-in turbocharger: about a minute on 2
-    /// cores).
+    /// Coarse and short, for a first look: 32 x 8 journal films, 8 x 6 thrust pads, the ramp
+    /// at most 2 s, tolerances 1e-3 (the built-in turbocharger: about a minute on 2 cores).
     Quick,
-    /// The seed paper's discretisation and tolerances (the built-in turbocharger: over half an
-    /// hour on 2 cores).
+    /// The seed paper's discretisation and tolerances: 80 x 13 journal films, 30 x 12 thrust
+    /// pads, the 10 s ramp, rtol = atol = 1e-4 (the built-in turbocharger: about an hour on
+    /// 2 cores).
     Seed,
 }
 
@@ -61,6 +63,14 @@ fn apply_preset(case: &mut RunUpCase, preset: Preset) {
         if let Some(r) = &mut f.ring {
             r.outer_grid = Some(crate::config::GridConfig { nx, ny });
         }
+    }
+    // Thrust faces: the firmware's coarse pad grid, or the seed's 30 x 12 per pad.
+    let per_pad = match preset {
+        Preset::Quick => [8, 6],
+        Preset::Seed => [30, 12],
+    };
+    for t in &mut case.thrust {
+        t.grid.per_pad = per_pad;
     }
     match preset {
         Preset::Quick => {

@@ -605,7 +605,11 @@ impl RunUpCase {
                     format!("node {} does not exist (rotor has {n_nodes} nodes)", t.node),
                 ));
             }
-            let names = self.film.iter().map(|f| &f.name).chain(self.thrust[..i].iter().map(|t| &t.name));
+            let names = self
+                .film
+                .iter()
+                .map(|f| &f.name)
+                .chain(self.thrust[..i].iter().map(|t| &t.name));
             if t.name.is_empty()
                 || !t
                     .name

@@ -60,7 +60,25 @@ fn nonlinear_growth_rate(
     max_step: Option<f64>,
     method: IntegrationMethod,
 ) -> f64 {
-    let (mut case, rotor) = jeffcott();
+    let (case, rotor) = jeffcott();
+    growth_rate_of(
+        case, rotor, rpm, whirl_hz, duration, history, tol, max_step, method,
+    )
+}
+
+/// [`nonlinear_growth_rate`] of the case `(case, rotor)`.
+#[allow(clippy::too_many_arguments)]
+fn growth_rate_of(
+    mut case: RunUpCase,
+    rotor: whirl_sim::rotor::RotorConfig,
+    rpm: f64,
+    whirl_hz: f64,
+    duration: f64,
+    history: bool,
+    tol: f64,
+    max_step: Option<f64>,
+    method: IntegrationMethod,
+) -> f64 {
     case.integration.max_step = max_step;
     case.integration.method = method;
     case.unbalance.clear();
@@ -386,4 +404,107 @@ fn jeffcott_growth_rates_with_history_converge_at_second_order() {
             }
         }
     }
+}
+
+/// The Jeffcott rotor with a double-acting thrust bearing at its left bearing's node: two
+/// faces on one collar (r 15-35 mm, 8 pads, 25 um land gap each). Their tilt stiffness
+/// (about 5.5e4 N m/rad a face at 7500 rpm, against the shaft end's 3EI/L = 2.4e4) holds the
+/// shaft's slope at that end: the rotor's first mode stiffens and the whip threshold moves.
+fn jeffcott_with_thrust() -> (RunUpCase, whirl_sim::rotor::RotorConfig) {
+    let face = |name: &str, direction: &str| {
+        format!(
+            "[[thrust]]\nname = \"{name}\"\nnode = 0\ndirection = \"{direction}\"\nland_gap = 2.5e-5\n\
+             [thrust.geometry]\ninner_radius = 0.015\nouter_radius = 0.035\npads = 8\n\
+             groove_deg = 8.0\ntaper_fraction = 0.6\ntaper_depth = 2.5e-5\n\
+             [thrust.fluid]\ndensity = 850.0\nviscosity = 0.015\n\
+             [thrust.grid]\nper_pad = [8, 6]\n\n"
+        )
+    };
+    let text = example_text("jeffcott.toml").replacen(
+        "[speed]",
+        &format!(
+            "{}{}[speed]",
+            face("thrust_a", "+z"),
+            face("thrust_b", "-z")
+        ),
+        1,
+    );
+    let dir = temp_dir("runup-thrust");
+    let path = dir.join("jeffcott_thrust.toml");
+    std::fs::write(&path, text).unwrap();
+    std::fs::copy(
+        example("jeffcott_rotor.toml"),
+        dir.join("jeffcott_rotor.toml"),
+    )
+    .unwrap();
+    RunUpCase::from_file(&path).unwrap()
+}
+
+/// Acceptance (thrust bearings): with thrust films in place of springs, on a rotor where their
+/// tilt stiffness matters, the nonlinear whip onset still agrees with the linear threshold
+/// within 5 % (films with lubricant history, the default integrator; method as in
+/// `jeffcott_whip_onset_matches_the_linear_threshold`). "Matters": the threshold moves by
+/// more than `THRUST_SHIFT_MIN` against the same rotor without the thrust bearing.
+#[test]
+fn jeffcott_with_thrust_films_whips_at_the_linear_threshold() {
+    const ONSET_RTOL: f64 = 0.05;
+    /// The thrust films' tilt stiffness must move the threshold by at least this (else the
+    /// check would not test them).
+    const THRUST_SHIFT_MIN: f64 = 0.05;
+    const DURATION: f64 = 1.2;
+    let (plain_case, plain_rotor) = jeffcott();
+    let plain = RunUp::new(&plain_case, &plain_rotor)
+        .unwrap()
+        .stability_threshold(2000.0, 16000.0, 29, THRESHOLD_TOL_RPM)
+        .unwrap()
+        .unwrap();
+    let (case, rotor) = jeffcott_with_thrust();
+    let lin = RunUp::new(&case, &rotor).unwrap();
+    let th = lin
+        .stability_threshold(2000.0, 16000.0, 29, THRESHOLD_TOL_RPM)
+        .unwrap()
+        .expect("the rotor with thrust films must go unstable below 16000 rpm");
+    let (lo, hi) = (0.96 * th.speed_rpm, 1.04 * th.speed_rpm);
+    let lin_g = (
+        lin.stability(lo).unwrap().growth_rate(),
+        lin.stability(hi).unwrap().growth_rate(),
+    );
+    let grow = |rpm| {
+        growth_rate_of(
+            case.clone(),
+            rotor.clone(),
+            rpm,
+            th.frequency_hz,
+            DURATION,
+            true,
+            1e-4,
+            None,
+            IntegrationMethod::default(),
+        )
+    };
+    let nl_g = (grow(lo), grow(hi));
+    let onset = lo + (hi - lo) * nl_g.0 / (nl_g.0 - nl_g.1);
+    println!(
+        "without thrust films: threshold {:.0} rpm ({:.2} Hz); with: {:.0} rpm ({:.2} Hz, {:+.1} %); \
+         growth at {lo:.0} rpm linear {:.3} /s, nonlinear {:.3} /s; at {hi:.0} rpm linear {:.3} /s, \
+         nonlinear {:.3} /s; nonlinear onset {onset:.0} rpm ({:+.2} %)",
+        plain.speed_rpm,
+        plain.frequency_hz,
+        th.speed_rpm,
+        th.frequency_hz,
+        100.0 * (th.speed_rpm / plain.speed_rpm - 1.0),
+        lin_g.0,
+        nl_g.0,
+        lin_g.1,
+        nl_g.1,
+        100.0 * (onset / th.speed_rpm - 1.0)
+    );
+    assert!((th.speed_rpm / plain.speed_rpm - 1.0).abs() > THRUST_SHIFT_MIN);
+    assert!(lin_g.0 < 0.0 && lin_g.1 > 0.0);
+    assert!(nl_g.0 < 0.0 && nl_g.1 > 0.0);
+    assert!(
+        (onset / th.speed_rpm - 1.0).abs() < ONSET_RTOL,
+        "onset {onset} vs {}",
+        th.speed_rpm
+    );
 }

@@ -333,6 +333,15 @@ impl<T: Real, const NX: usize, const NY: usize> Workspace<T, NX, NY, SolveOnly> 
     }
 }
 
+impl<T: Real, const NX: usize, const NY: usize, S> Workspace<T, NX, NY, S> {
+    /// Forgets the factorisation the workspace holds: the next solve factors its own
+    /// Jacobian instead of trying chord steps on these factors (which belong to another
+    /// film when one workspace serves several, as a thrust bearing's pads).
+    pub(crate) fn forget_factors(&mut self) {
+        self.solver.factored = false;
+    }
+}
+
 impl<T: Real, const NX: usize, const NY: usize> Default for Workspace<T, NX, NY> {
     fn default() -> Self {
         Self::new()
