@@ -29,6 +29,9 @@ fn case(
     for f in &mut c.film {
         (f.grid.nx, f.grid.ny) = (32, 8);
     }
+    for t in &mut c.thrust {
+        t.grid.per_pad = [8, 6];
+    }
     c.speed.min_rpm = min_rpm;
     c.speed.max_rpm = max_rpm;
     c.speed.duration = duration;
@@ -65,7 +68,9 @@ fn semi_floating_rings_balance_their_oil_and_rest_on_their_contact() {
             "compressor_inner",
             "compressor_outer",
             "turbine_inner",
-            "turbine_outer"
+            "turbine_outer",
+            "thrust_ring",
+            "auxiliary"
         ]
     );
     let mut worst: f64 = 0.0;
