@@ -511,21 +511,9 @@ impl ThrustAsFilm {
         }
     }
 
-    /// The table's temperature at `omega` (rad/s), linear between points, constant beyond.
+    /// The table's temperature at `omega` (rad/s) ([`table_value`]).
     fn table_temperature(&self, omega: f64) -> Option<f64> {
-        let t = &self.temperature_table;
-        let rpm = crate::units::rpm(omega.abs());
-        let (first, last) = (t.first()?, t.last()?);
-        if rpm <= first[0] {
-            return Some(first[1]);
-        }
-        if rpm >= last[0] {
-            return Some(last[1]);
-        }
-        t.windows(2).find(|w| rpm <= w[1][0]).map(|w| {
-            let s = (rpm - w[0][0]) / (w[1][0] - w[0][0]);
-            w[0][1] + s * (w[1][1] - w[0][1])
-        })
+        table_value(&self.temperature_table, crate::units::rpm(omega.abs()))
     }
 
     fn film_load(l: &ThrustLoad) -> super::FilmLoad {
@@ -622,5 +610,36 @@ impl super::FilmBearing for ThrustAsFilm {
     }
     fn set_temperature(&mut self, kelvin: f64) {
         self.film.set_temperature(kelvin);
+    }
+}
+
+/// The value of a table of `(x, y)` points (increasing in x) at `x`: linear between points,
+/// the end values beyond them; `None` for an empty table.
+fn table_value(table: &[[f64; 2]], x: f64) -> Option<f64> {
+    let (first, last) = (table.first()?, table.last()?);
+    if x <= first[0] {
+        return Some(first[1]);
+    }
+    if x >= last[0] {
+        return Some(last[1]);
+    }
+    table.windows(2).find(|w| x <= w[1][0]).map(|w| {
+        let s = (x - w[0][0]) / (w[1][0] - w[0][0]);
+        w[0][1] + s * (w[1][1] - w[0][1])
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::table_value;
+
+    #[test]
+    fn temperature_table_is_linear_between_points_and_constant_beyond() {
+        let t = [[4000.0, 353.15], [40000.0, 383.15], [50000.0, 383.15]];
+        assert_eq!(table_value(&t, 1000.0), Some(353.15));
+        assert_eq!(table_value(&t, 60000.0), Some(383.15));
+        assert_eq!(table_value(&t, 22000.0), Some(368.15));
+        assert_eq!(table_value(&t, 45000.0), Some(383.15));
+        assert_eq!(table_value(&[], 1000.0), None);
     }
 }

@@ -152,3 +152,45 @@ fn axial_load_table_is_carried_by_the_thrust_bearing() {
     let e = bad.validate(100).unwrap_err().to_string();
     assert!(e.contains("axial_load.table[1]"), "{e}");
 }
+
+/// With thrust faces in place of the rotor file's axial spring (the reference turbocharger's
+/// thrust ring "+z" and auxiliary bearing "-z"), the speed-dependent axial load is carried by
+/// their films: at the static start the faces' axial forces on the rotor balance the load
+/// (the "+z" face's force counts +, the "-z" face's −), and the rotor has moved towards the
+/// face that carries it.
+#[test]
+fn axial_load_table_is_carried_by_the_thrust_films() {
+    /// The static equilibrium's residual: its step tolerance 1e-9 of the land gap times the
+    /// faces' axial stiffness (~1e8 N/m) against a 200 N load.
+    const BALANCE_RTOL: f64 = 1e-6;
+    let examples = examples_dir();
+    let mut text = example_text("turbocharger.toml");
+    // Pointing to -z, as the compressor's thrust does: the "+z" face (thrust ring) carries it.
+    text.push_str("\n[axial_load]\ntable = [[2000.0, -100.0], [6000.0, -300.0]]\n");
+    let mut case = RunUpCase::from_toml(&text).unwrap();
+    for f in &mut case.film {
+        (f.grid.nx, f.grid.ny) = (32, 8);
+    }
+    for t in &mut case.thrust {
+        t.grid.per_pad = [8, 6];
+    }
+    let rotor = case.rotor(&examples).unwrap();
+    // The thrust faces replaced the rotor file's tilt and axial springs at node 3.
+    let b = rotor.bearing.iter().find(|b| b.node == 3).unwrap();
+    assert_eq!((b.kzz, b.tilt_stiffness), (0.0, 0.0));
+    let run = RunUp::new(&case, &rotor).unwrap();
+    let s = run.sample();
+    let names = run.film_names();
+    let force = |name: &str| {
+        let k = names.iter().position(|n| n == name).unwrap();
+        s.films[k].force[0]
+    };
+    let (f_ring, f_aux) = (force("thrust_ring"), force("auxiliary"));
+    let net = f_ring - f_aux;
+    println!(
+        "at 4000 rpm: thrust ring {f_ring:.3} N, auxiliary {f_aux:.3} N, net {net:.4} N against 200 N; z = {:.4e} m",
+        s.axial
+    );
+    assert!((net - 200.0).abs() <= BALANCE_RTOL * 200.0, "net {net} N");
+    assert!(s.axial < 0.0 && f_ring > f_aux);
+}
