@@ -390,6 +390,15 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Thrust<T, C, N
         })
     }
 
+    /// The same face with its outer rim sealed: no oil leaves there (a pad ring closed at
+    /// its outer diameter), and the rim's nodes balance their flow over the half cell inside
+    /// the rim; the inner rim keeps the [`Boundary`]'s edge condition. Sealing moves the
+    /// pressure reference to the grooves and the inner rim.
+    pub fn with_sealed_outer_rim(mut self) -> Self {
+        self.film.seal_outer_edge();
+        self
+    }
+
     /// The film of one pad (pad 0: its grid, cavitation model, fluid and boundary).
     pub fn film(&self) -> &Journal<T, C, NX, NY, true> {
         &self.film

@@ -599,3 +599,30 @@ fn every_cavitation_model_solves_the_reference_face() {
     let spread = (a.axial_force - b.axial_force).abs() / b.axial_force;
     assert!(spread <= CAVITATING_SPREAD, "{spread}");
 }
+
+/// The sealed outer rim: nothing leaves there, the oil balance closes through the inner rim
+/// alone, the rim's pressure rises (the centrifugal flow and the Poiseuille flow that left
+/// there are held) so the face carries more, and the coefficients stay the derivatives of the
+/// re-solved film.
+#[test]
+fn a_sealed_outer_rim_holds_the_oil() {
+    let open = reference::<16, 7>(true);
+    let sealed = reference::<16, 7>(true).with_sealed_outer_rim();
+    let k0 = kin(0.0, [2e-4, -1e-4], OMEGA);
+    let (a, b) = (solve(&open, &k0), solve(&sealed, &k0));
+    println!(
+        "open rim: F_z {:.5e} N, outer {:.4e} inner {:.4e} m^3/s; sealed: F_z {:.5e} N, outer {:.1e}, inner {:.4e} m^3/s, balance {:.1e}",
+        a.axial_force,
+        a.outer_flow,
+        a.inner_flow,
+        b.axial_force,
+        b.outer_flow,
+        b.inner_flow,
+        b.mass_balance_error
+    );
+    assert_eq!(b.outer_flow, 0.0);
+    assert!(b.mass_balance_error <= BALANCE_TOL);
+    assert!((b.supply_flow - b.inner_flow).abs() <= BALANCE_TOL * b.supply_flow.abs());
+    assert!(b.axial_force > a.axial_force);
+    coefficients_vs_differences(&sealed, k0, Transient::QuasiStatic);
+}

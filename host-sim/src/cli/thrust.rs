@@ -96,6 +96,7 @@ pub fn solve(case: &ThrustCase) -> Result<ThrustResult, SimError> {
         ambient_pressure: op.ambient_pressure,
         supply_pressure: op.supply_pressure.unwrap_or(op.ambient_pressure),
         centrifugal: op.centrifugal,
+        sealed_outer_rim: op.sealed_outer_rim,
     };
     let mut film = build_thrust(&spec, case.grid.per_pad, "thrust", "")?;
     let motion = ThrustMotion {

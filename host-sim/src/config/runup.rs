@@ -105,6 +105,9 @@ pub struct ThrustFaceConfig {
     /// The runner's centrifugal radial flow (default true).
     #[serde(default = "default_tilt")]
     pub centrifugal: bool,
+    /// Seal the outer rim: no oil leaves there (default false).
+    #[serde(default)]
+    pub sealed_outer_rim: bool,
     /// Film temperature against speed, `[[rev/min, K], ...]` increasing in speed, linear
     /// between points and constant beyond (default: `fluid.temperature` throughout).
     #[serde(default)]

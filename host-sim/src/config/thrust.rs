@@ -74,6 +74,10 @@ pub struct ThrustOperatingConfig {
     /// Include the centrifugal radial flow of the spinning runner (default true).
     #[serde(default = "default_true")]
     pub centrifugal: bool,
+    /// Seal the outer rim: no oil leaves there (default false: ambient or free-draining like
+    /// the inner rim).
+    #[serde(default)]
+    pub sealed_outer_rim: bool,
 }
 
 fn default_ambient() -> f64 {

@@ -32,6 +32,8 @@ pub struct ThrustSpec<'a> {
     pub supply_pressure: f64,
     /// Include the centrifugal radial flow.
     pub centrifugal: bool,
+    /// Seal the outer rim (no flow out there).
+    pub sealed_outer_rim: bool,
 }
 
 /// The runner relative to the pads of one face (the kernel's [`ThrustKinematics`] without
@@ -409,7 +411,7 @@ pub fn build_thrust(
                 EdgeConfig::FreeDraining => Edges::FreeDraining,
             },
         };
-        let thrust = Thrust::<f64, C, NX, NY>::new(
+        let mut thrust = Thrust::<f64, C, NX, NY>::new(
             g.inner_radius,
             g.outer_radius,
             pads,
@@ -419,6 +421,9 @@ pub fn build_thrust(
             spec.centrifugal,
         )
         .map_err(|e| SimError::config(format!("{prefix}geometry"), e.to_string()))?;
+        if spec.sealed_outer_rim {
+            thrust = thrust.with_sealed_outer_rim();
+        }
         let n = thrust.n_pads();
         let states = vec![FilmState::new(spec.ambient_pressure); n];
         Ok(Box::new(KernelThrust {

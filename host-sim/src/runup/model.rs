@@ -145,6 +145,7 @@ fn build_films(
             ambient_pressure: t.ambient_pressure,
             supply_pressure: t.supply_pressure.unwrap_or(t.ambient_pressure),
             centrifugal: t.centrifugal,
+            sealed_outer_rim: t.sealed_outer_rim,
         };
         let film = build_thrust(&spec, t.grid.per_pad, &t.name, &prefix)?;
         films.push(Box::new(ThrustAsFilm::new(

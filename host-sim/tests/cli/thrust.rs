@@ -152,3 +152,25 @@ fn bad_input_exits_non_zero_with_one_line_naming_the_key() {
         assert!(err.contains(key), "{key} not named in: {err}");
     }
 }
+
+#[test]
+fn a_sealed_outer_rim_lets_nothing_out_there() {
+    let v = case_json(
+        &edited_example(
+            "thrust.toml",
+            &[("sealed_outer_rim = false", "sealed_outer_rim = true")],
+        ),
+        "sealed",
+    );
+    assert_eq!(num(&v, "outer_flow_m3_s"), 0.0);
+    let (qs, qi) = (num(&v, "supply_flow_m3_s"), num(&v, "inner_flow_m3_s"));
+    assert!((qs - qi).abs() <= 1e-9 * qs, "{qs} vs {qi}");
+    // At the same load the film is thicker than the open rim's.
+    let open = json_of(
+        whirl()
+            .arg("thrust")
+            .arg(example("thrust.toml"))
+            .arg("--json"),
+    );
+    assert!(num(&v, "gap_m") > num(&open, "gap_m"));
+}

@@ -256,7 +256,8 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize, const P: bool>
             for j in 0..NY {
                 // The row's metric (ones for a journal: the products are exact).
                 let (mx, my, mu) = self.metric(j);
-                let (kx, ky, u_half) = (kx * mx, ky * my, u_half * mu);
+                let rim = self.rim_share(j);
+                let (kx, ky, u_half) = (kx * mx * rim, ky * my, u_half * mu * rim);
                 let h = self.h_node(pose, i, j);
                 let hf = self.h_face(pose, i, j);
                 if !(h > T::ZERO && hf > T::ZERO) {
@@ -352,6 +353,11 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize, const P: bool>
     #[inline]
     pub(super) fn cell_share(&self, i: usize, j: usize) -> T {
         let g = &self.geometry;
+        if self.sealed_row(j) {
+            // The half annulus [r_o − Δr/2, r_o]: `(r_o − Δr/4) Δr/2` against `r_o Δr`.
+            let dy = self.grid.dy();
+            return T::HALF * (T::ONE - dy * T::HALF * T::HALF / self.radius_at(j));
+        }
         if g.fed[i][j] || j == 0 || j + 1 >= NY {
             return T::ONE;
         }
@@ -524,7 +530,9 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize, const P: bool>
                 } else {
                     Row::Ambient
                 };
-                ws.rows[i][NY - 1] = if drain && fp(p[i][NY - 2]) < p_amb {
+                ws.rows[i][NY - 1] = if self.sealed_row(NY - 1) {
+                    Row::Flow
+                } else if drain && fp(p[i][NY - 2]) < p_amb {
                     Row::Drain
                 } else {
                     Row::Ambient
@@ -533,8 +541,10 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize, const P: bool>
         }
         if C::TREATMENT == Treatment::Complementarity {
             let p_cav = self.cavitation.floor().unwrap_or(T::ZERO);
+            // (A sealed outer edge's rows are flow rows too.)
+            let top = if self.sealed_row(NY - 1) { NY } else { NY - 1 };
             for i in 0..NX {
-                for j in 1..NY - 1 {
+                for j in 1..top {
                     if ws.rows[i][j] != Row::Flow {
                         continue;
                     }
@@ -611,7 +621,10 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize, const P: bool>
                                     .k;
                                 d[j][j] += k * ws.inv_eta * dc;
                             }
-                            d[j][jn] = -gn * dp(p[i][jn]);
+                            // (A sealed outer edge has no north face: jn = j, gn = 0.)
+                            if jn != j {
+                                d[j][jn] = -gn * dp(p[i][jn]);
+                            }
                             d[j][js] = -gs * dp(p[i][js]);
                             ws.sys.upper[i][j] = -ge * dp(p[ie][j]);
                             ws.sys.lower[i][j] = -gw * dp(p[iw][j]);

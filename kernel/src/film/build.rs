@@ -53,6 +53,9 @@ pub(super) struct Geometry<T, const NX: usize, const NY: usize> {
     pub(super) c_mean: T,
     /// The polar form's centrifugal radial flux is on ([`Polar`]).
     pub(super) centrifugal: bool,
+    /// The polar form's outer edge (`j = NY − 1`) is sealed: no flow crosses it, and its
+    /// nodes are flux-balance rows of half a cell ([`Journal::seal_outer_edge`]).
+    pub(super) sealed: bool,
     /// Cell angle Δθ, rad: `2π/NX` around a journal; a polar form's sector over `NX`.
     pub(super) dth: T,
 }
@@ -163,6 +166,7 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize, const P: bool>
             y: [T::ZERO; NY],
             c_mean: T::ZERO,
             centrifugal: false,
+            sealed: false,
             dth,
         };
         for j in 0..NY {
@@ -313,6 +317,26 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize, const P: bool>
         } else {
             (T::ONE, T::ONE, T::ONE)
         }
+    }
+
+    /// Seals the outer edge of a polar film (a thrust face's sealed outer rim): no oil
+    /// crosses it; its nodes become flux-balance rows of the half cell inside the rim, their
+    /// outward face closed (no Poiseuille, no centrifugal flux). No effect on a journal.
+    pub(crate) fn seal_outer_edge(&mut self) {
+        self.geometry.sealed = P;
+    }
+
+    /// Whether row `j` is a sealed outer edge's (a flux-balance row of half a cell).
+    #[inline]
+    pub(super) fn sealed_row(&self, j: usize) -> bool {
+        P && self.geometry.sealed && j + 1 == NY
+    }
+
+    /// The share of a cell's circumferential faces and Couette flux that row `j`'s volume
+    /// spans: ½ on a sealed outer edge, 1 elsewhere.
+    #[inline]
+    pub(super) fn rim_share(&self, j: usize) -> T {
+        if self.sealed_row(j) { T::HALF } else { T::ONE }
     }
 
     /// Number of interior nodes held at the supply pressure (in supply grooves).

@@ -240,10 +240,13 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize, const P: bool>
                 let (jn, js) = ((j + 1).min(NY - 1), j.saturating_sub(1));
                 // The row's metric (polar form; ones for a journal).
                 let (mx, my, mu) = self.metric(j);
-                let kx = fc.kx * mx;
-                let (ky_n, ky_s) = (fc.ky * my, fc.ky * self.metric(js).1);
+                let rim = self.rim_share(j);
+                let kx = fc.kx * mx * rim;
+                // (A sealed outer edge's row has no north face.)
+                let ky_n = if j + 1 < NY { fc.ky * my } else { T::ZERO };
+                let ky_s = fc.ky * self.metric(js).1;
                 let kx3 = three * kx;
-                let u_dy = fc.u_half * mu * fc.dy;
+                let u_dy = fc.u_half * mu * rim * fc.dy;
                 // Poiseuille pressure differences: film pressures of the unknowns.
                 let pf = |u: T| self.cavitation.film_pressure(u).0;
                 let pc = pf(p[i][j]);

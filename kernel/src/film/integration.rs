@@ -97,7 +97,8 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize, const P: bool>
                 let h = self.h_node(&kin.pose, i, j);
                 h_min = h_min.min(h);
                 p_max = p_max.max(self.fp(p[i][j]));
-                let interior = j > 0 && j + 1 < NY;
+                // Flux-balance rows: the interior, and a sealed outer edge's.
+                let interior = j > 0 && (j + 1 < NY || self.sealed_row(j));
                 // A drained edge whose zero-gradient extrapolation dips below the model's
                 // floor is a ghost value outside the model's range, not a film state: it
                 // does not count (it would pin the whole film's minimum at 0).
@@ -137,6 +138,10 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize, const P: bool>
                 // The outward centrifugal flux: in at the inner edge, out at the outer.
                 inner -= ws.gy[i][0] * ws.lam[0] * ws.f[i][0];
                 outer += ws.gy[i][NY - 2] * ws.lam[NY - 2] * ws.f[i][NY - 2];
+            }
+            if self.sealed_row(NY - 1) {
+                // The face to the rim row is inside the film; nothing crosses the rim.
+                outer = T::ZERO;
             }
             edge_flows[0] += inner;
             edge_flows[1] += outer;

@@ -358,7 +358,9 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize, const P: bool>
             if (fp(p[i][1]) < p_amb) != (ws.rows[i][0] == Row::Drain) {
                 n += 1;
             }
-            if (fp(p[i][NY - 2]) < p_amb) != (ws.rows[i][NY - 1] == Row::Drain) {
+            if !self.sealed_row(NY - 1)
+                && (fp(p[i][NY - 2]) < p_amb) != (ws.rows[i][NY - 1] == Row::Drain)
+            {
                 n += 1;
             }
         }
