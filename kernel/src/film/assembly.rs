@@ -622,7 +622,7 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize, const P: bool>
                                 d[j][j] += k * ws.inv_eta * dc;
                             }
                             // (A sealed outer edge has no north face: jn = j, gn = 0.)
-                            if jn != j {
+                            if !P || jn != j {
                                 d[j][jn] = -gn * dp(p[i][jn]);
                             }
                             d[j][js] = -gs * dp(p[i][js]);
