@@ -567,23 +567,7 @@ impl RunUpCase {
         }
         for (i, f) in self.film.iter().enumerate() {
             let prefix = format!("film[{i}].");
-            if usize::from(f.node) >= n_nodes {
-                return Err(SimError::config(
-                    format!("{prefix}node"),
-                    format!("node {} does not exist (rotor has {n_nodes} nodes)", f.node),
-                ));
-            }
-            if f.name.is_empty()
-                || !f
-                    .name
-                    .chars()
-                    .all(|c| c.is_ascii_alphanumeric() || c == '-' || c == '_')
-            {
-                return Err(SimError::config(
-                    format!("{prefix}name"),
-                    "use letters, digits, '-' and '_'",
-                ));
-            }
+            check_site(&prefix, f.node, &f.name, n_nodes)?;
             f.geometry.validate(&prefix)?;
             f.fluid.validate(&prefix)?;
             if let Some(r) = &f.ring {
@@ -602,28 +586,12 @@ impl RunUpCase {
         }
         for (i, t) in self.thrust.iter().enumerate() {
             let prefix = format!("thrust[{i}].");
-            if usize::from(t.node) >= n_nodes {
-                return Err(SimError::config(
-                    format!("{prefix}node"),
-                    format!("node {} does not exist (rotor has {n_nodes} nodes)", t.node),
-                ));
-            }
+            check_site(&prefix, t.node, &t.name, n_nodes)?;
             let names = self
                 .film
                 .iter()
                 .map(|f| &f.name)
                 .chain(self.thrust[..i].iter().map(|t| &t.name));
-            if t.name.is_empty()
-                || !t
-                    .name
-                    .chars()
-                    .all(|c| c.is_ascii_alphanumeric() || c == '-' || c == '_')
-            {
-                return Err(SimError::config(
-                    format!("{prefix}name"),
-                    "use letters, digits, '-' and '_'",
-                ));
-            }
             for n in names {
                 if *n == t.name {
                     return Err(SimError::config(
@@ -675,4 +643,26 @@ impl RunUpCase {
         }
         Ok(())
     }
+}
+
+/// Checks the rotor node and the output name of a film or thrust face whose keys start with
+/// `prefix`.
+fn check_site(prefix: &str, node: u16, name: &str, n_nodes: usize) -> Result<(), SimError> {
+    if usize::from(node) >= n_nodes {
+        return Err(SimError::config(
+            format!("{prefix}node"),
+            format!("node {node} does not exist (rotor has {n_nodes} nodes)"),
+        ));
+    }
+    if name.is_empty()
+        || !name
+            .chars()
+            .all(|c| c.is_ascii_alphanumeric() || c == '-' || c == '_')
+    {
+        return Err(SimError::config(
+            format!("{prefix}name"),
+            "use letters, digits, '-' and '_'",
+        ));
+    }
+    Ok(())
 }

@@ -77,6 +77,7 @@
 //!   piecewise-linear JFO model), the residual norm of the line search, the diagnostics;
 //! - `integration.rs`: forces, moments, flows and friction of a converged film;
 //!   [`Journal::fraction_field`];
+//! - `storage.rs`: the storage weights of each time scheme and stage;
 //! - `history.rs`: the lubricant history: [`Journal::accept`], [`Journal::storage_error`];
 //! - `coefficients.rs`: [`Journal::coefficients`], [`Journal::coefficients_translational`]:
 //!   factorisation at the state, analytic residual derivatives, force responses;
@@ -104,6 +105,7 @@ mod inputs;
 mod integration;
 mod newton;
 mod outputs;
+mod storage;
 
 use assembly::Row;
 pub(crate) use build::Polar;
