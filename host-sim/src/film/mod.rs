@@ -5,7 +5,8 @@
 //! ([`FilmMotion`]), loads and their linearisation out ([`FilmLoad`]), history accepted or
 //! rejected, temperature set. `whirl bearing`, floating rings and the run-up all call films
 //! through this trait only; the grid size and the cavitation model are chosen once, in
-//! [`build_film`] (the one grid x cavitation dispatch of the crate).
+//! [`build_film`] (the journal films' grid x cavitation dispatch; a thrust face's is
+//! [`build_thrust`], behind [`ThrustBearing`], and [`ThrustAsFilm`] makes it a run-up film).
 //!
 //! | file | owns |
 //! |---|---|
