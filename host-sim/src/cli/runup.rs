@@ -257,6 +257,7 @@ pub fn run(args: &RunUpArgs) -> Result<String, SimError> {
         duration_s: Some(case.speed.duration),
         record_node: Some(run.record_name().to_string()),
         films: Some(films.clone()),
+        thrust_films: Some(case.thrust.iter().map(|t| t.name.clone()).collect()),
         wall_time_s: Some(wall),
         steps: Some(st.steps),
         rejected_steps: Some(st.rejected_steps),

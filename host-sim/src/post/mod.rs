@@ -373,7 +373,12 @@ pub fn report_recording(
                     &dir.join(&name),
                 ),
             );
+            let thrust = run.thrust_films.as_deref().unwrap_or(&[]);
             for (film, eps, _, ex, ey) in &film_data {
+                // A thrust face moves axially: it has no orbit to draw.
+                if thrust.iter().any(|t| t == film) {
+                    continue;
+                }
                 // (ex, ey) scaled to length eps: the orbit in units of the clearance, valid
                 // while the clearance changes with temperature.
                 let scaled = |i: usize| {

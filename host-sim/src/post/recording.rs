@@ -338,6 +338,10 @@ pub struct RunInfo {
     /// Names of the films with columns in `timeseries.csv`.
     #[serde(default)]
     pub films: Option<Vec<String>>,
+    /// Those of them that are thrust faces (an axial displacement, no orbit: no
+    /// `orbit_<film>.png`).
+    #[serde(default)]
+    pub thrust_films: Option<Vec<String>>,
     /// Wall-clock time of the run, s.
     #[serde(default)]
     pub wall_time_s: Option<f64>,

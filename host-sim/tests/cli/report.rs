@@ -127,3 +127,26 @@ fn whirl_report_writes_every_file_and_the_summary_keys() {
     );
     remove(&dir);
 }
+
+/// A film that `run.json` names a thrust face gets no orbit plot (it moves axially); the
+/// others keep theirs.
+#[test]
+fn thrust_faces_get_no_orbit_plot() {
+    let dir = synthetic_run("cli-thrust");
+    let run = dir.join("run.json");
+    let mut v: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&run).unwrap()).unwrap();
+    v["thrust_films"] = serde_json::json!([FILMS[1]]);
+    std::fs::write(&run, serde_json::to_string(&v).unwrap()).unwrap();
+    let s = json_of(whirl().arg("report").arg(&dir));
+    let files: Vec<&str> = s["files"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|f| f.as_str().unwrap())
+        .collect();
+    assert!(files.contains(&format!("orbit_{}.png", FILMS[0]).as_str()));
+    assert!(!files.contains(&format!("orbit_{}.png", FILMS[1]).as_str()));
+    assert!(!dir.join(format!("orbit_{}.png", FILMS[1])).exists());
+    remove(&dir);
+}
