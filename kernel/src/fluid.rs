@@ -1,4 +1,5 @@
-//! Lubricant properties: density, heat capacity and viscosity (Vogel law, S 31).
+//! Lubricant properties: density, heat capacity and viscosity (constant, Vogel law S 31,
+//! exponential law).
 
 use crate::Real;
 use crate::error::{ParamError, finite, positive};
@@ -18,6 +19,17 @@ pub enum Viscosity<T> {
         /// Temperature shift c, K (often negative, e.g. -150 K for mineral oils).
         c: T,
     },
+    /// Exponential (Reynolds) law η(T) = η_ref·exp(−β (T − T_ref)): a fit of a mineral oil
+    /// over a narrow temperature band.
+    Exponential {
+        /// Viscosity η_ref at the reference temperature, Pa·s.
+        eta_ref: T,
+        /// Reference temperature T_ref, K.
+        t_ref: T,
+        /// Temperature coefficient β, 1/K (≥ 0: the viscosity falls as the oil warms; 0 is
+        /// isoviscous).
+        beta: T,
+    },
 }
 
 impl<T: Real> Viscosity<T> {
@@ -30,6 +42,11 @@ impl<T: Real> Viscosity<T> {
         match *self {
             Self::Constant(eta) => eta,
             Self::Vogel { a, b, c } => a * (b / (temperature + c)).exp(),
+            Self::Exponential {
+                eta_ref,
+                t_ref,
+                beta,
+            } => eta_ref * (-(beta * (temperature - t_ref))).exp(),
         }
     }
 
@@ -47,6 +64,21 @@ impl<T: Real> Viscosity<T> {
                 positive(
                     self.at(temperature),
                     "Vogel viscosity at temperature (Pa s)",
+                )?;
+                Ok(())
+            }
+            Self::Exponential {
+                eta_ref,
+                t_ref,
+                beta,
+            } => {
+                positive(eta_ref, "reference viscosity eta_ref (Pa s)")?;
+                positive(t_ref, "reference temperature t_ref (K)")?;
+                crate::error::in_range(beta, T::ZERO, T::ONE, "viscosity coefficient beta (1/K)")?;
+                positive(temperature, "temperature (K)")?;
+                positive(
+                    self.at(temperature),
+                    "exponential viscosity at temperature (Pa s)",
                 )?;
                 Ok(())
             }
@@ -94,6 +126,37 @@ mod tests {
         assert!((eta - 3.40978e-3).abs() < 1e-8);
         // Viscosity falls with temperature.
         assert!(v.at(393.15) < eta);
+    }
+
+    /// Exponential law against a hand calculation: η_ref = 0.02 Pa s at 313.15 K, β = 0.03 /K;
+    /// at 353.15 K, 0.02·exp(−1.2) = 6.02388e-3 Pa s. η_ref exactly at T_ref (exp(0) = 1), and
+    /// isoviscous for β = 0.
+    #[test]
+    fn exponential_matches_closed_form() {
+        let v = Viscosity::Exponential {
+            eta_ref: 0.02,
+            t_ref: 313.15,
+            beta: 0.03,
+        };
+        let eta: f64 = v.at(353.15);
+        assert!((eta - 0.02 * (-1.2f64).exp()).abs() < 1e-15);
+        assert!((eta - 6.02388e-3).abs() < 1e-8);
+        assert_eq!(v.at(313.15), 0.02);
+        let flat = Viscosity::Exponential {
+            eta_ref: 0.02,
+            t_ref: 313.15,
+            beta: 0.0,
+        };
+        assert_eq!(flat.at(400.0), 0.02);
+        assert_eq!(
+            Viscosity::Exponential {
+                eta_ref: 0.02,
+                t_ref: 313.15,
+                beta: -0.01
+            }
+            .validate_at(300.0),
+            Err(ParamError::OutOfRange("viscosity coefficient beta (1/K)"))
+        );
     }
 
     #[test]

@@ -119,10 +119,12 @@ fn default_groove_depth() -> f64 {
 pub struct FluidConfig {
     /// Density ρ, kg/m³.
     pub density: f64,
-    /// Constant viscosity η, Pa·s (or give `[fluid.vogel]`).
+    /// Constant viscosity η, Pa·s (or give `[fluid.vogel]` or `[fluid.exponential]`).
     pub viscosity: Option<f64>,
     /// Vogel law η = a·exp(b/(T + c)).
     pub vogel: Option<VogelConfig>,
+    /// Exponential law η = η_ref·exp(−β (T − T_ref)).
+    pub exponential: Option<ExponentialConfig>,
     /// Film temperature, K (default 323.15 K): Vogel viscosity and gas solubility.
     #[serde(default = "default_temperature")]
     pub temperature: f64,
@@ -134,13 +136,18 @@ pub struct FluidConfig {
 impl FluidConfig {
     /// The kernel's fluid (validated by [`BearingCase::validate`] or the run-up's checks).
     pub fn kernel(&self) -> whirl_kernel::Fluid<f64> {
-        let viscosity = match &self.vogel {
-            Some(v) => whirl_kernel::Viscosity::Vogel {
+        let viscosity = match (&self.vogel, &self.exponential) {
+            (Some(v), _) => whirl_kernel::Viscosity::Vogel {
                 a: v.a,
                 b: v.b,
                 c: v.c,
             },
-            None => whirl_kernel::Viscosity::Constant(self.viscosity.unwrap_or(f64::NAN)),
+            (None, Some(e)) => whirl_kernel::Viscosity::Exponential {
+                eta_ref: e.eta_ref,
+                t_ref: e.t_ref,
+                beta: e.beta,
+            },
+            (None, None) => whirl_kernel::Viscosity::Constant(self.viscosity.unwrap_or(f64::NAN)),
         };
         whirl_kernel::Fluid {
             density: self.density,
@@ -155,6 +162,18 @@ fn default_temperature() -> f64 {
 }
 fn default_specific_heat() -> f64 {
     2000.0
+}
+
+/// `[fluid.exponential]`: η = η_ref·exp(−β (T − T_ref)).
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ExponentialConfig {
+    /// Viscosity at the reference temperature, Pa·s.
+    pub eta_ref: f64,
+    /// Reference temperature, K.
+    pub t_ref: f64,
+    /// Temperature coefficient, 1/K (0 to 1; 0 is isoviscous).
+    pub beta: f64,
 }
 
 /// `[fluid.vogel]`.
@@ -497,9 +516,19 @@ impl FluidConfig {
         positive(&k("density"), f.density, "kg/m^3")?;
         positive(&k("temperature"), f.temperature, "K")?;
         positive(&k("specific_heat"), f.specific_heat, "J/(kg K)")?;
-        match (&f.viscosity, &f.vogel) {
-            (Some(eta), None) => positive(&k("viscosity"), *eta, "Pa s")?,
-            (None, Some(v)) => {
+        match (&f.viscosity, &f.vogel, &f.exponential) {
+            (Some(eta), None, None) => positive(&k("viscosity"), *eta, "Pa s")?,
+            (None, None, Some(e)) => {
+                positive(&k("exponential.eta_ref"), e.eta_ref, "Pa s")?;
+                positive(&k("exponential.t_ref"), e.t_ref, "K")?;
+                if !(e.beta.is_finite() && (0.0..=1.0).contains(&e.beta)) {
+                    return Err(SimError::config(
+                        k("exponential.beta"),
+                        "must be in [0, 1] (1/K)",
+                    ));
+                }
+            }
+            (None, Some(v), None) => {
                 positive(&k("vogel.a"), v.a, "Pa s")?;
                 finite(&k("vogel.b"), v.b, "K")?;
                 finite(&k("vogel.c"), v.c, "K")?;
@@ -513,7 +542,7 @@ impl FluidConfig {
             _ => {
                 return Err(SimError::config(
                     k("viscosity"),
-                    "give exactly one of viscosity (Pa s) or [fluid.vogel]",
+                    "give exactly one of viscosity (Pa s), [fluid.vogel] or [fluid.exponential]",
                 ));
             }
         }

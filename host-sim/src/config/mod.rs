@@ -24,8 +24,8 @@ mod thrust;
 
 pub use bearing::{
     BearingCase, CavitationConfig, CavitationModel, CircumferentialGrooveConfig, EdgeConfig,
-    FluidConfig, GeometryConfig, GridConfig, GrooveConfig, MultilobeConfig, OperatingConfig,
-    ThermalConfig, VogelConfig,
+    ExponentialConfig, FluidConfig, GeometryConfig, GridConfig, GrooveConfig, MultilobeConfig,
+    OperatingConfig, ThermalConfig, VogelConfig,
 };
 pub use ring::{ChannelConfig, ContactConfig, RingConfig, RingKind};
 pub use rotor::{

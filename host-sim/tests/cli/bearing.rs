@@ -271,3 +271,53 @@ fn whirl_bearing_runs_the_jfo_model() {
     assert!(v["min_fraction"].as_f64().unwrap() < 1.0);
     let _ = std::fs::remove_dir_all(dir);
 }
+
+/// `[fluid.exponential]`: the film uses η(T) = η_ref·exp(−β (T − T_ref)) at the film
+/// temperature. A law that gives the example's 0.02 Pa s at its 323.15 K (η_ref = 0.04 Pa s,
+/// β = 0.05 /K, T_ref = 323.15 K − ln 2/β) solves the example's film: the same equilibrium to
+/// the round-off of exp (1e-9 of the eccentricity ratio, far below a 1 % viscosity change's
+/// effect).
+#[test]
+fn exponential_viscosity_law_is_used_at_the_film_temperature() {
+    let beta: f64 = 0.05;
+    let t_ref = 323.15 - std::f64::consts::LN_2 / beta;
+    let law = format!("[fluid.exponential]\neta_ref = 0.04\nt_ref = {t_ref:.17e}\nbeta = {beta}\n");
+    let text = edited_example(
+        "bearing.toml",
+        &[
+            ("viscosity = 0.02 ", "# viscosity = 0.02 "),
+            ("[operating]", &format!("{law}\n[operating]")),
+        ],
+    );
+    let path = temp_dir("bearing").join("exponential.toml");
+    std::fs::write(&path, text).unwrap();
+    let e = json_of(whirl().arg("bearing").arg(&path).arg("--json"));
+    let c = json_of(
+        whirl()
+            .arg("bearing")
+            .arg(example("bearing.toml"))
+            .arg("--json"),
+    );
+    let (ee, ec) = (
+        e["eccentricity_ratio"].as_f64().unwrap(),
+        c["eccentricity_ratio"].as_f64().unwrap(),
+    );
+    assert!((ee - ec).abs() <= 1e-9 * ec, "{ee} vs {ec}");
+    // A negative coefficient is an error naming the key.
+    let bad = edited_example(
+        "bearing.toml",
+        &[
+            ("viscosity = 0.02 ", "# viscosity = 0.02 "),
+            (
+                "[operating]",
+                "[fluid.exponential]\neta_ref = 0.04\nt_ref = 300.0\nbeta = -0.05\n\n[operating]",
+            ),
+        ],
+    );
+    let out = run_case(&bad);
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        !out.status.success() && err.contains("fluid.exponential.beta"),
+        "{err}"
+    );
+}
