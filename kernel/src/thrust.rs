@@ -556,26 +556,32 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Thrust<T, C, N
     }
 
     /// The storage's local error estimate over the step just solved
-    /// ([`Journal::storage_error`]): the root mean square over all pads' flow nodes, pad
-    /// `k`'s earlier content at `earlier[k]` (an empty slice: none). The workspace must hold
-    /// the last pad's solve (as [`Thrust::solve`] leaves it): the pads' row kinds are
-    /// alike but for cavitation, so each pad counts its own flow nodes as the states say.
+    /// ([`Journal::storage_error`]): the root mean square over all pads' flow nodes, with
+    /// `earlier` the pads' contents one accepted step before the states' second slot and the
+    /// step from it (`(contents, Δt)`, pad `k`'s at `contents[k]`; `None`: not that deep).
+    /// The flow nodes are those of the workspace's last solve (the last pad's, as
+    /// [`Thrust::solve`] leaves it): every pad's rows are alike but for the nodes a
+    /// complementarity model (Swift-Stieber, JFO) puts on the cavitation pressure, which the
+    /// estimate then counts as the last pad has them.
     pub fn storage_error<S>(
         &self,
         states: &[FilmState<T, NX, NY>],
         ws: &Workspace<T, NX, NY, S>,
         kin: &ThrustKinematics<T>,
         transient: &Transient<T>,
-        earlier: &[EarlierContent<'_, T, NX, NY>],
+        earlier: Option<(&[Field<T, NX, NY>], T)>,
         tol: StorageTolerance<T>,
     ) -> Result<T, SolveError> {
         self.check(states.len())?;
         let mut sum = T::ZERO;
         for (k, state) in states.iter().enumerate() {
             let (_, pk) = pad_frame(kin, self.turn(k));
-            let e =
-                self.film
-                    .storage_error(state, ws, &pk, transient, earlier.get(k).copied(), tol)?;
+            let before = earlier.and_then(|(contents, dt)| {
+                contents.get(k).map(|volume| EarlierContent { volume, dt })
+            });
+            let e = self
+                .film
+                .storage_error(state, ws, &pk, transient, before, tol)?;
             sum += e * e;
         }
         Ok((sum / T::from_usize(states.len())).sqrt())

@@ -489,9 +489,9 @@ fn axial_equilibrium_carries_the_load() {
 /// mass-conserving ones close their oil balance.
 #[test]
 fn every_cavitation_model_solves_the_reference_face() {
-    /// Spread of the axial force over the models, relative: they differ in the few cavitated
-    /// or drained nodes at the rims and the trailing edges.
-    const MODEL_SPREAD: f64 = 0.02;
+    /// Spread of the axial force over the models, relative: they differ only in the rim nodes
+    /// below the two-phase oil's saturation pressure (measured 5e-5).
+    const MODEL_SPREAD: f64 = 1e-3;
     let b = |edges| Boundary {
         ambient_pressure: AMBIENT,
         supply_pressure: SUPPLY,

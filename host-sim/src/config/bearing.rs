@@ -2,7 +2,6 @@
 //! (`speed_rpm`, `*_deg`). Unknown keys are errors. See `docs/bearing-case.md`.
 
 use super::check::{finite, non_negative, positive};
-use super::{parse_error, read_case};
 use crate::SimError;
 use serde::Deserialize;
 
@@ -336,13 +335,12 @@ impl Default for GridConfig {
 impl BearingCase {
     /// Reads and parses a case file.
     pub fn from_file(path: &std::path::Path) -> Result<Self, SimError> {
-        let text = read_case(path)?;
-        toml::from_str(&text).map_err(|e| parse_error(&path.display().to_string(), &text, &e))
+        super::load_case(path)
     }
 
     /// Parses a case from TOML text.
     pub fn from_toml(text: &str) -> Result<Self, SimError> {
-        toml::from_str(text).map_err(|e| parse_error("<text>", text, &e))
+        super::parse_case("<text>", text)
     }
 
     /// Checks every value, naming the key and its unit.

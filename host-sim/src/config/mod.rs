@@ -60,6 +60,21 @@ pub fn parse_error(path: &str, text: &str, e: &toml::de::Error) -> SimError {
     }
 }
 
+/// A case file of type `T`: read, then parsed ([`parse_case`]).
+pub(crate) fn load_case<T: serde::de::DeserializeOwned>(
+    path: &std::path::Path,
+) -> Result<T, SimError> {
+    parse_case(&path.display().to_string(), &read_case(path)?)
+}
+
+/// A case of type `T` from the TOML `text` of the file `path` (named in errors).
+pub(crate) fn parse_case<T: serde::de::DeserializeOwned>(
+    path: &str,
+    text: &str,
+) -> Result<T, SimError> {
+    toml::from_str(text).map_err(|e| parse_error(path, text, &e))
+}
+
 /// The text of the case file at `path`; an unreadable file is a [`SimError::Parse`] naming it.
 pub fn read_case(path: &std::path::Path) -> Result<String, SimError> {
     std::fs::read_to_string(path).map_err(|e| SimError::Parse {

@@ -3,7 +3,7 @@
 //! `docs/thrust.md`.
 
 use super::check::{finite, positive};
-use super::{CavitationConfig, FluidConfig, parse_error, read_case};
+use super::{CavitationConfig, FluidConfig};
 use crate::SimError;
 use serde::Deserialize;
 
@@ -107,13 +107,12 @@ pub const THRUST_GRIDS: [[usize; 2]; 4] = [[8, 6], [15, 8], [30, 12], [60, 24]];
 impl ThrustCase {
     /// Reads and parses a case file.
     pub fn from_file(path: &std::path::Path) -> Result<Self, SimError> {
-        let text = read_case(path)?;
-        toml::from_str(&text).map_err(|e| parse_error(&path.display().to_string(), &text, &e))
+        super::load_case(path)
     }
 
     /// Parses a case from TOML text.
     pub fn from_toml(text: &str) -> Result<Self, SimError> {
-        toml::from_str(text).map_err(|e| parse_error("<text>", text, &e))
+        super::parse_case("<text>", text)
     }
 
     /// Checks every value, naming the key and its unit.

@@ -4,16 +4,14 @@
 //!
 //! Grids offered: 32x8, 48x10, 80x13, 160x26 (`NX x NY`: cells around x nodes across).
 
+use super::cavitation::{WithCavitation, with_cavitation};
 use super::{FilmBearing, FilmLoad, FilmMotion, Linearise, Matrices4};
 use crate::SimError;
-use crate::config::{
-    BearingCase, CavitationConfig, CavitationModel, EdgeConfig, FluidConfig, GeometryConfig,
-};
+use crate::config::{BearingCase, CavitationConfig, EdgeConfig, FluidConfig, GeometryConfig};
 use whirl_kernel::{
     AxialGroove, Boundary, Cavitation, Channel, CircumferentialGroove, EarlierContent, Edges,
-    ElrodAdams, Field, FilmOutput, FilmState, Gap, Grid, Grooved, HalfSommerfeld, Journal,
-    Kinematics, Multilobe, NotFed, PlainBore, Pose, PoseRate, SolveOptions, StorageTolerance,
-    SwiftStieber, TimeScheme, Transient, TwoPhase, Workspace,
+    Field, FilmOutput, FilmState, Gap, Grid, Grooved, Journal, Kinematics, Multilobe, NotFed,
+    PlainBore, Pose, PoseRate, SolveOptions, StorageTolerance, TimeScheme, Transient, Workspace,
 };
 
 /// Bore profile chosen at run time.
@@ -472,37 +470,27 @@ pub fn build_film(
             name: name.to_string(),
         }))
     }
+    struct Make<'s, 'a, const NX: usize, const NY: usize> {
+        spec: &'s FilmSpec<'a>,
+        name: &'s str,
+        prefix: &'s str,
+    }
+    impl<const NX: usize, const NY: usize> WithCavitation for Make<'_, '_, NX, NY> {
+        type Output = Box<dyn FilmBearing>;
+        fn with<C: Cavitation<f64> + Send + Copy + 'static>(
+            self,
+            model: C,
+        ) -> Result<Self::Output, SimError> {
+            make::<C, NX, NY>(self.spec, model, self.name, self.prefix)
+        }
+    }
     fn with_grid<const NX: usize, const NY: usize>(
         spec: &FilmSpec<'_>,
         name: &str,
         prefix: &str,
     ) -> Result<Box<dyn FilmBearing>, SimError> {
-        let c = spec.cavitation;
-        match c.model {
-            CavitationModel::TwoPhase => {
-                let m = TwoPhase::new(
-                    c.reference_pressure,
-                    c.reference_temperature,
-                    c.bubble_content,
-                    c.bunsen,
-                )
-                .map_err(|e| SimError::config(format!("{prefix}cavitation"), e.to_string()))?;
-                make::<_, NX, NY>(spec, m, name, prefix)
-            }
-            CavitationModel::HalfSommerfeld => {
-                make::<_, NX, NY>(spec, HalfSommerfeld, name, prefix)
-            }
-            CavitationModel::SwiftStieber => {
-                let p_cav = c.cavitation_pressure.unwrap_or(spec.ambient_pressure);
-                make::<_, NX, NY>(spec, SwiftStieber { p_cav }, name, prefix)
-            }
-            CavitationModel::Jfo => {
-                let p_cav = c.cavitation_pressure.unwrap_or(spec.ambient_pressure);
-                let m = ElrodAdams::new(p_cav)
-                    .map_err(|e| SimError::config(format!("{prefix}cavitation"), e.to_string()))?;
-                make::<_, NX, NY>(spec, m, name, prefix)
-            }
-        }
+        let m = Make::<NX, NY> { spec, name, prefix };
+        with_cavitation(spec.cavitation, spec.ambient_pressure, prefix, m)
     }
     match grid {
         (32, 8) => with_grid::<32, 8>(spec, name, prefix),

@@ -12,6 +12,7 @@
 //! |---|---|
 //! | `mod.rs` | the trait and its value types |
 //! | `journal.rs` | the kernel-backed journal / squeeze film: case tables -> kernel film, the grid x cavitation dispatch |
+//! | `cavitation.rs` | the one mapping of a `[cavitation]` table onto the kernel's models, for every film kind |
 //! | `contact.rs` | the contact law of a film's surfaces (floating rings) |
 //! | `equilibrium.rs` | the static equilibrium of one film's journal under a load (the host's one Newton-equilibrium helper) |
 //! | `report.rs` | the engineering figures of one film at equilibrium ([`FilmReport`]) |
@@ -20,6 +21,7 @@
 //! Layer: uses [`crate::config`] and the kernel; used by [`crate::bearing`], [`crate::ring`],
 //! [`crate::runup`] and the CLI.
 
+mod cavitation;
 mod contact;
 mod equilibrium;
 mod journal;

@@ -5,14 +5,12 @@
 //! Grids offered per pad (`[cells over one pad pitch, radial nodes]`): 8x6, 15x8, 30x12 (the
 //! seed's), 60x24.
 
+use super::cavitation::{WithCavitation, with_cavitation};
 use crate::SimError;
-use crate::config::{
-    CavitationConfig, CavitationModel, EdgeConfig, FluidConfig, ThrustGeometryConfig,
-};
+use crate::config::{CavitationConfig, EdgeConfig, FluidConfig, ThrustGeometryConfig};
 use whirl_kernel::{
-    Boundary, Cavitation, EarlierContent, Edges, ElrodAdams, Field, FilmState, HalfSommerfeld,
-    SolveOptions, StorageTolerance, SwiftStieber, Thrust, ThrustKinematics, ThrustOutput,
-    ThrustPads, TimeScheme, Transient, TwoPhase, Workspace,
+    Boundary, Cavitation, Edges, Field, FilmState, SolveOptions, StorageTolerance, Thrust,
+    ThrustKinematics, ThrustOutput, ThrustPads, TimeScheme, Transient, Workspace,
 };
 
 /// The keys that define one thrust face, shared by `whirl thrust` and the run-up.
@@ -330,21 +328,15 @@ impl<C: Cavitation<f64> + Send + Copy + 'static, const NX: usize, const NY: usiz
         let Some((kin, transient)) = self.last else {
             return Ok(0.0);
         };
-        let earlier: Vec<EarlierContent<'_, f64, NX, NY>> = match self.earlier_dt {
-            Some(dt) => self
-                .earlier
-                .iter()
-                .map(|volume| EarlierContent { volume, dt })
-                .collect(),
-            None => Vec::new(),
-        };
+        // (No allocation on the time step's path: the contents are lent as they are.)
+        let earlier = self.earlier_dt.map(|dt| (self.earlier.as_slice(), dt));
         self.thrust
             .storage_error(
                 &self.states,
                 &self.ws,
                 &kin,
                 &transient,
-                &earlier,
+                earlier,
                 StorageTolerance { atol, rtol },
             )
             .map_err(|e| self.error("storage error estimate", e))
@@ -439,39 +431,27 @@ pub fn build_thrust(
             name: name.to_string(),
         }))
     }
+    struct Make<'s, 'a, const NX: usize, const NY: usize> {
+        spec: &'s ThrustSpec<'a>,
+        name: &'s str,
+        prefix: &'s str,
+    }
+    impl<const NX: usize, const NY: usize> WithCavitation for Make<'_, '_, NX, NY> {
+        type Output = Box<dyn ThrustBearing>;
+        fn with<C: Cavitation<f64> + Send + Copy + 'static>(
+            self,
+            model: C,
+        ) -> Result<Self::Output, SimError> {
+            make::<C, NX, NY>(self.spec, model, self.name, self.prefix)
+        }
+    }
     fn with_grid<const NX: usize, const NY: usize>(
         spec: &ThrustSpec<'_>,
         name: &str,
         prefix: &str,
     ) -> Result<Box<dyn ThrustBearing>, SimError> {
-        let c = spec.cavitation;
-        let cav_err = |e: whirl_kernel::ParamError| {
-            SimError::config(format!("{prefix}cavitation"), e.to_string())
-        };
-        match c.model {
-            CavitationModel::TwoPhase => {
-                let m = TwoPhase::new(
-                    c.reference_pressure,
-                    c.reference_temperature,
-                    c.bubble_content,
-                    c.bunsen,
-                )
-                .map_err(cav_err)?;
-                make::<_, NX, NY>(spec, m, name, prefix)
-            }
-            CavitationModel::HalfSommerfeld => {
-                make::<_, NX, NY>(spec, HalfSommerfeld, name, prefix)
-            }
-            CavitationModel::SwiftStieber => {
-                let p_cav = c.cavitation_pressure.unwrap_or(spec.ambient_pressure);
-                make::<_, NX, NY>(spec, SwiftStieber { p_cav }, name, prefix)
-            }
-            CavitationModel::Jfo => {
-                let p_cav = c.cavitation_pressure.unwrap_or(spec.ambient_pressure);
-                let m = ElrodAdams::new(p_cav).map_err(cav_err)?;
-                make::<_, NX, NY>(spec, m, name, prefix)
-            }
-        }
+        let m = Make::<NX, NY> { spec, name, prefix };
+        with_cavitation(spec.cavitation, spec.ambient_pressure, prefix, m)
     }
     crate::config::check_thrust_grid(&format!("{prefix}grid.per_pad"), per_pad)?;
     match per_pad {
