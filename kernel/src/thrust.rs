@@ -223,8 +223,21 @@ pub struct ThrustOutput<T> {
     /// Torque the film exerts against the runner's spin, N·m (about −z for ω > 0: the drive
     /// supplies it; positive for a braking film).
     pub friction_torque: T,
-    /// Power dissipated in the film, W.
+    /// Friction power of the film, W (the runner's torque times its spin).
     pub power_loss: T,
+    /// Viscous dissipation of the film, W ([`FilmOutput::dissipation`]: the Couette and
+    /// Poiseuille flows' work; what heats the oil).
+    pub dissipation: T,
+    /// Gross flow from the grooves into the pads, m³/s ([`FilmOutput::groove_feed`]).
+    pub groove_feed: T,
+    /// Gross flow from the pads into the grooves, m³/s ([`FilmOutput::groove_return`]).
+    pub groove_return: T,
+    /// Gross flow drawn in through the inner and outer radius, m³/s.
+    pub edge_inflow: T,
+    /// Gross flow out through the inner and outer radius, m³/s.
+    pub edge_outflow: T,
+    /// `∬ F/h dA` over the pads, m ([`FilmOutput::inverse_gap_area`]).
+    pub inverse_gap_area: T,
     /// Minimum film thickness, m.
     pub min_film: T,
     /// Maximum absolute pressure, Pa.
@@ -258,6 +271,12 @@ impl<T: Real> ThrustOutput<T> {
             moment: [self.moment[0] + o.moment[0], self.moment[1] + o.moment[1]],
             friction_torque: self.friction_torque + o.friction_torque,
             power_loss: self.power_loss + o.power_loss,
+            dissipation: self.dissipation + o.dissipation,
+            groove_feed: self.groove_feed + o.groove_feed,
+            groove_return: self.groove_return + o.groove_return,
+            edge_inflow: self.edge_inflow + o.edge_inflow,
+            edge_outflow: self.edge_outflow + o.edge_outflow,
+            inverse_gap_area: self.inverse_gap_area + o.inverse_gap_area,
             min_film: self.min_film.min(o.min_film),
             max_pressure: self.max_pressure.max(o.max_pressure),
             min_fraction: self.min_fraction.min(o.min_fraction),
@@ -284,6 +303,12 @@ impl<T: Real> ThrustOutput<T> {
             moment: out.moment,
             friction_torque: if omega < T::ZERO { -torque } else { torque },
             power_loss: out.power_loss,
+            dissipation: out.dissipation,
+            groove_feed: out.groove_feed,
+            groove_return: out.groove_return,
+            edge_inflow: out.edge_inflow,
+            edge_outflow: out.edge_outflow,
+            inverse_gap_area: out.inverse_gap_area,
             min_film: out.h_min,
             max_pressure: out.p_max,
             min_fraction: out.fraction_min,

@@ -11,4 +11,5 @@ mod film_dynamic;
 mod film_jfo;
 mod film_properties;
 mod random_poses;
+mod thermal;
 mod thrust;

@@ -61,6 +61,11 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize, const P: bool>
         let mut storage = T::ZERO;
         let mut source = T::ZERO;
         let mut channel_flows = [T::ZERO; MAX_CHANNELS];
+        // Viscous dissipation, W; gross flows through the edges, m³/s; ∬ F/h dA, m.
+        let mut dissipation = T::ZERO;
+        let mut edge_in = T::ZERO;
+        let mut edge_out = T::ZERO;
+        let mut inverse_gap_area = T::ZERO;
         let inv_eta = T::ONE / eta;
         for (q, c) in channel_flows
             .iter_mut()
@@ -122,6 +127,10 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize, const P: bool>
                 let couette = eta * f_shear * (uh - us) / h;
                 tj += rj * (couette - h * T::HALF * dpdx) * da;
                 tb += rj * (-couette - h * T::HALF * dpdx) * da;
+                // The Couette flow's share of the dissipation, η F (u_H − u_S)²/h per unit
+                // area (its Poiseuille share is on the faces, below).
+                dissipation += couette * (uh - us) * da;
+                inverse_gap_area += ws.f[i][j] / h * da;
                 if interior {
                     let (rf, _) = self.flow_residual(ws, p, i, j);
                     storage += ws.sa[i][j] * ws.f[i][j] - ws.sb[i][j];
@@ -143,10 +152,16 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize, const P: bool>
                 // The face to the rim row is inside the film; nothing crosses the rim.
                 outer = T::ZERO;
             }
+            for q in [inner, outer] {
+                edge_out += q.max(T::ZERO);
+                edge_in += (-q).max(T::ZERO);
+            }
             edge_flows[0] += inner;
             edge_flows[1] += outer;
             side += inner + outer;
         }
+        let (poiseuille, groove_feed, groove_return) = self.face_integrals(ws, p);
+        dissipation += poiseuille;
         // The supply grooves' true footprint (see [`Journal::fed_edges`]).
         let p_sup = self.load(self.boundary.supply_pressure);
         // (The clamps are no-ops that keep every index provably in range: the firmware's
@@ -218,8 +233,80 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize, const P: bool>
             torque_journal: tj,
             torque_bushing: tb,
             power_loss: -(tj * kin.omega_journal + tb * kin.omega_bushing),
+            dissipation,
+            groove_feed,
+            groove_return,
+            edge_inflow: edge_in,
+            edge_outflow: edge_out,
+            inverse_gap_area,
             info,
         }
+    }
+
+    /// The Poiseuille flows' dissipation `Σ g Δp²` over every face (W: a face's
+    /// `∫ h³|∇p|²/(12η) dA` on its conductance `g`, the pressure drop across it; with the
+    /// Couette share of [`Journal::output`] the film's `∬ (η F (u_H − u_S)²/h +
+    /// h³|∇p|²/(12η)) dA`, the cross term of the two profiles integrating to zero across the
+    /// gap), and the gross exchange of the supply grooves with the lands, m³/s: what the
+    /// fed nodes send into their land neighbours (`feed`) and what arrives from them
+    /// (`return`, the hot oil a groove receives), over the faces between a fed node and a
+    /// land node of the interior (a groove's flow straight out through a film edge is
+    /// neither). The radial centrifugal flow of a thrust face enters the exchange but not
+    /// the dissipation (its velocity profile is not the Poiseuille parabola; its work is a
+    /// correction of the order of the film's inertia, which the model leaves out).
+    fn face_integrals(&self, ws: &Solver<T, NX, NY>, p: &Field<T, NX, NY>) -> (T, T, T) {
+        let g = &self.geometry;
+        let mut diss = T::ZERO;
+        let (mut feed, mut ret) = (T::ZERO, T::ZERO);
+        // Flow rows of the interior: a land node a groove can feed.
+        let land = |i: usize, j: usize| {
+            j > 0 && (j + 1 < NY || self.sealed_row(j)) && !g.fed[i % NX][j.min(NY - 1)]
+        };
+        let mut exchange = |q: T| {
+            if q > T::ZERO {
+                feed += q;
+            } else {
+                ret -= q;
+            }
+        };
+        let cf = |on: bool, k: T| if on { k } else { T::ZERO };
+        let centrifugal = P && ws.centrifugal;
+        for i in 0..NX {
+            let (ie, iw) = (east::<NX>(i), west::<NX>(i));
+            for j in 0..NY {
+                let pc = self.fp(p[i][j]);
+                let de = pc - self.fp(p[ie][j]);
+                diss += ws.gx[i][j] * de * de;
+                if j + 1 < NY {
+                    let dn = pc - self.fp(p[i][j + 1]);
+                    diss += ws.gy[i][j] * dn * dn;
+                }
+                if !(g.fed[i][j] && j > 0 && j + 1 < NY) {
+                    continue;
+                }
+                let (fe, fw) = if ws.forward {
+                    (ws.f[i][j], ws.f[iw][j])
+                } else {
+                    (ws.f[ie][j], ws.f[i][j])
+                };
+                if land(ie, j) {
+                    exchange(ws.gx[i][j] * de + ws.cx[i][j] * fe);
+                }
+                if land(iw, j) {
+                    exchange(ws.gx[iw][j] * (pc - self.fp(p[iw][j])) - ws.cx[iw][j] * fw);
+                }
+                let (jn, js) = ((j + 1).min(NY - 1), j - 1);
+                if land(i, jn) {
+                    let lam = cf(centrifugal, ws.lam[j] * ws.f[i][j]);
+                    exchange(ws.gy[i][j] * (pc - self.fp(p[i][jn]) + lam));
+                }
+                if land(i, js) {
+                    let lam = cf(centrifugal, ws.lam[js] * ws.f[i][js]);
+                    exchange(ws.gy[i][js] * (pc - self.fp(p[i][js]) - lam));
+                }
+            }
+        }
+        (diss, feed, ret)
     }
 
     /// The corrections of the force integrals for the edges of the supply grooves.

@@ -67,8 +67,33 @@ pub struct FilmOutput<T> {
     pub torque_journal: T,
     /// Torque of the film on the bore about +Z, N·m.
     pub torque_bushing: T,
-    /// Power dissipated in the film, W (−(T_S ω_S + T_H ω_H)).
+    /// Friction power of the film, W: the power the spinning surfaces put in against their
+    /// torques, −(T_S ω_S + T_H ω_H) (zero for a squeeze film, whose surfaces do not spin).
     pub power_loss: T,
+    /// Power dissipated in the film by viscous shear, W: `∬ (η F_s (u_H − u_S)²/h +
+    /// h³|∇p|²/(12η)) dA` (`F_s` the lubricant fraction where the model's shear scales with
+    /// it, else 1), the Couette and the Poiseuille flows' work; what heats the oil. For a
+    /// spinning journal close to [`FilmOutput::power_loss`] (they differ by the pressure
+    /// work of the flows through the film's boundaries); a squeeze film dissipates the work
+    /// of its force on the moving journal.
+    pub dissipation: T,
+    /// Gross flow from the supply grooves into their neighbouring land volumes, m³/s (fresh
+    /// and recirculated oil entering the lands).
+    pub groove_feed: T,
+    /// Gross flow from the lands into the supply grooves, m³/s (the film's oil that a groove
+    /// receives, carried in by the Couette flow); `groove_feed − groove_return` is the net
+    /// groove supply of the lands.
+    pub groove_return: T,
+    /// Gross flow drawn in through the film's edges, m³/s (≥ 0).
+    pub edge_inflow: T,
+    /// Gross flow out through the film's edges, m³/s (≥ 0; `edge_outflow − edge_inflow`
+    /// is [`FilmOutput::side_flow`]).
+    pub edge_outflow: T,
+    /// `∬ F/h dA` over the film, m: times `6 k` (the oil's conductivity) the heat
+    /// conductance of each wall from the film's mean temperature, W/K, for the parabolic
+    /// temperature profile of uniform dissipation across the gap (the lumped thermal
+    /// model's, [`crate::thermal`]); the liquid share `F` conducts.
+    pub inverse_gap_area: T,
     /// Solver diagnostics.
     pub info: SolveInfo,
 }
