@@ -35,5 +35,8 @@ pub use gap::{
 };
 pub use grid::{Field, Grid};
 pub use real::Real;
-pub use thermal::{LumpedFilm, ThermalClearance};
+pub use thermal::{
+    FilmBalance, FilmFlows, FilmTemperatures, LumpedFilm, OilPath, ThermalClearance,
+    ThermalNetwork, Wall,
+};
 pub use thrust::{Thrust, ThrustCoefficients, ThrustKinematics, ThrustOutput, ThrustPads};

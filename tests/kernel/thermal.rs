@@ -172,3 +172,76 @@ fn gross_groove_and_edge_flows_net_to_the_supply_and_side_flows() {
     assert!((side - out.side_flow).abs() <= GROSS_FLOW_RTOL * out.edge_outflow);
     assert!(out.edge_inflow >= 0.0);
 }
+
+/// Round-off of a clearance built into the bore against the same clearance reached by a
+/// change (the node clearances differ by an ulp or two), relative to the force.
+const CLEARANCE_CHANGE_RTOL: f64 = 1e-9;
+
+/// A uniform clearance change is the bore built with the changed clearance: the same
+/// film force at the same pose, and the history carried across keeps each node's
+/// lubricant fraction.
+#[test]
+fn a_clearance_change_is_the_bore_built_with_that_clearance() {
+    const NX: usize = 32;
+    const NY: usize = 8;
+    let dc = 4e-6;
+    let mut changed: Journal<f64, _, NX, NY> =
+        fixtures::plain_journal(fixtures::two_phase::<f64>()).unwrap();
+    let built: Journal<f64, _, NX, NY> = fixtures::plain_journal_with(
+        fixtures::PLAIN_RADIUS,
+        fixtures::PLAIN_WIDTH,
+        PLAIN_CLEARANCE + dc,
+        fixtures::two_phase::<f64>(),
+    )
+    .unwrap();
+    let kin = Kinematics::steady(pose(0.0, -30e-6), TAU * 50.0, T_FILM);
+    // A history stored before the change, at the old clearance.
+    let mut st: Box<FilmState<f64, NX, NY>> = Box::new(FilmState::new(fixtures::AMBIENT));
+    let mut ws: Box<Workspace<f64, NX, NY>> = Box::new(Workspace::new());
+    changed
+        .solve(&mut st, &mut ws, &kin, &SolveOptions::default())
+        .unwrap();
+    changed
+        .accept(&mut st, &kin, &whirl_kernel::Transient::QuasiStatic)
+        .unwrap();
+    let before = changed.fraction_field(&st, T_FILM);
+    let content_before = st.volume_prev;
+    changed.set_clearance_change(dc).unwrap();
+    assert_eq!(changed.clearance_change(), dc);
+    assert!((changed.mean_clearance() - built.mean_clearance()).abs() < 1e-18);
+    let a = solve(&changed, &kin);
+    let b = solve(&built, &kin);
+    let rel = ((a.force[0] - b.force[0]).powi(2) + (a.force[1] - b.force[1]).powi(2)).sqrt()
+        / (b.force[0].powi(2) + b.force[1].powi(2)).sqrt();
+    println!(
+        "clearance change: force {:?} vs built {:?} N, rel {rel:.2e}",
+        a.force, b.force
+    );
+    assert!(rel < CLEARANCE_CHANGE_RTOL);
+    // The carried history: contents scaled by h_new/h_old at the stored pose.
+    changed.carry_history(&mut st, 0.0);
+    let h = |c: f64, i: usize| {
+        let th = (i as f64 + 0.5) * TAU / NX as f64;
+        c + 30e-6 * th.sin()
+    };
+    for i in 0..NX {
+        for j in 0..NY {
+            let k = h(PLAIN_CLEARANCE + dc, i) / h(PLAIN_CLEARANCE, i);
+            assert!(
+                (st.volume_prev[i][j] - k * content_before[i][j]).abs()
+                    < 1e-12 * k * content_before[i][j]
+            );
+            // The fraction F = V/h of each node is what it was.
+            let f = st.volume_prev[i][j] / h(PLAIN_CLEARANCE + dc, i);
+            assert!(
+                (f - before[i][j]).abs() < 1e-9,
+                "{i} {j}: {f} vs {}",
+                before[i][j]
+            );
+        }
+    }
+    // A change that closes the bore is refused, and leaves the film as it was.
+    assert!(changed.set_clearance_change(-PLAIN_CLEARANCE).is_err());
+    assert_eq!(changed.clearance_change(), dc);
+    assert!(changed.set_clearance_change(f64::NAN).is_err());
+}

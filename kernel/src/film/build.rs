@@ -3,7 +3,7 @@
 //! evaluated from that precomputed geometry.
 
 use super::Boundary;
-use super::{Channel, Edges, Journal, MAX_CHANNELS};
+use super::{Channel, Edges, FilmState, Journal, MAX_CHANNELS};
 use crate::Real;
 use crate::cavitation::{Cavitation, Treatment};
 use crate::error::{ParamError, positive};
@@ -51,6 +51,9 @@ pub(super) struct Geometry<T, const NX: usize, const NY: usize> {
     pub(super) channel: [[u8; NY]; NX],
     pub(super) y: [T; NY],
     pub(super) c_mean: T,
+    /// The uniform clearance change applied since the bore was sampled, m
+    /// ([`Journal::set_clearance_change`]).
+    pub(super) dc: T,
     /// The polar form's centrifugal radial flux is on ([`Polar`]).
     pub(super) centrifugal: bool,
     /// The polar form's outer edge (`j = NY − 1`) is sealed: no flow crosses it, and its
@@ -165,6 +168,7 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize, const P: bool>
             channel: [[0; NY]; NX],
             y: [T::ZERO; NY],
             c_mean: T::ZERO,
+            dc: T::ZERO,
             centrifugal: false,
             sealed: false,
             dth,
@@ -359,6 +363,79 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize, const P: bool>
     /// Mean bore clearance of the centred journal, m.
     pub fn mean_clearance(&self) -> T {
         self.geometry.c_mean
+    }
+
+    /// The uniform clearance change in force, m ([`Journal::set_clearance_change`]).
+    pub fn clearance_change(&self) -> T {
+        self.geometry.dc
+    }
+
+    /// Changes the bore's clearance uniformly by `change` (m; positive opens the gap) from
+    /// the clearance it was built with: a thermal clearance change, which is uniform round
+    /// the circumference (S 32; a thrust face: its gap at every point). Grooves keep their
+    /// depth below the land. Errors (the film unchanged): a non-finite change, or one that
+    /// closes the bore anywhere or makes the mean clearance reach the radius. The film
+    /// states' histories hold lubricant contents of the old gap: carry them across with
+    /// [`Journal::carry_history`].
+    pub fn set_clearance_change(&mut self, change: T) -> Result<(), ParamError> {
+        crate::error::finite(change, "clearance change (m)")?;
+        let g = &mut self.geometry;
+        let delta = change - g.dc;
+        let smallest = g
+            .c_node
+            .iter()
+            .flatten()
+            .chain(g.c_face.iter().flatten())
+            .fold(T::from_f64(f64::MAX), |m, &c| m.min(c));
+        if !(smallest + delta > T::ZERO) {
+            return Err(ParamError::OutOfRange(
+                "clearance change closes the bore (m)",
+            ));
+        }
+        if g.c_mean + delta >= self.grid.radius {
+            return Err(ParamError::OutOfRange(
+                "clearance must be smaller than the radius (m)",
+            ));
+        }
+        for c in g.c_node.iter_mut().flatten() {
+            *c += delta;
+        }
+        for c in g.c_face.iter_mut().flatten() {
+            *c += delta;
+        }
+        g.c_mean += delta;
+        g.dc = change;
+        Ok(())
+    }
+
+    /// Carries a film state's lubricant history across a clearance change from `old_change`
+    /// (m, what [`Journal::clearance_change`] was when the history was stored) to the
+    /// current one: each node keeps its lubricant fraction `F = V/h` at the pose of the last
+    /// accepted step, so its content becomes `V h_new/h_old` (the earlier content, or the
+    /// content's rate, scaled by the same factor: exact for the rate of a fraction that
+    /// holds still, first order in the motion otherwise). A film heated at fixed content
+    /// would instead see its gap widen over an empty step and draw gas in; with the fraction
+    /// kept, the outgassing that the heating causes shows through the history term (the
+    /// two-phase fraction of the new temperature against the carried one).
+    pub fn carry_history(&self, state: &mut FilmState<T, NX, NY>, old_change: T) {
+        let delta = self.geometry.dc - old_change;
+        if state.history_depth() == 0 || delta == T::ZERO || !delta.is_finite() {
+            return;
+        }
+        let pose = state.pose_prev;
+        for i in 0..NX {
+            for j in 0..NY {
+                let h_new = self.h_node(&pose, i, j);
+                let h_old = h_new - delta;
+                if h_old > T::ZERO && h_new > T::ZERO {
+                    let k = h_new / h_old;
+                    state.volume_prev[i][j] *= k;
+                    if state.history_depth() >= 2 {
+                        state.volume_prev2[i][j] *= k;
+                    }
+                }
+            }
+        }
     }
 
     /// Gap h at node (i, j) for `pose`, m.
