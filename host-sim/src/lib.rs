@@ -42,6 +42,7 @@ pub mod post;
 pub mod ring;
 pub mod rotor;
 pub mod runup;
+pub mod thermal;
 pub mod units;
 
 pub use error::SimError;

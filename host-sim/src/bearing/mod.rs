@@ -15,8 +15,14 @@ pub use crate::config::{
 };
 
 use crate::SimError;
+use crate::config::ThermalModel;
 use crate::film::{
-    FilmEquilibrium, FilmMotion, FilmReport, FilmSpec, Linearise, build_film, modified_reynolds,
+    FilmBearing, FilmEquilibrium, FilmLoad, FilmMotion, FilmReport, FilmSpec, Linearise,
+    build_film, modified_reynolds,
+};
+use crate::thermal::{
+    ClearanceLaw, FIXED_POINT_ITERATIONS, FIXED_POINT_RELAXATION, FIXED_POINT_TOL, ThermalReport,
+    film_alone,
 };
 use crate::units::rad_per_s;
 use serde::Serialize;
@@ -48,6 +54,14 @@ pub struct BearingResult {
     /// force, extremes, flows, coefficients, oil balance).
     #[serde(flatten)]
     pub film: FilmReport,
+    /// `"isothermal"` or `"lumped"` (`[thermal] model`).
+    pub thermal_model: String,
+    /// Fixed-point iterations of the thermal state (0 when isothermal).
+    pub thermal_iterations: usize,
+    /// The thermal figures: temperatures, heat to oil and solids, energy balance, hot
+    /// clearance (isothermal: every temperature the fluid's).
+    #[serde(flatten)]
+    pub thermal: ThermalReport,
 }
 
 /// Solves the case: equilibrium under `operating.load` or the film at `operating.position`.
@@ -58,32 +72,51 @@ pub fn run(case: &BearingCase) -> Result<BearingResult, SimError> {
     let op = &case.operating;
     let mut film = build_film(&FilmSpec::of_case(case), (g.nx, g.ny), "bearing", "")?;
     let omega = rad_per_s(op.speed_rpm);
-    let mut motion = FilmMotion {
-        omega,
-        omega_bushing: rad_per_s(op.bushing_speed_rpm),
-        ..FilmMotion::default()
-    };
-    let (motion, load, load_dir) = match (op.load, op.position) {
-        (Some(load), None) => {
-            let w = (load[0].powi(2) + load[1].powi(2)).sqrt();
-            // Start a third of the clearance along the load.
-            let start = if w > 0.0 {
-                0.3 * film.mean_clearance() / w
-            } else {
-                0.0
-            };
-            motion.pose[0] = load[0] * start;
-            motion.pose[1] = load[1] * start;
-            let (m, l) = film.equilibrium(load, &motion, Linearise::Full)?;
-            (m, l, load[1].atan2(load[0]))
+    let th = &case.thermal;
+    let (motion, load, load_dir, thermal, iterations) = match th.model {
+        ThermalModel::Isothermal => {
+            let (m, l, d) = solve(case, film.as_mut())?;
+            let t = case.fluid.temperature;
+            let report = ThermalReport::isothermal(t, l.flows.dissipation, film.mean_clearance());
+            (m, l, d, report, 0)
         }
-        (None, Some(pos)) => {
-            motion.pose[0] = pos[0];
-            motion.pose[1] = pos[1];
-            let l = film.evaluate(&motion, None, Linearise::Full)?;
-            (motion, l, (-l.force[1]).atan2(-l.force[0]))
+        ThermalModel::Lumped => {
+            let supply = th.supply_temperature.unwrap_or(case.fluid.temperature);
+            let model = crate::thermal::lumped(&case.fluid, supply, th.carry_over, th.supply_flow);
+            let law = ClearanceLaw::of(
+                th.expansion.as_ref(),
+                geo.radius,
+                geo.clearance,
+                |e| e.journal,
+                |e| e.bore,
+            );
+            film.set_temperature(supply);
+            let mut found = None;
+            for k in 1..=FIXED_POINT_ITERATIONS {
+                let (m, l, d) = solve(case, film.as_mut())?;
+                let sol = film_alone(
+                    &model,
+                    &l.flows,
+                    th.journal_temperature,
+                    th.bore_temperature,
+                    "bearing film",
+                )?;
+                let t_next = sol.balance.temperatures.film;
+                let dc_next = law.map_or(0.0, |law| law.change(sol.bore, sol.journal));
+                let (t, dc) = (film.temperature(), film.clearance_change());
+                if (t_next - t).abs() < FIXED_POINT_TOL && (dc_next - dc).abs() < 1e-11 {
+                    found = Some((m, l, d, ThermalReport::of(&sol, film.mean_clearance()), k));
+                    break;
+                }
+                film.set_temperature(t + FIXED_POINT_RELAXATION * (t_next - t));
+                film.set_clearance_change(dc + FIXED_POINT_RELAXATION * (dc_next - dc))?;
+            }
+            found.ok_or_else(|| {
+                SimError::Numerics(format!(
+                    "bearing film: the lumped film temperature did not converge in {FIXED_POINT_ITERATIONS} iterations"
+                ))
+            })?
         }
-        _ => unreachable!("validated: exactly one of load and position"),
     };
     let (ex, ey) = (motion.pose[0], motion.pose[1]);
     let mut att = (ey.atan2(ex) - load_dir).to_degrees();
@@ -92,7 +125,7 @@ pub fn run(case: &BearingCase) -> Result<BearingResult, SimError> {
         att = -att;
     }
     let w = (load.force[0].powi(2) + load.force[1].powi(2)).sqrt();
-    let eta = case.fluid.kernel().viscosity.at(case.fluid.temperature);
+    let eta = case.fluid.kernel().viscosity.at(film.temperature());
     let n = op.speed_rpm.abs() / 60.0;
     let sommerfeld =
         (geo.radius / geo.clearance).powi(2) * eta * n / (w / (2.0 * geo.radius * geo.width));
@@ -114,5 +147,44 @@ pub fn run(case: &BearingCase) -> Result<BearingResult, SimError> {
             geo.clearance,
             modified_reynolds(case.fluid.density, omega, geo.clearance, eta),
         ),
+        thermal_model: th.model.name().into(),
+        thermal_iterations: iterations,
+        thermal,
+    })
+}
+
+/// The film of a case at equilibrium under `operating.load`, or at `operating.position`:
+/// the motion, the film's load there and the load line's angle (rad).
+fn solve(
+    case: &BearingCase,
+    film: &mut dyn FilmBearing,
+) -> Result<(FilmMotion, FilmLoad, f64), SimError> {
+    let op = &case.operating;
+    let mut motion = FilmMotion {
+        omega: rad_per_s(op.speed_rpm),
+        omega_bushing: rad_per_s(op.bushing_speed_rpm),
+        ..FilmMotion::default()
+    };
+    Ok(match (op.load, op.position) {
+        (Some(load), None) => {
+            let w = (load[0].powi(2) + load[1].powi(2)).sqrt();
+            // Start a third of the clearance along the load.
+            let start = if w > 0.0 {
+                0.3 * film.mean_clearance() / w
+            } else {
+                0.0
+            };
+            motion.pose[0] = load[0] * start;
+            motion.pose[1] = load[1] * start;
+            let (m, l) = film.equilibrium(load, &motion, Linearise::Full)?;
+            (m, l, load[1].atan2(load[0]))
+        }
+        (None, Some(pos)) => {
+            motion.pose[0] = pos[0];
+            motion.pose[1] = pos[1];
+            let l = film.evaluate(&motion, None, Linearise::Full)?;
+            (motion, l, (-l.force[1]).atan2(-l.force[0]))
+        }
+        _ => unreachable!("validated: exactly one of load and position"),
     })
 }

@@ -160,6 +160,13 @@ impl Recorder {
                         lin(a.power_loss, b.power_loss),
                         lin(a.side_flow, b.side_flow)
                     );
+                    line += &format!(
+                        ",{:.6e},{:.6e},{:.6e},{:.9e}",
+                        lin(a.temperature, b.temperature),
+                        lin(a.solids[0], b.solids[0]),
+                        lin(a.solids[1], b.solids[1]),
+                        lin(a.clearance, b.clearance)
+                    );
                 }
                 writeln!(self.out, "{line}")?;
                 self.rows += 1;
@@ -267,6 +274,12 @@ pub fn run(args: &RunUpArgs) -> Result<String, SimError> {
         storage_over_tolerance_steps: Some(st.storage_over_tolerance),
         newton_iterations: Some(st.newton_iterations),
         preset: preset.map(|p| format!("{p:?}").to_lowercase()),
+        thermal_model: Some(case.thermal.model.name().into()),
+        thermal_step_s: (case.thermal.model == crate::config::ThermalModel::Lumped)
+            .then_some(case.thermal.step),
+        thermal_updates: Some(st.thermal_updates),
+        thermal_balance_error: Some(st.thermal_balance_error),
+        thermal_wall_time_s: Some(st.thermal_seconds),
         modified_reynolds: Some(films.iter().cloned().zip(model_reynolds).collect()),
         extra: Default::default(),
     };
@@ -299,6 +312,18 @@ pub fn run(args: &RunUpArgs) -> Result<String, SimError> {
             "not controlled: integration.storage_error_control = false".to_string()
         },
     );
+    let head = if st.thermal_updates > 0 {
+        head + &format!(
+            "  thermal ({}): {} updates every {:.1} ms in {:.2} s wall, energy balance closed to {:.1e}\n",
+            case.thermal.model.name(),
+            st.thermal_updates,
+            1e3 * case.thermal.step,
+            st.thermal_seconds,
+            st.thermal_balance_error
+        )
+    } else {
+        head
+    };
     let edges = if st.unsettled_edge_solves > 0 {
         format!(
             "  {} film solves left an edge node's draining condition unsettled (it sits on the switch)\n",

@@ -2,8 +2,12 @@
 //! equilibrium under a load.
 
 use crate::SimError;
+use crate::config::ThermalModel;
 use crate::config::ThrustCase;
-use crate::film::{ThrustMotion, ThrustSpec, build_thrust};
+use crate::film::{ThrustBearing, ThrustLoad, ThrustMotion, ThrustSpec, build_thrust};
+use crate::thermal::{
+    FIXED_POINT_ITERATIONS, FIXED_POINT_RELAXATION, FIXED_POINT_TOL, ThermalReport, film_alone,
+};
 use crate::units::rad_per_s;
 use clap::Args;
 use serde::Serialize;
@@ -74,6 +78,14 @@ pub struct ThrustResult {
     pub mass_balance_rel_error: f64,
     /// Kernel Newton iterations of the last solve (the most of any pad).
     pub iterations: u16,
+    /// `"isothermal"` or `"lumped"` (`[thermal] model`).
+    pub thermal_model: String,
+    /// Fixed-point iterations of the thermal state (0 when isothermal).
+    pub thermal_iterations: usize,
+    /// The thermal figures (journal: the runner; bore: the pads; hot clearance: the gap at
+    /// the land).
+    #[serde(flatten)]
+    pub thermal: ThermalReport,
 }
 
 /// Solves the case.
@@ -104,9 +116,48 @@ pub fn solve(case: &ThrustCase) -> Result<ThrustResult, SimError> {
         omega: rad_per_s(op.speed_rpm),
         ..ThrustMotion::default()
     };
-    let (motion, l) = match op.load {
-        Some(w) => film.equilibrium(w, &motion, true)?,
-        None => (motion, film.evaluate(&motion, None, true)?),
+    let face = |film: &mut dyn ThrustBearing| -> Result<(ThrustMotion, ThrustLoad), SimError> {
+        match op.load {
+            Some(w) => film.equilibrium(w, &motion, true),
+            None => Ok((motion, film.evaluate(&motion, None, true)?)),
+        }
+    };
+    let th = &case.thermal;
+    let ((motion, l), thermal, thermal_iterations) = match th.model {
+        ThermalModel::Isothermal => {
+            let (m, l) = face(film.as_mut())?;
+            let gap = land_gap + m.axial;
+            let r = ThermalReport::isothermal(case.fluid.temperature, l.flows.dissipation, gap);
+            ((m, l), r, 0)
+        }
+        ThermalModel::Lumped => {
+            let supply = th.supply_temperature.unwrap_or(case.fluid.temperature);
+            let model = crate::thermal::lumped(&case.fluid, supply, th.carry_over, th.supply_flow);
+            film.set_temperature(supply);
+            let mut found = None;
+            for k in 1..=FIXED_POINT_ITERATIONS {
+                let (m, l) = face(film.as_mut())?;
+                let sol = film_alone(
+                    &model,
+                    &l.flows,
+                    th.journal_temperature,
+                    th.bore_temperature,
+                    "thrust film",
+                )?;
+                let (t, t_next) = (film.temperature(), sol.balance.temperatures.film);
+                if (t_next - t).abs() < FIXED_POINT_TOL {
+                    let r = ThermalReport::of(&sol, land_gap + m.axial);
+                    found = Some(((m, l), r, k));
+                    break;
+                }
+                film.set_temperature(t + FIXED_POINT_RELAXATION * (t_next - t));
+            }
+            found.ok_or_else(|| {
+                SimError::Numerics(format!(
+                    "thrust film: the lumped film temperature did not converge in {FIXED_POINT_ITERATIONS} iterations"
+                ))
+            })?
+        }
     };
     Ok(ThrustResult {
         model: case.cavitation.model.name().to_string(),
@@ -130,6 +181,9 @@ pub fn solve(case: &ThrustCase) -> Result<ThrustResult, SimError> {
         damping: l.damping,
         mass_balance_rel_error: l.mass_balance_error,
         iterations: l.iterations,
+        thermal_model: th.model.name().into(),
+        thermal_iterations,
+        thermal,
     })
 }
 

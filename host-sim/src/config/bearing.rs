@@ -24,24 +24,10 @@ pub struct BearingCase {
     /// A floating ring around the journal (`[ring]`): the film above becomes the ring's
     /// inner film, and the shaft and ring are put in equilibrium together.
     pub ring: Option<super::RingConfig>,
-    /// Lumped film energy balance (`[thermal]`): each film's temperature from its power
-    /// loss and through-flow instead of the fixed `fluid.temperature` (which becomes the
-    /// supply temperature). Floating-ring cases only.
-    pub thermal: Option<ThermalConfig>,
-}
-
-/// `[thermal]`: the kernel's lumped film energy balance ([`whirl_kernel::LumpedFilm`]).
-#[derive(Clone, Copy, Debug, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct ThermalConfig {
-    /// Share of each film's dissipated power carried out by its oil flow, in (0, 1]; the
-    /// rest is conducted into journal, ring and housing (default 0.5).
-    #[serde(default = "default_heat_fraction")]
-    pub heat_fraction: f64,
-}
-
-fn default_heat_fraction() -> f64 {
-    0.5
+    /// The thermal state (`[thermal]`): isothermal at `fluid.temperature` (default), or
+    /// the lumped energy balance of each film (and ring).
+    #[serde(default)]
+    pub thermal: super::ThermalConfig,
 }
 
 /// `[geometry]`.
@@ -401,20 +387,7 @@ impl BearingCase {
                 ));
             }
         }
-        if let Some(t) = &self.thermal {
-            if !(t.heat_fraction > 0.0 && t.heat_fraction <= 1.0) {
-                return Err(SimError::config(
-                    "thermal.heat_fraction",
-                    "must be in (0, 1] (dimensionless)",
-                ));
-            }
-            if self.ring.is_none() {
-                return Err(SimError::config(
-                    "thermal",
-                    "the lumped energy balance is offered for floating-ring cases ([ring])",
-                ));
-            }
-        }
+        self.thermal.validate(self.ring.is_some())?;
         if let Some(r) = &self.ring {
             r.validate("ring.", g)?;
             if op.position.is_some() {

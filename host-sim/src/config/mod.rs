@@ -12,6 +12,7 @@
 //! | `ring.rs` | `[ring]` / `[film.ring]`: ring body, outer film, channels, contact |
 //! | `rotor.rs` | `[material]`, `[[shaft]]`, `[[disk]]`, `[[bearing]]`, `[[unbalance]]`, `whirl modes` cases |
 //! | `runup.rs` | run-up cases: `[[film]]`, `[speed]`, `[axial_load]`, `[integration]`, `[output]` |
+//! | `thermal.rs` | `[thermal]` of bearing, thrust and run-up cases: the thermal model, supply, walls, expansion, the run-up's thermal step and solid temperature tables |
 //! | `thrust.rs` | `whirl thrust` cases and a thrust face's tables: `[geometry]` (pads), `[operating]`, `[grid]` |
 //! | `check.rs` | the value checks ([`check::positive`], [`check::non_negative`], [`check::finite`]) |
 
@@ -20,12 +21,13 @@ pub mod check;
 mod ring;
 mod rotor;
 mod runup;
+mod thermal;
 mod thrust;
 
 pub use bearing::{
     BearingCase, CavitationConfig, CavitationModel, CircumferentialGrooveConfig, EdgeConfig,
     ExponentialConfig, FluidConfig, GeometryConfig, GridConfig, GrooveConfig, MultilobeConfig,
-    OperatingConfig, ThermalConfig, VogelConfig,
+    OperatingConfig, VogelConfig,
 };
 pub use ring::{ChannelConfig, ContactConfig, RingConfig, RingKind};
 pub use rotor::{
@@ -35,6 +37,9 @@ pub use rotor::{
 pub use runup::{
     AxialLoadConfig, FaceDirection, FilmConfig, HistoryScheme, IntegrationConfig,
     IntegrationMethod, OutputConfig, RunUpCase, SpeedConfig, ThrustFaceConfig,
+};
+pub use thermal::{
+    ExpansionConfig, RunUpThermalConfig, ThermalConfig, ThermalModel, check_speed_table,
 };
 pub use thrust::{
     THRUST_GRIDS, ThrustCase, ThrustGeometryConfig, ThrustGridConfig, ThrustOperatingConfig,

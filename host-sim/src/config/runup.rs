@@ -46,6 +46,9 @@ pub struct RunUpCase {
     /// Recording.
     #[serde(default)]
     pub output: OutputConfig,
+    /// Thermal state of the films and rings (`[thermal]`; isothermal by default).
+    #[serde(default)]
+    pub thermal: super::RunUpThermalConfig,
     /// Set when a speed table came with ramp keys (an error reported by `validate`).
     #[serde(skip)]
     speed_table_with_ramp: bool,
@@ -527,6 +530,7 @@ impl RunUpCase {
     /// Checks the run-up tables (the rotor validates itself when built).
     pub fn validate(&self, n_nodes: usize) -> Result<(), SimError> {
         self.speed.validate(self.speed_table_with_ramp)?;
+        self.thermal.validate()?;
         if let Some(a) = &self.axial_load {
             if a.table.is_empty() {
                 return Err(SimError::config(

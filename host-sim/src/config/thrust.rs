@@ -23,6 +23,10 @@ pub struct ThrustCase {
     /// Grid of one pad.
     #[serde(default)]
     pub grid: ThrustGridConfig,
+    /// Thermal state (`[thermal]`: isothermal by default, or the lumped balance; the
+    /// journal is the runner, the bore the pads).
+    #[serde(default)]
+    pub thermal: super::ThermalConfig,
 }
 
 /// `[geometry]` of a thrust face: `pads` equal segments, each a feed groove (groove `k`
@@ -119,6 +123,13 @@ impl ThrustCase {
     pub fn validate(&self) -> Result<(), SimError> {
         self.geometry.validate("geometry.")?;
         self.fluid.validate("")?;
+        self.thermal.validate(false)?;
+        if self.thermal.expansion.is_some() {
+            return Err(SimError::config(
+                "thermal.expansion",
+                "a thrust face's gap is the runner's axial position: no thermal clearance change is offered",
+            ));
+        }
         let op = &self.operating;
         finite("operating.speed_rpm", op.speed_rpm, "rev/min")?;
         positive(

@@ -416,6 +416,23 @@ impl<C: Cavitation<f64> + Send + Copy + 'static, const NX: usize, const NY: usiz
     fn set_temperature(&mut self, kelvin: f64) {
         self.temperature = kelvin;
     }
+
+    fn clearance_change(&self) -> f64 {
+        self.journal.clearance_change()
+    }
+
+    fn set_clearance_change(&mut self, change: f64) -> Result<(), SimError> {
+        let old = self.journal.clearance_change();
+        self.journal
+            .set_clearance_change(change)
+            .map_err(|e| SimError::config(format!("film {}", self.name), e.to_string()))?;
+        self.journal.carry_history(&mut self.state, old);
+        self.journal.carry_history(&mut self.accepted, old);
+        // The storage error's oldest content is of the old gap too: scaled alike would need
+        // its pose; dropping it restarts the error estimate's history instead.
+        self.earlier_dt = None;
+        Ok(())
+    }
 }
 
 /// The film's load in the journal's generalised coordinates: forces (F_X, F_Y) and the
@@ -430,6 +447,7 @@ fn load_of(out: &FilmOutput<f64>) -> FilmLoad {
         torque_journal: out.torque_journal,
         torque_bushing: out.torque_bushing,
         power_loss: out.power_loss,
+        flows: whirl_kernel::FilmFlows::of(out),
         side_flow: out.side_flow,
         supply_flow: out.supply_flow,
         channel_flow: out.channel_flow,

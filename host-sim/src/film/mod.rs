@@ -74,8 +74,13 @@ pub struct FilmLoad {
     pub torque_journal: f64,
     /// Torque of the film on the bore about +Z, N·m.
     pub torque_bushing: f64,
-    /// Power dissipated in the film, W.
+    /// Friction power of the film, W (the spinning surfaces' torques times their speeds).
     pub power_loss: f64,
+    /// What the lumped energy balance reads: the viscous dissipation (W, shear and
+    /// pressure-flow work: a squeeze film heats too), the grooves' gross feed and return,
+    /// the other inflow (edges, channels) and the wall conduction factor ∬F/h dA
+    /// ([`whirl_kernel::FilmFlows`]).
+    pub flows: whirl_kernel::FilmFlows<f64>,
     /// Net volume flow out over both edges, m³/s.
     pub side_flow: f64,
     /// Volume flow from the grooves held at supply pressure, m³/s.
@@ -167,4 +172,11 @@ pub trait FilmBearing: Send {
     fn temperature(&self) -> f64;
     /// Sets the film temperature (viscosity, gas solubility) of the next solves, K.
     fn set_temperature(&mut self, kelvin: f64);
+    /// The uniform change of the bore clearance in force, m (0 as built).
+    fn clearance_change(&self) -> f64;
+    /// Changes the bore clearance uniformly by `change` (m, from the clearance as built;
+    /// a thermal clearance change), carrying the lubricant history across with each node's
+    /// fraction kept ([`whirl_kernel::Journal::carry_history`]). A thrust face ignores it
+    /// (its gap is the runner's axial position; the rotor's axial growth is not modelled).
+    fn set_clearance_change(&mut self, change: f64) -> Result<(), SimError>;
 }

@@ -71,8 +71,10 @@ pub struct ThrustLoad {
     pub min_fraction_interior: f64,
     /// Torque against the runner's spin, N·m.
     pub friction_torque: f64,
-    /// Power dissipated, W.
+    /// Friction power, W.
     pub power_loss: f64,
+    /// What the lumped energy balance reads ([`whirl_kernel::FilmFlows`], all pads).
+    pub flows: whirl_kernel::FilmFlows<f64>,
     /// Flow out through the inner radius, m³/s.
     pub inner_flow: f64,
     /// Flow out through the outer radius, m³/s.
@@ -99,6 +101,7 @@ impl ThrustLoad {
             min_fraction_interior: o.min_fraction_interior,
             friction_torque: o.friction_torque,
             power_loss: o.power_loss,
+            flows: whirl_kernel::FilmFlows::of_thrust(o),
             inner_flow: o.inner_flow,
             outer_flow: o.outer_flow,
             supply_flow: o.supply_flow,
@@ -509,6 +512,7 @@ impl ThrustAsFilm {
             p_max: l.max_pressure,
             torque_journal: -l.friction_torque,
             power_loss: l.power_loss,
+            flows: l.flows,
             side_flow: l.inner_flow + l.outer_flow,
             supply_flow: l.supply_flow,
             storage_flow: l.storage_flow,
@@ -595,6 +599,12 @@ impl super::FilmBearing for ThrustAsFilm {
     }
     fn set_temperature(&mut self, kelvin: f64) {
         self.film.set_temperature(kelvin);
+    }
+    fn clearance_change(&self) -> f64 {
+        0.0
+    }
+    fn set_clearance_change(&mut self, _change: f64) -> Result<(), SimError> {
+        Ok(())
     }
 }
 

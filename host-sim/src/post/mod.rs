@@ -126,6 +126,7 @@ pub struct WhipCriterionSummary {
 
 /// Extremes of one film over the run (`summary.json` key `film_extremes`).
 #[derive(Clone, Debug, PartialEq, Serialize)]
+#[allow(non_snake_case)]
 pub struct FilmExtremes {
     /// Highest normalised eccentricity `eps`.
     pub eps_max: f64,
@@ -139,6 +140,14 @@ pub struct FilmExtremes {
     pub fmin_interior_min: Option<f64>,
     /// `f_Rot` at the lowest `fmin_interior`.
     pub fmin_interior_min_f_rot: Option<f64>,
+    /// Highest film temperature, K (`None`: a recording without the column).
+    pub temperature_max_K: Option<f64>,
+    /// `f_Rot` at the highest film temperature.
+    pub temperature_max_f_rot: Option<f64>,
+    /// Hot clearance at the start and at the end of the run, m.
+    pub clearance_start_m: Option<f64>,
+    /// Hot clearance at the end of the run, m.
+    pub clearance_end_m: Option<f64>,
 }
 
 /// Where an orbit was taken (`summary.json` key `orbits`).
@@ -246,6 +255,10 @@ pub fn report_recording(
 
     let mut film_extremes = BTreeMap::new();
     let mut film_data = Vec::with_capacity(films.len());
+    // Temperatures (films, rings) and relative hot clearances vs speed (the seed's
+    // Figs. 18-19).
+    let mut thermal_data: Vec<(String, Vec<f64>)> = Vec::new();
+    let mut clearance_data: Vec<(String, Vec<f64>)> = Vec::new();
     for film in &films {
         let eps = rec.column(&column::eps(film))?;
         let fmin = rec.column(&column::fmin(film))?;
@@ -258,6 +271,9 @@ pub fn report_recording(
         let interior = rec.try_column(&column::fmin_interior(film)).and_then(|c| {
             argmax(&c.iter().map(|v| -v).collect::<Vec<_>>()).map(|k| (c[k], f_rot[k]))
         });
+        let temp = rec.try_column(&column::temp(film));
+        let hottest = temp.and_then(|c| argmax(c).map(|k| (c[k], f_rot[k])));
+        let clearance = rec.try_column(&column::clearance(film));
         if let (Some(i), Some(j)) = (i_eps, i_f) {
             film_extremes.insert(
                 film.clone(),
@@ -268,8 +284,30 @@ pub fn report_recording(
                     fmin_min_f_rot: f_rot[j],
                     fmin_interior_min: interior.map(|x| x.0),
                     fmin_interior_min_f_rot: interior.map(|x| x.1),
+                    temperature_max_K: hottest.map(|x| x.0),
+                    temperature_max_f_rot: hottest.map(|x| x.1),
+                    clearance_start_m: clearance.and_then(|c| c.first().copied()),
+                    clearance_end_m: clearance.and_then(|c| c.last().copied()),
                 },
             );
+        }
+        if let Some(c) = temp {
+            thermal_data.push((film.clone(), c.to_vec()));
+            // A ring's temperature: its inner film's bore.
+            if let (Some(ring), Some(tb)) = (
+                film.strip_suffix("_inner"),
+                rec.try_column(&column::temp_bore(film)),
+            ) {
+                thermal_data.push((format!("{ring} ring"), tb.to_vec()));
+            }
+        }
+        // A film whose clearance never moves (a thrust face's) stays off the chart.
+        if let Some(c) = clearance
+            && let Some(&c0) = c.first()
+            && c0 > 0.0
+            && c.iter().any(|&v| v != c0)
+        {
+            clearance_data.push((film.clone(), c.iter().map(|v| v / c0).collect::<Vec<_>>()));
         }
         film_data.push((film.as_str(), eps, fmin, ex, ey));
     }
@@ -343,6 +381,43 @@ pub fn report_recording(
             plot(
                 "fmin.png".into(),
                 crate::plot::write_png(&chart, &dir.join("fmin.png"), (1000, 650)),
+            );
+        }
+        // Only a run whose thermal state moved has temperature and clearance plots.
+        let moves = |d: &[(String, Vec<f64>)]| {
+            d.iter().any(|(_, v)| {
+                let (lo, hi) = span(v);
+                hi - lo > 1e-9 * hi.abs().max(1.0)
+            })
+        };
+        if moves(&thermal_data) {
+            let mut chart = per_film_chart(
+                "Film and ring temperatures",
+                "temperature (K)",
+                &f_rot,
+                thermal_data.iter().map(|d| (d.0.as_str(), d.1.as_slice())),
+                None,
+            );
+            chart.y_range = Some(padded(thermal_data.iter().map(|d| span(&d.1))));
+            plot(
+                "temperature.png".into(),
+                crate::plot::write_png(&chart, &dir.join("temperature.png"), (1000, 650)),
+            );
+        }
+        if moves(&clearance_data) {
+            let mut chart = per_film_chart(
+                "Hot clearance relative to the start's",
+                "c / c(start)",
+                &f_rot,
+                clearance_data
+                    .iter()
+                    .map(|d| (d.0.as_str(), d.1.as_slice())),
+                None,
+            );
+            chart.y_range = Some(padded(clearance_data.iter().map(|d| span(&d.1))));
+            plot(
+                "clearance.png".into(),
+                crate::plot::write_png(&chart, &dir.join("clearance.png"), (1000, 650)),
             );
         }
         let windows: Vec<(f64, usize, usize)> = orbits
@@ -497,13 +572,19 @@ fn sample_range(t: &[f64], t0: f64, t1: f64) -> (usize, usize) {
     (idx(t0), idx(t1) + 1)
 }
 
-const PALETTE: [Rgb; 6] = [
+/// The ten colours of the tab10 palette: a run with two rings and two thrust faces draws
+/// eight films and two rings on one chart, each in its own colour.
+const PALETTE: [Rgb; 10] = [
     Rgb(31, 119, 180),
     Rgb(214, 39, 40),
     Rgb(44, 160, 44),
     Rgb(255, 127, 14),
     Rgb(148, 103, 189),
     Rgb(140, 86, 75),
+    Rgb(227, 119, 194),
+    Rgb(127, 127, 127),
+    Rgb(188, 189, 34),
+    Rgb(23, 190, 207),
 ];
 
 /// Points per bound line of a per-sample quantity drawn against `f_Rot`.
@@ -511,6 +592,25 @@ const PLOT_BUCKETS: usize = 600;
 
 /// Room above the data for the legend (upper left) of line charts, as a factor on the top.
 const LEGEND_HEADROOM: f64 = 1.3;
+
+/// The finite range of `v`, `(lo, hi)`.
+fn span(v: &[f64]) -> (f64, f64) {
+    v.iter()
+        .copied()
+        .filter(|x| x.is_finite())
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), x| {
+            (a.min(x), b.max(x))
+        })
+}
+
+/// The union of ranges, widened by a tenth below and the legend's headroom above.
+fn padded(spans: impl Iterator<Item = (f64, f64)>) -> (f64, f64) {
+    let (lo, hi) = spans.fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), (l, h)| {
+        (a.min(l), b.max(h))
+    });
+    let d = (hi - lo).max(1e-12 * hi.abs().max(1.0));
+    (lo - 0.1 * d, hi + (LEGEND_HEADROOM - 1.0) * 2.0 * d)
+}
 
 fn per_film_chart<'a>(
     title: &str,

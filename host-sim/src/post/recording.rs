@@ -65,9 +65,26 @@ pub mod column {
     pub fn qside(film: &str) -> String {
         format!("qside_{film}_m3_s")
     }
+    /// Temperature of film `film` (its viscosity and gas solubility), K.
+    pub fn temp(film: &str) -> String {
+        format!("temp_{film}_K")
+    }
+    /// Temperature of the journal of film `film` (the shaft; an outer film's ring; a thrust
+    /// face's runner), K.
+    pub fn temp_journal(film: &str) -> String {
+        format!("temp_journal_{film}_K")
+    }
+    /// Temperature of the bore of film `film` (the housing; an inner film's ring), K.
+    pub fn temp_bore(film: &str) -> String {
+        format!("temp_bore_{film}_K")
+    }
+    /// Hot clearance of film `film` (smallest clearance as built plus the thermal change), m.
+    pub fn clearance(film: &str) -> String {
+        format!("clearance_{film}_m")
+    }
 
     /// The columns of film `film`, in the order the run-up writes them.
-    pub fn film(film: &str) -> [String; 10] {
+    pub fn film(film: &str) -> [String; 14] {
         [
             ex(film),
             ey(film),
@@ -79,6 +96,10 @@ pub mod column {
             hmin(film),
             power(film),
             qside(film),
+            temp(film),
+            temp_journal(film),
+            temp_bore(film),
+            clearance(film),
         ]
     }
 }
@@ -374,6 +395,21 @@ pub struct RunInfo {
     /// Resolution preset (`quick`, `seed`), if one was applied.
     #[serde(default)]
     pub preset: Option<String>,
+    /// Thermal model of the run (`isothermal`, `lumped`).
+    #[serde(default)]
+    pub thermal_model: Option<String>,
+    /// Thermal step, s (a lumped run).
+    #[serde(default)]
+    pub thermal_step_s: Option<f64>,
+    /// Updates of the thermal state (a lumped run).
+    #[serde(default)]
+    pub thermal_updates: Option<u64>,
+    /// The largest relative energy-balance error of any film in any thermal update.
+    #[serde(default)]
+    pub thermal_balance_error: Option<f64>,
+    /// Wall time spent in the thermal state's bookkeeping and updates, s.
+    #[serde(default)]
+    pub thermal_wall_time_s: Option<f64>,
     /// Each film's modified Reynolds number `ρ Ω c²/η` at the highest speed (fluid inertia,
     /// neglected by the Reynolds equation, matters above 1), by film name.
     #[serde(default)]

@@ -67,21 +67,25 @@ pub struct FloatingRing {
     pub outer_clearance: f64,
     /// Number of channels.
     pub channels: usize,
-    /// Lumped energy balance of both films (None: isothermal at the fluid temperature).
+    /// Lumped energy balance of both films and the ring (None: isothermal at the fluid
+    /// temperature, clearances as built).
     pub thermal: Option<Thermal>,
 }
 
-/// The lumped film energy balance of a ring's films.
+/// The lumped thermal model of a ring: both films' oil, the shaft's and housing's
+/// temperatures (fixed or adiabatic), and the films' thermal clearance laws.
 #[derive(Clone, Copy, Debug)]
 pub struct Thermal {
-    /// Kernel model.
+    /// The kernel's lumped balance of the oil (supply temperature, carry-over, properties).
     pub model: whirl_kernel::LumpedFilm<f64>,
-    /// Oil supply temperature, K.
-    pub supply_temperature: f64,
-    /// Oil density, kg/m³.
-    pub density: f64,
-    /// Specific heat, J/(kg·K).
-    pub specific_heat: f64,
+    /// Shaft temperature, K (`None`: adiabatic).
+    pub shaft: Option<f64>,
+    /// Housing temperature, K (`None`: adiabatic).
+    pub housing: Option<f64>,
+    /// The inner film's clearance law (bore: the ring; journal: the shaft).
+    pub inner_law: Option<crate::thermal::ClearanceLaw>,
+    /// The outer film's clearance law (bore: the housing; journal: the ring).
+    pub outer_law: Option<crate::thermal::ClearanceLaw>,
 }
 
 /// The films of a floating ring from the inner film's spec and the ring's table, at the

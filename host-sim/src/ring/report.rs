@@ -3,8 +3,9 @@
 
 use super::{RingKind, Thermal, build_ring};
 use crate::SimError;
-use crate::config::BearingCase;
+use crate::config::{BearingCase, ThermalModel};
 use crate::film::{FilmReport, FilmSpec, modified_reynolds};
+use crate::thermal::{ClearanceLaw, ThermalReport};
 use crate::units::{RPM_PER_RAD_S, rad_per_s};
 use serde::Serialize;
 
@@ -43,8 +44,16 @@ pub struct RingResult {
     /// Total power loss, W.
     pub power_loss_W: f64,
     /// Film temperatures (inner, outer), K: the fluid temperature, or the lumped energy
-    /// balance's with `[thermal]`.
+    /// balance's with `[thermal] model = "lumped"`.
     pub film_temperatures_K: [f64; 2],
+    /// `"isothermal"` or `"lumped"`.
+    pub thermal_model: String,
+    /// Ring temperature, K (the lumped model's; the fluid temperature when isothermal).
+    pub ring_temperature_K: f64,
+    /// The inner film's thermal figures (journal: the shaft; bore: the ring).
+    pub inner_thermal: ThermalReport,
+    /// The outer film's thermal figures (journal: the ring; bore: the housing).
+    pub outer_thermal: ThermalReport,
 }
 
 /// Solves a `whirl bearing` case with a `[ring]` table: equilibrium of shaft and ring under
@@ -64,14 +73,28 @@ pub fn run(case: &BearingCase) -> Result<RingResult, SimError> {
     let spec = FilmSpec::of_case(case);
     case.validate()?;
     let mut fr = build_ring(&spec, ring, (case.grid.nx, case.grid.ny), "bearing", "")?;
-    fr.thermal = case.thermal.map(|t| Thermal {
-        model: whirl_kernel::LumpedFilm {
-            heat_fraction: t.heat_fraction,
-        },
-        supply_temperature: case.fluid.temperature,
-        density: case.fluid.density,
-        specific_heat: case.fluid.specific_heat,
-    });
+    let th = &case.thermal;
+    if th.model == ThermalModel::Lumped {
+        let supply = th.supply_temperature.unwrap_or(case.fluid.temperature);
+        let e = th.expansion.as_ref();
+        let geo = &case.geometry;
+        fr.thermal = Some(Thermal {
+            model: crate::thermal::lumped(&case.fluid, supply, th.carry_over, th.supply_flow),
+            shaft: th.journal_temperature,
+            housing: th.bore_temperature,
+            inner_law: ClearanceLaw::of(e, geo.radius, geo.clearance, |e| e.journal, |e| e.ring),
+            outer_law: ClearanceLaw::of(
+                e,
+                ring.outer.radius,
+                ring.outer.clearance,
+                |e| e.ring,
+                |e| e.bore,
+            ),
+        });
+        // The films start at the supply temperature.
+        fr.inner.set_temperature(supply);
+        fr.outer.set_temperature(supply);
+    }
     let omega = rad_per_s(op.speed_rpm);
     let g = [0.0, -crate::units::STANDARD_GRAVITY];
     let st = fr.equilibrium(load, g, omega)?;
@@ -116,6 +139,24 @@ pub fn run(case: &BearingCase) -> Result<RingResult, SimError> {
         side_flow_m3_s: side,
         power_loss_W: st.inner.load.power_loss + st.outer.load.power_loss,
         film_temperatures_K: st.temperatures,
+        thermal_model: th.model.name().into(),
+        ring_temperature_K: st.thermal.map_or(case.fluid.temperature, |t| t.ring),
+        inner_thermal: match &st.thermal {
+            Some(t) => ThermalReport::of(&t.inner, fr.inner.mean_clearance()),
+            None => ThermalReport::isothermal(
+                ti,
+                st.inner.load.flows.dissipation,
+                fr.inner.mean_clearance(),
+            ),
+        },
+        outer_thermal: match &st.thermal {
+            Some(t) => ThermalReport::of(&t.outer, fr.outer.mean_clearance()),
+            None => ThermalReport::isothermal(
+                to,
+                st.outer.load.flows.dissipation,
+                fr.outer.mean_clearance(),
+            ),
+        },
         inner,
         outer,
     })

@@ -50,15 +50,12 @@ pub struct RingState {
     pub outer: FilmEquilibrium,
     /// Film temperatures (inner, outer) the films were solved at, K.
     pub temperatures: [f64; 2],
+    /// The lumped thermal solution of both films and the ring (with a [`Thermal`] model).
+    pub thermal: Option<crate::thermal::RingThermal>,
 }
 
-/// Fixed-point iterations of the lumped film temperatures.
-const THERMAL_ITERATIONS: usize = 200;
-/// Converged when no film temperature moves by more than this, K.
-const THERMAL_TOL: f64 = 1e-4;
-/// Under-relaxation of the temperature update (the balance's slope is negative: hotter oil
-/// dissipates less and flows more; plain substitution can oscillate).
-const THERMAL_RELAXATION: f64 = 0.5;
+/// Converged when no clearance change moves by more than this, m.
+const CLEARANCE_TOL: f64 = 1e-11;
 
 /// Bisection steps (Illinois) of the full-floating ring's speed ratio.
 const SPEED_RATIO_ITERATIONS: usize = 60;
@@ -138,33 +135,47 @@ impl FloatingRing {
         omega: f64,
         ring_speed: f64,
     ) -> Result<RingState, SimError> {
+        use crate::thermal::{FIXED_POINT_ITERATIONS, FIXED_POINT_RELAXATION, FIXED_POINT_TOL};
         let Some(th) = self.thermal else {
             return self.isothermal(load, g, omega, ring_speed);
         };
-        for _ in 0..THERMAL_ITERATIONS {
-            let st = self.isothermal(load, g, omega, ring_speed)?;
+        for _ in 0..FIXED_POINT_ITERATIONS {
+            let mut st = self.isothermal(load, g, omega, ring_speed)?;
+            let sol = crate::thermal::ring_network(
+                &th.model,
+                &st.inner.load.flows,
+                &st.outer.load.flows,
+                th.shaft,
+                th.housing,
+                "floating ring",
+            )?;
+            // Each film's temperature and hot clearance (bore, journal at their own).
+            let targets = [
+                (
+                    sol.inner.balance.temperatures.film,
+                    th.inner_law
+                        .map_or(0.0, |l| l.change(sol.ring, sol.inner.journal)),
+                ),
+                (
+                    sol.outer.balance.temperatures.film,
+                    th.outer_law
+                        .map_or(0.0, |l| l.change(sol.outer.bore, sol.ring)),
+                ),
+            ];
             let mut moved: f64 = 0.0;
-            for (film, eq) in [
-                (self.inner.as_mut(), &st.inner),
-                (self.outer.as_mut(), &st.outer),
-            ] {
-                let l = &eq.load;
-                let target = th
-                    .model
-                    .effective_temperature(
-                        th.supply_temperature,
-                        l.power_loss,
-                        l.side_flow.max(1e-12),
-                        th.density,
-                        th.specific_heat,
-                    )
-                    .map_err(|e| SimError::Numerics(format!("lumped film temperature: {e}")))?;
-                let t = film.temperature();
-                let next = t + THERMAL_RELAXATION * (target - t);
-                moved = moved.max((target - t).abs());
-                film.set_temperature(next);
+            let mut moved_c: f64 = 0.0;
+            for (film, (t_next, dc_next)) in [self.inner.as_mut(), self.outer.as_mut()]
+                .into_iter()
+                .zip(targets)
+            {
+                let (t, dc) = (film.temperature(), film.clearance_change());
+                moved = moved.max((t_next - t).abs());
+                moved_c = moved_c.max((dc_next - dc).abs());
+                film.set_temperature(t + FIXED_POINT_RELAXATION * (t_next - t));
+                film.set_clearance_change(dc + FIXED_POINT_RELAXATION * (dc_next - dc))?;
             }
-            if moved < THERMAL_TOL {
+            if moved < FIXED_POINT_TOL && moved_c < CLEARANCE_TOL {
+                st.thermal = Some(sol);
                 return Ok(st);
             }
         }
@@ -206,6 +217,7 @@ impl FloatingRing {
             inner,
             outer,
             temperatures: [self.inner.temperature(), self.outer.temperature()],
+            thermal: None,
         })
     }
 }

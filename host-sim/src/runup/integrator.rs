@@ -105,6 +105,13 @@ pub struct RunStats {
     /// Step attempts that passed the motion's error test with a film's storage error above
     /// its tolerance (counted whether or not that error controls the step).
     pub storage_over_tolerance: u64,
+    /// Updates of the thermal state (`[thermal] model = "lumped"`; the start's included).
+    pub thermal_updates: u64,
+    /// The largest relative energy-balance error of any film in any thermal update
+    /// (heat to oil + heat to solids against the dissipation).
+    pub thermal_balance_error: f64,
+    /// Wall time spent in the thermal state's bookkeeping and updates, s.
+    pub thermal_seconds: f64,
 }
 
 /// The step control of a run: counters and the reason of the last rejection.
@@ -130,6 +137,9 @@ impl Integrator {
         RunStats {
             film_solves: films.solves,
             unsettled_edge_solves: films.unsettled,
+            thermal_updates: films.thermal.as_ref().map_or(0, |t| t.updates),
+            thermal_balance_error: films.thermal.as_ref().map_or(0.0, |t| t.worst_balance),
+            thermal_seconds: films.thermal.as_ref().map_or(0.0, |t| t.seconds),
             ..self.stats
         }
     }
@@ -147,6 +157,7 @@ impl Integrator {
                 .h
                 .min(model.max_step)
                 .min(model.speed.next_break(state.t) - state.t)
+                .min(model.thermal_limit(films, state.t))
                 .max(1e-12);
             let attempt = match model.opts.method {
                 IntegrationMethod::Trapezoidal => self.attempt(model, state, films, h)?,
@@ -162,6 +173,7 @@ impl Integrator {
                     state.h = h * grow;
                     films.accept()?;
                     self.stats.steps += 1;
+                    model.thermal_after_step(state, films, h)?;
                     return Ok(());
                 }
                 Err(why) => {

@@ -76,6 +76,7 @@ mod sample;
 mod speed;
 mod state;
 mod statics;
+mod thermal;
 
 pub use crate::config::{
     AxialLoadConfig, FilmConfig, IntegrationConfig, OutputConfig, RunUpCase, SpeedConfig,
@@ -110,6 +111,7 @@ impl RunUp {
         let omega = model.speed.speed(0.0);
         model.equilibrium_at(&mut state, &mut films, omega)?;
         model.consistent_acceleration(&mut state, &mut films)?;
+        model.thermal_start(&mut state, &mut films, omega)?;
         Ok(Self {
             model,
             state,

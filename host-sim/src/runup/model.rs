@@ -100,6 +100,8 @@ pub struct Model {
     film_cases: Vec<FilmConfig>,
     /// The case's `[[thrust]]` faces (their sites follow the journal films').
     thrust_cases: Vec<ThrustFaceConfig>,
+    /// The thermal model (`[thermal] model = "lumped"`), None when isothermal.
+    pub(crate) thermal: Option<super::thermal::RunUpThermal>,
 }
 
 /// The film spec of a `[[film]]` table.
@@ -361,6 +363,7 @@ impl Model {
             record_name,
             film_cases: case.film.clone(),
             thrust_cases: case.thrust.clone(),
+            thermal: super::thermal::RunUpThermal::new(case),
         };
         Ok((model, films))
     }

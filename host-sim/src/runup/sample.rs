@@ -28,8 +28,16 @@ pub struct Sample {
 pub struct FilmSample {
     /// Journal position (e_X, e_Y), m.
     pub position: [f64; 2],
-    /// Normalised eccentricity |e|/c.
+    /// Normalised eccentricity |e|/c with the film's hot clearance c (its smallest
+    /// clearance as built plus the thermal change).
     pub eccentricity: f64,
+    /// Film temperature (viscosity, gas solubility), K.
+    pub temperature: f64,
+    /// Temperatures of the film's journal and bore (shaft, ring, housing), K: at the last
+    /// thermal update (isothermal: the film's temperature).
+    pub solids: [f64; 2],
+    /// Hot clearance: the smallest clearance as built plus the thermal change, m.
+    pub clearance: f64,
     /// Minimum lubricant fraction over the whole film (edges included).
     pub fraction_min: f64,
     /// Minimum lubricant fraction over the interior (flux-balance) nodes.
@@ -70,9 +78,19 @@ impl Model {
                     let m = self.motion(i, z, v, 0.0);
                     let (ex, ey) = (m.pose[0], m.pose[1]);
                     let last = &films.last[i];
+                    let film = &films.films[i];
+                    let temperature = film.temperature();
+                    let clearance = s.clearance + film.clearance_change();
+                    let solids = films
+                        .thermal
+                        .as_ref()
+                        .map_or([temperature; 2], |t| t.solids[i]);
                     FilmSample {
                         position: [ex, ey],
-                        eccentricity: (ex * ex + ey * ey).sqrt() / s.clearance,
+                        eccentricity: (ex * ex + ey * ey).sqrt() / clearance,
+                        temperature,
+                        solids,
+                        clearance,
                         fraction_min: last.fraction_min,
                         fraction_min_interior: last.fraction_min_interior,
                         force: [last.force[0], last.force[1]],

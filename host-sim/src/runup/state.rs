@@ -44,6 +44,8 @@ pub struct Films {
     pub(crate) solves: u64,
     /// Film solves whose kernel left an edge node unsettled (`FilmLoad::unsettled_edges`).
     pub(crate) unsettled: u64,
+    /// The thermal state's working data (a lumped thermal run-up, once started).
+    pub(crate) thermal: Option<super::thermal::ThermalRun>,
 }
 
 impl Films {
@@ -56,6 +58,7 @@ impl Films {
             last_contact: vec![[0.0; 2]; n],
             solves: 0,
             unsettled: 0,
+            thermal: None,
         }
     }
 
@@ -68,6 +71,7 @@ impl Films {
             last_contact: self.last_contact.clone(),
             solves: self.solves,
             unsettled: self.unsettled,
+            thermal: self.thermal.clone(),
         }
     }
 

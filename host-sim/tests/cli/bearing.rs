@@ -83,6 +83,27 @@ fn bad_input_exits_non_zero_with_one_line_naming_the_key() {
         ),
         (base.replace("[fluid]", "[fluid]\ncolour = 3"), "colour"),
         (base.replace("nx = 80", "nx = 81"), "grid"),
+        (
+            format!("{base}\n[thermal]\nmodel = \"lumped\"\ncarry_over = 1.5\n"),
+            "thermal.carry_over",
+        ),
+        (format!("{base}\n[thermal]\nmodel = \"warm\"\n"), "model"),
+        (
+            format!("{base}\n[thermal]\nmodel = \"lumped\"\nbore_temperature = -3.0\n"),
+            "thermal.bore_temperature",
+        ),
+        (
+            format!("{base}\n[thermal]\nmodel = \"lumped\"\nsupply_flow = 0.0\n"),
+            "thermal.supply_flow",
+        ),
+        (
+            format!("{base}\n[thermal]\nmodel = \"lumped\"\n[thermal.expansion]\nring = 1e-5\n"),
+            "thermal.expansion.ring",
+        ),
+        (
+            format!("{base}\n[thermal]\nheat_fraction = 0.5\n"),
+            "heat_fraction",
+        ),
     ];
     for (text, key) in cases {
         let out = run_case(&text);

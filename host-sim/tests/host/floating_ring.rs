@@ -210,7 +210,7 @@ fn full_floating(rpm: &str, thermal: bool) -> RingResult {
         ],
     );
     if thermal {
-        text.push_str("\n[thermal]\nheat_fraction = 0.5\n");
+        text.push_str("\n[thermal]\nmodel = \"lumped\"\n");
     }
     ring::run(&BearingCase::from_toml(&text).unwrap()).unwrap()
 }
@@ -232,7 +232,8 @@ fn isothermal_full_floating_ring_speeds_up_towards_petroff() {
     }
 }
 
-/// With the lumped energy balance (half of each film's heat to its oil) the inner film heats
+/// With the lumped energy balance (the heat to the oil and, through the ring, between the
+/// films; adiabatic shaft and housing) the inner film heats
 /// with speed (power ∝ ω², through-flow set by the supply), its viscosity drops, and once the
 /// ring has lifted off (above 20 000 rpm here) the ratio falls with speed, in the range
 /// reported for turbocharger rings.

@@ -15,3 +15,4 @@ mod rotor_modal;
 mod rotor_properties;
 mod runup_smoke;
 mod runup_validation;
+mod thermal;

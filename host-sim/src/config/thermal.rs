@@ -1,0 +1,256 @@
+//! `[thermal]`: the thermal state of a film (`whirl bearing`, `whirl thrust`) and of a
+//! run-up's films, rings and thrust faces.
+
+use super::check::{non_negative, positive};
+use crate::SimError;
+use serde::Deserialize;
+
+/// Thermal model names.
+#[derive(Clone, Copy, Debug, Default, Deserialize, PartialEq, Eq)]
+#[serde(rename_all = "kebab-case")]
+pub enum ThermalModel {
+    /// Every film at its `fluid.temperature` (viscosity, gas solubility), clearances as
+    /// built.
+    #[default]
+    Isothermal,
+    /// The kernel's lumped energy balance ([`whirl_kernel::LumpedFilm`]): one temperature
+    /// per film from its dissipation, the oil through it (with mixing at the grooves) and
+    /// the heat into its walls; a floating ring's temperature from its two films.
+    Lumped,
+}
+
+impl ThermalModel {
+    /// The model's name as the case file spells it.
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Isothermal => "isothermal",
+            Self::Lumped => "lumped",
+        }
+    }
+}
+
+/// Thermal expansion of the solids for the thermal clearance change (S 32 with bore and
+/// journal at their own temperatures); absent: the clearances stay as built.
+#[derive(Clone, Copy, Debug, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ExpansionConfig {
+    /// Temperature at which the geometry's clearances hold, K (default 293.15).
+    #[serde(default = "default_reference_temperature")]
+    pub reference_temperature: f64,
+    /// Expansion coefficient of the journal (the shaft; a thrust face's runner), 1/K.
+    pub journal: Option<f64>,
+    /// Expansion coefficient of the bore (the housing), 1/K.
+    pub bore: Option<f64>,
+    /// Expansion coefficient of a floating ring (the inner film's bore, the outer film's
+    /// journal), 1/K.
+    pub ring: Option<f64>,
+}
+
+fn default_reference_temperature() -> f64 {
+    293.15
+}
+
+fn default_carry_over() -> f64 {
+    0.8
+}
+
+/// `[thermal]` of a `whirl bearing` or `whirl thrust` case.
+#[derive(Clone, Copy, Debug, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ThermalConfig {
+    /// `"isothermal"` (default) or `"lumped"`.
+    #[serde(default)]
+    pub model: ThermalModel,
+    /// Oil supply temperature, K (default: `fluid.temperature`).
+    pub supply_temperature: Option<f64>,
+    /// Fresh oil into the film's grooves, m³/s (default: what the film draws from them).
+    pub supply_flow: Option<f64>,
+    /// Share of the hot oil reaching a groove that stays in it and re-enters the film,
+    /// dimensionless in [0, 1] (default 0.8).
+    #[serde(default = "default_carry_over")]
+    pub carry_over: f64,
+    /// Fixed temperature of the journal (shaft; a thrust face's runner), K (default: an
+    /// adiabatic journal).
+    pub journal_temperature: Option<f64>,
+    /// Fixed temperature of the bore (housing; a thrust face's pads), K (default: an
+    /// adiabatic bore).
+    pub bore_temperature: Option<f64>,
+    /// Thermal expansion for the hot clearance (`[thermal.expansion]`).
+    pub expansion: Option<ExpansionConfig>,
+}
+
+impl ThermalConfig {
+    /// Checks the values; `ring` says whether the case has a floating ring.
+    pub fn validate(&self, ring: bool) -> Result<(), SimError> {
+        if let Some(t) = self.supply_temperature {
+            positive("thermal.supply_temperature", t, "K")?;
+        }
+        if let Some(q) = self.supply_flow {
+            positive("thermal.supply_flow", q, "m^3/s")?;
+        }
+        unit_share("thermal.carry_over", self.carry_over)?;
+        if let Some(t) = self.journal_temperature {
+            positive("thermal.journal_temperature", t, "K")?;
+        }
+        if let Some(t) = self.bore_temperature {
+            positive("thermal.bore_temperature", t, "K")?;
+        }
+        if let Some(e) = &self.expansion {
+            e.validate("thermal.expansion.", ring)?;
+        }
+        Ok(())
+    }
+}
+
+impl ExpansionConfig {
+    /// Checks the values (`prefix` the key path).
+    pub fn validate(&self, prefix: &str, ring: bool) -> Result<(), SimError> {
+        positive(
+            &format!("{prefix}reference_temperature"),
+            self.reference_temperature,
+            "K",
+        )?;
+        for (k, v) in [
+            ("journal", self.journal),
+            ("bore", self.bore),
+            ("ring", self.ring),
+        ] {
+            if let Some(v) = v {
+                non_negative(&format!("{prefix}{k}"), v, "1/K")?;
+            }
+        }
+        if self.ring.is_some() && !ring {
+            return Err(SimError::config(
+                format!("{prefix}ring"),
+                "the case has no floating ring",
+            ));
+        }
+        Ok(())
+    }
+}
+
+/// `value` in [0, 1].
+fn unit_share(key: &str, value: f64) -> Result<(), SimError> {
+    if value.is_finite() && (0.0..=1.0).contains(&value) {
+        Ok(())
+    } else {
+        Err(SimError::config(
+            key,
+            format!("must be in [0, 1] (dimensionless); got {value}"),
+        ))
+    }
+}
+
+fn default_step() -> f64 {
+    5e-3
+}
+
+/// `[thermal]` of a run-up: the films' (and rings') thermal state, updated quasi-statically
+/// every `step` of simulated time from the films' mean dissipation and flows over the
+/// interval (the seed's 5 ms).
+#[derive(Clone, Debug, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RunUpThermalConfig {
+    /// `"isothermal"` (default) or `"lumped"`.
+    #[serde(default)]
+    pub model: ThermalModel,
+    /// Thermal time step, s (default 5e-3): the integrator's steps end on the updates.
+    #[serde(default = "default_step")]
+    pub step: f64,
+    /// Oil supply temperature, K (default: each film's `fluid.temperature`).
+    pub supply_temperature: Option<f64>,
+    /// Share of the hot oil reaching a groove that re-enters the film, in [0, 1] (default
+    /// 0.8).
+    #[serde(default = "default_carry_over")]
+    pub carry_over: f64,
+    /// Shaft temperature vs speed, `[[rev/min, K], ...]` increasing in speed (linear between
+    /// points, constant beyond); absent: an adiabatic shaft.
+    #[serde(default)]
+    pub shaft_temperature: Vec<[f64; 2]>,
+    /// Housing temperature vs speed, `[[rev/min, K], ...]`; absent: an adiabatic housing.
+    #[serde(default)]
+    pub housing_temperature: Vec<[f64; 2]>,
+    /// Thermal expansion for the hot clearances (`[thermal.expansion]`).
+    pub expansion: Option<ExpansionConfig>,
+}
+
+impl RunUpThermalConfig {
+    /// Checks the values.
+    pub fn validate(&self) -> Result<(), SimError> {
+        positive("thermal.step", self.step, "s")?;
+        if let Some(t) = self.supply_temperature {
+            positive("thermal.supply_temperature", t, "K")?;
+        }
+        unit_share("thermal.carry_over", self.carry_over)?;
+        for (key, table) in [
+            ("thermal.shaft_temperature", &self.shaft_temperature),
+            ("thermal.housing_temperature", &self.housing_temperature),
+        ] {
+            check_speed_table(key, table)?;
+        }
+        if let Some(e) = &self.expansion {
+            e.validate("thermal.expansion.", true)?;
+        }
+        Ok(())
+    }
+}
+
+/// A `[[rev/min, K], ...]` table: finite speeds, strictly increasing; positive temperatures.
+pub fn check_speed_table(key: &str, table: &[[f64; 2]]) -> Result<(), SimError> {
+    for (i, p) in table.iter().enumerate() {
+        super::check::finite(&format!("{key}[{i}][0]"), p[0], "rev/min")?;
+        positive(&format!("{key}[{i}][1]"), p[1], "K")?;
+        if i > 0 && !(p[0] > table[i - 1][0]) {
+            return Err(SimError::config(
+                format!("{key}[{i}][0]"),
+                "speeds must increase strictly (rev/min)",
+            ));
+        }
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn runup(text: &str) -> Result<RunUpThermalConfig, String> {
+        let c: RunUpThermalConfig = toml::from_str(text).map_err(|e| e.to_string())?;
+        c.validate().map_err(|e| e.to_string())?;
+        Ok(c)
+    }
+
+    /// A run-up's `[thermal]`: defaults, and each bad value named with its key and unit.
+    #[test]
+    fn run_up_thermal_keys_are_checked_by_name() {
+        let c = runup("model = \"lumped\"").unwrap();
+        assert_eq!(c.model, ThermalModel::Lumped);
+        assert_eq!(c.step, 5e-3);
+        assert_eq!(c.carry_over, 0.8);
+        for (text, key, unit) in [
+            ("step = 0.0", "thermal.step", "in s"),
+            ("carry_over = -0.1", "thermal.carry_over", "[0, 1]"),
+            (
+                "shaft_temperature = [[4000.0, 363.0], [3000.0, 370.0]]",
+                "thermal.shaft_temperature[1][0]",
+                "rev/min",
+            ),
+            (
+                "housing_temperature = [[4000.0, -1.0]]",
+                "thermal.housing_temperature[0][1]",
+                "in K",
+            ),
+            (
+                "[expansion]\nreference_temperature = 0.0",
+                "thermal.expansion.reference_temperature",
+                "in K",
+            ),
+            ("[expansion]\nbore = -1e-6", "thermal.expansion.bore", "1/K"),
+        ] {
+            let e = runup(text).unwrap_err();
+            assert!(e.contains(key) && e.contains(unit), "{text}: {e}");
+        }
+        assert!(runup("model = \"3d\"").is_err());
+        assert!(runup("heat_fraction = 0.5").is_err());
+    }
+}

@@ -1,0 +1,285 @@
+//! The thermal state of films: the kernel's lumped energy balance ([`whirl_kernel::LumpedFilm`])
+//! and its network of film and solid temperatures ([`whirl_kernel::ThermalNetwork`]) wired to
+//! the host's films, the thermal clearance change (S 32 with bore and journal each at its own
+//! temperature), and the figures `whirl bearing` / `whirl thrust` report.
+//!
+//! One film alone ([`film_alone`]): the film between its journal and bore, each at a fixed
+//! temperature or adiabatic (an adiabatic wall, taking no heat, sits at the film's
+//! temperature in the steady state). A floating ring ([`ring_network`]): the inner film
+//! between the shaft and the ring, the outer film between the ring and the housing; the
+//! ring's temperature is unknown and takes no heat but through its two films, so it settles
+//! where the heat the inner film gives it leaves into the outer one.
+//!
+//! The balance is linear in the temperatures for given flows and dissipation; the film
+//! solves (whose viscosity, gas solubility and clearance follow the temperatures) close the
+//! loop by a relaxed fixed point ([`FIXED_POINT_RELAXATION`]) in the statics, or once per
+//! thermal step from the step's mean flows in the run-up.
+//!
+//! Layer: uses [`crate::config`] and the kernel; used by [`crate::bearing`],
+//! [`crate::ring`], the thrust command and [`crate::runup`].
+
+use crate::SimError;
+use crate::config::{ExpansionConfig, FluidConfig};
+use serde::Serialize;
+use whirl_kernel::{
+    FilmBalance, FilmFlows, LumpedFilm, OilPath, ParamError, ThermalClearance, ThermalNetwork,
+};
+
+/// Fixed-point iterations of the statics' temperatures.
+pub const FIXED_POINT_ITERATIONS: usize = 200;
+/// Converged when no temperature moves by more than this, K.
+pub const FIXED_POINT_TOL: f64 = 1e-4;
+/// Under-relaxation of the statics' temperature update: the balance's slope is negative
+/// (hotter oil dissipates less), and a slope near −1 makes plain substitution oscillate.
+pub const FIXED_POINT_RELAXATION: f64 = 0.5;
+
+/// The kernel's lumped model of a case's oil: supply temperature `supply` (K), carry-over,
+/// fresh supply flow, and the fluid's properties.
+pub fn lumped(
+    fluid: &FluidConfig,
+    supply: f64,
+    carry_over: f64,
+    supply_flow: Option<f64>,
+) -> LumpedFilm<f64> {
+    LumpedFilm {
+        supply_temperature: supply,
+        carry_over,
+        supply_flow,
+        density: fluid.density,
+        specific_heat: fluid.specific_heat,
+        conductivity: 0.13, // TEMP-CONDUCTIVITY
+    }
+}
+
+/// A kernel error of the lumped balance as an input error naming the film.
+fn thermal_error(what: &str, e: ParamError) -> SimError {
+    SimError::Numerics(format!("{what}: lumped energy balance: {e}"))
+}
+
+/// The thermal clearance law of one film: its clearance as built `clearance` (m) at the
+/// reference temperature, the journal radius (m), and the expansion coefficients of its
+/// journal and bore (1/K).
+#[derive(Clone, Copy, Debug)]
+pub struct ClearanceLaw {
+    law: ThermalClearance<f64>,
+    /// Bore radius R + c, m.
+    bore_radius: f64,
+    clearance: f64,
+}
+
+impl ClearanceLaw {
+    /// The law of a film of journal radius `radius` and clearance `clearance` (m) between a
+    /// journal and a bore expanding by `journal` and `bore` (1/K) from `reference` (K).
+    pub fn new(radius: f64, clearance: f64, journal: f64, bore: f64, reference: f64) -> Self {
+        let bore_radius = radius + clearance;
+        Self {
+            law: ThermalClearance {
+                relative_clearance_ref: clearance / bore_radius,
+                temperature_ref: reference,
+                expansion_bore: bore,
+                expansion_journal: journal,
+                diameter_ratio: radius / bore_radius,
+            },
+            bore_radius,
+            clearance,
+        }
+    }
+
+    /// The law of `[thermal.expansion]` for a film whose journal and bore are the solids
+    /// `journal` and `bore` of the table (`None`: the table does not give that solid's
+    /// coefficient: no law).
+    pub fn of(
+        e: Option<&ExpansionConfig>,
+        radius: f64,
+        clearance: f64,
+        journal: impl Fn(&ExpansionConfig) -> Option<f64>,
+        bore: impl Fn(&ExpansionConfig) -> Option<f64>,
+    ) -> Option<Self> {
+        let e = e?;
+        match (journal(e), bore(e)) {
+            (None, None) => None,
+            (a, b) => Some(Self::new(
+                radius,
+                clearance,
+                a.unwrap_or(0.0),
+                b.unwrap_or(0.0),
+                e.reference_temperature,
+            )),
+        }
+    }
+
+    /// The clearance change (m) with the bore at `t_bore` and the journal at `t_journal`
+    /// (K): `α_H R_H (T_H − T_ref) − α_S R_S (T_S − T_ref)`.
+    pub fn change(&self, t_bore: f64, t_journal: f64) -> f64 {
+        self.law.clearance_at(t_bore, t_journal, self.bore_radius) - self.clearance
+    }
+}
+
+/// A wall of a film: a fixed temperature (K), or adiabatic (`None`).
+pub type WallTemperature = Option<f64>;
+
+/// One film's thermal solution.
+#[derive(Clone, Copy, Debug)]
+pub struct FilmThermal {
+    /// The oil's path and the balance's terms.
+    pub balance: FilmBalance<f64>,
+    /// Journal (shaft, runner) temperature, K.
+    pub journal: f64,
+    /// Bore (housing, ring, pads) temperature, K.
+    pub bore: f64,
+}
+
+/// One film alone between its journal and bore (fixed temperatures or adiabatic).
+pub fn film_alone(
+    model: &LumpedFilm<f64>,
+    flows: &FilmFlows<f64>,
+    journal: WallTemperature,
+    bore: WallTemperature,
+    what: &str,
+) -> Result<FilmThermal, SimError> {
+    let (t, path) = model
+        .film_temperature(flows, journal, bore)
+        .map_err(|e| thermal_error(what, e))?;
+    let gw = model.wall_conductance(flows);
+    let walls: Vec<(f64, f64)> = [journal, bore]
+        .into_iter()
+        .flatten()
+        .map(|tw| (tw, gw))
+        .collect();
+    Ok(FilmThermal {
+        balance: model.balance(flows, &path, t, &walls),
+        journal: journal.unwrap_or(t),
+        bore: bore.unwrap_or(t),
+    })
+}
+
+/// A floating ring's thermal solution: both films and the ring.
+#[derive(Clone, Copy, Debug)]
+pub struct RingThermal {
+    /// Inner film (journal: the shaft; bore: the ring).
+    pub inner: FilmThermal,
+    /// Outer film (journal: the ring; bore: the housing).
+    pub outer: FilmThermal,
+    /// Ring temperature, K.
+    pub ring: f64,
+}
+
+/// The network of a floating ring: the inner film between the shaft (`shaft`: fixed or
+/// adiabatic) and the ring, the outer film between the ring and the housing (`housing`),
+/// the ring taking heat only through its films.
+pub fn ring_network(
+    model: &LumpedFilm<f64>,
+    inner: &FilmFlows<f64>,
+    outer: &FilmFlows<f64>,
+    shaft: WallTemperature,
+    housing: WallTemperature,
+    what: &str,
+) -> Result<RingThermal, SimError> {
+    let path = |f: &FilmFlows<f64>, side: &str| -> Result<OilPath<f64>, SimError> {
+        model
+            .oil_path(f)
+            .map_err(|e| thermal_error(&format!("{what} {side} film"), e))
+    };
+    let (pi, po) = (path(inner, "inner")?, path(outer, "outer")?);
+    let (gi, go) = (model.wall_conductance(inner), model.wall_conductance(outer));
+    // Nodes: 0 the inner film, 1 the ring, 2 the outer film.
+    let mut net = ThermalNetwork::<f64, 3>::new();
+    let ts = model.supply_temperature;
+    net.to_fixed(0, ts, pi.conductance);
+    net.to_fixed(2, ts, po.conductance);
+    if let Some(t) = shaft {
+        net.to_fixed(0, t, gi);
+    }
+    if let Some(t) = housing {
+        net.to_fixed(2, t, go);
+    }
+    net.link(0, 1, gi);
+    net.link(1, 2, go);
+    net.source(0, inner.dissipation);
+    net.source(2, outer.dissipation);
+    let [ti, tr, to] = net.solve().map_err(|e| thermal_error(what, e))?;
+    let mut wi = vec![(tr, gi)];
+    wi.extend(shaft.map(|t| (t, gi)));
+    let mut wo = vec![(tr, go)];
+    wo.extend(housing.map(|t| (t, go)));
+    Ok(RingThermal {
+        inner: FilmThermal {
+            balance: model.balance(inner, &pi, ti, &wi),
+            journal: shaft.unwrap_or(ti),
+            bore: tr,
+        },
+        outer: FilmThermal {
+            balance: model.balance(outer, &po, to, &wo),
+            journal: tr,
+            bore: housing.unwrap_or(to),
+        },
+        ring: tr,
+    })
+}
+
+/// The thermal figures of one film in `whirl bearing` / `whirl thrust` JSON, SI.
+#[derive(Clone, Copy, Debug, Default, Serialize)]
+#[allow(non_snake_case)]
+pub struct ThermalReport {
+    /// Hottest oil temperature of the model, K (the lumped model: the hotter of its inlet
+    /// and outlet; the inlet where a cold wall cools the oil).
+    pub max_temperature_K: f64,
+    /// The film's temperature (viscosity, gas solubility), K: the mean of inlet and outlet.
+    pub mean_temperature_K: f64,
+    /// Mixed inlet temperature of the oil entering the film, K.
+    pub inlet_temperature_K: f64,
+    /// Outlet temperature of the oil leaving the film, K.
+    pub outlet_temperature_K: f64,
+    /// Journal (shaft, runner) temperature, K.
+    pub journal_temperature_K: f64,
+    /// Bore (housing, ring, pads) temperature, K.
+    pub bore_temperature_K: f64,
+    /// Heat carried away by the oil, W.
+    pub heat_to_oil_W: f64,
+    /// Heat conducted into journal and bore, W.
+    pub heat_to_solids_W: f64,
+    /// |heat to oil + heat to solids − dissipation| / dissipation.
+    pub energy_balance_rel_error: f64,
+    /// Viscous dissipation, W (shear and pressure-flow work).
+    pub dissipation_W: f64,
+    /// Mean clearance at the solids' temperatures, m (as built without
+    /// `[thermal.expansion]`).
+    pub hot_clearance_m: f64,
+}
+
+impl ThermalReport {
+    /// The report of a film's thermal solution and its hot mean clearance (m).
+    pub fn of(t: &FilmThermal, hot_clearance: f64) -> Self {
+        let b = &t.balance;
+        let temps = &b.temperatures;
+        Self {
+            max_temperature_K: temps.outlet.max(temps.inlet).max(temps.film),
+            mean_temperature_K: temps.film,
+            inlet_temperature_K: temps.inlet,
+            outlet_temperature_K: temps.outlet,
+            journal_temperature_K: t.journal,
+            bore_temperature_K: t.bore,
+            heat_to_oil_W: b.heat_to_oil,
+            heat_to_solids_W: b.heat_to_solids,
+            energy_balance_rel_error: b.energy_balance_rel_error,
+            dissipation_W: b.dissipation,
+            hot_clearance_m: hot_clearance,
+        }
+    }
+
+    /// An isothermal film at `temperature` (K): every temperature that, the solids too, the
+    /// heat terms zero, its dissipation `dissipation` (W).
+    pub fn isothermal(temperature: f64, dissipation: f64, clearance: f64) -> Self {
+        Self {
+            max_temperature_K: temperature,
+            mean_temperature_K: temperature,
+            inlet_temperature_K: temperature,
+            outlet_temperature_K: temperature,
+            journal_temperature_K: temperature,
+            bore_temperature_K: temperature,
+            dissipation_W: dissipation,
+            hot_clearance_m: clearance,
+            ..Self::default()
+        }
+    }
+}

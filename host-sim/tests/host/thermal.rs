@@ -1,0 +1,328 @@
+//! The lumped thermal state of `whirl bearing` and `whirl thrust` cases (`[thermal] model =
+//! "lumped"`): energy balances, the isoviscous limit, a floating ring's network, the hot
+//! clearance against the hand formula (S 32 with two temperatures). The kernel's closed forms
+//! are tested against hand calculations in `kernel/src/thermal.rs` and
+//! `tests/kernel/thermal.rs`.
+//!
+//! Measured values are printed (`cargo test -p whirl-sim --test host thermal -- --nocapture`).
+
+use crate::support::edited_example;
+use whirl_sim::bearing::{self, BearingCase, BearingResult};
+use whirl_sim::config::ThrustCase;
+use whirl_sim::ring;
+
+/// The acceptance bound of every thermal solve's energy balance: heat to oil + heat to
+/// solids = dissipation to 1e-6 of the dissipation.
+const ENERGY_RTOL: f64 = 1e-6;
+
+/// The example journal (examples/bearing.toml) with the JFO model (its film does not read
+/// the temperature but through the viscosity), an exponential viscosity law of coefficient
+/// `beta` (1/K) anchored at the supply temperature, and `thermal` appended.
+fn journal(beta: f64, thermal: &str) -> BearingResult {
+    let mut text = edited_example(
+        "bearing.toml",
+        &[
+            (
+                "viscosity = 0.02 ",
+                &format!("exponential = {{ eta_ref = 0.02, t_ref = 323.15, beta = {beta} }} "),
+            ),
+            ("model = \"two-phase\"", "model = \"jfo\""),
+        ],
+    );
+    text.push_str(thermal);
+    let case = BearingCase::from_toml(&text).unwrap();
+    bearing::run(&case).unwrap()
+}
+
+const LUMPED: &str = "\n[thermal]\nmodel = \"lumped\"\n";
+
+/// The isoviscous limit: with β = 0 the lumped film heats but its viscosity, and so its
+/// equilibrium, is the isothermal film's; as β → 0 the temperature rise tends to the β = 0
+/// rise linearly (a smooth fixed point), and the hotter film runs more eccentric.
+#[test]
+fn lumped_journal_tends_to_the_isoviscous_limit() {
+    let iso = journal(0.0, "");
+    let flat = journal(0.0, LUMPED);
+    println!(
+        "beta 0: isothermal eps {:.6}, lumped eps {:.6}, rise {:.4} K, dissipation {:.3} W",
+        iso.film.eccentricity_ratio,
+        flat.film.eccentricity_ratio,
+        flat.thermal.mean_temperature_K - 323.15,
+        flat.thermal.dissipation_W
+    );
+    assert!((flat.film.eccentricity_ratio - iso.film.eccentricity_ratio).abs() < 1e-9);
+    assert!(flat.thermal.mean_temperature_K > 323.15 + 1.0);
+    assert_eq!(iso.thermal.heat_to_oil_W, 0.0);
+    let rise = |r: &BearingResult| r.thermal.mean_temperature_K - 323.15;
+    let d1 = rise(&journal(1e-4, LUMPED)) - rise(&flat);
+    let d2 = rise(&journal(2e-4, LUMPED)) - rise(&flat);
+    println!(
+        "rise change at beta 1e-4: {d1:.5e} K, at 2e-4: {d2:.5e} K, ratio {:.4}",
+        d2 / d1
+    );
+    // Hotter oil is thinner: the rise falls with β, linearly near 0 (ratio 2 to within the
+    // second-order term, a few per cent at these β ΔT ~ 1e-3).
+    assert!(d1 < 0.0 && d2 < d1);
+    assert!((d2 / d1 - 2.0).abs() < 0.05);
+    for r in [&flat, &journal(0.03, LUMPED)] {
+        let t = &r.thermal;
+        assert!(t.energy_balance_rel_error < ENERGY_RTOL);
+        assert!(
+            (t.heat_to_oil_W + t.heat_to_solids_W - t.dissipation_W).abs()
+                < ENERGY_RTOL * t.dissipation_W
+        );
+        assert!(t.outlet_temperature_K > t.mean_temperature_K);
+        assert!(t.mean_temperature_K > t.inlet_temperature_K);
+    }
+    let hot = journal(0.03, LUMPED);
+    assert!(hot.film.eccentricity_ratio > iso.film.eccentricity_ratio);
+}
+
+/// A journal with a fixed bore temperature below the film's gives it heat; the hot clearance
+/// follows S 32 with the journal at the film's temperature (adiabatic) and the bore at its
+/// own: `c = c₀ + α_H R_H (T_H − T_ref) − α_S R (T_S − T_ref)`, `R_H = R + c₀`.
+#[test]
+fn lumped_journal_with_a_cool_bore_and_its_hot_clearance() {
+    let r = journal(
+        0.03,
+        "\n[thermal]\nmodel = \"lumped\"\nbore_temperature = 318.15\n\
+         [thermal.expansion]\nreference_temperature = 293.15\njournal = 11.5e-6\nbore = 19e-6\n",
+    );
+    let t = &r.thermal;
+    println!("cool bore: {t:?}");
+    assert!(t.heat_to_solids_W > 0.0);
+    assert_eq!(t.bore_temperature_K, 318.15);
+    assert_eq!(t.journal_temperature_K, t.mean_temperature_K);
+    assert!(t.energy_balance_rel_error < ENERGY_RTOL);
+    let (c0, rad) = (5.0e-5, 0.025);
+    let hand = c0 + 19e-6 * (rad + c0) * (318.15 - 293.15)
+        - 11.5e-6 * rad * (t.journal_temperature_K - 293.15);
+    println!(
+        "hot clearance {:.6e} m, hand {hand:.6e} m",
+        t.hot_clearance_m
+    );
+    let cold = journal(0.03, "").thermal.hot_clearance_m;
+    println!(
+        "cold mean clearance {cold:.6e} m: change {:.6e}, hand {:.6e} m",
+        t.hot_clearance_m - cold,
+        hand - c0
+    );
+    // The reported clearance is the mean of the bore as sampled (the groove's depth in it):
+    // compare the change against the film's cold mean clearance.
+    assert!(((t.hot_clearance_m - cold) - (hand - c0)).abs() < CLEARANCE_ATOL);
+}
+
+/// A floating ring between an adiabatic shaft and an adiabatic housing: the ring passes the
+/// inner film's heat into the outer film, and every watt dissipated leaves with the oil; the
+/// inner film is the hottest, the ring between its two films.
+#[test]
+fn a_floating_ring_between_adiabatic_solids_passes_its_heat_to_the_oil() {
+    let mut text = edited_example("floating_ring.toml", &[]);
+    text.push_str(
+        "\n[thermal]\nmodel = \"lumped\"\n[thermal.expansion]\nreference_temperature = 363.15\n\
+         journal = 11.5e-6\nring = 19e-6\nbore = 10.5e-6\n",
+    );
+    let r = ring::run(&BearingCase::from_toml(&text).unwrap()).unwrap();
+    let (i, o) = (&r.inner_thermal, &r.outer_thermal);
+    println!(
+        "ring: inner {:.3} K, ring {:.3} K, outer {:.3} K; dissipation {:.3} + {:.3} W, to oil \
+         {:.3} + {:.3} W; clearances {:.4e} {:.4e} m",
+        i.mean_temperature_K,
+        r.ring_temperature_K,
+        o.mean_temperature_K,
+        i.dissipation_W,
+        o.dissipation_W,
+        i.heat_to_oil_W,
+        o.heat_to_oil_W,
+        i.hot_clearance_m,
+        o.hot_clearance_m
+    );
+    let total = i.dissipation_W + o.dissipation_W;
+    assert!((i.heat_to_oil_W + o.heat_to_oil_W - total).abs() < ENERGY_RTOL * total);
+    // The inner film's heat to its solids is the outer film's heat from the ring.
+    assert!((i.heat_to_solids_W + o.heat_to_solids_W).abs() < ENERGY_RTOL * total);
+    assert!(i.mean_temperature_K > r.ring_temperature_K);
+    assert!(r.ring_temperature_K > o.mean_temperature_K);
+    assert!(i.energy_balance_rel_error < ENERGY_RTOL && o.energy_balance_rel_error < ENERGY_RTOL);
+}
+
+/// The seed's Fig. 19 mechanism: with the shaft and housing held at the supply temperature
+/// the ring runs hotter than both; expanding more than the housing (19e-6 against 10.5e-6
+/// /K) it closes the outer gap, and its bore opens the inner one. Both changes against the
+/// hand formula `c − c₀ = α_H R_H (T_H − T_ref) − α_S R_S (T_S − T_ref)` at the reported
+/// temperatures.
+#[test]
+fn a_hot_floating_ring_closes_its_outer_gap_and_opens_its_inner_one() {
+    let expansion = "[thermal.expansion]\nreference_temperature = 363.15\n\
+                     journal = 11.5e-6\nring = 19e-6\nbore = 10.5e-6\n";
+    let mut text = edited_example("floating_ring.toml", &[]);
+    text.push_str(&format!(
+        "\n[thermal]\nmodel = \"lumped\"\njournal_temperature = 363.15\n\
+         bore_temperature = 363.15\n{expansion}"
+    ));
+    let r = ring::run(&BearingCase::from_toml(&text).unwrap()).unwrap();
+    let iso =
+        ring::run(&BearingCase::from_toml(&edited_example("floating_ring.toml", &[])).unwrap())
+            .unwrap();
+    let (i, o) = (&r.inner_thermal, &r.outer_thermal);
+    let tr = r.ring_temperature_K;
+    println!(
+        "hot ring {tr:.3} K (films {:.3}, {:.3} K): inner clearance {:.5e} -> {:.5e} m, outer \
+         {:.5e} -> {:.5e} m",
+        i.mean_temperature_K,
+        o.mean_temperature_K,
+        iso.inner_thermal.hot_clearance_m,
+        i.hot_clearance_m,
+        iso.outer_thermal.hot_clearance_m,
+        o.hot_clearance_m
+    );
+    assert!(tr > 363.15);
+    let case = BearingCase::from_toml(&text).unwrap();
+    let (ri, ci) = (case.geometry.radius, case.geometry.clearance);
+    let ring_case = case.ring.as_ref().unwrap();
+    let (ro, co) = (ring_case.outer.radius, ring_case.outer.clearance);
+    let inner = 19e-6 * (ri + ci) * (tr - 363.15) - 11.5e-6 * ri * (363.15 - 363.15);
+    let outer = 10.5e-6 * (ro + co) * (363.15 - 363.15) - 19e-6 * ro * (tr - 363.15);
+    let di = i.hot_clearance_m - iso.inner_thermal.hot_clearance_m;
+    let d_o = o.hot_clearance_m - iso.outer_thermal.hot_clearance_m;
+    println!("changes: inner {di:.5e} (hand {inner:.5e}), outer {d_o:.5e} (hand {outer:.5e}) m");
+    assert!(di > 0.0 && d_o < 0.0);
+    assert!((di - inner).abs() < CLEARANCE_ATOL && (d_o - outer).abs() < CLEARANCE_ATOL);
+}
+
+/// The statics' fixed point stops once the clearance moves by less than 1e-11 m per
+/// iteration (relaxed by 1/2): the reported clearance sits within twice that of the one the
+/// reported temperatures give.
+const CLEARANCE_ATOL: f64 = 3e-11;
+
+/// A thrust face heats its oil: the lumped face at a fixed gap carries less than the
+/// isothermal one (its oil thinner), and its balance closes.
+#[test]
+fn a_lumped_thrust_face_carries_less_than_an_isothermal_one() {
+    let text = |thermal: &str| {
+        let mut t = edited_example(
+            "thrust.toml",
+            &[
+                (
+                    "viscosity = 0.01 ",
+                    "exponential = { eta_ref = 0.01, t_ref = 353.15, beta = 0.03 } ",
+                ),
+                ("load = 200.0 ", "gap = 1.2e-5 "),
+            ],
+        );
+        t.push_str(thermal);
+        t
+    };
+    let solve =
+        |t: &str| whirl_sim::cli::thrust::solve(&ThrustCase::from_toml(&text(t)).unwrap()).unwrap();
+    let iso = solve("");
+    let hot = solve(LUMPED);
+    println!(
+        "thrust: isothermal {:.3} N, lumped {:.3} N at {:.3} K; to oil {:.3} W of {:.3} W",
+        iso.axial_force_N,
+        hot.axial_force_N,
+        hot.thermal.mean_temperature_K,
+        hot.thermal.heat_to_oil_W,
+        hot.thermal.dissipation_W
+    );
+    assert!(hot.thermal.mean_temperature_K > 353.15);
+    assert!(hot.axial_force_N < iso.axial_force_N);
+    assert!(hot.thermal.energy_balance_rel_error < ENERGY_RTOL);
+}
+
+/// The onset of the reference turbocharger on its inner films (fixed bores fed at 3 bar,
+/// 32 x 8 two-phase films, an exponential oil of β = 0.0234/K, lumped thermal state, the
+/// shaft and housing tables of the reference case), ramped through its whirl onset at the
+/// quick preset's rate from 12000 to 24000 rpm at rtol = atol = 1e-3, with the thermal step
+/// `step` (s): the summary's `whip_onset_f_rot`, the run's counts.
+fn thermal_onset(step: f64, dir: &std::path::Path) -> (f64, serde_json::Value) {
+    let mut text = edited_example(
+        "turbocharger_journal.toml",
+        &[
+            ("nx = 48", "nx = 32"),
+            ("ny = 10", "ny = 8"),
+            ("min_rpm = 4000.0", "min_rpm = 12000.0"),
+            ("max_rpm = 40000.0", "max_rpm = 24000.0"),
+            (
+                "duration = 10.0",
+                &format!("duration = {}", 12000.0 / 18000.0),
+            ),
+            ("rtol = 1.0e-4", "rtol = 1e-3"),
+            ("atol = 1.0e-4", "atol = 1e-3"),
+        ],
+    );
+    let law = "exponential = { eta_ref = 0.008, t_ref = 363.15, beta = 0.0234 }";
+    text = text.replacen("viscosity = 0.008", law, 2);
+    text = text.replacen(
+        "[speed]",
+        &format!(
+            "[thermal]\nmodel = \"lumped\"\nstep = {step:e}\n\
+             shaft_temperature = [[4000.0, 363.15], [40000.0, 393.15]]\n\
+             housing_temperature = [[4000.0, 363.15], [40000.0, 378.15]]\n\
+             [thermal.expansion]\nreference_temperature = 363.15\njournal = 11.5e-6\n\
+             bore = 10.5e-6\n\n[speed]"
+        ),
+        1,
+    );
+    let case = dir.join(format!("case-{step:e}.toml"));
+    std::fs::write(&case, text).unwrap();
+    let out = dir.join(format!("out-{step:e}"));
+    whirl_sim::cli::runup::run(&whirl_sim::cli::runup::RunUpArgs {
+        case: Some(case),
+        out: out.clone(),
+        preset: None,
+        quiet: true,
+        json: false,
+    })
+    .unwrap();
+    let read = |f: &str| -> serde_json::Value {
+        serde_json::from_str(&std::fs::read_to_string(out.join(f)).unwrap()).unwrap()
+    };
+    let summary = read("summary.json");
+    let onset = summary["whip_onset_f_rot"]
+        .as_f64()
+        .expect("the turbocharger whirls between 12000 and 24000 rpm");
+    (onset, read("run.json"))
+}
+
+/// Acceptance: the run-up's thermal update converges in its step: halving it (5 ms to
+/// 2.5 ms) moves the whip onset by less than 1 %; every update's energy balance closes to
+/// 1e-6; the films heat over the ramp.
+#[test]
+fn turbocharger_whip_onset_converges_with_the_thermal_step() {
+    /// Acceptance tolerance.
+    const ONSET_STEP_RTOL: f64 = 0.01;
+    let dir = crate::support::temp_dir("thermal-step");
+    std::fs::copy(
+        crate::support::example("turbocharger_rotor.toml"),
+        dir.join("turbocharger_rotor.toml"),
+    )
+    .unwrap();
+    let (a, run_a) = thermal_onset(5e-3, &dir);
+    let (b, run_b) = thermal_onset(2.5e-3, &dir);
+    println!(
+        "whip onset f_Rot with the thermal step 5 ms: {a:.5}, 2.5 ms: {b:.5} ({:+.3} %); \
+         updates {} and {}, balance errors {:.1e} and {:.1e}",
+        100.0 * (a / b - 1.0),
+        run_a["thermal_updates"],
+        run_b["thermal_updates"],
+        run_a["thermal_balance_error"].as_f64().unwrap(),
+        run_b["thermal_balance_error"].as_f64().unwrap()
+    );
+    assert!((a / b - 1.0).abs() < ONSET_STEP_RTOL);
+    for r in [&run_a, &run_b] {
+        assert!(r["thermal_balance_error"].as_f64().unwrap() < ENERGY_RTOL);
+        assert_eq!(r["thermal_model"], "lumped");
+    }
+    // The half step updates about twice as often.
+    let (na, nb) = (
+        run_a["thermal_updates"].as_u64().unwrap() as f64,
+        run_b["thermal_updates"].as_u64().unwrap() as f64,
+    );
+    assert!((nb / na - 2.0).abs() < 0.1, "{na} {nb}");
+    let rec = whirl_sim::post::Recording::from_csv(&dir.join("out-5e-3/timeseries.csv")).unwrap();
+    let t = rec.column("temp_compressor_K").unwrap();
+    println!("compressor film {:.2} K -> {:.2} K", t[0], t[t.len() - 1]);
+    assert!(t[t.len() - 1] > t[0] + 1.0);
+    let _ = std::fs::remove_dir_all(&dir);
+}
