@@ -29,7 +29,7 @@ pub use film::{
     SolveWorkspace, StorageTolerance, TR_BDF2_ERROR_CONSTANT, TR_BDF2_GAMMA, TimeScheme, Transient,
     Workspace,
 };
-pub use fluid::{Fluid, Viscosity};
+pub use fluid::{Fluid, MAX_VISCOSITY_POINTS, Viscosity, ViscosityTable};
 pub use gap::{
     AxialGroove, CircumferentialGroove, Gap, Grooved, Multilobe, NotFed, PlainBore, Pose, PoseRate,
 };
