@@ -184,6 +184,7 @@ impl ThrustCase {
             Fluid {
                 density: fixtures::OIL_DENSITY,
                 specific_heat: 1900.0,
+                conductivity: 0.13,
                 viscosity: Viscosity::Constant(0.01),
             },
             Boundary {

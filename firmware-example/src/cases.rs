@@ -165,6 +165,7 @@ fn fluid_validate(x: &Values) -> Result<Values, KernelError> {
     let fluid = Fluid {
         density: x[0],
         specific_heat: x[1],
+        conductivity: 0.13,
         viscosity: Viscosity::Vogel { a: x[2], b: x[3], c: x[4] },
     };
     fluid.validate_at(x[5])?;
@@ -347,6 +348,7 @@ fn thrust_bearing() -> Result<Thrust<f32, TwoPhase<f32>, THRUST_NX, THRUST_NY>, 
     let fluid = Fluid {
         density: whirl_kernel::fixtures::OIL_DENSITY as f32,
         specific_heat: 1900.0,
+        conductivity: whirl_kernel::fixtures::OIL_CONDUCTIVITY as f32,
         viscosity: Viscosity::Constant(0.01),
     };
     let boundary = Boundary {

@@ -21,6 +21,8 @@ pub const PLAIN_CLEARANCE: f64 = 5.0e-5;
 pub const OIL_VISCOSITY: f64 = 0.02;
 /// Density of the test oil, kg/m³.
 pub const OIL_DENSITY: f64 = 850.0;
+/// Thermal conductivity of the test oil, W/(m·K) (a mineral oil).
+pub const OIL_CONDUCTIVITY: f64 = 0.13;
 /// Ambient pressure, Pa.
 pub const AMBIENT: f64 = 1.0e5;
 /// Film temperature of the fixtures, K.
@@ -31,6 +33,7 @@ pub fn oil<T: Real>() -> Fluid<T> {
     Fluid {
         density: T::from_f64(OIL_DENSITY),
         specific_heat: T::from_f64(1900.0),
+        conductivity: T::from_f64(OIL_CONDUCTIVITY),
         viscosity: Viscosity::Constant(T::from_f64(OIL_VISCOSITY)),
     }
 }

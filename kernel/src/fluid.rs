@@ -1,5 +1,5 @@
-//! Lubricant properties: density, heat capacity and viscosity (constant, Vogel law S 31,
-//! exponential law, measured table).
+//! Lubricant properties: density, heat capacity, thermal conductivity and viscosity
+//! (constant, Vogel law S 31, exponential law, measured table).
 
 use crate::Real;
 use crate::error::{ParamError, finite, positive};
@@ -204,6 +204,8 @@ pub struct Fluid<T> {
     pub density: T,
     /// Specific heat capacity c_p, J/(kg·K).
     pub specific_heat: T,
+    /// Thermal conductivity of the liquid k, W/(m·K) (about 0.13 for a mineral oil).
+    pub conductivity: T,
     /// Viscosity law.
     pub viscosity: Viscosity<T>,
 }
@@ -213,6 +215,7 @@ impl<T: Real> Fluid<T> {
     pub fn validate_at(&self, temperature: T) -> Result<(), ParamError> {
         positive(self.density, "fluid density (kg/m^3)")?;
         positive(self.specific_heat, "fluid specific heat (J/(kg K))")?;
+        positive(self.conductivity, "fluid conductivity (W/(m K))")?;
         self.viscosity.validate_at(temperature)
     }
 }
@@ -474,5 +477,29 @@ mod tests {
                 "table viscosity at temperature (Pa s)"
             ))
         );
+    }
+
+    /// The fluid's conductivity is checked with the other properties.
+    #[test]
+    fn fluid_checks_its_conductivity() {
+        let oil = crate::fixtures::oil::<f64>();
+        assert_eq!(oil.validate_at(323.15), Ok(()));
+        for (k, e) in [
+            (0.0, ParamError::NonPositive("fluid conductivity (W/(m K))")),
+            (
+                -0.13,
+                ParamError::NonPositive("fluid conductivity (W/(m K))"),
+            ),
+            (
+                f64::NAN,
+                ParamError::NonFinite("fluid conductivity (W/(m K))"),
+            ),
+        ] {
+            let fluid = Fluid {
+                conductivity: k,
+                ..oil
+            };
+            assert_eq!(fluid.validate_at(323.15), Err(e));
+        }
     }
 }

@@ -34,6 +34,7 @@ fn oil<T: Real>(eta: f64) -> Fluid<T> {
     Fluid {
         density: T::from_f64(fixtures::OIL_DENSITY),
         specific_heat: T::from_f64(1900.0),
+        conductivity: T::from_f64(0.13),
         viscosity: Viscosity::Constant(T::from_f64(eta)),
     }
 }

@@ -130,6 +130,9 @@ pub struct FluidConfig {
     /// Specific heat c_p, J/(kg·K) (default 2000).
     #[serde(default = "default_specific_heat")]
     pub specific_heat: f64,
+    /// Thermal conductivity of the liquid k, W/(m·K) (default 0.13, a mineral oil).
+    #[serde(default = "default_conductivity")]
+    pub conductivity: f64,
 }
 
 impl FluidConfig {
@@ -151,6 +154,7 @@ impl FluidConfig {
         whirl_kernel::Fluid {
             density: self.density,
             specific_heat: self.specific_heat,
+            conductivity: self.conductivity,
             viscosity,
         }
     }
@@ -161,6 +165,9 @@ fn default_temperature() -> f64 {
 }
 fn default_specific_heat() -> f64 {
     2000.0
+}
+fn default_conductivity() -> f64 {
+    0.13
 }
 
 /// `[fluid.exponential]`: η = η_ref·exp(−β (T − T_ref)).
@@ -514,6 +521,7 @@ impl FluidConfig {
         positive(&k("density"), f.density, "kg/m^3")?;
         positive(&k("temperature"), f.temperature, "K")?;
         positive(&k("specific_heat"), f.specific_heat, "J/(kg K)")?;
+        positive(&k("conductivity"), f.conductivity, "W/(m K)")?;
         match (&f.viscosity, &f.vogel, &f.exponential) {
             (Some(eta), None, None) => positive(&k("viscosity"), *eta, "Pa s")?,
             (None, None, Some(e)) => {
@@ -604,5 +612,35 @@ impl CavitationConfig {
             }
         }
         Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// `[fluid]` of a case, parsed alone.
+    fn fluid(text: &str) -> FluidConfig {
+        toml::from_str(text).unwrap()
+    }
+
+    /// The conductivity reaches the kernel's fluid: 0.13 W/(m K) unless given.
+    #[test]
+    fn conductivity_defaults_and_maps_to_the_kernel() {
+        let f = fluid("density = 850.0\nviscosity = 0.02\n");
+        assert_eq!(f.kernel().conductivity, 0.13);
+        let f = fluid("density = 850.0\nviscosity = 0.02\nconductivity = 0.145\n");
+        assert_eq!(f.kernel().conductivity, 0.145);
+        assert!(f.validate("").is_ok());
+        for bad in ["0.0", "-0.13", "nan", "inf"] {
+            let f = fluid(&format!(
+                "density = 850.0\nviscosity = 0.02\nconductivity = {bad}\n"
+            ));
+            let e = f.validate("film[1].").unwrap_err().to_string();
+            assert!(
+                e.contains("`film[1].fluid.conductivity`") && e.contains("W/(m K)"),
+                "{e}"
+            );
+        }
     }
 }
