@@ -118,12 +118,15 @@ fn default_groove_depth() -> f64 {
 pub struct FluidConfig {
     /// Density ρ, kg/m³.
     pub density: f64,
-    /// Constant viscosity η, Pa·s (or give `[fluid.vogel]` or `[fluid.exponential]`).
+    /// Constant viscosity η, Pa·s (or give `[fluid.vogel]`, `[fluid.exponential]` or
+    /// `[fluid.table]`).
     pub viscosity: Option<f64>,
     /// Vogel law η = a·exp(b/(T + c)).
     pub vogel: Option<VogelConfig>,
     /// Exponential law η = η_ref·exp(−β (T − T_ref)).
     pub exponential: Option<ExponentialConfig>,
+    /// Measured viscosities, log-linear between the points.
+    pub table: Option<ViscosityTableConfig>,
     /// Film temperature, K (default 323.15 K): Vogel viscosity and gas solubility.
     #[serde(default = "default_temperature")]
     pub temperature: f64,
@@ -138,18 +141,26 @@ pub struct FluidConfig {
 impl FluidConfig {
     /// The kernel's fluid (validated by [`BearingCase::validate`] or the run-up's checks).
     pub fn kernel(&self) -> whirl_kernel::Fluid<f64> {
-        let viscosity = match (&self.vogel, &self.exponential) {
-            (Some(v), _) => whirl_kernel::Viscosity::Vogel {
+        // An invalid table (which validation reports) becomes a NaN viscosity, which the
+        // kernel refuses, as a missing viscosity does.
+        let viscosity = match (&self.vogel, &self.exponential, &self.table) {
+            (Some(v), _, _) => whirl_kernel::Viscosity::Vogel {
                 a: v.a,
                 b: v.b,
                 c: v.c,
             },
-            (None, Some(e)) => whirl_kernel::Viscosity::Exponential {
+            (None, Some(e), _) => whirl_kernel::Viscosity::Exponential {
                 eta_ref: e.eta_ref,
                 t_ref: e.t_ref,
                 beta: e.beta,
             },
-            (None, None) => whirl_kernel::Viscosity::Constant(self.viscosity.unwrap_or(f64::NAN)),
+            (None, None, Some(t)) => t.kernel().map_or(
+                whirl_kernel::Viscosity::Constant(f64::NAN),
+                whirl_kernel::Viscosity::Table,
+            ),
+            (None, None, None) => {
+                whirl_kernel::Viscosity::Constant(self.viscosity.unwrap_or(f64::NAN))
+            }
         };
         whirl_kernel::Fluid {
             density: self.density,
@@ -180,6 +191,34 @@ pub struct ExponentialConfig {
     pub t_ref: f64,
     /// Temperature coefficient, 1/K (0 to 1; 0 is isoviscous).
     pub beta: f64,
+}
+
+/// `[fluid.table]`: measured viscosities, `points = [[T, eta], ...]`; ln η is linear in T
+/// between the points and continues the end segments beyond them
+/// ([`whirl_kernel::ViscosityTable`]).
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ViscosityTableConfig {
+    /// The points `[temperature (K), viscosity η (Pa·s)]`: 2 to 16, temperatures strictly
+    /// increasing, viscosities positive. Read as lists, not pairs, so that a point of three
+    /// numbers is an error, not a pair with its third number dropped.
+    pub points: Vec<Vec<f64>>,
+}
+
+impl ViscosityTableConfig {
+    /// The kernel's table, or the kernel's reason for refusing the points (a point that is
+    /// not a pair becomes a NaN point, which the kernel refuses).
+    pub fn kernel(&self) -> Result<whirl_kernel::ViscosityTable<f64>, whirl_kernel::ParamError> {
+        let points: Vec<(f64, f64)> = self
+            .points
+            .iter()
+            .map(|p| match p[..] {
+                [t, eta] => (t, eta),
+                _ => (f64::NAN, f64::NAN),
+            })
+            .collect();
+        whirl_kernel::ViscosityTable::new(&points)
+    }
 }
 
 /// `[fluid.vogel]`.
@@ -522,33 +561,74 @@ impl FluidConfig {
         positive(&k("temperature"), f.temperature, "K")?;
         positive(&k("specific_heat"), f.specific_heat, "J/(kg K)")?;
         positive(&k("conductivity"), f.conductivity, "W/(m K)")?;
-        match (&f.viscosity, &f.vogel, &f.exponential) {
-            (Some(eta), None, None) => positive(&k("viscosity"), *eta, "Pa s")?,
-            (None, None, Some(e)) => {
-                positive(&k("exponential.eta_ref"), e.eta_ref, "Pa s")?;
-                positive(&k("exponential.t_ref"), e.t_ref, "K")?;
-                if !(e.beta.is_finite() && (0.0..=1.0).contains(&e.beta)) {
-                    return Err(SimError::config(
-                        k("exponential.beta"),
-                        "must be in [0, 1] (1/K)",
-                    ));
-                }
-            }
-            (None, Some(v), None) => {
-                positive(&k("vogel.a"), v.a, "Pa s")?;
-                finite(&k("vogel.b"), v.b, "K")?;
-                finite(&k("vogel.c"), v.c, "K")?;
-                if f.temperature + v.c <= 0.0 {
-                    return Err(SimError::config(
-                        k("vogel.c"),
-                        "fluid.temperature + c must be positive (K)",
-                    ));
-                }
-            }
-            _ => {
+        let given: Vec<String> = [
+            (f.viscosity.is_some(), k("viscosity")),
+            (f.vogel.is_some(), format!("[{}]", k("vogel"))),
+            (f.exponential.is_some(), format!("[{}]", k("exponential"))),
+            (f.table.is_some(), format!("[{}]", k("table"))),
+        ]
+        .into_iter()
+        .filter_map(|(is_given, key)| is_given.then_some(key))
+        .collect();
+        if given.len() != 1 {
+            let got = if given.is_empty() {
+                "none".to_string()
+            } else {
+                given.join(" and ")
+            };
+            return Err(SimError::config(
+                k("viscosity"),
+                format!(
+                    "give exactly one of viscosity (Pa s), [{}], [{}] or [{}]; got {got}",
+                    k("vogel"),
+                    k("exponential"),
+                    k("table")
+                ),
+            ));
+        }
+        if let Some(eta) = f.viscosity {
+            positive(&k("viscosity"), eta, "Pa s")?;
+        } else if let Some(e) = &f.exponential {
+            positive(&k("exponential.eta_ref"), e.eta_ref, "Pa s")?;
+            positive(&k("exponential.t_ref"), e.t_ref, "K")?;
+            if !(e.beta.is_finite() && (0.0..=1.0).contains(&e.beta)) {
                 return Err(SimError::config(
-                    k("viscosity"),
-                    "give exactly one of viscosity (Pa s), [fluid.vogel] or [fluid.exponential]",
+                    k("exponential.beta"),
+                    "must be in [0, 1] (1/K)",
+                ));
+            }
+        } else if let Some(v) = &f.vogel {
+            positive(&k("vogel.a"), v.a, "Pa s")?;
+            finite(&k("vogel.b"), v.b, "K")?;
+            finite(&k("vogel.c"), v.c, "K")?;
+            if f.temperature + v.c <= 0.0 {
+                return Err(SimError::config(
+                    k("vogel.c"),
+                    "fluid.temperature + c must be positive (K)",
+                ));
+            }
+        } else if let Some(t) = &f.table {
+            const POINTS: &str =
+                "points are [T (K), eta (Pa s)], 2 to 16, T strictly increasing, eta positive";
+            if let Some(n) = t.points.iter().position(|p| p.len() != 2) {
+                return Err(SimError::config(
+                    format!("{}[{n}]", k("table.points")),
+                    format!(
+                        "must be a pair [T (K), eta (Pa s)]; got {} numbers",
+                        t.points[n].len()
+                    ),
+                ));
+            }
+            let table = t.kernel().map_err(|e| {
+                SimError::config(
+                    k("table.points"),
+                    format!("{e} ({} given; {POINTS})", t.points.len()),
+                )
+            })?;
+            if let Err(e) = whirl_kernel::Viscosity::Table(table).validate_at(f.temperature) {
+                return Err(SimError::config(
+                    k("table.points"),
+                    format!("{e} at {} = {} K", k("temperature"), f.temperature),
                 ));
             }
         }
@@ -639,6 +719,67 @@ mod tests {
             let e = f.validate("film[1].").unwrap_err().to_string();
             assert!(
                 e.contains("`film[1].fluid.conductivity`") && e.contains("W/(m K)"),
+                "{e}"
+            );
+        }
+    }
+
+    /// `[fluid.table]` becomes the kernel's table law with the given points.
+    #[test]
+    fn table_maps_to_the_kernel_law() {
+        let f = fluid("density = 850.0\n[table]\npoints = [[313.15, 0.03], [373.15, 0.006]]\n");
+        assert!(f.validate("").is_ok());
+        let whirl_kernel::Viscosity::Table(table) = f.kernel().viscosity else {
+            panic!("not a table: {:?}", f.kernel().viscosity)
+        };
+        let points: Vec<(f64, f64)> = table.points().collect();
+        assert_eq!(points.len(), 2);
+        assert_eq!((points[0].0, points[1].0), (313.15, 373.15));
+        assert!((points[1].1 - 0.006).abs() < 1e-17);
+        // Log-linear midway: the geometric mean.
+        let eta = f.kernel().viscosity.at(343.15);
+        assert!((eta - (0.03f64 * 0.006).sqrt()).abs() < 1e-16, "{eta}");
+    }
+
+    /// An invalid table is reported by validation; the kernel's fluid built from it anyway
+    /// carries a NaN viscosity the kernel refuses (no panic).
+    #[test]
+    fn invalid_table_is_an_error_and_a_refused_kernel_fluid() {
+        for points in [
+            "[[313.15, 0.03]]",
+            "[[313.15, 0.03], [300.0, 0.04]]",
+            "[[313.15, 0.03], [373.15, 0.0]]",
+            "[[313.15, 0.03], [373.15, 0.006, 2.0]]",
+            "[[313.15, 0.03], [373.15]]",
+        ] {
+            let f = fluid(&format!("density = 850.0\n[table]\npoints = {points}\n"));
+            let e = f.validate("").unwrap_err().to_string();
+            assert!(e.contains("`fluid.table.points"), "{points}: {e}");
+            let kernel = f.kernel();
+            assert!(kernel.viscosity.at(323.15).is_nan(), "{points}");
+            assert!(kernel.validate_at(323.15).is_err(), "{points}");
+        }
+    }
+
+    /// Two laws at once is an error naming both; the check is the same for every pair.
+    #[test]
+    fn exactly_one_viscosity_law() {
+        let table = "[table]\npoints = [[313.15, 0.03], [373.15, 0.006]]\n";
+        let exponential = "[exponential]\neta_ref = 0.02\nt_ref = 313.15\nbeta = 0.03\n";
+        for (text, named) in [
+            (
+                format!("density = 850.0\nviscosity = 0.02\n{table}"),
+                "fluid.viscosity and [fluid.table]",
+            ),
+            (
+                format!("density = 850.0\n{exponential}{table}"),
+                "[fluid.exponential] and [fluid.table]",
+            ),
+            ("density = 850.0\n".to_string(), "got none"),
+        ] {
+            let e = fluid(&text).validate("").unwrap_err().to_string();
+            assert!(
+                e.contains("`fluid.viscosity`") && e.contains("exactly one") && e.contains(named),
                 "{e}"
             );
         }

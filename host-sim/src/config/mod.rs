@@ -25,7 +25,7 @@ mod thrust;
 pub use bearing::{
     BearingCase, CavitationConfig, CavitationModel, CircumferentialGrooveConfig, EdgeConfig,
     ExponentialConfig, FluidConfig, GeometryConfig, GridConfig, GrooveConfig, MultilobeConfig,
-    OperatingConfig, ThermalConfig, VogelConfig,
+    OperatingConfig, ThermalConfig, ViscosityTableConfig, VogelConfig,
 };
 pub use ring::{ChannelConfig, ContactConfig, RingConfig, RingKind};
 pub use rotor::{

@@ -321,3 +321,193 @@ fn exponential_viscosity_law_is_used_at_the_film_temperature() {
         "{err}"
     );
 }
+
+/// A viscosity table sampled from an exponential law against that law: ln η is linear in T
+/// for both, so the table's log-linear interpolation is the law itself to the round-off of ln
+/// and exp (1e-15 of η; the kernel's test bounds it by 1e-13). The film sees the same
+/// viscosity to that round-off and converges along the same Newton path, so eccentricity,
+/// attitude and force agree to the round-off the exponential test above allows, 1e-9
+/// relative (measured: 2e-16), far below the effect of a 1 % viscosity change (3e-3 of the
+/// eccentricity ratio, measured; the test checks it exceeds 100 times the tolerance).
+const TABLE_VS_EXPONENTIAL_RTOL: f64 = 1e-9;
+
+/// `[fluid.table]` sampled from `[fluid.exponential]` at temperatures around (not at) the
+/// film's 323.15 K gives the same `whirl bearing` result: the equilibrium under the example's
+/// load (eccentricity ratio and attitude angle) and the load capacity at a prescribed
+/// position (film force).
+#[test]
+fn viscosity_table_sampled_from_the_exponential_law_gives_the_same_bearing() {
+    let dir = temp_dir("visc-table");
+    // The law of the exponential test: 0.02 Pa s at 323.15 K, falling by 5 %/K.
+    let beta: f64 = 0.05;
+    let (eta_ref, t_ref) = (0.04, 323.15 - std::f64::consts::LN_2 / beta);
+    let exponential =
+        format!("[fluid.exponential]\neta_ref = {eta_ref}\nt_ref = {t_ref:.17e}\nbeta = {beta}\n");
+    let points: Vec<String> = [293.15, 310.0, 330.0, 353.15, 373.15]
+        .iter()
+        .map(|&t: &f64| {
+            let eta = eta_ref * (-beta * (t - t_ref)).exp();
+            format!("[{t:.17e}, {eta:.17e}]")
+        })
+        .collect();
+    let table = format!("[fluid.table]\npoints = [{}]\n", points.join(", "));
+    let solve = |law: &str, name: &str, operating: Option<(&str, &str)>| {
+        let law = format!("{law}\n[operating]");
+        let mut edits = vec![
+            ("viscosity = 0.02 ", "# viscosity = 0.02 "),
+            ("[operating]", law.as_str()),
+        ];
+        if let Some(e) = operating {
+            edits.push(e);
+        }
+        let path = dir.join(format!("{name}.toml"));
+        std::fs::write(&path, edited_example("bearing.toml", &edits)).unwrap();
+        json_of(whirl().arg("bearing").arg(&path).arg("--json"))
+    };
+    let close = |a: f64, b: f64, what: &str| {
+        assert!(
+            (a - b).abs() <= TABLE_VS_EXPONENTIAL_RTOL * b.abs(),
+            "{what}: table {a} vs exponential {b}"
+        );
+    };
+    let (t, e) = (
+        solve(&table, "table-load", None),
+        solve(&exponential, "exponential-load", None),
+    );
+    for key in ["eccentricity_ratio", "attitude_angle_deg"] {
+        close(t[key].as_f64().unwrap(), e[key].as_f64().unwrap(), key);
+    }
+    // The comparison sees the table: 1 % more viscosity everywhere moves the equilibrium by
+    // far more than the tolerance.
+    let thicker: Vec<String> = points
+        .iter()
+        .map(|p| {
+            let (t, eta) = p.trim_matches(['[', ']']).split_once(", ").unwrap();
+            format!("[{t}, {:.17e}]", 1.01 * eta.parse::<f64>().unwrap())
+        })
+        .collect();
+    let thicker = format!("[fluid.table]\npoints = [{}]\n", thicker.join(", "));
+    let (e_thick, e_exp) = (
+        solve(&thicker, "table-thicker", None)["eccentricity_ratio"]
+            .as_f64()
+            .unwrap(),
+        e["eccentricity_ratio"].as_f64().unwrap(),
+    );
+    assert!(
+        (e_thick - e_exp).abs() > 100.0 * TABLE_VS_EXPONENTIAL_RTOL * e_exp,
+        "1 % more viscosity: {e_thick} vs {e_exp}"
+    );
+    let position = ("load = [0.0, -2000.0]", "position = [0.0, -2.5e-5]");
+    let (t, e) = (
+        solve(&table, "table-position", Some(position)),
+        solve(&exponential, "exponential-position", Some(position)),
+    );
+    for k in 0..2 {
+        close(
+            t["force_N"][k].as_f64().unwrap(),
+            e["force_N"][k].as_f64().unwrap(),
+            "force_N",
+        );
+    }
+    let _ = std::fs::remove_dir_all(dir);
+}
+
+/// Bad `[fluid.table]` points, a second viscosity law beside the table and a bad
+/// conductivity: one line naming the key (and the unit).
+#[test]
+fn bad_viscosity_tables_and_conductivity_name_the_key() {
+    let dir = temp_dir("visc-table-bad");
+    let with_table = |points: &str| {
+        edited_example(
+            "bearing.toml",
+            &[
+                ("viscosity = 0.02 ", "# viscosity = 0.02 "),
+                (
+                    "[operating]",
+                    &format!("[fluid.table]\npoints = {points}\n\n[operating]"),
+                ),
+            ],
+        )
+    };
+    let seventeen: Vec<String> = (0..17)
+        .map(|k| format!("[{}.0, 0.02]", 300 + 5 * k))
+        .collect();
+    let seventeen = format!("[{}]", seventeen.join(", "));
+    let cases = [
+        (
+            with_table("[[313.15, 0.03]]"),
+            "fluid.table.points",
+            "2 to 16",
+        ),
+        (with_table(&seventeen), "fluid.table.points", "17 given"),
+        (
+            with_table("[[373.15, 0.006], [313.15, 0.03]]"),
+            "fluid.table.points",
+            "strictly increasing",
+        ),
+        (
+            with_table("[[313.15, 0.03], [313.15, 0.02]]"),
+            "fluid.table.points",
+            "strictly increasing",
+        ),
+        (
+            with_table("[[313.15, 0.03], [373.15, -0.006]]"),
+            "fluid.table.points",
+            "(Pa s)",
+        ),
+        (
+            with_table("[[313.15, 0.03], [373.15, nan]]"),
+            "fluid.table.points",
+            "(Pa s)",
+        ),
+        (
+            with_table("[[nan, 0.03], [373.15, 0.006]]"),
+            "fluid.table.points",
+            "(K)",
+        ),
+        // A third number is an error, not dropped.
+        (
+            with_table("[[313.15, 0.03], [373.15, 0.006, 1.0]]"),
+            "fluid.table.points[1]",
+            "got 3 numbers",
+        ),
+        (
+            with_table("[[313.15, 0.03], [373.15, 0.006]]\nlaw = \"log\""),
+            "law",
+            "",
+        ),
+        // The table beside the constant viscosity: both keys named.
+        (
+            edited_example(
+                "bearing.toml",
+                &[(
+                    "[operating]",
+                    "[fluid.table]\npoints = [[313.15, 0.03], [373.15, 0.006]]\n\n[operating]",
+                )],
+            ),
+            "fluid.viscosity and [fluid.table]",
+            "exactly one",
+        ),
+        (
+            edited_example(
+                "bearing.toml",
+                &[("[fluid]", "[fluid]\nconductivity = -0.13")],
+            ),
+            "fluid.conductivity",
+            "W/(m K)",
+        ),
+    ];
+    for (n, (text, key, detail)) in cases.iter().enumerate() {
+        let path = dir.join(format!("bad-{n}.toml"));
+        std::fs::write(&path, text).unwrap();
+        let out = run(["bearing", path.to_str().unwrap()]);
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert!(!out.status.success(), "accepted bad input {n} ({key})");
+        assert_eq!(err.trim().lines().count(), 1, "not one line: {err}");
+        assert!(
+            err.contains(key) && err.contains(detail),
+            "{key} / {detail} not in: {err}"
+        );
+    }
+    let _ = std::fs::remove_dir_all(dir);
+}
