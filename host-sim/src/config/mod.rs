@@ -27,7 +27,7 @@ mod thrust;
 pub use bearing::{
     BearingCase, CavitationConfig, CavitationModel, CircumferentialGrooveConfig, EdgeConfig,
     ExponentialConfig, FluidConfig, GeometryConfig, GridConfig, GrooveConfig, MultilobeConfig,
-    OperatingConfig, VogelConfig,
+    OperatingConfig, ViscosityTableConfig, VogelConfig,
 };
 pub use ring::{ChannelConfig, ContactConfig, RingConfig, RingKind};
 pub use rotor::{

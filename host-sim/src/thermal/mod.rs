@@ -47,7 +47,7 @@ pub fn lumped(
         supply_flow,
         density: fluid.density,
         specific_heat: fluid.specific_heat,
-        conductivity: 0.13, // TEMP-CONDUCTIVITY
+        conductivity: fluid.kernel().conductivity,
     }
 }
 
