@@ -55,7 +55,7 @@ fn default_carry_over() -> f64 {
 }
 
 /// `[thermal]` of a `whirl bearing` or `whirl thrust` case.
-#[derive(Clone, Copy, Debug, Default, Deserialize)]
+#[derive(Clone, Copy, Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct ThermalConfig {
     /// `"isothermal"` (default) or `"lumped"`.
@@ -77,6 +77,21 @@ pub struct ThermalConfig {
     pub bore_temperature: Option<f64>,
     /// Thermal expansion for the hot clearance (`[thermal.expansion]`).
     pub expansion: Option<ExpansionConfig>,
+}
+
+impl Default for ThermalConfig {
+    /// No `[thermal]` table: isothermal, the defaults of every key.
+    fn default() -> Self {
+        Self {
+            model: ThermalModel::Isothermal,
+            supply_temperature: None,
+            supply_flow: None,
+            carry_over: default_carry_over(),
+            journal_temperature: None,
+            bore_temperature: None,
+            expansion: None,
+        }
+    }
 }
 
 impl ThermalConfig {
@@ -148,7 +163,7 @@ fn default_step() -> f64 {
 /// `[thermal]` of a run-up: the films' (and rings') thermal state, updated quasi-statically
 /// every `step` of simulated time from the films' mean dissipation and flows over the
 /// interval (the seed's 5 ms).
-#[derive(Clone, Debug, Default, Deserialize)]
+#[derive(Clone, Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct RunUpThermalConfig {
     /// `"isothermal"` (default) or `"lumped"`.
@@ -172,6 +187,21 @@ pub struct RunUpThermalConfig {
     pub housing_temperature: Vec<[f64; 2]>,
     /// Thermal expansion for the hot clearances (`[thermal.expansion]`).
     pub expansion: Option<ExpansionConfig>,
+}
+
+impl Default for RunUpThermalConfig {
+    /// No `[thermal]` table: isothermal, the defaults of every key.
+    fn default() -> Self {
+        Self {
+            model: ThermalModel::Isothermal,
+            step: default_step(),
+            supply_temperature: None,
+            carry_over: default_carry_over(),
+            shaft_temperature: Vec::new(),
+            housing_temperature: Vec::new(),
+            expansion: None,
+        }
+    }
 }
 
 impl RunUpThermalConfig {
@@ -200,7 +230,7 @@ pub fn check_speed_table(key: &str, table: &[[f64; 2]]) -> Result<(), SimError> 
     for (i, p) in table.iter().enumerate() {
         super::check::finite(&format!("{key}[{i}][0]"), p[0], "rev/min")?;
         positive(&format!("{key}[{i}][1]"), p[1], "K")?;
-        if i > 0 && !(p[0] > table[i - 1][0]) {
+        if i > 0 && p[0] <= table[i - 1][0] {
             return Err(SimError::config(
                 format!("{key}[{i}][0]"),
                 "speeds must increase strictly (rev/min)",
@@ -223,6 +253,13 @@ mod tests {
     /// A run-up's `[thermal]`: defaults, and each bad value named with its key and unit.
     #[test]
     fn run_up_thermal_keys_are_checked_by_name() {
+        let none = RunUpThermalConfig::default();
+        assert_eq!(
+            (none.model, none.step, none.carry_over),
+            (ThermalModel::Isothermal, 5e-3, 0.8)
+        );
+        none.validate().unwrap();
+        ThermalConfig::default().validate(true).unwrap();
         let c = runup("model = \"lumped\"").unwrap();
         assert_eq!(c.model, ThermalModel::Lumped);
         assert_eq!(c.step, 5e-3);

@@ -428,9 +428,11 @@ impl<C: Cavitation<f64> + Send + Copy + 'static, const NX: usize, const NY: usiz
             .map_err(|e| SimError::config(format!("film {}", self.name), e.to_string()))?;
         self.journal.carry_history(&mut self.state, old);
         self.journal.carry_history(&mut self.accepted, old);
-        // The storage error's oldest content is of the old gap too: scaled alike would need
-        // its pose; dropping it restarts the error estimate's history instead.
-        self.earlier_dt = None;
+        // The storage error's oldest content is of the old gap too: carried at the last
+        // accepted pose (its own is not kept; the clearance change is uniform, so the factor
+        // differs by the motion between them, a second-order term of a small change).
+        let pose = self.accepted.pose_prev;
+        self.journal.carry_content(&mut self.earlier, &pose, old);
         Ok(())
     }
 }

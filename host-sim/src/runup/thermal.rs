@@ -13,12 +13,13 @@
 //! a table). The dissipation follows the new viscosity within the update, `Φ(T) = Φ̄
 //! η(T)/η(T̄)` (at fixed kinematics a film's forces and dissipation scale with η, its flows
 //! not): the update is the steady balance at the current motion, not an explicit step of it,
-//! which would oscillate once `β ΔT` exceeds 1 (`β = −d ln η/dT`). The films then take the
-//! new temperatures and clearance changes (carrying their lubricant fractions across). The
-//! state's acceleration is kept: the forces move by one update's change of viscosity and
-//! clearance (a few tenths of a per cent), which the next step's Newton iteration absorbs;
-//! re-deriving it from quasi-static film solves would drop the films' lubricant storage from
-//! it, a larger change in a cavitated film.
+//! which would oscillate once `β ΔT` exceeds 1 (`β = −d ln η/dT`). Over the thermal step
+//! that follows, each film's temperature and clearance change move linearly from their
+//! values at the update to these targets, set after every accepted step (the clearance
+//! change carrying the lubricant fractions across): the films' forces change continuously
+//! in time. (Set at once at the update, the change of viscosity kicked the rotor every step
+//! and seeded its whirl: the onset moved by 1.1 % between 5 and 2.5 ms steps on the
+//! reference turbocharger.) The ramp lags the steady state by about one and a half steps.
 //!
 //! At the start the thermal state is iterated with the static equilibrium to its fixed
 //! point.
@@ -56,10 +57,10 @@ struct FilmModel {
 #[derive(Clone, Debug)]
 enum Group {
     /// A film between the shaft (journal) and the housing (bore).
-    Alone(FilmModel),
+    Alone(Box<FilmModel>),
     /// A floating ring: its inner film (shaft, ring), the ring, its outer film (ring,
     /// housing).
-    Ring(FilmModel, FilmModel),
+    Ring(Box<[FilmModel; 2]>),
 }
 
 /// The immutable thermal model of a run-up.
@@ -79,6 +80,15 @@ pub(crate) struct ThermalRun {
     pub(crate) next: f64,
     /// Time integral of each film's flows since the last update.
     acc: Vec<FilmFlows<f64>>,
+    /// Time integral of each film's temperature since the last update, K·s.
+    acc_temp: Vec<f64>,
+    /// The last update's time, s: the films' state moves from `from` to `to` over the thermal
+    /// step that follows it.
+    since: f64,
+    /// Each film's `(T, Δc)` (K, m) at the last update.
+    from: Vec<(f64, f64)>,
+    /// Each film's target `(T, Δc)` of the last update (`None`: not set by the state).
+    to: Vec<Option<(f64, f64)>>,
     /// The interval they cover, s.
     acc_t: f64,
     /// Each film's solids (journal, bore) temperatures at the last update, K.
@@ -134,7 +144,7 @@ impl RunUpThermal {
             match &f.ring {
                 None => {
                     let law = ClearanceLaw::of(e, g.radius, g.clearance, |e| e.journal, |e| e.bore);
-                    groups.push(Group::Alone(film_model(site, &f.fluid, law)));
+                    groups.push(Group::Alone(Box::new(film_model(site, &f.fluid, law))));
                     site += 1;
                 }
                 Some(r) => {
@@ -142,10 +152,10 @@ impl RunUpThermal {
                         ClearanceLaw::of(e, g.radius, g.clearance, |e| e.journal, |e| e.ring);
                     let o = &r.outer;
                     let outer = ClearanceLaw::of(e, o.radius, o.clearance, |e| e.ring, |e| e.bore);
-                    groups.push(Group::Ring(
+                    groups.push(Group::Ring(Box::new([
                         film_model(site, &f.fluid, inner),
                         film_model(site + 1, &f.fluid, outer),
-                    ));
+                    ])));
                     site += 2;
                 }
             }
@@ -153,7 +163,7 @@ impl RunUpThermal {
         for t in &case.thrust {
             // A face with a temperature table keeps it (the seed's way for its thrust films).
             if t.temperature_table.is_empty() {
-                groups.push(Group::Alone(film_model(site, &t.fluid, None)));
+                groups.push(Group::Alone(Box::new(film_model(site, &t.fluid, None))));
             }
             site += 1;
         }
@@ -170,6 +180,10 @@ impl RunUpThermal {
         ThermalRun {
             next: t0 + self.step,
             acc: vec![FilmFlows::default(); n],
+            acc_temp: vec![0.0; n],
+            since: t0,
+            from: Vec::new(),
+            to: vec![None; n],
             acc_t: 0.0,
             solids: vec![[0.0; 2]; n],
             updates: 0,
@@ -179,59 +193,54 @@ impl RunUpThermal {
     }
 
     /// The steady temperatures and clearance changes of every group at shaft speed `omega`
-    /// (rad/s) from the films' flows `flows` (their time means), the films at their current
-    /// temperatures; applied to the films. Returns the largest temperature change, K.
+    /// (rad/s) from the films' flows `flows` (their time means over the interval, when the
+    /// films ran at the mean temperatures `ran_at`, K): into `targets` (per film, `(T, Δc)`,
+    /// K and m; `None` for a film the thermal state does not set) and `solids`.
     fn update(
         &self,
-        films: &mut [Box<dyn FilmBearing>],
         flows: &[FilmFlows<f64>],
+        ran_at: &[f64],
+        targets: &mut [Option<(f64, f64)>],
         solids: &mut [[f64; 2]],
         worst: &mut f64,
         omega: f64,
-    ) -> Result<f64, SimError> {
+    ) -> Result<(), SimError> {
         let speed = rpm(omega.abs());
         let shaft = table_at(&self.shaft, speed);
         let housing = table_at(&self.housing, speed);
-        let scaled = |f: &FilmModel, t: f64, t0: f64| {
+        let scaled = |f: &FilmModel, t: f64| {
             let mut q = flows[f.site];
-            q.dissipation *= f.viscosity.at(t) / f.viscosity.at(t0);
+            q.dissipation *= f.viscosity.at(t) / f.viscosity.at(ran_at[f.site]);
             q
         };
-        let mut moved: f64 = 0.0;
         for g in &self.groups {
             match g {
                 Group::Alone(f) => {
-                    let film = &mut films[f.site];
-                    let t0 = film.temperature();
                     let name = format!("film {}", f.site);
-                    let mut t = t0;
-                    let mut sol = film_alone(&f.model, &scaled(f, t, t0), shaft, housing, &name)?;
+                    let mut t = ran_at[f.site];
+                    let mut sol = film_alone(&f.model, &scaled(f, t), shaft, housing, &name)?;
                     for _ in 0..UPDATE_ITERATIONS {
                         let next = sol.balance.temperatures.film;
                         if (next - t).abs() < UPDATE_TOL {
                             break;
                         }
                         t += UPDATE_RELAXATION * (next - t);
-                        sol = film_alone(&f.model, &scaled(f, t, t0), shaft, housing, &name)?;
+                        sol = film_alone(&f.model, &scaled(f, t), shaft, housing, &name)?;
                     }
-                    let t = sol.balance.temperatures.film;
                     *worst = worst.max(sol.balance.energy_balance_rel_error);
-                    moved = moved.max((t - t0).abs());
-                    film.set_temperature(t);
-                    if let Some(law) = f.law {
-                        film.set_clearance_change(law.change(sol.bore, sol.journal))?;
-                    }
+                    let dc = f.law.map_or(0.0, |l| l.change(sol.bore, sol.journal));
+                    targets[f.site] = Some((sol.balance.temperatures.film, dc));
                     solids[f.site] = [sol.journal, sol.bore];
                 }
-                Group::Ring(fi, fo) => {
-                    let (ti0, to0) = (films[fi.site].temperature(), films[fo.site].temperature());
-                    let (mut ti, mut to) = (ti0, to0);
+                Group::Ring(pair) => {
+                    let [fi, fo] = &**pair;
+                    let (mut ti, mut to) = (ran_at[fi.site], ran_at[fo.site]);
                     let name = format!("ring of films {} and {}", fi.site, fo.site);
                     let solve = |ti: f64, to: f64| {
                         ring_network(
                             &fi.model,
-                            &scaled(fi, ti, ti0),
-                            &scaled(fo, to, to0),
+                            &scaled(fi, ti),
+                            &scaled(fo, to),
                             shaft,
                             housing,
                             &name,
@@ -250,31 +259,44 @@ impl RunUpThermal {
                         to += UPDATE_RELAXATION * (no - to);
                         sol = solve(ti, to)?;
                     }
-                    let (ti, to) = (
-                        sol.inner.balance.temperatures.film,
-                        sol.outer.balance.temperatures.film,
-                    );
-                    moved = moved.max((ti - ti0).abs()).max((to - to0).abs());
                     *worst = worst
                         .max(sol.inner.balance.energy_balance_rel_error)
                         .max(sol.outer.balance.energy_balance_rel_error);
-                    films[fi.site].set_temperature(ti);
-                    films[fo.site].set_temperature(to);
-                    if let Some(law) = fi.law {
-                        films[fi.site]
-                            .set_clearance_change(law.change(sol.ring, sol.inner.journal))?;
-                    }
-                    if let Some(law) = fo.law {
-                        films[fo.site]
-                            .set_clearance_change(law.change(sol.outer.bore, sol.ring))?;
-                    }
+                    let dci = fi
+                        .law
+                        .map_or(0.0, |l| l.change(sol.ring, sol.inner.journal));
+                    let dco = fo.law.map_or(0.0, |l| l.change(sol.outer.bore, sol.ring));
+                    targets[fi.site] = Some((sol.inner.balance.temperatures.film, dci));
+                    targets[fo.site] = Some((sol.outer.balance.temperatures.film, dco));
                     solids[fi.site] = [sol.inner.journal, sol.ring];
                     solids[fo.site] = [sol.ring, sol.outer.bore];
                 }
             }
         }
-        Ok(moved)
+        Ok(())
     }
+}
+
+/// Sets each film with a target to `(T, Δc)` interpolated between `from` and `to` at the
+/// share `u` in [0, 1]; returns the largest temperature change made, K.
+fn apply(
+    films: &mut [Box<dyn FilmBearing>],
+    from: &[(f64, f64)],
+    to: &[Option<(f64, f64)>],
+    u: f64,
+) -> Result<f64, SimError> {
+    let mut moved: f64 = 0.0;
+    for ((film, &(t0, c0)), target) in films.iter_mut().zip(from).zip(to) {
+        if let Some((t1, c1)) = *target {
+            let (t, c) = (t0 + u * (t1 - t0), c0 + u * (c1 - c0));
+            moved = moved.max((t - film.temperature()).abs());
+            film.set_temperature(t);
+            if c != film.clearance_change() {
+                film.set_clearance_change(c)?;
+            }
+        }
+    }
+    Ok(moved)
 }
 
 impl Model {
@@ -286,8 +308,9 @@ impl Model {
         }
     }
 
-    /// After an accepted step of size `h` ending at `state.t`: the films' flows enter the
-    /// step's mean, and at an update the thermal state moves.
+    /// After an accepted step of size `h` ending at `state.t`: the films' flows and
+    /// temperatures enter the interval's means, the films move on along their ramp towards
+    /// the last update's targets, and at an update the targets move.
     pub(crate) fn thermal_after_step(
         &self,
         state: &State,
@@ -298,13 +321,21 @@ impl Model {
             return Ok(());
         };
         let clock = std::time::Instant::now();
-        for (a, l) in run.acc.iter_mut().zip(&films.last) {
+        for ((a, at), (l, f)) in run
+            .acc
+            .iter_mut()
+            .zip(run.acc_temp.iter_mut())
+            .zip(films.last.iter().zip(&films.films))
+        {
             *a = a.add_scaled(&l.flows, h);
+            *at += h * f.temperature();
         }
         run.acc_t += h;
-        if state.t < run.next - 1e-9 * th.step {
+        let u = ((state.t - run.since) / th.step).clamp(0.0, 1.0);
+        let moved = apply(&mut films.films, &run.from, &run.to, u);
+        if moved.is_err() || state.t < run.next - 1e-9 * th.step {
             run.seconds += clock.elapsed().as_secs_f64();
-            return Ok(());
+            return moved.map(|_| ());
         }
         let w = 1.0 / run.acc_t;
         let mean: Vec<FilmFlows<f64>> = run
@@ -312,18 +343,25 @@ impl Model {
             .iter()
             .map(|a| FilmFlows::default().add_scaled(a, w))
             .collect();
-        let mut solids = std::mem::take(&mut run.solids);
-        let mut worst = run.worst_balance;
+        let ran_at: Vec<f64> = run.acc_temp.iter().map(|t| t * w).collect();
         let omega = self.speed.speed(state.t);
-        let result = th.update(&mut films.films, &mean, &mut solids, &mut worst, omega);
-        let Some(run) = films.thermal.as_mut() else {
-            return Ok(());
-        };
-        run.solids = solids;
-        run.worst_balance = worst;
-        result?;
+        th.update(
+            &mean,
+            &ran_at,
+            &mut run.to,
+            &mut run.solids,
+            &mut run.worst_balance,
+            omega,
+        )?;
+        run.from = films
+            .films
+            .iter()
+            .map(|f| (f.temperature(), f.clearance_change()))
+            .collect();
         run.acc.fill(FilmFlows::default());
+        run.acc_temp.fill(0.0);
         run.acc_t = 0.0;
+        run.since = state.t;
         run.next = state.t + th.step;
         run.updates += 1;
         run.seconds += clock.elapsed().as_secs_f64();
@@ -331,7 +369,7 @@ impl Model {
     }
 
     /// The thermal state at the start: iterated with the static equilibrium at the start
-    /// speed `omega` (rad/s) to its fixed point.
+    /// speed `omega` (rad/s) to its fixed point, the films set to it.
     pub(crate) fn thermal_start(
         &self,
         state: &mut State,
@@ -344,14 +382,22 @@ impl Model {
         let mut run = th.start(films.films.len(), state.t);
         for sweep in 0..START_SWEEPS {
             let flows: Vec<FilmFlows<f64>> = films.last.iter().map(|l| l.flows).collect();
-            let moved = th.update(
-                &mut films.films,
+            let ran_at: Vec<f64> = films.films.iter().map(|f| f.temperature()).collect();
+            th.update(
                 &flows,
+                &ran_at,
+                &mut run.to,
                 &mut run.solids,
                 &mut run.worst_balance,
                 omega,
             )?;
             run.updates += 1;
+            let from: Vec<(f64, f64)> = films
+                .films
+                .iter()
+                .map(|f| (f.temperature(), f.clearance_change()))
+                .collect();
+            let moved = apply(&mut films.films, &from, &run.to, 1.0)?;
             self.equilibrium_at(state, films, omega)?;
             self.consistent_acceleration(state, films)?;
             if moved < START_TOL {
@@ -363,6 +409,12 @@ impl Model {
                 )));
             }
         }
+        // The first interval holds the start's state.
+        run.from = films
+            .films
+            .iter()
+            .map(|f| (f.temperature(), f.clearance_change()))
+            .collect();
         films.thermal = Some(run);
         Ok(())
     }

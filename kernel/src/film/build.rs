@@ -418,21 +418,31 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize, const P: bool>
     /// kept, the outgassing that the heating causes shows through the history term (the
     /// two-phase fraction of the new temperature against the carried one).
     pub fn carry_history(&self, state: &mut FilmState<T, NX, NY>, old_change: T) {
-        let delta = self.geometry.dc - old_change;
-        if state.history_depth() == 0 || delta == T::ZERO || !delta.is_finite() {
+        if state.history_depth() == 0 {
             return;
         }
         let pose = state.pose_prev;
-        for i in 0..NX {
-            for j in 0..NY {
-                let h_new = self.h_node(&pose, i, j);
+        self.carry_content(&mut state.volume_prev, &pose, old_change);
+        if state.history_depth() >= 2 {
+            self.carry_content(&mut state.volume_prev2, &pose, old_change);
+        }
+    }
+
+    /// Carries one field of lubricant contents (m; or their rates) stored at the journal
+    /// pose `pose` across a clearance change from `old_change` to the current one, each node's
+    /// lubricant fraction kept ([`Journal::carry_history`]): for a caller that keeps contents
+    /// of its own (an error estimate's older content).
+    pub fn carry_content(&self, content: &mut Field<T, NX, NY>, pose: &Pose<T>, old_change: T) {
+        let delta = self.geometry.dc - old_change;
+        if delta == T::ZERO || !delta.is_finite() {
+            return;
+        }
+        for (i, row) in content.iter_mut().enumerate() {
+            for (j, v) in row.iter_mut().enumerate() {
+                let h_new = self.h_node(pose, i % NX, j % NY);
                 let h_old = h_new - delta;
                 if h_old > T::ZERO && h_new > T::ZERO {
-                    let k = h_new / h_old;
-                    state.volume_prev[i][j] *= k;
-                    if state.history_depth() >= 2 {
-                        state.volume_prev2[i][j] *= k;
-                    }
+                    *v *= h_new / h_old;
                 }
             }
         }
