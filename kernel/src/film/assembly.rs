@@ -355,6 +355,21 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize, const P: bool>
         i: usize,
         j: usize,
     ) -> (T, T) {
+        self.flow_residual_inlined(ws, p, i, j)
+    }
+
+    /// [`Journal::flow_residual`], always inlined: for the flow integrals of
+    /// [`Journal::output`], where the optimiser's own choice at `opt-level = "s"` is fragile
+    /// (a call there instead cost the firmware's thrust film 5 % more instructions per
+    /// solve, for an unrelated change elsewhere in the solver).
+    #[inline(always)]
+    pub(super) fn flow_residual_inlined(
+        &self,
+        ws: &Solver<T, NX, NY>,
+        p: &Field<T, NX, NY>,
+        i: usize,
+        j: usize,
+    ) -> (T, T) {
         // Interior rows have 1 <= j <= NY - 2 (and i < NX); the clamps are no-ops there and
         // make every index provably in range also where the call is not inlined (no
         // bounds-check panic path: the firmware's panic gate).

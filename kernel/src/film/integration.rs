@@ -132,7 +132,7 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize, const P: bool>
                 dissipation += couette * (uh - us) * da;
                 inverse_gap_area += ws.f[i][j] / h * da;
                 if interior {
-                    let (rf, _) = self.flow_residual(ws, p, i, j);
+                    let (rf, _) = self.flow_residual_inlined(ws, p, i, j);
                     storage += ws.sa[i][j] * ws.f[i][j] - ws.sb[i][j];
                     match ws.rows[i][j] {
                         Row::Supply => supply += rf,
