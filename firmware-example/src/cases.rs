@@ -210,16 +210,18 @@ const FILM_NX: usize = 32;
 /// Axial nodes of the demo film.
 const FILM_NY: usize = 8;
 
-/// Scratch memory of the demo film (28 KiB in f32): a `static`, so no stack frame holds it;
-/// all zero, so it lives in .bss, not in the flash image. The firmware only solves, so it
-/// holds the Newton memory alone (a full `Workspace` adds the coefficients' scratch, 51 KiB
-/// more at this grid).
+/// Scratch memory of the demo film (29.6 KiB in f32, 2 KiB of it the room for a temperature
+/// field and its viscosities, which every workspace carries): a `static`, so no stack frame
+/// holds it; all zero, so it lives in .bss, not in the flash image. The firmware only
+/// solves, so it holds the Newton memory alone (a full `Workspace` adds the coefficients'
+/// scratch, 51 KiB more at this grid).
 static mut FILM_WORKSPACE: SolveWorkspace<f32, FILM_NX, FILM_NY> = Workspace::solve_only();
 /// State of the demo film (pressure and the lubricant contents of two steps, 3 KiB in f32).
 static mut FILM_STATE: FilmState<f32, FILM_NX, FILM_NY> = FilmState::new(1.0e5);
 
-/// The film's memory budget (state + workspace at 32 x 8 in f32), checked at compile time.
-const FILM_MEMORY_BUDGET: usize = 32 * 1024;
+/// The film's memory budget (state + workspace at 32 x 8 in f32, 32.6 KiB), checked at
+/// compile time (32 KiB until the workspace carried a temperature field).
+const FILM_MEMORY_BUDGET: usize = 33 * 1024;
 const _: () = assert!(
     core::mem::size_of::<SolveWorkspace<f32, FILM_NX, FILM_NY>>()
         + core::mem::size_of::<FilmState<f32, FILM_NX, FILM_NY>>()
@@ -312,7 +314,8 @@ const THRUST_OUTPUTS: &[&str] = &[
     "iterations",
 ];
 
-/// Scratch memory of the demo thrust film, one pad's grid (5.5 KiB in f32 at 10 x 6): a
+/// Scratch memory of the demo thrust film, one pad's grid (6.0 KiB in f32 at 10 x 6, 0.5 KiB
+/// of it the room for a temperature field): a
 /// `static` in .bss as [`FILM_WORKSPACE`], one for all pads (they are solved one after the
 /// other), solve-only (a full `Workspace` adds 12 KiB of coefficient scratch).
 static mut THRUST_WORKSPACE: SolveWorkspace<f32, THRUST_NX, THRUST_NY> = Workspace::solve_only();
@@ -321,7 +324,7 @@ static mut THRUST_WORKSPACE: SolveWorkspace<f32, THRUST_NX, THRUST_NY> = Workspa
 static mut THRUST_STATES: [FilmState<f32, THRUST_NX, THRUST_NY>; THRUST_PADS] =
     [FilmState::new(1.0e5); THRUST_PADS];
 
-/// The thrust film's memory budget (8 states + one workspace at 10 x 6 in f32, 11.4 KiB),
+/// The thrust film's memory budget (8 states + one workspace at 10 x 6 in f32, 11.9 KiB),
 /// checked at compile time.
 const THRUST_MEMORY_BUDGET: usize = 12 * 1024;
 const _: () = assert!(

@@ -19,7 +19,9 @@
 //! by `θ_k = k·360°/N` from pad 0, is pad 0 with the runner's tilt turned by `−θ_k`, and its
 //! moments are turned back by `+θ_k`. The caller keeps one [`FilmState`] per pad (its warm
 //! start and lubricant history) and one [`Workspace`] of one pad's size for all of them: at
-//! the seed's 8 pads of 30 × 12 that is 8 states of 360 nodes.
+//! the seed's 8 pads of 30 × 12 that is 8 states of 360 nodes. A temperature field in that
+//! workspace ([`Workspace::set_temperature_field`]) is one pad's grid and serves every pad
+//! alike: pad `k`'s node (i, j) takes the field's (i, j).
 //!
 //! Gap: `h = C(θ) + z + r (β_X sin θ − β_Y cos θ)`, with `C` the pads' profile
 //! ([`ThrustPads`]: the land gap plus the taper), `z` the runner's axial displacement away
@@ -174,7 +176,8 @@ pub struct ThrustKinematics<T> {
     pub tilt_rate: [T; 2],
     /// Runner spin ω, rad/s (from +X towards +Y).
     pub omega: T,
-    /// Film temperature, K.
+    /// Film temperature, K (as [`Kinematics::temperature`]: unused for the viscosity and
+    /// the solubility while the workspace holds a temperature field).
     pub temperature: T,
 }
 
@@ -565,7 +568,8 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Thrust<T, C, N
         Ok((k, c))
     }
 
-    /// Marks the states' solutions as the accepted time step ([`Journal::accept`]).
+    /// Marks the states' solutions as the accepted time step ([`Journal::accept`]: at the
+    /// uniform film temperature; with a temperature field, [`Thrust::accept_in`]).
     pub fn accept(
         &self,
         states: &mut [FilmState<T, NX, NY>],
@@ -576,6 +580,24 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Thrust<T, C, N
         for (k, state) in states.iter_mut().enumerate() {
             let (_, pk) = pad_frame(kin, self.turn(k));
             self.film.accept(state, &pk, transient)?;
+        }
+        Ok(())
+    }
+
+    /// [`Thrust::accept`] at the temperatures of the workspace the pads were solved in
+    /// ([`Journal::accept_in`]: its temperature field, the same for every pad, if it holds
+    /// one).
+    pub fn accept_in<S>(
+        &self,
+        states: &mut [FilmState<T, NX, NY>],
+        ws: &Workspace<T, NX, NY, S>,
+        kin: &ThrustKinematics<T>,
+        transient: &Transient<T>,
+    ) -> Result<(), SolveError> {
+        self.check(states.len())?;
+        for (k, state) in states.iter_mut().enumerate() {
+            let (_, pk) = pad_frame(kin, self.turn(k));
+            self.film.accept_in(state, ws, &pk, transient)?;
         }
         Ok(())
     }
@@ -621,6 +643,17 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Thrust<T, C, N
     /// Lubricant fraction field of a pad's solved state, dimensionless.
     pub fn fraction_field(&self, state: &FilmState<T, NX, NY>, temperature: T) -> Field<T, NX, NY> {
         self.film.fraction_field(state, temperature)
+    }
+
+    /// [`Thrust::fraction_field`] at the temperatures of the workspace `ws`
+    /// ([`Journal::fraction_field_in`]).
+    pub fn fraction_field_in<S>(
+        &self,
+        state: &FilmState<T, NX, NY>,
+        ws: &Workspace<T, NX, NY, S>,
+        temperature: T,
+    ) -> Field<T, NX, NY> {
+        self.film.fraction_field_in(state, ws, temperature)
     }
 
     /// Axial equilibrium: the displacement `z` where the film carries the axial `load` (N,

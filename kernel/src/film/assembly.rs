@@ -41,7 +41,8 @@ pub(super) struct FaceConstants<T> {
     pub(super) vol: T,
     /// The transient's storage weights.
     pub(super) storage: StorageWeights<T>,
-    /// Viscosity at the film temperature, Pa·s.
+    /// Viscosity of the constants, Pa·s: at the film temperature, or the temperature
+    /// field's reference viscosity ([`Solver::eta_ref`]).
     pub(super) eta: T,
     /// Centrifugal factor `0.3 ρ ω² Δr` of the polar form, Pa/m: times the face radius
     /// `r_{j+½}` the centrifugal pressure `λ_j` of the radial face ([`Journal::prepare`]); 0
@@ -62,16 +63,30 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize, const P: bool>
         }
     }
 
-    /// The grid's conductance and flux factors at the film temperature and spins, and the
-    /// transient's `1/Δt` (zero when quasi-static), checked. Shared by the face coefficients
+    /// The viscosity of the face constants: at the film temperature, checked; the field's
+    /// reference viscosity while the workspace holds a temperature field (each face's
+    /// conductance is then scaled to its own viscosity, [`Journal::prepare`]).
+    #[inline]
+    fn film_viscosity(&self, ws: &Solver<T, NX, NY>, kin: &Kinematics<T>) -> Result<T, SolveError> {
+        if ws.field {
+            Ok(ws.eta_ref)
+        } else {
+            self.viscosity(kin.temperature)
+        }
+    }
+
+    /// The grid's conductance and flux factors at the film temperature (or the workspace's
+    /// reference viscosity, [`Journal::film_viscosity`]) and spins, and the transient's
+    /// `1/Δt` (zero when quasi-static), checked. Shared by the face coefficients
     /// ([`Journal::prepare`]) and their derivatives ([`Journal::residual_derivatives`]).
     pub(super) fn face_constants(
         &self,
+        ws: &Solver<T, NX, NY>,
         kin: &Kinematics<T>,
         transient: &Transient<T>,
         state: &FilmState<T, NX, NY>,
     ) -> Result<FaceConstants<T>, SolveError> {
-        let eta = self.viscosity(kin.temperature)?;
+        let eta = self.film_viscosity(ws, kin)?;
         let r = self.grid.radius;
         let dx = r * self.geometry.dth;
         let dy = self.grid.dy();
@@ -110,13 +125,46 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize, const P: bool>
     /// two nodes (y) where the bore is smooth; across a step of the bore (a groove's edge,
     /// [`super::build`]) the exact series conductance of the two parts,
     /// `k / (s/h_a³ + (1 − s)/h_b³)` with the node gaps `h_a`, `h_b` on either side and the
-    /// share `s` of the interval on `a`'s side ([`stepped_cube`]). The Couette flux across
-    /// such an x-face carries the gap `∫h⁻²/∫h⁻³` ([`stepped_couette`]: the flux
+    /// share `s` of the interval on `a`'s side ([`stepped_cube_w`]). The Couette flux across
+    /// such an x-face carries the gap `∫h⁻²/∫h⁻³` ([`stepped_couette_w`]: the flux
     /// `q = −h³/(12η) ∂p/∂x + u h/2` is the same all along the interval, so integrating
     /// `∂p/∂x` over both parts gives both coefficients), which is the land's gap beside a
     /// deep groove, not the groove's. (The mean gap of a 0.5 mm
     /// groove beside a 70 µm land conducts ~100x the land's value, which put the land's
     /// first node at the groove's pressure and shortened the land by up to a cell.)
+    ///
+    /// # Viscosity
+    ///
+    /// Without a temperature field every face conducts at the viscosity of the film
+    /// temperature, the constants `k` of [`Journal::face_constants`]. With one
+    /// ([`Workspace::set_temperature_field`](super::Workspace::set_temperature_field): a
+    /// viscosity `η` per node), the viscosity is taken constant over each node's half of the
+    /// intervals to its neighbours, and a face's conductance is the series resistance of its
+    /// two parts:
+    ///
+    /// - between nodes `a` and `b` on a smooth bore, `h³/(12 η_f)` with
+    ///   `η_f = (η_a + η_b)/2` (two half intervals of resistance `η_a` and `η_b`);
+    /// - across a step of the bore, each part at its own node's gap and viscosity:
+    ///   `k / (s η_a/h_a³ + (1 − s) η_b/h_b³)` with `k` the constant per unit viscosity, in the
+    ///   code's normalisation `k(η_ref) / (s (η_a/η_ref)/h_a³ + (1 − s) (η_b/η_ref)/h_b³)`
+    ///   ([`stepped_cube_w`] with the weights of [`Solver::step_weights`]); the Couette flux
+    ///   across it carries the gap `Σ w η/h² / Σ w η/h³` of the same integral
+    ///   ([`stepped_couette_w`]: the viscosities enter here, where the two parts differ in
+    ///   both gap and viscosity; with one viscosity they cancel);
+    /// - across a supply groove's edge, the land part alone at the land node's viscosity
+    ///   (the groove is held at the supply pressure up to its edge).
+    ///
+    /// Elsewhere the Couette flux `u h F/2` does not depend on the viscosity, nor do the
+    /// storage terms. A channel's inflow takes its mouth node's viscosity (`ws.ch_g`). The
+    /// faces are first assembled at the field's reference viscosity `η_ref` (the constants
+    /// `k`; a stepped face, rare, with its weights), then scaled by `η_ref/η_f` in a
+    /// separate pass ([`Journal::apply_viscosity_field`]), so a solve without a field runs
+    /// the loop it always ran (but for a test of the flag at a stepped face), and a uniform
+    /// field at the film temperature gives its conductances bitwise (every factor is then
+    /// exactly 1, every weight exactly `s`, `1 − s`).
+    ///
+    /// The centrifugal flux of the polar form rides on the face conductance `g_y`, so it
+    /// takes the face's viscosity too (`ρ ω² r h³ F/(40 η_f)`).
     pub(super) fn prepare(
         &self,
         ws: &mut Solver<T, NX, NY>,
@@ -133,7 +181,7 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize, const P: bool>
             storage,
             eta,
             kl,
-        } = self.face_constants(kin, transient, state)?;
+        } = self.face_constants(ws, kin, transient, state)?;
         let pose = &kin.pose;
         for j in 0..NY {
             ws.lam[j] = kl * (self.radius_at(j) + dy * T::HALF);
@@ -167,10 +215,10 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize, const P: bool>
                     ws.gx[i][j] = kx * hl.cube() / land;
                     ws.cx[i][j] = u_half * hl * dy;
                 } else if kx_step > 0 {
-                    let sx = step_share(kx_step);
                     let he = self.h_node(pose, east::<NX>(i), j);
-                    ws.gx[i][j] = kx * stepped_cube(h, he, sx);
-                    ws.cx[i][j] = u_half * stepped_couette(h, he, sx) * dy;
+                    let (wa, wb) = self.step_weights_x(ws, i, j, step_share(kx_step));
+                    ws.gx[i][j] = kx * stepped_cube_w(h, he, wa, wb);
+                    ws.cx[i][j] = u_half * stepped_couette_w(h, he, wa, wb) * dy;
                 } else {
                     ws.gx[i][j] = kx * hf.cube();
                     ws.cx[i][j] = u_half * hf * dy;
@@ -193,7 +241,8 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize, const P: bool>
                             }
                             hl.cube() / seg.land
                         } else if ky_step > 0 {
-                            stepped_cube(h, hn, step_share(ky_step))
+                            let (wa, wb) = self.step_weights_y(ws, i, j, step_share(ky_step));
+                            stepped_cube_w(h, hn, wa, wb)
                         } else {
                             ((h + hn) * T::HALF).cube()
                         };
@@ -221,10 +270,114 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize, const P: bool>
             }
         }
         ws.g0 = T::TWO * (kx + ky) * self.geometry.c_mean.cube();
-        ws.inv_eta = T::ONE / eta;
+        let inv_eta = T::ONE / eta;
+        for (g, c) in ws.ch_g.iter_mut().zip(self.channels.iter()) {
+            *g = c.k * inv_eta;
+        }
         ws.forward = u_half >= T::ZERO;
         ws.centrifugal = kl != T::ZERO;
+        if ws.field {
+            self.apply_viscosity_field(ws);
+        }
         Ok(())
+    }
+
+    /// The temperature field's pass of [`Journal::prepare`]: the conductances of the faces
+    /// on a smooth bore and across a supply groove's edge, assembled at the reference
+    /// viscosity `η_ref`, scaled to each face's viscosity (see there; a stepped face took
+    /// its parts' weights in the first pass), and the channels' conductances at their
+    /// mouths' viscosities.
+    fn apply_viscosity_field(&self, ws: &mut Solver<T, NX, NY>) {
+        for i in 0..NX {
+            for j in 0..NY {
+                if let FaceViscosity::Scaled(r) = self.x_face_viscosity(ws, i, j) {
+                    ws.gx[i][j] *= r;
+                }
+                if j + 1 < NY
+                    && let FaceViscosity::Scaled(r) = self.y_face_viscosity(ws, i, j)
+                {
+                    ws.gy[i][j] *= r;
+                }
+            }
+        }
+        let n = self.n_channels as usize;
+        for (g, c) in ws.ch_g.iter_mut().zip(self.channels.iter()).take(n) {
+            let eta = ws.eta[c.i as usize % NX][c.j as usize % NY];
+            *g = c.k * (T::ONE / eta);
+        }
+    }
+
+    /// The weights of the two parts of the stepped x-face east of node (i, j) (share `s` on
+    /// its side): `(s, 1 − s)`, or with a temperature field each part's viscosity relative
+    /// to the reference ([`Solver::step_weights`]).
+    #[inline]
+    fn step_weights_x(&self, ws: &Solver<T, NX, NY>, i: usize, j: usize, s: T) -> (T, T) {
+        if ws.field {
+            let (i, j) = (i % NX, j.min(NY - 1));
+            ws.step_weights(ws.eta[i][j], ws.eta[east::<NX>(i)][j], s)
+        } else {
+            (s, T::ONE - s)
+        }
+    }
+
+    /// The same for the stepped y-face north of node (i, j).
+    #[inline]
+    fn step_weights_y(&self, ws: &Solver<T, NX, NY>, i: usize, j: usize, s: T) -> (T, T) {
+        if ws.field {
+            let (i, j) = (i % NX, j.min(NY - 1));
+            ws.step_weights(ws.eta[i][j], ws.eta[i][(j + 1).min(NY - 1)], s)
+        } else {
+            (s, T::ONE - s)
+        }
+    }
+
+    /// How the temperature field's viscosities enter the x-face east of node (i, j)
+    /// ([`Journal::prepare`]): a factor `η_ref/η_f` of its conductance at the reference
+    /// viscosity (`η_f` the mean of the two nodes' viscosities, or the land node's across a
+    /// supply groove's edge), or the weights of its two parts across a step of the bore.
+    /// Requires a field in `ws`.
+    #[inline]
+    pub(super) fn x_face_viscosity(
+        &self,
+        ws: &Solver<T, NX, NY>,
+        i: usize,
+        j: usize,
+    ) -> FaceViscosity<T> {
+        // (The clamps are no-ops that keep every index provably in range.)
+        let (i, j) = (i % NX, j.min(NY - 1));
+        let g = &self.geometry;
+        let ie = east::<NX>(i);
+        let (a, b) = (ws.eta[i][j], ws.eta[ie][j]);
+        if g.fed_x[i][j] > 0 {
+            FaceViscosity::Scaled(ws.face_factor(if g.fed[i][j] { b } else { a }))
+        } else if g.step_x[i][j] > 0 {
+            let (wa, wb) = ws.step_weights(a, b, step_share(g.step_x[i][j]));
+            FaceViscosity::Stepped(wa, wb)
+        } else {
+            FaceViscosity::Scaled(ws.face_factor((a + b) * T::HALF))
+        }
+    }
+
+    /// The same for the y-face north of node (i, j) (`j + 1 < NY`).
+    #[inline]
+    pub(super) fn y_face_viscosity(
+        &self,
+        ws: &Solver<T, NX, NY>,
+        i: usize,
+        j: usize,
+    ) -> FaceViscosity<T> {
+        let (i, j) = (i % NX, j.min(NY - 1));
+        let jn = (j + 1).min(NY - 1);
+        let g = &self.geometry;
+        let (a, b) = (ws.eta[i][j], ws.eta[i][jn]);
+        if g.fed_y[i][j] > 0 {
+            FaceViscosity::Scaled(ws.face_factor(if g.fed[i][j] { b } else { a }))
+        } else if g.step_y[i][j] > 0 {
+            let (wa, wb) = ws.step_weights(a, b, step_share(g.step_y[i][j]));
+            FaceViscosity::Stepped(wa, wb)
+        } else {
+            FaceViscosity::Scaled(ws.face_factor((a + b) * T::HALF))
+        }
     }
 
     /// The area of land node (i, j)'s volume as a share of the cell `Δx·Δy`. Next to a
@@ -321,7 +474,9 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize, const P: bool>
         P.then_some(self.grid.radius)
     }
 
-    /// Lubricant fraction and derivative of every node into the workspace.
+    /// Lubricant fraction and derivative of every node into the workspace, at
+    /// `temperature` (K), or at the workspace's temperature field if it holds one (one loop
+    /// for each: no test per node).
     pub(super) fn fractions(
         &self,
         ws: &mut Solver<T, NX, NY>,
@@ -329,15 +484,30 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize, const P: bool>
         temperature: T,
         full: bool,
     ) {
-        for i in 0..NX {
-            for j in 0..NY {
-                if full {
-                    ws.f[i][j] = T::ONE;
-                    ws.df[i][j] = T::ZERO;
-                } else {
+        let Solver {
+            f, df, temp, field, ..
+        } = ws;
+        if full {
+            for i in 0..NX {
+                for j in 0..NY {
+                    f[i][j] = T::ONE;
+                    df[i][j] = T::ZERO;
+                }
+            }
+        } else if *field {
+            for i in 0..NX {
+                for j in 0..NY {
+                    let fr = self.cavitation.fraction(p[i][j], temp[i][j]);
+                    f[i][j] = fr.f;
+                    df[i][j] = fr.df_dp;
+                }
+            }
+        } else {
+            for i in 0..NX {
+                for j in 0..NY {
                     let fr = self.cavitation.fraction(p[i][j], temperature);
-                    ws.f[i][j] = fr.f;
-                    ws.df[i][j] = fr.df_dp;
+                    f[i][j] = fr.f;
+                    df[i][j] = fr.df_dp;
                 }
             }
         }
@@ -403,7 +573,7 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize, const P: bool>
         }
         let ch = self.geometry.channel[i][j];
         if ch != 0 {
-            let q = self.channel_inflow(ch, pc, ws.inv_eta);
+            let q = self.channel_inflow(ws, ch, pc);
             r -= q;
             mag += q.abs();
         }
@@ -517,10 +687,8 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize, const P: bool>
                             d[j][j] = g_sum * dc + ws.sa[i][j] * ws.df[i][j];
                             let ch = self.geometry.channel[i][j];
                             if ch != 0 {
-                                let k = self.channels
-                                    [(ch as usize + MAX_CHANNELS - 1) % MAX_CHANNELS]
-                                    .k;
-                                d[j][j] += k * ws.inv_eta * dc;
+                                let k = ws.ch_g[(ch as usize + MAX_CHANNELS - 1) % MAX_CHANNELS];
+                                d[j][j] += k * dc;
                             }
                             // (A sealed outer edge has no north face: jn = j, gn = 0.)
                             if !P || jn != j {
@@ -679,40 +847,65 @@ impl<T: Real> FedSegment<T> {
     }
 }
 
-/// The effective `h³` of a face whose interval lies a share `s` at gap `ha` and `1 − s` at
-/// `hb`: `1 / (s/ha³ + (1 − s)/hb³)` (the series resistance `∫ dy/h³` of the two parts).
-#[inline]
-pub(super) fn stepped_cube<T: Real>(ha: T, hb: T, s: T) -> T {
-    T::ONE / (s / ha.cube() + (T::ONE - s) / hb.cube())
+/// How the temperature field's viscosities enter one face ([`Journal::x_face_viscosity`]).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(super) enum FaceViscosity<T> {
+    /// The face's conductance at the reference viscosity times this factor `η_ref/η_f`.
+    Scaled(T),
+    /// A face across a step of the bore: the weights `(s η_a/η_ref, (1 − s) η_b/η_ref)` of
+    /// its two parts ([`stepped_cube_w`], [`stepped_couette_w`]).
+    Stepped(T, T),
 }
 
-/// `(∂/∂ha, ∂/∂hb)` of [`stepped_cube`]: `3 s g²/ha⁴` and `3 (1 − s) g²/hb⁴`.
+/// The effective `h³` of a face whose interval lies a share `s` at gap `ha` and `1 − s` at
+/// `hb`, with the weights `wa = s`, `wb = 1 − s`: `1 / (s/ha³ + (1 − s)/hb³)` (the series
+/// resistance `∫ dy/h³` of the two parts); with a temperature field the weights
+/// `s η_a/η_ref`, `(1 − s) η_b/η_ref` ([`Solver::step_weights`]): the series resistance
+/// `∫ η dy/h³` relative to `η_ref`.
+#[inline]
+pub(super) fn stepped_cube_w<T: Real>(ha: T, hb: T, wa: T, wb: T) -> T {
+    T::ONE / (wa / ha.cube() + wb / hb.cube())
+}
+
+/// `(∂/∂ha, ∂/∂hb)` of [`stepped_cube_w`] with the weights `s`, `1 − s`: `3 s g²/ha⁴` and
+/// `3 (1 − s) g²/hb⁴`.
 #[inline]
 pub(super) fn stepped_cube_slopes<T: Real>(ha: T, hb: T, s: T) -> (T, T) {
-    let g = stepped_cube(ha, hb, s);
+    stepped_cube_slopes_w(ha, hb, s, T::ONE - s)
+}
+
+/// `(∂/∂ha, ∂/∂hb)` of [`stepped_cube_w`]: `3 wa g²/ha⁴` and `3 wb g²/hb⁴`.
+#[inline]
+pub(super) fn stepped_cube_slopes_w<T: Real>(ha: T, hb: T, wa: T, wb: T) -> (T, T) {
+    let g = stepped_cube_w(ha, hb, wa, wb);
     let three_g2 = T::from_f64(3.0) * g.sq();
-    (
-        three_g2 * s / ha.sq().sq(),
-        three_g2 * (T::ONE - s) / hb.sq().sq(),
-    )
+    (three_g2 * wa / ha.sq().sq(), three_g2 * wb / hb.sq().sq())
 }
 
 /// The gap of the Couette flux of a face whose interval lies a share `s` at gap `ha` and
-/// `1 − s` at `hb`: `(s/ha² + (1 − s)/hb²) / (s/ha³ + (1 − s)/hb³)`.
+/// `1 − s` at `hb`, with the weights of [`stepped_cube_w`]: `(wa/ha² + wb/hb²) /
+/// (wa/ha³ + wb/hb³)` (`(s/ha² + (1 − s)/hb²) / (s/ha³ + (1 − s)/hb³)` without a field).
 #[inline]
-pub(super) fn stepped_couette<T: Real>(ha: T, hb: T, s: T) -> T {
-    let n = s / ha.sq() + (T::ONE - s) / hb.sq();
-    let d = s / ha.cube() + (T::ONE - s) / hb.cube();
+pub(super) fn stepped_couette_w<T: Real>(ha: T, hb: T, wa: T, wb: T) -> T {
+    let n = wa / ha.sq() + wb / hb.sq();
+    let d = wa / ha.cube() + wb / hb.cube();
     n / d
 }
 
-/// `(∂/∂ha, ∂/∂hb)` of [`stepped_couette`]: `w/h³ (3N/h − 2D)/D²` with the share `w` of each
-/// part and `N`, `D` its numerator and denominator.
+/// `(∂/∂ha, ∂/∂hb)` of [`stepped_couette_w`] with the weights `s`, `1 − s`:
+/// `w/h³ (3N/h − 2D)/D²` with the share `w` of each part and `N`, `D` its numerator and
+/// denominator.
 #[inline]
 pub(super) fn stepped_couette_slopes<T: Real>(ha: T, hb: T, s: T) -> (T, T) {
-    let n = s / ha.sq() + (T::ONE - s) / hb.sq();
-    let d = s / ha.cube() + (T::ONE - s) / hb.cube();
+    stepped_couette_slopes_w(ha, hb, s, T::ONE - s)
+}
+
+/// `(∂/∂ha, ∂/∂hb)` of [`stepped_couette_w`], the same with the weights `wa`, `wb`.
+#[inline]
+pub(super) fn stepped_couette_slopes_w<T: Real>(ha: T, hb: T, wa: T, wb: T) -> (T, T) {
+    let n = wa / ha.sq() + wb / hb.sq();
+    let d = wa / ha.cube() + wb / hb.cube();
     let (two, three) = (T::TWO, T::from_f64(3.0));
     let slope = |w: T, h: T| w / h.cube() * (three * n / h - two * d) / d.sq();
-    (slope(s, ha), slope(T::ONE - s, hb))
+    (slope(wa, ha), slope(wb, hb))
 }

@@ -349,11 +349,12 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize, const P: bool>
         self.n_channels as usize
     }
 
-    /// Inflow of channel node `ch` (1-based) at pressure `pc`, m³/s, with 1/η = `inv_eta`.
+    /// Inflow of channel node `ch` (1-based) at pressure `pc`, m³/s, with the channels'
+    /// conductances `π r_b⁴/(8 η L)` of the solve (`ws.ch_g`, [`Journal::prepare`]).
     #[inline]
-    pub(super) fn channel_inflow(&self, ch: u8, pc: T, inv_eta: T) -> T {
-        let k = self.channels[(ch as usize + MAX_CHANNELS - 1) % MAX_CHANNELS].k;
-        k * inv_eta * (self.boundary.supply_pressure - pc)
+    pub(super) fn channel_inflow(&self, ws: &super::Solver<T, NX, NY>, ch: u8, pc: T) -> T {
+        let k = ws.ch_g[(ch as usize + MAX_CHANNELS - 1) % MAX_CHANNELS];
+        k * (self.boundary.supply_pressure - pc)
     }
 
     /// Mean bore clearance of the centred journal, m.

@@ -2,7 +2,10 @@
 //! the analytic residual derivatives `−∂R/∂q` as right-hand sides, one multi-right-hand-side
 //! solve, and the force response of the pressure sensitivities.
 
-use super::assembly::{FedSegment, stepped_couette_slopes, stepped_cube_slopes};
+use super::assembly::{
+    FaceViscosity, FedSegment, stepped_couette_slopes, stepped_couette_slopes_w,
+    stepped_cube_slopes, stepped_cube_slopes_w,
+};
 use super::build::step_share;
 use super::dynamic::DynamicScratch;
 use super::{
@@ -197,6 +200,11 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize, const P: bool>
     /// `ΔA F ḣ` (quasi-static) by its linear terms. With a stored history the storage does
     /// not depend on the rates: the squeeze acts through the content's change, `w F s`. (Central differences of the residual cost two coefficient passes per column
     /// and carry a truncation error of ~1e-10.)
+    ///
+    /// With a temperature field in `ws` each face's constant carries the factor of its
+    /// viscosity, and a stepped face the weights of its parts, as the face coefficients of
+    /// [`Journal::prepare`] do (the viscosities do not depend on the pose): the exact
+    /// derivative of the same discrete residual.
     pub(super) fn residual_derivatives<const K: usize>(
         &self,
         state: &FilmState<T, NX, NY>,
@@ -206,7 +214,26 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize, const P: bool>
         columns: &[usize; K],
         out: &mut Columns<T, NX, NY, K>,
     ) -> Result<(), SolveError> {
-        let fc = self.face_constants(kin, transient, state)?;
+        // One loop for each: no test per node without a field.
+        if ws.field {
+            self.residual_derivatives_at::<true, K>(state, ws, kin, transient, columns, out)
+        } else {
+            self.residual_derivatives_at::<false, K>(state, ws, kin, transient, columns, out)
+        }
+    }
+
+    /// [`Journal::residual_derivatives`] with the faces' viscosity factors of the
+    /// workspace's temperature field (`FIELD`) or without them.
+    fn residual_derivatives_at<const FIELD: bool, const K: usize>(
+        &self,
+        state: &FilmState<T, NX, NY>,
+        ws: &Solver<T, NX, NY>,
+        kin: &Kinematics<T>,
+        transient: &Transient<T>,
+        columns: &[usize; K],
+        out: &mut Columns<T, NX, NY, K>,
+    ) -> Result<(), SolveError> {
+        let fc = self.face_constants(ws, kin, transient, state)?;
         let (vol, storage) = (fc.vol, fc.storage);
         let g = &self.geometry;
         let three = T::from_f64(3.0);
@@ -263,11 +290,37 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize, const P: bool>
                 let f = ws.f[i][j];
                 // ∂R = a_e s_e + a_w s_w + b_c s_c + b_n s_n + b_s s_s (pose columns) with
                 // s at the east/west faces and the node and its north/south neighbours.
-                // Faces across a step of the bore ([`stepped_cube`], [`stepped_couette`]): the
+                // Faces across a step of the bore ([`stepped_cube_w`], [`stepped_couette_w`]): the
                 // slopes split onto the gaps of the two nodes, `(to this node, to the other)`.
                 let share = |k: u8| if k > 0 { step_share(k) } else { T::ZERO };
                 let (sx_e, sx_w) = (share(g.step_x[i][j]), share(g.step_x[iw][j]));
                 let (sy_n, sy_s) = (share(g.step_y[i][j]), share(g.step_y[i][js]));
+                // The faces' viscosities (a temperature field): the factor of a face's
+                // constant and the weights of a stepped face's parts ([`Journal::prepare`]);
+                // without a field the constants as they are and the weights `s`, `1 − s`.
+                let face = |v: FaceViscosity<T>, s: T| match v {
+                    FaceViscosity::Scaled(r) => (r, (s, T::ONE - s)),
+                    FaceViscosity::Stepped(wa, wb) => (T::ONE, (wa, wb)),
+                };
+                let uniform = |s: T| (T::ONE, (s, T::ONE - s));
+                let ((r_e, w_e), (r_w, w_w), (r_n, w_n), (r_s, w_s)) = if FIELD {
+                    (
+                        face(self.x_face_viscosity(ws, i, j), sx_e),
+                        face(self.x_face_viscosity(ws, iw, j), sx_w),
+                        face(self.y_face_viscosity(ws, i, j), sy_n),
+                        face(self.y_face_viscosity(ws, i, js), sy_s),
+                    )
+                } else {
+                    (uniform(sx_e), uniform(sx_w), uniform(sy_n), uniform(sy_s))
+                };
+                let scaled = |k: T, r: T| if FIELD { k * r } else { k };
+                let (kx_e, kx_w) = (scaled(kx, r_e), scaled(kx, r_w));
+                let (ky_n, ky_s) = (scaled(ky_n, r_n), scaled(ky_s, r_s));
+                let (kx3_e, kx3_w) = if FIELD {
+                    (three * kx_e, three * kx_w)
+                } else {
+                    (kx3, kx3)
+                };
                 let (pe, pw) = (pc - pf(p[ie][j]), pc - pf(p[iw][j]));
                 let (mut xe, mut xw) = ((T::ZERO, T::ZERO), (T::ZERO, T::ZERO));
                 // Faces to a supply groove (a flow row is land; its neighbour across the
@@ -286,12 +339,12 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize, const P: bool>
                     );
                     n_fed += 1;
                 };
-                let (kx_e, kx_w) = (g.fed_x[i][j], g.fed_x[iw][j]);
-                if kx_e > 0 {
-                    push(self.fed_segment_x(i, j, kx_e), kx, pe, u_dy * fe);
+                let (fed_e, fed_w) = (g.fed_x[i][j], g.fed_x[iw][j]);
+                if fed_e > 0 {
+                    push(self.fed_segment_x(i, j, fed_e), kx_e, pe, u_dy * fe);
                 }
-                if kx_w > 0 {
-                    push(self.fed_segment_x(iw, j, kx_w), kx, pw, -u_dy * fw);
+                if fed_w > 0 {
+                    push(self.fed_segment_x(iw, j, fed_w), kx_w, pw, -u_dy * fw);
                 }
                 let (kf_n, kf_s) = (g.fed_y[i][j], g.fed_y[i][js]);
                 // The centrifugal flux `g_y λ F` of the radial faces drives like a pressure
@@ -319,29 +372,44 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize, const P: bool>
                     );
                 }
                 let fed = &fed[..n_fed.min(4)];
-                let a_e = if kx_e > 0 {
+                // Stepped faces' slopes, with weighted parts under a field.
+                let cube_slopes = |ha: T, hb: T, s: T, w: (T, T)| {
+                    if FIELD {
+                        stepped_cube_slopes_w(ha, hb, w.0, w.1)
+                    } else {
+                        stepped_cube_slopes(ha, hb, s)
+                    }
+                };
+                let couette_slopes = |ha: T, hb: T, s: T, w: (T, T)| {
+                    if FIELD {
+                        stepped_couette_slopes_w(ha, hb, w.0, w.1)
+                    } else {
+                        stepped_couette_slopes(ha, hb, s)
+                    }
+                };
+                let a_e = if fed_e > 0 {
                     T::ZERO
                 } else if sx_e > T::ZERO {
                     let he = self.h_node(pose, ie, j);
-                    let (dc, de) = stepped_cube_slopes(hc, he, sx_e);
-                    let (uc, ue) = stepped_couette_slopes(hc, he, sx_e);
+                    let (dc, de) = cube_slopes(hc, he, sx_e, w_e);
+                    let (uc, ue) = couette_slopes(hc, he, sx_e, w_e);
                     let uf = u_dy * fe;
                     xe = (kx * dc * pe + uf * uc, kx * de * pe + uf * ue);
                     T::ZERO
                 } else {
-                    kx3 * hf_e.sq() * pe + u_dy * fe
+                    kx3_e * hf_e.sq() * pe + u_dy * fe
                 };
-                let a_w = if kx_w > 0 {
+                let a_w = if fed_w > 0 {
                     T::ZERO
                 } else if sx_w > T::ZERO {
                     let hw = self.h_node(pose, iw, j);
-                    let (dw, dc) = stepped_cube_slopes(hw, hc, sx_w);
-                    let (uw, uc) = stepped_couette_slopes(hw, hc, sx_w);
+                    let (dw, dc) = cube_slopes(hw, hc, sx_w, w_w);
+                    let (uw, uc) = couette_slopes(hw, hc, sx_w, w_w);
                     let uf = u_dy * fw;
                     xw = (kx * dc * pw - uf * uc, kx * dw * pw - uf * uw);
                     T::ZERO
                 } else {
-                    kx3 * hf_w.sq() * pw - u_dy * fw
+                    kx3_w * hf_w.sq() * pw - u_dy * fw
                 };
                 let stepped_x = sx_e > T::ZERO || sx_w > T::ZERO;
                 // The radial faces' `∂R/∂h` (to this node, to the neighbour): Poiseuille
@@ -350,7 +418,7 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize, const P: bool>
                 let (b_nc, b_nn) = if kf_n > 0 {
                     (T::ZERO, T::ZERO)
                 } else if sy_n > T::ZERO {
-                    let (dc, dn) = stepped_cube_slopes(hc, self.h_node(pose, i, jn), sy_n);
+                    let (dc, dn) = cube_slopes(hc, self.h_node(pose, i, jn), sy_n, w_n);
                     let w = ky_n * (pc - pf(p[i][jn]) + cf_n);
                     (w * dc, w * dn)
                 } else {
@@ -361,7 +429,7 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize, const P: bool>
                 let (b_sc, b_ss) = if kf_s > 0 {
                     (T::ZERO, T::ZERO)
                 } else if sy_s > T::ZERO {
-                    let (ds, dc) = stepped_cube_slopes(self.h_node(pose, i, js), hc, sy_s);
+                    let (ds, dc) = cube_slopes(self.h_node(pose, i, js), hc, sy_s, w_s);
                     let w = ky_s * (pc - pf(p[i][js]) + cf_s);
                     (w * dc, w * ds)
                 } else {

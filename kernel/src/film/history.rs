@@ -4,7 +4,7 @@
 //! local error estimate of the storage's time discretisation for a caller's step control.
 
 use super::assembly::{Stage, StorageWeights};
-use super::{FilmState, Journal, Kinematics, Row, Transient, Workspace};
+use super::{FilmState, Journal, Kinematics, NodeTemperatures, Row, Transient, Workspace};
 use crate::Real;
 use crate::cavitation::Cavitation;
 use crate::error::SolveError;
@@ -70,12 +70,20 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize, const P: bool>
         T::ONE
     }
 
-    /// Content `V = h F` (m) of node (i, j) at the state's solution under `kin`.
-    fn content(&self, state: &FilmState<T, NX, NY>, kin: &Kinematics<T>, i: usize, j: usize) -> T {
+    /// Content `V = h F` (m) of node (i, j) at the state's solution under `kin`, with the
+    /// lubricant fraction at the temperatures `temps`.
+    fn content(
+        &self,
+        state: &FilmState<T, NX, NY>,
+        kin: &Kinematics<T>,
+        temps: NodeTemperatures<'_, T, NX, NY>,
+        i: usize,
+        j: usize,
+    ) -> T {
         let h = self.h_node(&kin.pose, i, j);
         let f = self
             .cavitation
-            .fraction(state.pressure[i][j], kin.temperature)
+            .fraction(state.pressure[i][j], temps.at(i, j))
             .f;
         h * f
     }
@@ -90,10 +98,49 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize, const P: bool>
     ///
     /// Call it with the kinematics and transient of the solve that left the state (another
     /// pose would store another film's content). Errors: a non-finite or non-positive Δt.
+    ///
+    /// The contents take the lubricant fraction at the uniform [`Kinematics::temperature`]:
+    /// for a film solved with a temperature field use [`Journal::accept_in`] (the same
+    /// contents where the fraction does not depend on the temperature: every model but the
+    /// two-phase one).
     pub fn accept(
         &self,
         state: &mut FilmState<T, NX, NY>,
         kin: &Kinematics<T>,
+        transient: &Transient<T>,
+    ) -> Result<(), SolveError> {
+        self.accept_at(
+            state,
+            kin,
+            NodeTemperatures::Uniform(kin.temperature),
+            transient,
+        )
+    }
+
+    /// [`Journal::accept`] at the temperatures of the workspace `ws` the state was solved
+    /// in: its temperature field if it holds one
+    /// ([`Workspace::set_temperature_field`](super::Workspace::set_temperature_field)),
+    /// else [`Kinematics::temperature`] (then the same as [`Journal::accept`]).
+    pub fn accept_in<S>(
+        &self,
+        state: &mut FilmState<T, NX, NY>,
+        ws: &Workspace<T, NX, NY, S>,
+        kin: &Kinematics<T>,
+        transient: &Transient<T>,
+    ) -> Result<(), SolveError> {
+        self.accept_at(
+            state,
+            kin,
+            ws.solver.temperatures(kin.temperature),
+            transient,
+        )
+    }
+
+    fn accept_at(
+        &self,
+        state: &mut FilmState<T, NX, NY>,
+        kin: &Kinematics<T>,
+        temps: NodeTemperatures<'_, T, NX, NY>,
         transient: &Transient<T>,
     ) -> Result<(), SolveError> {
         let st = StorageWeights::of(transient, state)?;
@@ -102,7 +149,7 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize, const P: bool>
             // unit area the solve balanced.
             for i in 0..NX {
                 for j in 0..NY {
-                    let v = self.content(state, kin, i, j);
+                    let v = self.content(state, kin, temps, i, j);
                     let h = self.h_node(&kin.pose, i, j);
                     let (v1, v2) = self.history_at(state, &kin.rate, st.dt, h, i, j);
                     let b2v2 = if st.b2 == T::ZERO {
@@ -124,7 +171,7 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize, const P: bool>
         let shift = st.history() && state.depth > 0;
         for i in 0..NX {
             for j in 0..NY {
-                let v = self.content(state, kin, i, j);
+                let v = self.content(state, kin, temps, i, j);
                 if shift {
                     state.volume_prev2[i][j] = state.volume_prev[i][j];
                 }
@@ -145,7 +192,8 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize, const P: bool>
     }
 
     /// The storage's local error estimate over the step just solved (the state's solution
-    /// at `kin` with the history `transient`, `ws` the workspace of that solve), in units of
+    /// at `kin` with the history `transient`, `ws` the workspace of that solve, whose
+    /// temperature field, if any, sets the contents' lubricant fractions), in units of
     /// `tol`: the root mean square over the film's flow nodes of each node's content error
     /// divided by `tol.atol + tol.rtol·|V|`. A step control accepts the step when it is ≤ 1
     /// (as for the motion's own error).
@@ -204,13 +252,14 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize, const P: bool>
             return Ok(T::ZERO);
         }
         let rows = &ws.solver.rows;
+        let temps = ws.solver.temperatures(kin.temperature);
         let (mut sum, mut n) = (T::ZERO, T::ZERO);
         for i in 0..NX {
             for j in 0..NY {
                 if rows[i][j] != Row::Flow {
                     continue;
                 }
-                let v = self.content(state, kin, i, j);
+                let v = self.content(state, kin, temps, i, j);
                 let (v1, v2) = (state.volume_prev[i][j], state.volume_prev2[i][j]);
                 // Divided differences through t, t − Δt, t − Δt − Δt₋₁ (and one more).
                 let dd1a = (v - v1) / d0;

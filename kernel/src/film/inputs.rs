@@ -164,7 +164,11 @@ pub struct Kinematics<T> {
     pub omega_journal: T,
     /// Bore (bushing) spin ω_H, rad/s (u_H = ω_H R); 0 for a fixed bore.
     pub omega_bushing: T,
-    /// Film temperature, K (viscosity and gas solubility).
+    /// Film temperature, K (viscosity and gas solubility), uniform over the film. While the
+    /// solve's workspace holds a temperature field
+    /// ([`Workspace::set_temperature_field`](super::Workspace::set_temperature_field)) the
+    /// field's node temperatures replace it for both, and this one is only checked to be
+    /// finite.
     pub temperature: T,
 }
 

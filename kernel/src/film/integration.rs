@@ -2,7 +2,8 @@
 //! torques and power loss; the lubricant fraction field and accepting a time step.
 
 use super::{
-    FilmOutput, FilmState, Journal, Kinematics, MAX_CHANNELS, Row, SolveInfo, Solver, east, west,
+    FilmOutput, FilmState, Journal, Kinematics, MAX_CHANNELS, NodeTemperatures, Row, SolveInfo,
+    Solver, Workspace, east, west,
 };
 use crate::Real;
 use crate::cavitation::Cavitation;
@@ -43,7 +44,13 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize, const P: bool>
         let g = &self.geometry;
         let r = self.grid.radius;
         let dth = self.geometry.dth;
-        let eta = self.fluid.viscosity.at(kin.temperature);
+        // The film's viscosity, or each node's with a temperature field (the shear).
+        let field = ws.field;
+        let eta = if field {
+            ws.eta_ref
+        } else {
+            self.fluid.viscosity.at(kin.temperature)
+        };
         let mut fx = T::ZERO;
         let mut fy = T::ZERO;
         let mut qx = T::ZERO; // ∬ y dF_X
@@ -66,14 +73,15 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize, const P: bool>
         let mut edge_in = T::ZERO;
         let mut edge_out = T::ZERO;
         let mut inverse_gap_area = T::ZERO;
-        let inv_eta = T::ONE / eta;
-        for (q, c) in channel_flows
+        // The channels' conductances of the solve, at their mouths' viscosities.
+        for ((q, c), &k) in channel_flows
             .iter_mut()
             .zip(self.channels.iter())
+            .zip(ws.ch_g.iter())
             .take(self.n_channels as usize)
         {
             let (i, j) = (c.i as usize % NX, c.j as usize % NY);
-            *q = c.k * inv_eta * (self.boundary.supply_pressure - self.fp(p[i][j]));
+            *q = k * (self.boundary.supply_pressure - self.fp(p[i][j]));
         }
         let channel: T = channel_flows.iter().fold(T::ZERO, |a, &q| a + q);
         for i in 0..NX {
@@ -124,6 +132,7 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize, const P: bool>
                 };
                 let (us, uh) = (kin.omega_journal * rj, kin.omega_bushing * rj);
                 let dpdx = (self.load(p[ie][j]) - self.load(p[iw][j])) / (T::TWO * rj * dth);
+                let eta = if field { ws.eta[i][j] } else { eta };
                 let couette = eta * f_shear * (uh - us) / h;
                 tj += rj * (couette - h * T::HALF * dpdx) * da;
                 tb += rj * (-couette - h * T::HALF * dpdx) * da;
@@ -530,12 +539,34 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize, const P: bool>
         p
     }
 
-    /// Lubricant fraction field of a solved state, dimensionless.
+    /// Lubricant fraction field of a solved state at the uniform film temperature
+    /// `temperature` (K), dimensionless. For a film solved with a temperature field:
+    /// [`Journal::fraction_field_in`].
     pub fn fraction_field(&self, state: &FilmState<T, NX, NY>, temperature: T) -> Field<T, NX, NY> {
+        self.fraction_field_at(state, NodeTemperatures::Uniform(temperature))
+    }
+
+    /// [`Journal::fraction_field`] at the temperatures of the workspace `ws`: its
+    /// temperature field if it holds one ([`Workspace::set_temperature_field`]), else the
+    /// uniform `temperature` (K).
+    pub fn fraction_field_in<S>(
+        &self,
+        state: &FilmState<T, NX, NY>,
+        ws: &Workspace<T, NX, NY, S>,
+        temperature: T,
+    ) -> Field<T, NX, NY> {
+        self.fraction_field_at(state, ws.solver.temperatures(temperature))
+    }
+
+    fn fraction_field_at(
+        &self,
+        state: &FilmState<T, NX, NY>,
+        temps: NodeTemperatures<'_, T, NX, NY>,
+    ) -> Field<T, NX, NY> {
         let mut f = [[T::ONE; NY]; NX];
-        for (fi, pi) in f.iter_mut().zip(state.pressure.iter()) {
-            for (fv, &pv) in fi.iter_mut().zip(pi.iter()) {
-                *fv = self.cavitation.fraction(pv, temperature).f;
+        for (i, (fi, pi)) in f.iter_mut().zip(state.pressure.iter()).enumerate() {
+            for (j, (fv, &pv)) in fi.iter_mut().zip(pi.iter()).enumerate() {
+                *fv = self.cavitation.fraction(pv, temps.at(i, j)).f;
             }
         }
         f

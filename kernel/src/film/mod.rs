@@ -31,6 +31,19 @@
 //! inflow and nothing else: mass conserving exactly in time, for any motion (a clearance
 //! that changes with temperature too).
 //!
+//! # Viscosity and temperature
+//!
+//! A solve runs at one film temperature ([`Kinematics::temperature`]), or, when its workspace
+//! holds one, at a temperature field per node ([`Workspace::set_temperature_field`], e.g.
+//! from a thermal model): the nodes' viscosities (from the fluid's law, once, when the field
+//! is set) enter the Poiseuille conductances (a face at the mean of its two nodes'
+//! viscosities: piecewise-constant viscosity in series; across a bore step each part at its
+//! own; across a supply groove's edge the land node's), the channel inflows (the mouth's),
+//! the shear, torques and dissipation (the node's); the node temperatures enter the gas
+//! solubility (the two-phase lubricant fraction) wherever it is evaluated. Without a field
+//! the solver runs exactly as it did before fields existed (the field's terms are a
+//! separate pass or loop, selected once per call).
+//!
 //! # Boundary conditions (S 21-23)
 //!
 //! Supply grooves: `p = p_supply`. Edges: `p = p_amb`, except for models with free-draining
@@ -90,10 +103,31 @@
 mod block;
 
 use crate::Real;
+use crate::error::{ParamError, positive};
 use crate::fluid::Fluid;
 use crate::gap::Pose;
 use crate::grid::{Field, Grid};
 use block::BlockCyclic;
+
+/// Where a call takes the film temperature of each node from (the gas solubility).
+#[derive(Clone, Copy)]
+pub(super) enum NodeTemperatures<'a, T, const NX: usize, const NY: usize> {
+    /// One temperature, K: the kinematics'.
+    Uniform(T),
+    /// The workspace's field, K.
+    Field(&'a Field<T, NX, NY>),
+}
+
+impl<T: Copy, const NX: usize, const NY: usize> NodeTemperatures<'_, T, NX, NY> {
+    /// The temperature of node (i, j), K (the indices clamped into range: no panic path).
+    #[inline]
+    pub(super) fn at(&self, i: usize, j: usize) -> T {
+        match self {
+            Self::Uniform(t) => *t,
+            Self::Field(f) => f[i % NX][j % NY],
+        }
+    }
+}
 
 mod assembly;
 mod build;
@@ -287,7 +321,8 @@ impl<T: Real, const NX: usize, const NY: usize> FilmState<T, NX, NY> {
 ///   for the coefficient scratch. Built by [`Workspace::solve_only`].
 ///
 /// Sizes (a field is `NX·NY` values of `T`): the Newton memory is `2·NX·NY²` values (the
-/// block factors) plus 11 fields (and two fields of bytes); the coefficient scratch is
+/// block factors) plus 13 fields (two of them the temperature field and its viscosities,
+/// [`Workspace::set_temperature_field`]; and two fields of bytes); the coefficient scratch is
 /// [`CoefficientScratch::FIELDS`] fields more (51: at 32 × 8 in `f32` 51 KiB, at 160 × 26 in
 /// `f64` 1.6 MiB). The type, not a run-time size, says which calls a workspace can serve, so
 /// a missing scratch is a compile error, not a run-time one.
@@ -342,6 +377,72 @@ impl<T: Real, const NX: usize, const NY: usize, S> Workspace<T, NX, NY, S> {
     pub(crate) fn forget_factors(&mut self) {
         self.solver.factored = false;
     }
+
+    /// Sets a film temperature per node, K (`temperatures[i][j]` at node (i, j) of the
+    /// grid, [`crate::grid`]), in place of the uniform [`Kinematics::temperature`]: the
+    /// viscosity of every node is computed here, once, from `fluid`'s law (pass the film's
+    /// own fluid, [`Journal::fluid`]), and each solve's face conductances, channel inflows,
+    /// shear, torques and dissipation take the node viscosities, its gas solubility (the
+    /// two-phase lubricant fraction) the node temperatures. A face between two nodes
+    /// conducts `h³/(12 η_f)` with the mean `η_f` of their viscosities (the series
+    /// resistance of two half intervals of constant viscosity); a face across a step of the
+    /// bore, its two parts in series, each at its own node's viscosity; a face across a
+    /// supply groove's edge, its land part at the land node's. A channel's inflow takes the
+    /// viscosity of its mouth's node.
+    ///
+    /// The field belongs to the workspace, not to a film: every call that uses this
+    /// workspace sees it ([`Journal::solve`], [`Journal::coefficients`],
+    /// [`Journal::coefficients_translational`], [`Journal::dynamic_coefficients`],
+    /// [`Journal::equilibrium`], [`Journal::storage_error`], [`Journal::accept_in`],
+    /// [`Journal::fraction_field_in`]), until [`Workspace::clear_temperature_field`] or the
+    /// next call of this one. A workspace shared by several films gives them all the same
+    /// field: a thrust bearing's pads, which share one ([`crate::thrust`]), then all run at
+    /// the same field on their own grids (pad `k`'s node (i, j) at the temperature of
+    /// `temperatures[i][j]`).
+    ///
+    /// While a field is set, [`Kinematics::temperature`] is not used for the viscosity nor
+    /// for the solubility: a solve still checks that it is finite (a NaN there is still
+    /// [`SolveError::NonFinite`](crate::SolveError::NonFinite)), and that is all it does.
+    /// The calls that take no workspace ([`Journal::accept`], [`Journal::fraction_field`])
+    /// know nothing of the field: for a film solved with one, use
+    /// [`Journal::accept_in`] and [`Journal::fraction_field_in`].
+    ///
+    /// Errors: a temperature that is not finite or not positive, one outside the range of
+    /// the viscosity law ([`crate::fluid::Viscosity::validate_at`]), or a viscosity that is
+    /// not finite or not positive. On an error the workspace is left without a field (as
+    /// after [`Workspace::clear_temperature_field`]). Setting or clearing a field drops the
+    /// factorisation the workspace holds (it belongs to other viscosities).
+    pub fn set_temperature_field(
+        &mut self,
+        fluid: &Fluid<T>,
+        temperatures: &Field<T, NX, NY>,
+    ) -> Result<(), ParamError> {
+        self.solver.set_field(fluid, temperatures)
+    }
+
+    /// Forgets the temperature field: the solves take [`Kinematics::temperature`] again,
+    /// bitwise as a workspace that never had a field.
+    pub fn clear_temperature_field(&mut self) {
+        self.solver.field = false;
+        self.solver.factored = false;
+    }
+
+    /// Whether the workspace holds a temperature field
+    /// ([`Workspace::set_temperature_field`]).
+    pub fn has_temperature_field(&self) -> bool {
+        self.solver.field
+    }
+
+    /// The temperature field the workspace holds, K (`None` without one).
+    pub fn temperature_field(&self) -> Option<&Field<T, NX, NY>> {
+        self.solver.field.then_some(&self.solver.temp)
+    }
+
+    /// The node viscosities of the temperature field the workspace holds, Pa·s (`None`
+    /// without one).
+    pub fn viscosity_field(&self) -> Option<&Field<T, NX, NY>> {
+        self.solver.field.then_some(&self.solver.eta)
+    }
 }
 
 impl<T: Real, const NX: usize, const NY: usize> Default for Workspace<T, NX, NY> {
@@ -370,8 +471,21 @@ struct Solver<T, const NX: usize, const NY: usize> {
     rows: [[Row; NY]; NX],
     /// Conductance that scales the boundary rows, m³/(s·Pa).
     g0: T,
-    /// 1/η at the solve's temperature, 1/(Pa·s) (channel conductances).
-    inv_eta: T,
+    /// Conductance `π r_b⁴/(8 η L)` of each channel at its mouth's viscosity, m³/(s·Pa)
+    /// (the film's channels in order; unused entries zero).
+    ch_g: [T; MAX_CHANNELS],
+    /// Viscosity of each node, Pa·s, while `field` (the caller's temperature field through
+    /// the fluid's law, [`Workspace::set_temperature_field`]).
+    eta: Field<T, NX, NY>,
+    /// Temperature of each node, K, while `field`.
+    temp: Field<T, NX, NY>,
+    /// The viscosity the face constants take while `field`, Pa·s: the midpoint of the
+    /// field's smallest and largest viscosity (each face's conductance is scaled from it to
+    /// its own viscosity; for a uniform field it is that field's viscosity, exactly).
+    eta_ref: T,
+    /// `eta` and `temp` hold a field: the solves use them instead of the kinematics'
+    /// uniform temperature.
+    field: bool,
     /// Centrifugal pressure of the y-face between j and j+1 (polar form), Pa: the face's
     /// centrifugal flux is `gy·λ·F` with the inner node's lubricant fraction `F`
     /// ([`Journal::prepare`]).
@@ -386,6 +500,69 @@ struct Solver<T, const NX: usize, const NY: usize> {
 }
 
 impl<T: Real, const NX: usize, const NY: usize> Solver<T, NX, NY> {
+    /// [`Workspace::set_temperature_field`]: no field unless every node passes.
+    fn set_field(
+        &mut self,
+        fluid: &Fluid<T>,
+        temperatures: &Field<T, NX, NY>,
+    ) -> Result<(), ParamError> {
+        self.field = false;
+        self.factored = false;
+        let (mut lo, mut hi) = (T::ZERO, T::ZERO);
+        for (i, ti) in temperatures.iter().enumerate() {
+            for (j, &t) in ti.iter().enumerate() {
+                positive(t, "temperature field (K)")?;
+                fluid.viscosity.validate_at(t)?;
+                let eta = positive(
+                    fluid.viscosity.at(t),
+                    "viscosity of the temperature field (Pa s)",
+                )?;
+                if i == 0 && j == 0 {
+                    (lo, hi) = (eta, eta);
+                }
+                lo = lo.min(eta);
+                hi = hi.max(eta);
+                self.temp[i][j] = t;
+                self.eta[i][j] = eta;
+            }
+        }
+        // Exact for a uniform field: (η + η)/2 = η.
+        self.eta_ref = (lo + hi) * T::HALF;
+        self.field = true;
+        Ok(())
+    }
+
+    /// Where a call takes each node's temperature from: the field, or `uniform` (the
+    /// kinematics' temperature) without one.
+    #[inline]
+    pub(super) fn temperatures(&self, uniform: T) -> NodeTemperatures<'_, T, NX, NY> {
+        if self.field {
+            NodeTemperatures::Field(&self.temp)
+        } else {
+            NodeTemperatures::Uniform(uniform)
+        }
+    }
+
+    /// The factor of a face's conductance at the reference viscosity (`eta_ref`, that of
+    /// the face constants while a field is set) for a face of viscosity `eta`:
+    /// `η_ref/η`.
+    #[inline]
+    pub(super) fn face_factor(&self, eta: T) -> T {
+        self.eta_ref / eta
+    }
+
+    /// The weights `(s η_a/η_ref, (1 − s) η_b/η_ref)` of the two parts of a face across a
+    /// bore step (share `s` at viscosity `eta_a`, the rest at `eta_b`), for
+    /// [`assembly::stepped_cube_w`] and [`assembly::stepped_couette_w`]. `(s, 1 − s)`
+    /// exactly for equal viscosities at `eta_ref`.
+    #[inline]
+    pub(super) fn step_weights(&self, eta_a: T, eta_b: T, s: T) -> (T, T) {
+        (
+            s * (eta_a / self.eta_ref),
+            (T::ONE - s) * (eta_b / self.eta_ref),
+        )
+    }
+
     const fn new() -> Self {
         let z = [[T::ZERO; NY]; NX];
         Self {
@@ -401,10 +578,15 @@ impl<T: Real, const NX: usize, const NY: usize> Solver<T, NX, NY> {
             r: z,
             trial: z,
             rows: [[Row::Flow; NY]; NX],
-            // Both set by every solve before use. All fields zero: a `static` workspace goes
-            // to zero-initialised memory (.bss), not into the flash image.
+            // `g0` and `ch_g` are set by every solve before use. All fields zero: a `static`
+            // workspace goes to zero-initialised memory (.bss), not into the flash image.
             g0: T::ZERO,
-            inv_eta: T::ZERO,
+            ch_g: [T::ZERO; MAX_CHANNELS],
+            eta: z,
+            temp: z,
+            eta_ref: T::ZERO,
+            // No field: a zeroed workspace solves at the kinematics' temperature.
+            field: false,
             forward: false,
             centrifugal: false,
             factored: false,

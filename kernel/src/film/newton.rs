@@ -261,10 +261,29 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize, const P: bool>
     }
 
     /// The trial point: the iterate moved by `lambda` times the step in `ws.r` (flow rows in
-    /// the model's universal variable, projected on its floor), into `p`. The iterate is `p`
-    /// itself when `first` (then kept in `ws.trial`), else `ws.trial` (backtracking). Returns
-    /// the largest change relative to the iterate's largest pressure.
+    /// the model's universal variable at the node's temperature, `temp` or the workspace's
+    /// field, projected on its floor), into `p`. The iterate is `p` itself when `first`
+    /// (then kept in `ws.trial`), else `ws.trial` (backtracking). Returns the largest change
+    /// relative to the iterate's largest pressure.
     fn trial_point(
+        &self,
+        ws: &mut Solver<T, NX, NY>,
+        p: &mut Field<T, NX, NY>,
+        lambda: T,
+        floor: Option<T>,
+        temp: T,
+        first: bool,
+    ) -> T {
+        // One loop for each source of the temperatures: no test per node.
+        if ws.field {
+            self.trial_point_at::<true>(ws, p, lambda, floor, temp, first)
+        } else {
+            self.trial_point_at::<false>(ws, p, lambda, floor, temp, first)
+        }
+    }
+
+    /// [`Journal::trial_point`] with the temperatures of the field (`FIELD`) or `temp`.
+    fn trial_point_at<const FIELD: bool>(
         &self,
         ws: &mut Solver<T, NX, NY>,
         p: &mut Field<T, NX, NY>,
@@ -284,8 +303,9 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize, const P: bool>
                     // Step in the model's universal variable u(p) (the Newton step δp maps
                     // to δu = u'(p) δp): linear in F in a cavitation zone, so Newton does
                     // not overshoot the saturating F(p).
-                    let (u, du_dp) = self.cavitation.universal(p0, temp);
-                    let mut v = self.cavitation.pressure_of(u + lambda * du_dp * dp, temp);
+                    let t = if FIELD { ws.temp[i][j] } else { temp };
+                    let (u, du_dp) = self.cavitation.universal(p0, t);
+                    let mut v = self.cavitation.pressure_of(u + lambda * du_dp * dp, t);
                     if let Some(fl) = floor {
                         v = v.max(fl);
                     }

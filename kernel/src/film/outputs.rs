@@ -75,7 +75,10 @@ pub struct FilmOutput<T> {
     /// it, else 1), the Couette and the Poiseuille flows' work; what heats the oil. For a
     /// spinning journal close to [`FilmOutput::power_loss`] (they differ by the pressure
     /// work of the flows through the film's boundaries); a squeeze film dissipates the work
-    /// of its force on the moving journal.
+    /// of its force on the moving journal. With a temperature field
+    /// ([`Workspace::set_temperature_field`](super::Workspace::set_temperature_field)) the
+    /// Couette share takes each node's viscosity (as the shear of the torques does), the
+    /// Poiseuille share each face's.
     pub dissipation: T,
     /// Gross flow from the supply grooves into their neighbouring land volumes, m³/s (fresh
     /// and recirculated oil entering the lands).

@@ -651,3 +651,282 @@ fn stored_contents() -> ([[f64; 5]; 12], [[f64; 5]; 12]) {
     }
     (v1, v2)
 }
+
+/// A bore with every kind of face for the temperature field's checks: a fed axial groove
+/// (supply-groove edges across x- and y-faces), a shallow pocket that is not fed (steps of the
+/// bore across x- and y-faces) and plain lands; the edges fall inside cells.
+struct EveryFace;
+
+impl EveryFace {
+    fn groove(theta: f64, y: f64) -> bool {
+        (1.0..=1.5).contains(&theta) && y.abs() <= 0.3 * PLAIN_WIDTH
+    }
+    fn pocket(theta: f64, y: f64) -> bool {
+        (3.45..=4.2).contains(&theta) && y.abs() <= 0.2 * PLAIN_WIDTH
+    }
+}
+
+impl crate::gap::Gap<f64> for EveryFace {
+    fn clearance(&self, theta: f64, y: f64) -> f64 {
+        let mut c = PLAIN_CLEARANCE;
+        if Self::groove(theta, y) {
+            c += 2e-4;
+        }
+        if Self::pocket(theta, y) {
+            c += 6e-5;
+        }
+        c
+    }
+    fn fed(&self, theta: f64, y: f64) -> bool {
+        Self::groove(theta, y)
+    }
+}
+
+/// The [`EveryFace`] film at 24 × 9, two-phase, free-draining edges, fed at 2 bar, with one
+/// channel into a land and an exponential viscosity law; and a temperature field that
+/// varies in both directions (310 K to 423 K).
+fn every_face_film() -> (
+    Journal<f64, crate::cavitation::TwoPhase<f64>, 24, 9>,
+    Field<f64, 24, 9>,
+) {
+    let fluid = crate::fluid::Fluid {
+        density: fixtures::OIL_DENSITY,
+        specific_heat: 1900.0,
+        viscosity: crate::fluid::Viscosity::Exponential {
+            eta_ref: 0.02,
+            t_ref: 323.15,
+            beta: 0.03,
+        },
+    };
+    let boundary = Boundary {
+        ambient_pressure: AMBIENT,
+        supply_pressure: 2e5,
+        edges: Edges::FreeDraining,
+    };
+    let channel = Channel {
+        angle: 5.5,
+        axial_position: 0.0,
+        radius: 1e-3,
+        length: 5e-3,
+    };
+    let j = Journal::with_channels(
+        Grid::new(PLAIN_RADIUS, PLAIN_WIDTH).unwrap(),
+        &EveryFace,
+        fixtures::two_phase(),
+        fluid,
+        boundary,
+        &[channel],
+    )
+    .unwrap();
+    let mut t = [[0.0; 9]; 24];
+    for (i, ti) in t.iter_mut().enumerate() {
+        for (jj, v) in ti.iter_mut().enumerate() {
+            *v = 310.0 + 4.0 * i as f64 + 2.5 * jj as f64;
+        }
+    }
+    (j, t)
+}
+
+/// With a temperature field, every face coefficient of `prepare` against its closed form
+/// written out here (not through the solver's helpers): a plain face `h³/(12 η_f)` at the
+/// mean of its nodes' viscosities (`Δy/Δx` or `Δx/Δy` of the grid), a face across a bore
+/// step `1/(12 (s η_a/h_a³ + (1 − s) η_b/h_b³))` with the Couette gap
+/// `Σ w η/h² / Σ w η/h³`, a face across a supply groove's edge `h_l³/(12 η_l land)` at the
+/// land node's viscosity, the Couette coefficients `u h Δy/2` unchanged, and the channel's
+/// conductance `π r⁴/(8 η L)` at its mouth's viscosity. Tolerance: a few roundings of
+/// products and quotients of O(1) relative size (the solver divides by `η_ref` and
+/// multiplies back).
+#[test]
+fn temperature_field_faces_follow_the_series_rule() {
+    const RTOL_FACE: f64 = 1e-13;
+    let (j, t) = every_face_film();
+    let (s, mut ws) = boxed::<24, 9>();
+    ws.set_temperature_field(&j.fluid, &t).unwrap();
+    let mut k = kin(0.2 * PLAIN_CLEARANCE, -0.3 * PLAIN_CLEARANCE);
+    k.pose.gx = 0.1 * PLAIN_CLEARANCE / PLAIN_WIDTH;
+    let w = &mut ws.solver;
+    j.prepare(w, &s, &k, &Transient::QuasiStatic).unwrap();
+    let g = &j.geometry;
+    let eta = |i: usize, jj: usize| j.fluid.viscosity.at(t[i][jj]);
+    let (dx, dy) = (PLAIN_RADIUS * g.dth, j.grid.dy());
+    let (kx1, ky1) = (dy / (12.0 * dx), dx / (12.0 * dy));
+    let u_half = OMEGA * PLAIN_RADIUS * 0.5;
+    let close = |a: f64, b: f64| (a - b).abs() <= RTOL_FACE * b.abs();
+    let mut kinds = [0usize; 6];
+    for i in 0..24 {
+        let ie = (i + 1) % 24;
+        for jj in 0..9 {
+            let (ha, hb) = (j.h_node(&k.pose, i, jj), j.h_node(&k.pose, ie, jj));
+            let (ea, eb) = (eta(i, jj), eta(ie, jj));
+            let (gx, cx) = if g.fed_x[i][jj] > 0 {
+                kinds[0] += 1;
+                let seg = j.fed_segment_x(i, jj, g.fed_x[i][jj]);
+                let land = if g.fed[i][jj] { eb } else { ea };
+                let hl = seg.gap(&k.pose);
+                (kx1 * hl.powi(3) / (seg.land * land), u_half * hl * dy)
+            } else if g.step_x[i][jj] > 0 {
+                kinds[1] += 1;
+                let sh = g.step_x[i][jj] as f64 / 256.0;
+                let d = sh * ea / ha.powi(3) + (1.0 - sh) * eb / hb.powi(3);
+                let n = sh * ea / ha.powi(2) + (1.0 - sh) * eb / hb.powi(2);
+                (kx1 / d, u_half * n / d * dy)
+            } else {
+                kinds[2] += 1;
+                let hf = j.h_face(&k.pose, i, jj);
+                (kx1 * hf.powi(3) / (0.5 * (ea + eb)), u_half * hf * dy)
+            };
+            assert!(close(w.gx[i][jj], gx), "gx ({i}, {jj})");
+            assert!(close(w.cx[i][jj], cx), "cx ({i}, {jj})");
+            if jj + 1 == 9 {
+                continue;
+            }
+            let hn = j.h_node(&k.pose, i, jj + 1);
+            let en = eta(i, jj + 1);
+            let gy = if g.fed_y[i][jj] > 0 {
+                kinds[3] += 1;
+                let seg = j.fed_segment_y(i, jj, g.fed_y[i][jj]);
+                let land = if g.fed[i][jj] { en } else { ea };
+                ky1 * seg.gap(&k.pose).powi(3) / (seg.land * land)
+            } else if g.step_y[i][jj] > 0 {
+                kinds[4] += 1;
+                let sh = g.step_y[i][jj] as f64 / 256.0;
+                ky1 / (sh * ea / ha.powi(3) + (1.0 - sh) * en / hn.powi(3))
+            } else {
+                kinds[5] += 1;
+                ky1 * (0.5 * (ha + hn)).powi(3) / (0.5 * (ea + en))
+            };
+            assert!(close(w.gy[i][jj], gy), "gy ({i}, {jj})");
+        }
+    }
+    // Every kind of face is there (fed and stepped, in x and in y).
+    assert!(kinds.iter().all(|&n| n > 0), "face kinds {kinds:?}");
+    let c = &j.channels[0];
+    let k_channel = core::f64::consts::PI * 1e-3f64.powi(4) / (8.0 * 5e-3);
+    assert!(close(
+        w.ch_g[0],
+        k_channel / eta(c.i as usize, c.j as usize)
+    ));
+    // The field really varies across these faces (else the means would not be tested).
+    assert!(eta(0, 0) / eta(23, 8) > 10.0);
+}
+
+/// The analytic Newton Jacobian against central differences of the residual with a
+/// temperature field: the lubricant fraction and its slope at each node's own temperature
+/// (the pressures straddle the saturation pressure, which the field moves by 36 %), the
+/// faces at theirs. Tolerance as [`jacobian_matches_finite_differences`]'s.
+#[test]
+fn jacobian_with_a_temperature_field_matches_finite_differences() {
+    const RTOL_JAC: f64 = 1e-6;
+    let (j, t) = every_face_film();
+    let (mut s, mut ws) = boxed::<24, 9>();
+    ws.set_temperature_field(&j.fluid, &t).unwrap();
+    let w = &mut ws.solver;
+    let k = Kinematics {
+        rate: PoseRate {
+            vx: 1e-3,
+            vy: -2e-3,
+            wx: 0.0,
+            wy: 0.0,
+        },
+        ..kin(1e-5, -2e-5)
+    };
+    j.prepare(w, &s, &k, &Transient::backward_euler(2e-4))
+        .unwrap();
+    for i in 0..24 {
+        for jj in 0..9 {
+            s.pressure[i][jj] = 2e4 + 1.5e4 * ((i * 7 + jj * 3) % 11) as f64;
+        }
+    }
+    let p0 = s.pressure;
+    // Nodes below saturation at their own temperature but not at the coldest one's: the
+    // field's solubility is in the Jacobian.
+    let cav = fixtures::two_phase::<f64>();
+    assert!(
+        p0.iter()
+            .flatten()
+            .zip(t.iter().flatten())
+            .any(|(&p, &tt)| {
+                p < cav.saturation_pressure(tt) && p > cav.saturation_pressure(310.0)
+            })
+    );
+    // (`temperature` is unused with a field: a nonsense value shows it.)
+    j.fractions(w, &p0, 1.0, false);
+    for i in 0..24 {
+        for jj in 0..9 {
+            let fr = crate::cavitation::Cavitation::fraction(&cav, p0[i][jj], t[i][jj]);
+            assert_eq!((w.f[i][jj], w.df[i][jj]), (fr.f, fr.df_dp));
+        }
+    }
+    j.decide_rows(w, &p0, true);
+    j.assemble(w, &p0, true);
+    let (sys_diag, lo, up) = (w.sys.diag, w.sys.lower, w.sys.upper);
+    let mut worst: f64 = 0.0;
+    for ic in 0..24 {
+        for jc in 0..9 {
+            let h = 1e-7 * p0[ic][jc];
+            let mut col = [[0.0; 9]; 24];
+            for sign in [1.0, -1.0] {
+                let mut p = p0;
+                p[ic][jc] += sign * h;
+                j.fractions(w, &p, 1.0, false);
+                j.assemble(w, &p, false);
+                for i in 0..24 {
+                    for jj in 0..9 {
+                        col[i][jj] += sign * w.r[i][jj] / (2.0 * h);
+                    }
+                }
+            }
+            for i in 0..24 {
+                for jj in 0..9 {
+                    let an = if i == ic {
+                        sys_diag[i][jj][jc]
+                    } else if ic == (i + 23) % 24 && jj == jc {
+                        lo[i][jj]
+                    } else if ic == (i + 1) % 24 && jj == jc {
+                        up[i][jj]
+                    } else {
+                        0.0
+                    };
+                    let scale = sys_diag[i][jj][jj].abs();
+                    worst = worst.max((an - col[i][jj]).abs() / scale);
+                }
+            }
+        }
+    }
+    assert!(worst < RTOL_JAC, "worst relative Jacobian error {worst:e}");
+}
+
+/// Setting and clearing a field drop the workspace's factors (they belong to other
+/// viscosities); a rejected field leaves none; the reference viscosity is the midpoint of the
+/// field's extremes, exactly the viscosity of a uniform field.
+#[test]
+fn temperature_field_flags() {
+    let (j, t) = every_face_film();
+    let (mut s, mut ws) = boxed::<24, 9>();
+    let k = kin(0.0, -0.3 * PLAIN_CLEARANCE);
+    j.solve(&mut s, &mut ws, &k, &SolveOptions::default())
+        .unwrap();
+    assert!(
+        ws.solver.factored,
+        "precondition: a solve leaves its factors"
+    );
+    ws.set_temperature_field(&j.fluid, &t).unwrap();
+    assert!(!ws.solver.factored && ws.has_temperature_field());
+    let (lo, hi) = (
+        j.fluid.viscosity.at(t[23][8]),
+        j.fluid.viscosity.at(t[0][0]),
+    );
+    assert_eq!(ws.solver.eta_ref, 0.5 * (lo + hi));
+    j.solve(&mut s, &mut ws, &k, &SolveOptions::default())
+        .unwrap();
+    ws.clear_temperature_field();
+    assert!(!ws.solver.factored && !ws.has_temperature_field());
+    assert!(ws.temperature_field().is_none() && ws.viscosity_field().is_none());
+    let uniform = [[350.0; 9]; 24];
+    ws.set_temperature_field(&j.fluid, &uniform).unwrap();
+    assert_eq!(ws.solver.eta_ref, j.fluid.viscosity.at(350.0));
+    let mut bad = t;
+    bad[7][3] = f64::INFINITY;
+    assert!(ws.set_temperature_field(&j.fluid, &bad).is_err());
+    assert!(!ws.has_temperature_field());
+}
