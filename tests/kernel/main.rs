@@ -13,3 +13,4 @@ mod film_properties;
 mod random_poses;
 mod thermal;
 mod thrust;
+mod viscosity_field;
