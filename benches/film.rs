@@ -8,6 +8,18 @@
 //! - `film_32x8_f32`: the same film in single precision on a firmware-sized grid, warm.
 //! - `film_ci`: the same three cases with a short measurement, for quick runs
 //!   (`cargo bench --bench film -- film_ci`).
+//! - `film_80x13_f64_field`: the 80 × 13 film of `film_80x13_f64` with an exponential
+//!   viscosity law (0.02 Pa·s at the fixtures' temperature, −3 %/K), warm (`warm_1pct` as
+//!   above), without a temperature field, with a uniform one at the film temperature
+//!   (`warm_1pct_uniform_field`: the same Newton path and results, bitwise, so the
+//!   difference is the field's own cost: its pass over the faces and the node temperatures
+//!   of the solubility, whose temperature terms the uniform loops hoist), and with a hot spot
+//!   (`warm_1pct_hot_spot`: +30 K at the minimum film, 0.5 rad wide, over ±5 K across the
+//!   width, the viscosity varying 3.3x over the film: another film, whose warm solves take 4
+//!   and 6 Newton iterations where the uniform film's take 5 and 3)
+//!   (`cargo bench --bench film -- field`). Measured, machine idle: 294 µs, 325 µs (+11 %:
+//!   the solubility's temperature terms per node, several divisions a node in each
+//!   fraction and trial-point loop, and the pass over the faces) and 454 µs.
 //! - `thrust_8x30x12_f64`: the 8-pad thrust film of the kernel's thrust tests
 //!   (`tests/kernel/thrust.rs`: r 8-16 mm, 10° feed grooves at 3 bar, 60 % taper of 25 µm,
 //!   12 µm land gap, 60 000 rpm, two-phase, free-draining edges, centrifugal flow) on the
@@ -27,8 +39,8 @@ use core::time::Duration;
 use criterion::{BenchmarkGroup, Criterion, criterion_main, measurement::WallTime};
 use whirl_kernel::fixtures::{self, AMBIENT, TEMPERATURE};
 use whirl_kernel::{
-    Boundary, Edges, FilmState, Fluid, Journal, Kinematics, Pose, Real, SolveOptions, Thrust,
-    ThrustKinematics, ThrustPads, TwoPhase, Viscosity, Workspace,
+    Boundary, Edges, Field, FilmState, Fluid, Journal, Kinematics, Pose, Real, SolveOptions,
+    Thrust, ThrustKinematics, ThrustPads, TwoPhase, Viscosity, Workspace,
 };
 
 /// Journal speed of the seed-like inner film, rad/s (1500 Hz).
@@ -64,6 +76,35 @@ impl<T: Real, const NX: usize, const NY: usize> Case<T, NX, NY> {
     fn new() -> Self {
         let journal = fixtures::seed_inner_film::<T, _, NX, NY>(fixtures::two_phase::<T>())
             .expect("seed-like inner film");
+        Self::of(journal, None)
+    }
+
+    /// The seed-like film with the exponential oil of `film_80x13_f64_field`, without a
+    /// temperature field, with a uniform one at the film temperature or with the hot spot.
+    fn exponential_oil(field: Option<bool>) -> Self {
+        let mut journal = fixtures::seed_inner_film::<T, _, NX, NY>(fixtures::two_phase::<T>())
+            .expect("seed-like inner film");
+        journal.fluid.viscosity = Viscosity::Exponential {
+            eta_ref: T::from_f64(0.02),
+            t_ref: T::from_f64(TEMPERATURE),
+            beta: T::from_f64(0.03),
+        };
+        let field = field.map(|hot| {
+            let mut t = Box::new([[T::from_f64(TEMPERATURE); NY]; NX]);
+            for (i, ti) in t.iter_mut().enumerate().filter(|_| hot) {
+                // The minimum film of the journal below the centre: θ = 270°.
+                let d = (journal.grid.theta(i).to_f64() - 1.5 * core::f64::consts::PI) / 0.5;
+                for (j, v) in ti.iter_mut().enumerate() {
+                    let y = (journal.grid.y(j) / journal.grid.width).to_f64();
+                    *v = T::from_f64(TEMPERATURE + 30.0 * (-d * d).exp() + 10.0 * y);
+                }
+            }
+            t
+        });
+        Self::of(journal, field)
+    }
+
+    fn of(journal: Journal<T, TwoPhase<T>, NX, NY>, field: Option<Box<Field<T, NX, NY>>>) -> Self {
         let mut c = Self {
             journal,
             state: Box::new(FilmState::new(T::from_f64(AMBIENT))),
@@ -71,6 +112,10 @@ impl<T: Real, const NX: usize, const NY: usize> Case<T, NX, NY> {
             kin: [kin(-E_DOWN), kin(-E_DOWN * (1.0 + STEP))],
             opts: SolveOptions::default(),
         };
+        if let Some(t) = field {
+            c.ws.set_temperature_field(&c.journal.fluid, &t)
+                .expect("temperature field");
+        }
         c.solve(0);
         c
     }
@@ -113,6 +158,25 @@ fn film_80x13_f64(cr: &mut Criterion) {
     let mut g = cr.benchmark_group("film_80x13_f64");
     cold::<f64, 80, 13>(&mut g);
     warm::<f64, 80, 13>(&mut g);
+    g.finish();
+}
+
+fn film_80x13_f64_field(cr: &mut Criterion) {
+    let mut g = cr.benchmark_group("film_80x13_f64_field");
+    for (name, field) in [
+        ("warm_1pct", None),
+        ("warm_1pct_uniform_field", Some(false)),
+        ("warm_1pct_hot_spot", Some(true)),
+    ] {
+        let mut c = Case::<f64, 80, 13>::exponential_oil(field);
+        let mut which = 0;
+        g.bench_function(name, |b| {
+            b.iter(|| {
+                which ^= 1;
+                c.solve(which)
+            })
+        });
+    }
     g.finish();
 }
 
@@ -253,10 +317,11 @@ fn thrust_8x30x12_f64(cr: &mut Criterion) {
 
 /// The macro's generated function has no doc comment: keep it out of the crate's public items.
 mod groups {
-    use super::{film_32x8_f32, film_80x13_f64, film_ci, thrust_8x30x12_f64};
+    use super::{film_32x8_f32, film_80x13_f64, film_80x13_f64_field, film_ci, thrust_8x30x12_f64};
     criterion::criterion_group!(
         benches,
         film_80x13_f64,
+        film_80x13_f64_field,
         film_32x8_f32,
         film_ci,
         thrust_8x30x12_f64
