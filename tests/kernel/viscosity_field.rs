@@ -39,6 +39,7 @@ fn warm_oil() -> Fluid<f64> {
     Fluid {
         density: fixtures::OIL_DENSITY,
         specific_heat: 1900.0,
+        conductivity: fixtures::OIL_CONDUCTIVITY,
         viscosity: Viscosity::Exponential {
             eta_ref: 0.02,
             t_ref: T_FILM,

@@ -692,6 +692,7 @@ fn every_face_film() -> (
     let fluid = crate::fluid::Fluid {
         density: fixtures::OIL_DENSITY,
         specific_heat: 1900.0,
+        conductivity: fixtures::OIL_CONDUCTIVITY,
         viscosity: crate::fluid::Viscosity::Exponential {
             eta_ref: 0.02,
             t_ref: 323.15,
