@@ -50,7 +50,7 @@ pub struct RingState {
     pub outer: FilmEquilibrium,
     /// Film temperatures (inner, outer) the films were solved at, K.
     pub temperatures: [f64; 2],
-    /// The lumped thermal solution of both films and the ring (with a [`Thermal`] model).
+    /// The lumped thermal solution of both films and the ring (with a [`super::Thermal`] model).
     pub thermal: Option<crate::thermal::RingThermal>,
 }
 
