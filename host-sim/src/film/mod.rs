@@ -34,6 +34,7 @@ pub use equilibrium::{
 };
 pub use journal::{FilmSpec, build_film};
 pub use report::{FilmReport, REYNOLDS_WARNING, modified_reynolds};
+pub(crate) use thrust::table_value;
 pub use thrust::{ThrustAsFilm, ThrustBearing, ThrustLoad, ThrustMotion, ThrustSpec, build_thrust};
 
 use crate::SimError;

@@ -609,8 +609,9 @@ impl super::FilmBearing for ThrustAsFilm {
 }
 
 /// The value of a table of `(x, y)` points (increasing in x) at `x`: linear between points,
-/// the end values beyond them; `None` for an empty table.
-fn table_value(table: &[[f64; 2]], x: f64) -> Option<f64> {
+/// the end values beyond them; `None` for an empty table (the speed tables of thrust faces
+/// and of the run-up's thermal state).
+pub(crate) fn table_value(table: &[[f64; 2]], x: f64) -> Option<f64> {
     let (first, last) = (table.first()?, table.last()?);
     if x <= first[0] {
         return Some(first[1]);

@@ -28,7 +28,7 @@ use super::Model;
 use super::state::{Films, State};
 use crate::SimError;
 use crate::config::{RunUpCase, ThermalModel};
-use crate::film::FilmBearing;
+use crate::film::{FilmBearing, table_value};
 use crate::thermal::{ClearanceLaw, film_alone, ring_network};
 use crate::units::rpm;
 use whirl_kernel::{FilmFlows, LumpedFilm, Viscosity};
@@ -99,22 +99,6 @@ pub(crate) struct ThermalRun {
     pub(crate) worst_balance: f64,
     /// Wall time spent in the updates (averaging, balances, applying them to the films), s.
     pub(crate) seconds: f64,
-}
-
-/// A `(speed, value)` table's value at `rpm`: linear between points, constant beyond;
-/// `None` for an empty table.
-fn table_at(table: &[[f64; 2]], x: f64) -> Option<f64> {
-    let (first, last) = (table.first()?, table.last()?);
-    if x <= first[0] {
-        return Some(first[1]);
-    }
-    if x >= last[0] {
-        return Some(last[1]);
-    }
-    table.windows(2).find(|w| x <= w[1][0]).map(|w| {
-        let u = (x - w[0][0]) / (w[1][0] - w[0][0]);
-        w[0][1] + u * (w[1][1] - w[0][1])
-    })
 }
 
 impl RunUpThermal {
@@ -206,8 +190,8 @@ impl RunUpThermal {
         omega: f64,
     ) -> Result<(), SimError> {
         let speed = rpm(omega.abs());
-        let shaft = table_at(&self.shaft, speed);
-        let housing = table_at(&self.housing, speed);
+        let shaft = table_value(&self.shaft, speed);
+        let housing = table_value(&self.housing, speed);
         let scaled = |f: &FilmModel, t: f64| {
             let mut q = flows[f.site];
             q.dissipation *= f.viscosity.at(t) / f.viscosity.at(ran_at[f.site]);

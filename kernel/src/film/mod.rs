@@ -90,6 +90,8 @@
 //!   piecewise-linear JFO model), the residual norm of the line search, the diagnostics;
 //! - `integration.rs`: forces, moments, flows and friction of a converged film;
 //!   [`Journal::fraction_field`];
+//! - `faces.rs`: the faces across a groove's edge or a bore step: land parts, land volumes,
+//!   series conductances;
 //! - `storage.rs`: the storage weights of each time scheme and stage;
 //! - `history.rs`: the lubricant history: [`Journal::accept`], [`Journal::storage_error`];
 //! - `coefficients.rs`: [`Journal::coefficients`], [`Journal::coefficients_translational`]:
@@ -134,6 +136,7 @@ mod build;
 mod coefficients;
 mod dynamic;
 mod equilibrium;
+mod faces;
 mod history;
 mod inputs;
 mod integration;
