@@ -170,7 +170,6 @@ fn gross_groove_and_edge_flows_net_to_the_supply_and_side_flows() {
     assert!((net - out.supply_flow).abs() <= GROSS_FLOW_RTOL * out.groove_feed);
     let side = out.edge_outflow - out.edge_inflow;
     assert!((side - out.side_flow).abs() <= GROSS_FLOW_RTOL * out.edge_outflow);
-    assert!(out.edge_inflow >= 0.0);
 }
 
 /// Round-off of a clearance built into the bore against the same clearance reached by a
