@@ -27,6 +27,12 @@ const EQUILIBRIUM_STEP_TOL: f64 = 1e-10;
 /// the 80 iterations for a pinned semi-floating ring's outer film, and missed it in 80 after
 /// a change of the film solve at its tolerance.)
 const NO_STIFFNESS_STEP: f64 = 1e6;
+/// Out of contact, a Newton step beyond this many clearances says the film cannot carry the
+/// force within its clearance: the contact must, so the step goes where it does (as with no
+/// stiffness). (A pinned ring's squeeze film at rest, its contact onset moved by a thermal
+/// clearance change, stepped just out of contact, and its film's small stiffness sent it
+/// 0.2 clearances away per step; it did not come back in 80.)
+const OUT_OF_CLEARANCE_STEP: f64 = 1.0;
 /// Largest Newton step of a static equilibrium, fraction of the clearance: every host
 /// equilibrium (one film here, the whole run-up model in [`crate::runup`]) limits its steps
 /// so (the kernel's own [`whirl_kernel::Journal::equilibrium`] likewise).
@@ -94,10 +100,12 @@ pub fn film_equilibrium(
             (k[1][1] * r[0] - k[0][1] * r[1]) / det,
             (k[0][0] * r[1] - k[1][0] * r[0]) / det,
         ];
+        let reach = (newton[0] * newton[0] + newton[1] * newton[1]).sqrt();
+        let touching = c.force[0] != 0.0 || c.force[1] != 0.0;
         let stiff = det.abs() > 0.0
             && det.is_finite()
-            && (newton[0] * newton[0] + newton[1] * newton[1]).sqrt()
-                <= NO_STIFFNESS_STEP * clearance;
+            && reach <= NO_STIFFNESS_STEP * clearance
+            && (touching || reach <= OUT_OF_CLEARANCE_STEP * clearance);
         let mut de = if stiff {
             newton
         } else {
