@@ -361,8 +361,10 @@ impl<C: Cavitation<f64> + Send + Copy + 'static, const NX: usize, const NY: usiz
             }
             _ => None,
         };
+        // At the node temperatures the state was solved at (a 3-D thermal model's field):
+        // the two-phase content depends on them.
         self.journal
-            .accept(&mut self.state, &kin, &transient)
+            .accept_in(&mut self.state, &self.ws, &kin, &transient)
             .map_err(|e| SimError::Film {
                 context: format!("film {}: accepting the time step", self.name),
                 source: e,
@@ -376,7 +378,7 @@ impl<C: Cavitation<f64> + Send + Copy + 'static, const NX: usize, const NY: usiz
             return Ok(());
         };
         self.journal
-            .accept(&mut self.state, &kin, &transient)
+            .accept_in(&mut self.state, &self.ws, &kin, &transient)
             .map_err(|e| SimError::Film {
                 context: format!("film {}: accepting a step's first stage", self.name),
                 source: e,
