@@ -231,39 +231,20 @@ fn three_d(
     ),
     SimError,
 > {
-    use crate::thermal::energy::{EnergySolver, JournalModel, Oil, Side};
+    use crate::thermal::energy::{EnergySolver, JournalModel};
     let th = &case.thermal;
     let geo = &case.geometry;
     let supply = th.supply_temperature.unwrap_or(case.fluid.temperature);
-    let fluid = case.fluid.kernel();
-    let solids = th.solids.unwrap_or_default();
-    let l = solids.shaft_end_distance;
-    // A film coefficient h is the conduction of the housing's own material over λ/h.
-    let outside = solids.housing_conductivity / solids.housing_heat_transfer;
-    let (journal, bore) = match th.model {
-        ThermalModel::ThreeD => (
-            Side::Shaft {
-                conductivity: solids.shaft_conductivity,
-                nr: solids.shaft_cells,
-                ends: th.journal_temperature.map(|t| (t, l)),
-            },
-            Side::Shell {
-                thickness: solids.housing_thickness.unwrap_or(geo.radius),
-                conductivity: solids.housing_conductivity,
-                nr: solids.housing_cells,
-                outside: th.bore_temperature.map(|t| (t, outside)),
-            },
-        ),
-        _ => (Side::Adiabatic, Side::Adiabatic),
-    };
+    let (journal, bore) = crate::thermal::journal_sides(
+        th.model,
+        &th.solids.unwrap_or_default(),
+        geo.radius,
+        th.journal_temperature,
+        th.bore_temperature,
+    );
     let model = JournalModel {
         nz: th.layers,
-        oil: Oil {
-            density: fluid.density,
-            specific_heat: fluid.specific_heat,
-            conductivity: fluid.conductivity,
-            viscosity: fluid.viscosity,
-        },
+        oil: crate::thermal::oil(&case.fluid),
         supply_temperature: supply,
         carry_over: th.carry_over,
         radius: geo.radius,

@@ -97,36 +97,21 @@ pub fn run(case: &BearingCase) -> Result<RingResult, SimError> {
         fr.outer.set_temperature(supply);
     }
     if th.model.is_3d() {
-        use crate::thermal::energy::{Oil, RingModel, RingSolids};
+        use crate::thermal::energy::RingModel;
         let supply = th.supply_temperature.unwrap_or(case.fluid.temperature);
         let e = th.expansion.as_ref();
         let geo = &case.geometry;
-        let fluid = case.fluid.kernel();
-        let s = th.solids.unwrap_or_default();
-        let solids = (th.model == ThermalModel::ThreeD).then(|| RingSolids {
-            shaft: (
-                s.shaft_conductivity,
-                s.shaft_cells,
-                th.journal_temperature.map(|t| (t, s.shaft_end_distance)),
-            ),
-            ring: (s.ring_conductivity, s.ring_cells),
-            housing: (
-                s.housing_thickness.unwrap_or(ring.outer.radius),
-                s.housing_conductivity,
-                s.housing_cells,
-                th.bore_temperature
-                    .map(|t| (t, s.housing_conductivity / s.housing_heat_transfer)),
-            ),
-        });
+        let solids = crate::thermal::ring_solids(
+            th.model,
+            &th.solids.unwrap_or_default(),
+            ring.outer.radius,
+            th.journal_temperature,
+            th.bore_temperature,
+        );
         fr.energy = Some(Box::new(Energy3d {
             model: RingModel {
                 nz: th.layers,
-                oil: Oil {
-                    density: fluid.density,
-                    specific_heat: fluid.specific_heat,
-                    conductivity: fluid.conductivity,
-                    viscosity: fluid.viscosity,
-                },
+                oil: crate::thermal::oil(&case.fluid),
                 supply_temperature: supply,
                 carry_over: th.carry_over,
                 inner: (geo.radius, fr.inner.mean_clearance()),

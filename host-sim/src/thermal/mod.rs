@@ -53,6 +53,79 @@ pub fn lumped(
     }
 }
 
+/// The oil of a case for the 3-D model.
+pub fn oil(fluid: &FluidConfig) -> energy::Oil {
+    let f = fluid.kernel();
+    energy::Oil {
+        density: f.density,
+        specific_heat: f.specific_heat,
+        conductivity: f.conductivity,
+        viscosity: f.viscosity,
+    }
+}
+
+/// The journal's and the bore's sides of a journal film (radius `radius`, m) in the 3-D
+/// model `model`: for `"3d"` the shaft with its ends held at `shaft` (K) at the solids'
+/// `shaft_end_distance`, and the housing (its thickness by default the radius) giving heat
+/// to `housing` (K) through `housing_heat_transfer` (absent temperatures: adiabatic); for
+/// `"adiabatic"` two adiabatic walls.
+pub fn journal_sides(
+    model: crate::config::ThermalModel,
+    solids: &crate::config::SolidsConfig,
+    radius: f64,
+    shaft: Option<f64>,
+    housing: Option<f64>,
+) -> (energy::Side, energy::Side) {
+    use energy::Side;
+    if model != crate::config::ThermalModel::ThreeD {
+        return (Side::Adiabatic, Side::Adiabatic);
+    }
+    (
+        Side::Shaft {
+            conductivity: solids.shaft_conductivity,
+            nr: solids.shaft_cells,
+            ends: shaft.map(|t| (t, solids.shaft_end_distance)),
+        },
+        Side::Shell {
+            thickness: solids.housing_thickness.unwrap_or(radius),
+            conductivity: solids.housing_conductivity,
+            nr: solids.housing_cells,
+            outside: housing.map(|t| (t, housing_outside(solids))),
+        },
+    )
+}
+
+/// The solids of a floating ring (outer radius `outer_radius`, m) in the 3-D model `model`
+/// (`None` for `"adiabatic"`), held as [`journal_sides`] holds a journal's.
+pub fn ring_solids(
+    model: crate::config::ThermalModel,
+    solids: &crate::config::SolidsConfig,
+    outer_radius: f64,
+    shaft: Option<f64>,
+    housing: Option<f64>,
+) -> Option<energy::RingSolids> {
+    let s = solids;
+    (model == crate::config::ThermalModel::ThreeD).then(|| energy::RingSolids {
+        shaft: (
+            s.shaft_conductivity,
+            s.shaft_cells,
+            shaft.map(|t| (t, s.shaft_end_distance)),
+        ),
+        ring: (s.ring_conductivity, s.ring_cells),
+        housing: (
+            s.housing_thickness.unwrap_or(outer_radius),
+            s.housing_conductivity,
+            s.housing_cells,
+            housing.map(|t| (t, housing_outside(s))),
+        ),
+    })
+}
+
+/// The housing's outer film coefficient `h` as a depth of its own material, `λ/h`, m.
+fn housing_outside(s: &crate::config::SolidsConfig) -> f64 {
+    s.housing_conductivity / s.housing_heat_transfer
+}
+
 /// A kernel error of the lumped balance as an input error naming the film.
 fn thermal_error(what: &str, e: ParamError) -> SimError {
     SimError::Numerics(format!("{what}: lumped energy balance: {e}"))

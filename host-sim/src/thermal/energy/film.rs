@@ -8,6 +8,10 @@ use super::sparse::{Assembly, ExitKind};
 use super::{FlowField, Oil, Wall};
 use whirl_kernel::NodeKind;
 
+/// Temperature step of the viscosity's logarithmic slope by central differences, K (the
+/// laws are smooth on this scale; the slope only sets the linearisation, not the heat).
+const VISCOSITY_SLOPE_STEP: f64 = 0.01;
+
 /// Where one film's unknowns sit in the system.
 #[derive(Clone, Debug)]
 pub struct FilmCells {
@@ -131,6 +135,11 @@ pub struct FilmInput<'a> {
     pub journal: Wall<'a>,
     /// The bore's wall (ζ = 1).
     pub bore: Wall<'a>,
+    /// The temperatures (K, indexed by unknown) at which the flows' dissipation was
+    /// released, when it is to follow the solved temperatures (each cell's heat scaled by its
+    /// viscosity's change, linearised at `previous`); `None`:
+    /// the dissipation as given.
+    pub released_at: Option<&'a [f64]>,
 }
 
 /// The effective conductivity of a node's oil, W/(m K): the liquid's share of the gap
@@ -450,16 +459,28 @@ fn dissipation(sys: &mut Assembly, cells: &FilmCells, input: &FilmInput<'_>, eta
     let (nx, ny, nz) = (cells.nx, cells.ny, cells.nz);
     // Each node's heat, an edge node's to its owner.
     let mut total = vec![0.0; nx * ny];
-    for (n, d) in flow.node_dissipation().into_iter().enumerate() {
+    for (n, d) in flow.dissipation.iter().enumerate() {
         total[cells.owner(n)] += d;
     }
+    // Released at `released_at`, each cell's heat follows its own viscosity: the shear
+    // dissipation `η (∂u/∂z)²` at the flows' shear rates, linearised at the last iterate.
+    let heat = |sys: &mut Assembly, c: usize, q: f64| match input.released_at {
+        None => sys.source(c, q),
+        Some(at) => {
+            let (law, t0) = (&input.oil.viscosity, input.previous[c]);
+            let scale = law.at(t0) / law.at(at[c]);
+            let dt = VISCOSITY_SLOPE_STEP;
+            let slope = (law.at(t0 + dt).ln() - law.at(t0 - dt).ln()) / (2.0 * dt);
+            sys.source_linear(c, q * scale, q * scale * slope, t0);
+        }
+    };
     let mut s = vec![0.0; nz];
     for n in 0..nx * ny {
         let (i, j) = (n / ny, n % ny);
         let c0 = match role(cells, n) {
             Role::Edge => continue,
             Role::Groove(g) => {
-                sys.source(cells.grooves[g], total[n]);
+                heat(sys, cells.grooves[g], total[n]);
                 continue;
             }
             Role::Column(c0) => c0,
@@ -481,7 +502,7 @@ fn dissipation(sys: &mut Assembly, cells: &FilmCells, input: &FilmInput<'_>, eta
             &mut s,
         );
         for (k, sk) in s.iter().enumerate() {
-            sys.source(c0 + k, total[n] * sk);
+            heat(sys, c0 + k, total[n] * sk);
         }
     }
 }

@@ -122,6 +122,9 @@ pub struct FlowField {
     pub bore_speed: Vec<f64>,
     /// Node viscosity of the solve, Pa s.
     pub viscosity: Vec<f64>,
+    /// Each node's dissipation, W ([`FlowField::node_dissipation`] of the solve; a time
+    /// mean of fields keeps the mean of the products, not the product of the means).
+    pub dissipation: Vec<f64>,
 }
 
 impl FlowField {
@@ -131,7 +134,7 @@ impl FlowField {
         eta: impl Fn(usize, usize) -> f64,
     ) -> Self {
         let flat = |a: &Field<f64, NX, NY>| a.iter().flatten().copied().collect::<Vec<_>>();
-        Self {
+        let mut field = Self {
             nx: NX,
             ny: NY,
             poiseuille_x: flat(&f.poiseuille_x),
@@ -156,7 +159,110 @@ impl FlowField {
                 .flat_map(|i| (0..NY).map(move |j| (i, j)))
                 .map(|(i, j)| eta(i, j))
                 .collect(),
+            dissipation: Vec::new(),
+        };
+        field.dissipation = field.node_dissipation();
+        field
+    }
+
+    /// The node, face and row values, for the weighted sums of a time mean (with `dy`).
+    fn values(&self) -> [&Vec<f64>; 18] {
+        [
+            &self.poiseuille_x,
+            &self.couette_x,
+            &self.drop_x,
+            &self.flow_y,
+            &self.drop_y,
+            &self.conductance_x,
+            &self.conductance_y,
+            &self.storage,
+            &self.channel,
+            &self.fraction,
+            &self.shear_fraction,
+            &self.gap,
+            &self.area,
+            &self.dx,
+            &self.journal_speed,
+            &self.bore_speed,
+            &self.viscosity,
+            &self.dissipation,
+        ]
+    }
+
+    /// [`FlowField::values`], mutable.
+    fn values_mut(&mut self) -> [&mut Vec<f64>; 18] {
+        [
+            &mut self.poiseuille_x,
+            &mut self.couette_x,
+            &mut self.drop_x,
+            &mut self.flow_y,
+            &mut self.drop_y,
+            &mut self.conductance_x,
+            &mut self.conductance_y,
+            &mut self.storage,
+            &mut self.channel,
+            &mut self.fraction,
+            &mut self.shear_fraction,
+            &mut self.gap,
+            &mut self.area,
+            &mut self.dx,
+            &mut self.journal_speed,
+            &mut self.bore_speed,
+            &mut self.viscosity,
+            &mut self.dissipation,
+        ]
+    }
+
+    /// `self += w · other` for a time mean of the flows of one film (`other` on the same
+    /// grid; its node kinds are taken). The flows are linear in the weights, so every node's
+    /// balance holds for the mean as it held for each field.
+    pub fn add_scaled(&mut self, other: &FlowField, w: f64) -> Result<(), SimError> {
+        if (self.nx, self.ny) != (other.nx, other.ny) {
+            return Err(SimError::Numerics(format!(
+                "flow field mean: a {} x {} field added to a {} x {} one",
+                other.nx, other.ny, self.nx, self.ny
+            )));
         }
+        for (mine, theirs) in self.values_mut().into_iter().zip(other.values()) {
+            for (a, b) in mine.iter_mut().zip(theirs.iter()) {
+                *a += w * b;
+            }
+        }
+        self.dy += w * other.dy;
+        self.kind.clone_from(&other.kind);
+        Ok(())
+    }
+
+    /// Checks that every value has its grid's length (`what` names the film).
+    pub fn check(&self, what: &str) -> Result<(), SimError> {
+        let (nn, ny) = (self.nx * self.ny, self.ny);
+        let rows = [&self.dx, &self.journal_speed, &self.bore_speed];
+        let bad = self.values().iter().any(|v| {
+            let row = rows.iter().any(|r| std::ptr::eq(*r, *v));
+            v.len() != if row { ny } else { nn }
+        }) || self.kind.len() != nn;
+        if bad {
+            return Err(SimError::Numerics(format!(
+                "{what}: a flow field whose values do not all have its {} x {} grid's length",
+                self.nx, self.ny
+            )));
+        }
+        Ok(())
+    }
+
+    /// Every value times `w` (a time mean's sum divided by its interval).
+    pub fn scale(&mut self, w: f64) {
+        for v in self.values_mut() {
+            v.iter_mut().for_each(|a| *a *= w);
+        }
+        self.dy *= w;
+    }
+
+    /// A field of this one's grid and kinds with every value zero (a time mean's start).
+    pub fn zeroed(&self) -> Self {
+        let mut z = self.clone();
+        z.scale(0.0);
+        z
     }
 
     /// Axial length of each row's cells, m (the rows' shares of the width).
@@ -369,12 +475,31 @@ impl JournalModel {
         flow: &FlowField,
         previous: &[f64],
     ) -> Result<Energy, SimError> {
+        self.solve_released(solver, flow, previous, None)
+    }
+
+    /// [`JournalModel::solve_with`] with the film's dissipation released when its cells
+    /// were at `released_at` (K, of the same layout; `None`: as given) and following the
+    /// solved temperatures: each cell's heat `q η(T)/η(T_released)` (the shear dissipation
+    /// `η (∂u/∂z)²` at the flows' shear rates), linearised at `previous`, implicit in the
+    /// system. A thermal update at fixed motion is then a Newton step of its balance, which
+    /// a lagged dissipation would overshoot once `β ΔT` exceeds 1 (`β = −d ln η/dT`, `ΔT` the
+    /// rise).
+    pub fn solve_released(
+        &self,
+        solver: &mut EnergySolver,
+        flow: &FlowField,
+        previous: &[f64],
+        released_at: Option<&[f64]>,
+    ) -> Result<Energy, SimError> {
         let (cells, shaft, shell) = self.layout(flow);
         let n = self.start(flow).len();
-        if previous.len() != n {
+        flow.check("film")?;
+        if previous.len() != n || released_at.is_some_and(|r| r.len() != n) {
             return Err(SimError::Numerics(format!(
-                "energy system: {} starting temperatures for {n} unknowns",
-                previous.len()
+                "energy system: {} starting and {} release temperatures for {n} unknowns",
+                previous.len(),
+                released_at.map_or(n, <[f64]>::len)
             )));
         }
         let nn = flow.nx * flow.ny;
@@ -422,6 +547,7 @@ impl JournalModel {
                 carry_over: self.carry_over,
                 journal,
                 bore,
+                released_at,
             },
         );
         if let Some(s) = &shaft {

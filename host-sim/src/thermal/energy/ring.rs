@@ -148,7 +148,30 @@ impl RingModel {
         fo: &FlowField,
         previous: &[f64],
     ) -> Result<RingEnergy, SimError> {
+        self.solve_released(solver, fi, fo, previous, None)
+    }
+
+    /// [`RingModel::solve_with`] with the films' dissipation released at the temperatures
+    /// `released_at` (of the same layout) and following the solved ones
+    /// ([`JournalModel::solve_released`](super::JournalModel::solve_released)).
+    pub fn solve_released(
+        &self,
+        solver: &mut EnergySolver,
+        fi: &FlowField,
+        fo: &FlowField,
+        previous: &[f64],
+        released_at: Option<&[f64]>,
+    ) -> Result<RingEnergy, SimError> {
         let l = self.layout(fi, fo);
+        fi.check("inner film")?;
+        fo.check("outer film")?;
+        if released_at.is_some_and(|r| r.len() != l.n) {
+            return Err(SimError::Numerics(format!(
+                "ring energy system: release temperatures for {} unknowns, not {}",
+                released_at.map_or(0, <[f64]>::len),
+                l.n
+            )));
+        }
         if previous.len() != l.n {
             return Err(SimError::Numerics(format!(
                 "ring energy system: {} starting temperatures for {} unknowns",
@@ -212,6 +235,7 @@ impl RingModel {
             carry_over: self.carry_over,
             journal,
             bore,
+            released_at,
         };
         sys.tag = 0;
         film::assemble(

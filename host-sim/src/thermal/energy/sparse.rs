@@ -47,6 +47,9 @@ pub(super) struct Assembly {
     pub tag: usize,
     /// Heat released per part, W.
     part_sources: Vec<f64>,
+    /// Heat released that depends on the temperature, linearised: `(cell, dq/dT W/K,
+    /// q − dq/dT · T₀ W, part)` ([`Assembly::source_linear`]).
+    linear_sources: Vec<(usize, f64, f64, usize)>,
 }
 
 impl Assembly {
@@ -60,6 +63,7 @@ impl Assembly {
             sources: 0.0,
             tag: 0,
             part_sources: Vec::new(),
+            linear_sources: Vec::new(),
         }
     }
 
@@ -92,6 +96,16 @@ impl Assembly {
             self.part_sources.resize(self.tag + 1, 0.0);
         }
         self.part_sources[self.tag] += q;
+    }
+
+    /// Heat `q` (W) released in cell `a` at its temperature `t0` (K), changing with its
+    /// temperature at `dq` (W/K): `q + dq (T − t0)`, implicit in the system (a negative
+    /// `dq`, the dissipation falling with the viscosity, adds to the diagonal).
+    pub fn source_linear(&mut self, a: usize, q: f64, dq: f64, t0: f64) {
+        self.add(a, a, -dq);
+        let constant = q - dq * t0;
+        self.rhs[a] += constant;
+        self.linear_sources.push((a, dq, constant, self.tag));
     }
 
     /// A flow `m` (W/K: ρ c_p times the volume flow) carried from cell `from` to cell `to`
@@ -191,6 +205,12 @@ impl Assembly {
             None => self.sources,
             Some(g) => self.part_sources.get(g).copied().unwrap_or(0.0),
         };
+        l.sources += self
+            .linear_sources
+            .iter()
+            .filter(|s| tag.is_none_or(|g| s.3 == g))
+            .map(|&(a, dq, c, _)| dq * t[a] + c)
+            .sum::<f64>();
         l
     }
 }

@@ -347,3 +347,146 @@ fn conjugate_film_conserves_energy() {
         prev = e.temperature;
     }
 }
+
+/// The run-up's update (`JournalModel::solve_released`): the film ran at a uniform `T₀`, and
+/// each cell's heat follows its own viscosity, `q η(T)/η(T₀)`. In the adiabatic Couette film
+/// of [`adiabatic_couette_bulk_temperature_rises_linearly`] (one layer, no conduction) the
+/// bulk then obeys `dT/dx = s₀ η(T)/η₀`, `s₀ = 2 η₀ U/(ρ c_p h²)`, whose solution for the
+/// exponential law `η = η₀ e^{−β (T − T₀)}` is `T(x) = T₀ + ln(e^{β (T_g − T₀)} + β s₀ x)/β`
+/// from the groove's mixed temperature `T_g` (itself the root of its balance with its heat
+/// following its viscosity, solved here by Newton). With `β ΔT ≈ 1.2` (2.3 for the isoviscous rise; where a lagged
+/// dissipation overshoots) the linearised source's iteration converges (each change at most
+/// a tenth of the last: superlinear), the groove matches its root to rounding, and the
+/// upwind volumes (implicit in x) converge to the closed form at first order.
+#[test]
+fn released_dissipation_follows_the_viscosity_to_the_closed_form() {
+    /// Oil temperature coefficient, 1/K: β times the isoviscous 23 K rise is 2.3.
+    const BETA: f64 = 0.1;
+    /// The groove's root is exact in the discrete system: rounding of the iteration.
+    const GROOVE_RTOL: f64 = 1e-9;
+    /// The iteration stops below this change, K.
+    const NEWTON_TOL: f64 = 1e-10;
+    fn errors<const NX: usize>() -> f64 {
+        let grooves = [AxialGroove {
+            centre: 0.0,
+            span: 15f64.to_radians(),
+            length: WIDTH,
+            depth: 2e-4,
+        }];
+        let gap = Grooved {
+            bore: PlainBore::new(CLEARANCE).unwrap(),
+            grooves: &grooves,
+        };
+        let boundary = Boundary {
+            ambient_pressure: AMBIENT,
+            supply_pressure: AMBIENT,
+            edges: Edges::Ambient,
+        };
+        let mut fluid = oil();
+        fluid.viscosity = Viscosity::Exponential {
+            eta_ref: ETA,
+            t_ref: SUPPLY,
+            beta: BETA,
+        };
+        let j = Journal::<f64, _, NX, 6>::new(
+            Grid::new(RADIUS, WIDTH).unwrap(),
+            &gap,
+            HalfSommerfeld,
+            fluid,
+            boundary,
+        )
+        .unwrap();
+        let flow = flows(&j, &centred());
+        let ny = 6;
+        let mut m = model(1, Side::Adiabatic, Side::Adiabatic, 0.0);
+        m.oil = host_oil(&fluid);
+        m.oil.conductivity = 1e-12;
+        let start = m.start(&flow);
+        let mut solver = EnergySolver::new();
+        let mut t = start.clone();
+        let mut changes = Vec::new();
+        for _ in 0..20 {
+            let e = m
+                .solve_released(&mut solver, &flow, &t, Some(&start))
+                .unwrap();
+            let change = e
+                .temperature
+                .iter()
+                .zip(&t)
+                .fold(0.0f64, |a, (x, y)| a.max((x - y).abs()));
+            changes.push(change);
+            t = e.temperature;
+            assert!(e.ledger.rel_error() < 1e-9, "{:?}", e.ledger);
+            if change < NEWTON_TOL {
+                break;
+            }
+        }
+        println!("{NX}: changes {changes:?}");
+        assert!(*changes.last().unwrap() < NEWTON_TOL, "{changes:?}");
+        for w in changes.windows(2).skip(1) {
+            assert!(w[1] < 0.1 * w[0], "not superlinear: {changes:?}");
+        }
+        let e = m
+            .solve_released(&mut solver, &flow, &t, Some(&start))
+            .unwrap();
+        let rc = 850.0 * 2000.0;
+        let u = OMEGA * RADIUS;
+        let owner = |n: usize| match n % ny {
+            0 => n + 1,
+            j if j + 1 == ny => n - 1,
+            _ => n,
+        };
+        let in_groove = |n: usize| flow.kind[owner(n)] == NodeKind::Supply;
+        let (mut d_g, mut q_g) = (0.0, 0.0);
+        for n in 0..NX * ny {
+            if in_groove(n) {
+                d_g += ETA * u * u / flow.gap[n] * flow.area[n];
+                let east = ((n / ny + 1) % NX) * ny + n % ny;
+                if !in_groove(east) {
+                    let o = owner(n);
+                    q_g += flow.couette_x[o] * flow.area[n] / flow.area[o];
+                }
+            }
+        }
+        let eta = |t: f64| (-BETA * (t - SUPPLY)).exp();
+        // rc q_g (T − T_s) = d_g η(T)/η₀, by Newton.
+        let mut t_g = SUPPLY;
+        for _ in 0..50 {
+            let f = rc * q_g * (t_g - SUPPLY) - d_g * eta(t_g);
+            t_g -= f / (rc * q_g + BETA * d_g * eta(t_g));
+        }
+        let groove = e.temperature[e.cells.grooves[0]];
+        assert!(
+            (groove - t_g).abs() < GROOVE_RTOL * (t_g - SUPPLY),
+            "groove {groove} vs {t_g}"
+        );
+        let s0 = 2.0 * ETA * u / (rc * CLEARANCE * CLEARANCE);
+        let exact = |x: f64| SUPPLY + ((BETA * (t_g - SUPPLY)).exp() + BETA * s0 * x).ln() / BETA;
+        let dx = flow.dx[0];
+        let jj = ny / 2;
+        let first = (0..NX)
+            .find(|&i| {
+                flow.kind[i * ny + jj] == NodeKind::Supply
+                    && flow.kind[((i + 1) % NX) * ny + jj] != NodeKind::Supply
+            })
+            .unwrap();
+        let (mut worst, mut count, mut i) = (0.0f64, 0, (first + 1) % NX);
+        while flow.kind[i * ny + jj] != NodeKind::Supply {
+            count += 1;
+            let x = count as f64 * dx;
+            worst = worst.max((e.cell(i * ny + jj, 0) - exact(x)).abs());
+            i = (i + 1) % NX;
+        }
+        let rise = exact(count as f64 * dx) - SUPPLY;
+        println!(
+            "{NX}: rise {rise:.2} K, beta rise {:.2}, worst {worst:.3e} K",
+            BETA * rise
+        );
+        assert!(BETA * rise > 1.0, "{rise}");
+        worst
+    }
+    assert_orders(
+        &[errors::<48>(), errors::<96>(), errors::<192>()],
+        0.9..=1.1,
+    );
+}
