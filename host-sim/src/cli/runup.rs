@@ -275,11 +275,16 @@ pub fn run(args: &RunUpArgs) -> Result<String, SimError> {
         newton_iterations: Some(st.newton_iterations),
         preset: preset.map(|p| format!("{p:?}").to_lowercase()),
         thermal_model: Some(case.thermal.model.name().into()),
-        thermal_step_s: (case.thermal.model == crate::config::ThermalModel::Lumped)
+        thermal_step_s: (case.thermal.model != crate::config::ThermalModel::Isothermal)
             .then_some(case.thermal.step),
         thermal_updates: Some(st.thermal_updates),
         thermal_balance_error: Some(st.thermal_balance_error),
         thermal_wall_time_s: Some(st.thermal_seconds),
+        thermal_energy_wall_time_s: case
+            .thermal
+            .model
+            .is_3d()
+            .then_some(st.thermal_energy_seconds),
         modified_reynolds: Some(films.iter().cloned().zip(model_reynolds).collect()),
         extra: Default::default(),
     };
@@ -314,11 +319,19 @@ pub fn run(args: &RunUpArgs) -> Result<String, SimError> {
     );
     let head = if st.thermal_updates > 0 {
         head + &format!(
-            "  thermal ({}): {} updates every {:.1} ms in {:.2} s wall, energy balance closed to {:.1e}\n",
+            "  thermal ({}): {} updates every {:.1} ms in {:.2} s wall{}, energy balance closed to {:.1e}\n",
             case.thermal.model.name(),
             st.thermal_updates,
             1e3 * case.thermal.step,
             st.thermal_seconds,
+            if case.thermal.model.is_3d() {
+                format!(
+                    " ({:.2} s of it in the energy solves)",
+                    st.thermal_energy_seconds
+                )
+            } else {
+                String::new()
+            },
             st.thermal_balance_error
         )
     } else {

@@ -336,10 +336,18 @@ fn default_step() -> f64 {
 #[derive(Clone, Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct RunUpThermalConfig {
-    /// `"isothermal"` (default) or `"lumped"` (the 3-D models are not offered for run-ups
-    /// yet).
+    /// `"isothermal"` (default), `"lumped"`, `"adiabatic"` or `"3d"` (the 3-D models for the
+    /// journal films and semi-floating rings; thrust faces without a temperature table keep
+    /// the lumped balance).
     #[serde(default)]
     pub model: ThermalModel,
+    /// Layers across the gap of the 3-D models (default 10, the seed's).
+    #[serde(default = "default_layers")]
+    pub layers: usize,
+    /// The solids of `model = "3d"` (`[thermal.solids]`; defaults as [`SolidsConfig`]): the
+    /// shaft's ends held at the `shaft_temperature` table's value, the housing's outside
+    /// giving heat to the `housing_temperature` table's (absent tables: adiabatic).
+    pub solids: Option<SolidsConfig>,
     /// Thermal time step, s (default 5e-3): the integrator's steps end on the updates.
     #[serde(default = "default_step")]
     pub step: f64,
@@ -365,6 +373,8 @@ impl Default for RunUpThermalConfig {
     fn default() -> Self {
         Self {
             model: ThermalModel::Isothermal,
+            layers: default_layers(),
+            solids: None,
             step: default_step(),
             supply_temperature: None,
             carry_over: default_carry_over(),
@@ -379,14 +389,15 @@ impl RunUpThermalConfig {
     /// Checks the values.
     pub fn validate(&self) -> Result<(), SimError> {
         positive("thermal.step", self.step, "s")?;
-        if self.model.is_3d() {
-            return Err(SimError::config(
-                "thermal.model",
-                format!(
-                    "\"{}\" is offered for `whirl bearing` on a journal film so far; a run-up takes \"isothermal\" or \"lumped\"",
-                    self.model.name()
-                ),
-            ));
+        check_layers("thermal.layers", self.layers)?;
+        if let Some(s) = &self.solids {
+            if self.model != ThermalModel::ThreeD {
+                return Err(SimError::config(
+                    "thermal.solids",
+                    "the solids belong to model = \"3d\"",
+                ));
+            }
+            s.validate("thermal.solids.")?;
         }
         if let Some(t) = self.supply_temperature {
             positive("thermal.supply_temperature", t, "K")?;
@@ -467,7 +478,20 @@ mod tests {
             let e = runup(text).unwrap_err();
             assert!(e.contains(key) && e.contains(unit), "{text}: {e}");
         }
-        assert!(runup("model = \"3d\"").is_err());
+        let c = runup("model = \"3d\"\nlayers = 6\n[solids]\nring_cells = 3").unwrap();
+        assert_eq!((c.model, c.layers), (ThermalModel::ThreeD, 6));
+        assert_eq!(c.solids.map(|s| s.ring_cells), Some(3));
+        for (text, key) in [
+            ("model = \"3d\"\nlayers = 1", "thermal.layers"),
+            ("model = \"lumped\"\n[solids]", "thermal.solids"),
+            (
+                "model = \"3d\"\n[solids]\nshaft_cells = 0",
+                "thermal.solids.shaft_cells",
+            ),
+        ] {
+            let e = runup(text).unwrap_err();
+            assert!(e.contains(key), "{text}: {e}");
+        }
         assert!(runup("heat_fraction = 0.5").is_err());
     }
 }

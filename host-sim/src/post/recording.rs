@@ -410,6 +410,9 @@ pub struct RunInfo {
     /// Wall time spent in the thermal state's bookkeeping and updates, s.
     #[serde(default)]
     pub thermal_wall_time_s: Option<f64>,
+    /// Of it, the 3-D energy systems' solves (`"adiabatic"`, `"3d"`), s.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub thermal_energy_wall_time_s: Option<f64>,
     /// Each film's modified Reynolds number `ρ Ω c²/η` at the highest speed (fluid inertia,
     /// neglected by the Reynolds equation, matters above 1), by film name.
     #[serde(default)]

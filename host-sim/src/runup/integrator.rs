@@ -105,13 +105,16 @@ pub struct RunStats {
     /// Step attempts that passed the motion's error test with a film's storage error above
     /// its tolerance (counted whether or not that error controls the step).
     pub storage_over_tolerance: u64,
-    /// Updates of the thermal state (`[thermal] model = "lumped"`; the start's included).
+    /// Updates of the thermal state (any `[thermal] model` but `"isothermal"`; the start's
+    /// sweeps included).
     pub thermal_updates: u64,
     /// The largest relative energy-balance error of any film in any thermal update
     /// (heat to oil + heat to solids against the dissipation).
     pub thermal_balance_error: f64,
     /// Wall time spent in the thermal state's bookkeeping and updates, s.
     pub thermal_seconds: f64,
+    /// Of it, the 3-D energy systems' solves (`"adiabatic"`, `"3d"`), s.
+    pub thermal_energy_seconds: f64,
 }
 
 /// The step control of a run: counters and the reason of the last rejection.
@@ -140,6 +143,7 @@ impl Integrator {
             thermal_updates: films.thermal.as_ref().map_or(0, |t| t.updates),
             thermal_balance_error: films.thermal.as_ref().map_or(0.0, |t| t.worst_balance),
             thermal_seconds: films.thermal.as_ref().map_or(0.0, |t| t.seconds),
+            thermal_energy_seconds: films.thermal.as_ref().map_or(0.0, |t| t.energy_seconds),
             ..self.stats
         }
     }

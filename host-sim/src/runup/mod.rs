@@ -68,6 +68,7 @@
 //! Layer: uses [`crate::config`], [`crate::film`], [`crate::ring`] and [`crate::rotor`];
 //! used by the CLI.
 
+mod energy;
 mod forces;
 mod integrator;
 pub mod linear;

@@ -23,12 +23,18 @@
 //!
 //! At the start the thermal state is iterated with the static equilibrium to its fixed
 //! point.
+//!
+//! With a 3-D model (`"adiabatic"`, `"3d"`) the journal films and rings are 3-D energy
+//! systems ([`super::energy`]) and take node fields, on the same thermal step and ramp; the
+//! thrust faces without a temperature table keep the lumped balance here.
 
 use super::Model;
+use super::energy::{Group3d, GroupRun, NodeField, apply_field};
 use super::state::{Films, State};
 use crate::SimError;
 use crate::config::{RunUpCase, ThermalModel};
 use crate::film::{FilmBearing, table_value};
+use crate::thermal::energy::FlowField;
 use crate::thermal::{ClearanceLaw, film_alone, ring_network};
 use crate::units::rpm;
 use whirl_kernel::{FilmFlows, LumpedFilm, Viscosity};
@@ -71,6 +77,10 @@ pub(crate) struct RunUpThermal {
     shaft: Vec<[f64; 2]>,
     housing: Vec<[f64; 2]>,
     groups: Vec<Group>,
+    /// The 3-D energy systems (journal films and rings of a 3-D model).
+    energy: Vec<Group3d>,
+    /// Whether each site is in a 3-D system.
+    three_d: Vec<bool>,
 }
 
 /// The run's thermal working data (in [`Films`]).
@@ -99,6 +109,15 @@ pub(crate) struct ThermalRun {
     pub(crate) worst_balance: f64,
     /// Wall time spent in the updates (averaging, balances, applying them to the films), s.
     pub(crate) seconds: f64,
+    /// Wall time spent in the 3-D systems' solves (part of `seconds`), s.
+    pub(crate) energy_seconds: f64,
+    /// Each 3-D group's working data.
+    energy: Vec<GroupRun>,
+    /// Time integral of each 3-D film's flow field since the last update.
+    acc_field: Vec<Option<FlowField>>,
+    /// Each 3-D film's node fields at the last update and its targets.
+    field_from: Vec<Option<NodeField>>,
+    field_to: Vec<Option<NodeField>>,
 }
 
 impl RunUpThermal {
@@ -123,8 +142,13 @@ impl RunUpThermal {
         };
         let mut groups = Vec::new();
         let mut site = 0;
+        let energy = Group3d::of(case);
         for f in &case.film {
             let g = &f.geometry;
+            if th.model.is_3d() {
+                site += if f.ring.is_some() { 2 } else { 1 };
+                continue;
+            }
             match &f.ring {
                 None => {
                     let law = ClearanceLaw::of(e, g.radius, g.clearance, |e| e.journal, |e| e.bore);
@@ -151,11 +175,17 @@ impl RunUpThermal {
             }
             site += 1;
         }
+        let mut three_d = vec![false; site];
+        for s in energy.iter().flat_map(Group3d::sites) {
+            three_d[s] = true;
+        }
         Some(Self {
             step: th.step,
             shaft: th.shaft_temperature.clone(),
             housing: th.housing_temperature.clone(),
             groups,
+            energy,
+            three_d,
         })
     }
 
@@ -173,7 +203,37 @@ impl RunUpThermal {
             updates: 0,
             worst_balance: 0.0,
             seconds: 0.0,
+            energy_seconds: 0.0,
+            energy: vec![GroupRun::default(); self.energy.len()],
+            acc_field: vec![None; n],
+            field_from: vec![None; n],
+            field_to: vec![None; n],
         }
+    }
+
+    /// Solves every 3-D system for the flow fields `fields` (by site) at shaft speed
+    /// `omega` (rad/s): its films' targets into `run`.
+    fn update_3d(
+        &self,
+        run: &mut ThermalRun,
+        fields: &[Option<FlowField>],
+        omega: f64,
+    ) -> Result<(), SimError> {
+        let clock = std::time::Instant::now();
+        let speed = rpm(omega.abs());
+        let shaft = table_value(&self.shaft, speed);
+        let housing = table_value(&self.housing, speed);
+        for (g, r) in self.energy.iter().zip(run.energy.iter_mut()) {
+            let (targets, err) = g.update(r, fields, shaft, housing)?;
+            run.worst_balance = run.worst_balance.max(err);
+            for t in targets {
+                run.to[t.site] = Some((t.temperature, t.clearance));
+                run.solids[t.site] = t.solids;
+                run.field_to[t.site] = Some(t.field);
+            }
+        }
+        run.energy_seconds += clock.elapsed().as_secs_f64();
+        Ok(())
     }
 
     /// The steady temperatures and clearance changes of every group at shaft speed `omega`
@@ -262,19 +322,25 @@ impl RunUpThermal {
 }
 
 /// Sets each film with a target to `(T, Δc)` interpolated between `from` and `to` at the
-/// share `u` in [0, 1]; returns the largest temperature change made, K.
+/// share `u` in [0, 1], and a film with target node fields to theirs (from `field_from`, or
+/// in full without); returns the largest temperature change made, K.
 fn apply(
     films: &mut [Box<dyn FilmBearing>],
     from: &[(f64, f64)],
     to: &[Option<(f64, f64)>],
+    field_from: &[Option<NodeField>],
+    field_to: &[Option<NodeField>],
     u: f64,
 ) -> Result<f64, SimError> {
     let mut moved: f64 = 0.0;
-    for ((film, &(t0, c0)), target) in films.iter_mut().zip(from).zip(to) {
+    for (i, ((film, &(t0, c0)), target)) in films.iter_mut().zip(from).zip(to).enumerate() {
         if let Some((t1, c1)) = *target {
             let (t, c) = (t0 + u * (t1 - t0), c0 + u * (c1 - c0));
             moved = moved.max((t - film.temperature()).abs());
             film.set_temperature(t);
+            if let Some(f) = &field_to[i] {
+                apply_field(film.as_mut(), field_from[i].as_ref(), f, u)?;
+            }
             if c != film.clearance_change() {
                 film.set_clearance_change(c)?;
             }
@@ -314,9 +380,23 @@ impl Model {
             *a = a.add_scaled(&l.flows, h);
             *at += h * f.temperature();
         }
+        for (i, film) in films.films.iter_mut().enumerate() {
+            if th.three_d[i] {
+                let f = film.flow_field()?;
+                let acc = run.acc_field[i].get_or_insert_with(|| f.zeroed());
+                acc.add_scaled(&f, h)?;
+            }
+        }
         run.acc_t += h;
         let u = ((state.t - run.since) / th.step).clamp(0.0, 1.0);
-        let moved = apply(&mut films.films, &run.from, &run.to, u);
+        let moved = apply(
+            &mut films.films,
+            &run.from,
+            &run.to,
+            &run.field_from,
+            &run.field_to,
+            u,
+        );
         if moved.is_err() || state.t < run.next - 1e-9 * th.step {
             run.seconds += clock.elapsed().as_secs_f64();
             return moved.map(|_| ());
@@ -337,6 +417,19 @@ impl Model {
             &mut run.worst_balance,
             omega,
         )?;
+        let fields: Vec<Option<FlowField>> = run
+            .acc_field
+            .iter_mut()
+            .map(|a| {
+                a.take().map(|mut f| {
+                    f.scale(w);
+                    f
+                })
+            })
+            .collect();
+        // The films are at the last targets' fields now (the ramp's end).
+        run.field_from.clone_from(&run.field_to);
+        th.update_3d(run, &fields, omega)?;
         run.from = films
             .films
             .iter()
@@ -375,13 +468,41 @@ impl Model {
                 &mut run.worst_balance,
                 omega,
             )?;
+            let mut fields = vec![None; films.films.len()];
+            for (i, film) in films.films.iter_mut().enumerate() {
+                if th.three_d[i] {
+                    fields[i] = Some(film.flow_field()?);
+                }
+            }
+            th.update_3d(&mut run, &fields, omega)?;
             run.updates += 1;
             let from: Vec<(f64, f64)> = films
                 .films
                 .iter()
                 .map(|f| (f.temperature(), f.clearance_change()))
                 .collect();
-            let moved = apply(&mut films.films, &from, &run.to, 1.0)?;
+            let none = vec![None; films.films.len()];
+            let mut moved = apply(&mut films.films, &from, &run.to, &none, &run.field_to, 1.0)?;
+            for g in &mut run.energy {
+                moved = moved.max(g.change());
+                g.settle();
+            }
+            // An outer clearance that shrank may leave a ring resting on its housing outside it:
+            // its offset (and the journal's with it, the inner film's pose kept) scaled to the
+            // new clearance before the equilibrium.
+            for ring in &self.rings {
+                let os = ring.outer_site;
+                let base = self.sites[os].clearance;
+                let (old, new) = (base + from[os].1, base + films.films[os].clearance_change());
+                if new < old {
+                    for (k, &d) in ring.dofs.iter().enumerate() {
+                        let delta = state.z[d] * (new / old - 1.0);
+                        state.z[d] += delta;
+                        let (shaft, _) = self.sites[ring.inner_site].terms[k][0];
+                        state.z[shaft] += delta;
+                    }
+                }
+            }
             self.equilibrium_at(state, films, omega)?;
             self.consistent_acceleration(state, films)?;
             if moved < START_TOL {
@@ -399,6 +520,7 @@ impl Model {
             .iter()
             .map(|f| (f.temperature(), f.clearance_change()))
             .collect();
+        run.field_from.clone_from(&run.field_to);
         films.thermal = Some(run);
         Ok(())
     }

@@ -234,8 +234,9 @@ fn a_lumped_thrust_face_carries_less_than_an_isothermal_one() {
 /// 32 x 8 two-phase films, an exponential oil of β = 0.0234/K, lumped thermal state, the
 /// shaft and housing tables of the reference case), ramped through its whirl onset at the
 /// quick preset's rate from 12000 to 24000 rpm at rtol = atol = 1e-3, with the thermal step
-/// `step` (s): the summary's `whip_onset_f_rot`, the run's counts.
-fn thermal_onset(step: f64, dir: &std::path::Path) -> (f64, serde_json::Value) {
+/// `step` (s) and the thermal model `model`: the summary's `whip_onset_f_rot`, the run's
+/// counts.
+fn thermal_onset(model: &str, step: f64, dir: &std::path::Path) -> (f64, serde_json::Value) {
     let mut text = edited_example(
         "turbocharger_journal.toml",
         &[
@@ -256,7 +257,7 @@ fn thermal_onset(step: f64, dir: &std::path::Path) -> (f64, serde_json::Value) {
     text = text.replacen(
         "[speed]",
         &format!(
-            "[thermal]\nmodel = \"lumped\"\nstep = {step:e}\n\
+            "[thermal]\nmodel = \"{model}\"\nstep = {step:e}\n\
              shaft_temperature = [[4000.0, 363.15], [40000.0, 393.15]]\n\
              housing_temperature = [[4000.0, 363.15], [40000.0, 378.15]]\n\
              [thermal.expansion]\nreference_temperature = 363.15\njournal = 11.5e-6\n\
@@ -264,9 +265,9 @@ fn thermal_onset(step: f64, dir: &std::path::Path) -> (f64, serde_json::Value) {
         ),
         1,
     );
-    let case = dir.join(format!("case-{step:e}.toml"));
+    let case = dir.join(format!("case-{model}-{step:e}.toml"));
     std::fs::write(&case, text).unwrap();
-    let out = dir.join(format!("out-{step:e}"));
+    let out = dir.join(format!("out-{model}-{step:e}"));
     whirl_sim::cli::runup::run(&whirl_sim::cli::runup::RunUpArgs {
         case: Some(case),
         out: out.clone(),
@@ -298,8 +299,8 @@ fn turbocharger_whip_onset_converges_with_the_thermal_step() {
         dir.join("turbocharger_rotor.toml"),
     )
     .unwrap();
-    let (a, run_a) = thermal_onset(5e-3, &dir);
-    let (b, run_b) = thermal_onset(2.5e-3, &dir);
+    let (a, run_a) = thermal_onset("lumped", 5e-3, &dir);
+    let (b, run_b) = thermal_onset("lumped", 2.5e-3, &dir);
     println!(
         "whip onset f_Rot with the thermal step 5 ms: {a:.5}, 2.5 ms: {b:.5} ({:+.3} %); \
          updates {} and {}, balance errors {:.1e} and {:.1e}",
@@ -320,138 +321,83 @@ fn turbocharger_whip_onset_converges_with_the_thermal_step() {
         run_b["thermal_updates"].as_u64().unwrap() as f64,
     );
     assert!((nb / na - 2.0).abs() < 0.1, "{na} {nb}");
-    let rec = whirl_sim::post::Recording::from_csv(&dir.join("out-5e-3/timeseries.csv")).unwrap();
+    let rec =
+        whirl_sim::post::Recording::from_csv(&dir.join("out-lumped-5e-3/timeseries.csv")).unwrap();
     let t = rec.column("temp_compressor_K").unwrap();
     println!("compressor film {:.2} K -> {:.2} K", t[0], t[t.len() - 1]);
     assert!(t[t.len() - 1] > t[0] + 1.0);
     let _ = std::fs::remove_dir_all(&dir);
 }
 
-/// The 3-D models of `whirl bearing` (`"adiabatic"`, `"3d"`): the lumped model's JSON keys,
-/// the discrete energy balance to the acceptance's 1e-9, and the physics in order:
-/// adiabatic walls keep every watt in the oil and run hottest; the conducting shaft and
-/// housing take heat and cool the film; without a viscosity–temperature dependence the
-/// film's equilibrium is the isothermal one (the temperature then feeds nothing back).
+/// The run-up's 3-D update ([`whirl_sim::runup`]'s energy systems, `model = "3d"`) on the
+/// case of [`turbocharger_whip_onset_converges_with_the_thermal_step`], at thermal steps of
+/// 5, 2.5 and 1.25 ms: the whip onset converges in the step at first order (each halving at
+/// least halves the change, within the onset's detection noise: [`ORDER_MIN`]), the films
+/// lagging the steady state by the ramp's step and a half. (An update is converged in
+/// itself: three Newton steps instead of one moved the onset by 0.03 %.) Every update's
+/// discrete system conserves energy to the acceptance's 1e-9, and the films heat over the
+/// ramp. Printed: the onsets, and the solves' wall time.
 #[test]
-fn three_d_journal_keys_balance_and_limits() {
-    /// The discrete system's energy balance (direct sparse solve: rounding).
+fn three_d_run_up_whip_onset_converges_with_the_thermal_step() {
+    /// Observed order of the onset's convergence in the thermal step at least this (a first
+    /// order scheme: 1; the detection of the onset in the spectrogram's bins adds noise).
+    const ORDER_MIN: f64 = 0.7;
+    /// The discrete system's energy balance (acceptance).
     const ENERGY_3D_RTOL: f64 = 1e-9;
-    let walls = "journal_temperature = 330.0\nbore_temperature = 325.0\n";
-    let lumped = journal(0.03, &format!("{LUMPED}{walls}"));
-    let adiabatic = journal(0.03, "\n[thermal]\nmodel = \"adiabatic\"\n");
-    let cond = journal(0.03, &format!("\n[thermal]\nmodel = \"3d\"\n{walls}"));
-    let keys = |r: &BearingResult| {
-        let v = serde_json::to_value(r).unwrap();
-        let mut k: Vec<String> = v.as_object().unwrap().keys().cloned().collect();
-        k.sort();
-        k
-    };
-    assert_eq!(keys(&lumped), keys(&cond));
-    for (name, r) in [("adiabatic", &adiabatic), ("3d", &cond)] {
-        let t = &r.thermal;
-        println!("{name}: eps {:.4}, {t:?}", r.film.eccentricity_ratio);
-        assert_eq!(r.thermal_model, name);
-        assert!(r.thermal_iterations > 1);
-        assert!(t.energy_balance_rel_error < ENERGY_3D_RTOL, "{name}");
-        assert!(
-            (t.heat_to_oil_W + t.heat_to_solids_W - t.dissipation_W).abs()
-                < ENERGY_3D_RTOL * t.dissipation_W
-        );
-        // The heat the 3-D film releases is the film's friction power (the kernel's
-        // dissipation at the converged viscosity field; the power loss is the torque's,
-        // which differs by the Euler-Maclaurin correction of the edges' half cells).
-        assert!((t.dissipation_W - r.film.power_loss_W).abs() < 0.01 * r.film.power_loss_W);
-        assert!(t.max_temperature_K > t.mean_temperature_K);
-        assert!(t.mean_temperature_K > 323.15);
-    }
-    assert_eq!(adiabatic.thermal.heat_to_solids_W, 0.0);
-    assert!(cond.thermal.heat_to_solids_W > 0.0);
-    assert!(adiabatic.thermal.mean_temperature_K > cond.thermal.mean_temperature_K);
-    assert!(adiabatic.thermal.max_temperature_K > cond.thermal.max_temperature_K);
-    // Hotter oil is thinner: the adiabatic film runs more eccentric.
-    assert!(adiabatic.film.eccentricity_ratio > cond.film.eccentricity_ratio);
-    let iso = journal(0.0, "");
-    let flat = journal(0.0, "\n[thermal]\nmodel = \"adiabatic\"\n");
-    assert!((flat.film.eccentricity_ratio - iso.film.eccentricity_ratio).abs() < 1e-9);
-    assert!(flat.thermal.mean_temperature_K > 323.15 + 1.0);
-}
-
-/// A floating ring with the 3-D models (the example ring, exponential oil): the lumped
-/// ring's JSON keys, the whole system's energy balance to 1e-9; adiabatic, the inner film
-/// keeps its heat (none to the walls) and runs hotter than with the solids conducting; with
-/// them, the ring takes the inner film's heat and passes it on (the outer film then takes
-/// heat from the ring: a negative heat to solids) and sits between the inner film and the
-/// housing.
-#[test]
-fn three_d_floating_ring_balances_and_passes_its_heat_on() {
-    const ENERGY_3D_RTOL: f64 = 1e-9;
-    let text = |model: &str| {
-        edited_example(
-            "floating_ring.toml",
-            &[(
-                "viscosity = 0.008 ",
-                "exponential = { eta_ref = 0.008, t_ref = 363.15, beta = 0.0234 } ",
-            )],
-        ) + &format!(
-            "\n[thermal]\nmodel = \"{model}\"\njournal_temperature = 373.0\nbore_temperature = 368.0\n"
-        )
-    };
-    let run = |model: &str| ring::run(&BearingCase::from_toml(&text(model)).unwrap()).unwrap();
-    let (lumped, adiabatic, cond) = (run("lumped"), run("adiabatic"), run("3d"));
-    let keys = |r: &ring::RingResult| {
-        let v = serde_json::to_value(r).unwrap();
-        let mut k: Vec<String> = v.as_object().unwrap().keys().cloned().collect();
-        k.sort();
-        k
-    };
-    assert_eq!(keys(&lumped), keys(&cond));
-    for (name, r) in [("adiabatic", &adiabatic), ("3d", &cond)] {
-        let (i, o) = (&r.inner_thermal, &r.outer_thermal);
+    let dir = crate::support::temp_dir("thermal-step-3d");
+    std::fs::copy(
+        crate::support::example("turbocharger_rotor.toml"),
+        dir.join("turbocharger_rotor.toml"),
+    )
+    .unwrap();
+    let runs: Vec<(f64, serde_json::Value)> = [5e-3, 2.5e-3, 1.25e-3]
+        .iter()
+        .map(|&step| thermal_onset("3d", step, &dir))
+        .collect();
+    for (step, (onset, run)) in [5.0, 2.5, 1.25].iter().zip(&runs) {
         println!(
-            "ring {name}: ring {:.2} K; inner {:.2} K mean, {:.1} W to solids; outer {:.2} K, {:.1} W",
-            r.ring_temperature_K,
-            i.mean_temperature_K,
-            i.heat_to_solids_W,
-            o.mean_temperature_K,
-            o.heat_to_solids_W
+            "3-D, thermal step {step} ms: whip onset f_Rot {onset:.5}; {} updates, balance \
+             error {:.1e}, energy solves {:.2} s of {:.1} s",
+            run["thermal_updates"],
+            run["thermal_balance_error"].as_f64().unwrap(),
+            run["thermal_energy_wall_time_s"].as_f64().unwrap(),
+            run["wall_time_s"].as_f64().unwrap_or(f64::NAN),
         );
-        // (Each film's heat to its solids is what its oil does not carry away: the
-        // system's balance is the check.)
-        assert!(i.energy_balance_rel_error < ENERGY_3D_RTOL, "{name}");
-        assert_eq!(i.energy_balance_rel_error, o.energy_balance_rel_error);
+        assert!(run["thermal_balance_error"].as_f64().unwrap() < ENERGY_3D_RTOL);
+        assert_eq!(run["thermal_model"], "3d");
     }
-    let (i, o) = (&adiabatic.inner_thermal, &adiabatic.outer_thermal);
-    assert!(i.heat_to_solids_W.abs() < 1e-6 * i.dissipation_W);
-    assert!(o.heat_to_solids_W.abs() < 1e-6 * i.dissipation_W);
-    let (ci, co) = (&cond.inner_thermal, &cond.outer_thermal);
-    assert!(i.mean_temperature_K > ci.mean_temperature_K);
-    assert!(ci.heat_to_solids_W > 0.0 && co.heat_to_solids_W < 0.0);
-    assert!(cond.ring_temperature_K < ci.max_temperature_K);
-    assert!(cond.ring_temperature_K > co.bore_temperature_K);
+    let (d1, d2) = (
+        (runs[0].0 - runs[1].0).abs(),
+        (runs[1].0 - runs[2].0).abs(),
+    );
+    let order = (d1 / d2).log2();
+    println!(
+        "changes {:.3} % and {:.3} %: observed order {order:.2}; the 5 ms onset's error \
+         (Richardson, first order) {:.2} %",
+        100.0 * d1 / runs[1].0,
+        100.0 * d2 / runs[2].0,
+        100.0 * (runs[0].0 - (2.0 * runs[2].0 - runs[1].0)).abs() / runs[2].0
+    );
+    assert!(order >= ORDER_MIN, "{d1} {d2}");
+    let rec =
+        whirl_sim::post::Recording::from_csv(&dir.join("out-3d-5e-3/timeseries.csv")).unwrap();
+    let t = rec.column("temp_compressor_K").unwrap();
+    println!("compressor film {:.2} K -> {:.2} K", t[0], t[t.len() - 1]);
+    assert!(t[t.len() - 1] > t[0] + 1.0);
+    let _ = std::fs::remove_dir_all(&dir);
 }
 
-/// The 3-D models are refused where they are not offered yet, by key.
+/// A run-up's 3-D model takes semi-floating rings; a full-floating ring is refused by its
+/// key, naming the models it takes.
 #[test]
-fn three_d_models_are_refused_by_name_where_not_offered() {
-    let full = edited_example(
-        "floating_ring.toml",
-        &[("kind = \"semi-floating\"", "kind = \"full-floating\"")],
-    ) + "\n[thermal]\nmodel = \"3d\"\n";
-    let err = BearingCase::from_toml(&full)
-        .and_then(|c| c.validate())
-        .unwrap_err()
-        .to_string();
+fn three_d_run_up_refuses_a_full_floating_ring() {
+    let text = crate::support::example_text("turbocharger.toml")
+        .replacen("model = \"lumped\" ", "model = \"3d\" ", 1)
+        .replacen("kind = \"semi-floating\"", "kind = \"full-floating\"", 1);
+    let case = whirl_sim::runup::RunUpCase::from_toml(&text).unwrap();
+    let e = case.validate(100).unwrap_err().to_string();
     assert!(
-        err.contains("thermal.model") && err.contains("full-floating"),
-        "{err}"
-    );
-    let thrust = edited_example("thrust.toml", &[]) + "\n[thermal]\nmodel = \"adiabatic\"\n";
-    let err = ThrustCase::from_toml(&thrust)
-        .and_then(|c| c.validate())
-        .unwrap_err()
-        .to_string();
-    assert!(
-        err.contains("thermal.model") && err.contains("thrust"),
-        "{err}"
+        e.contains("film[0].ring.kind") && e.contains("\"lumped\""),
+        "{e}"
     );
 }

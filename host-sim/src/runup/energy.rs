@@ -1,0 +1,292 @@
+//! The run-up's 3-D thermal state (`[thermal] model = "adiabatic"` or `"3d"`): each journal
+//! film and each semi-floating ring (its two films, the ring) is one conjugate energy system
+//! ([`crate::thermal::energy`]), solved on the thermal step from the step's time-mean flow
+//! fields; the films take the layers' viscosities back as node fields.
+//!
+//! # Update
+//!
+//! Over a thermal step the films' flow fields ([`FilmBearing::flow_field`] after every
+//! accepted step) are averaged in time, each face's flows, each node's dissipation (the mean
+//! of the products, so the heat is the friction power the rotor felt) and storage: the mean
+//! of fields that each conserve mass conserves it too. At the update the system is solved
+//! once for these flows with the dissipation following the solved temperatures
+//! ([`JournalModel::solve_released`]): each cell's heat scaled by `η(T)/η(T_run)`, `T_run` the
+//! cell's mean temperature over the step the flows were run at (the ramp's midpoint),
+//! linearised at the last update's temperatures and implicit in the system. One update is
+//! then a Newton step of the balance at the step's motion, and successive updates continue
+//! the iteration while the motion changes slowly; a lagged dissipation (the heat of the
+//! old viscosity) overshoots once `β ΔT > 1` (`β = −d ln η/dT`) and oscillates from update
+//! to update, the lumped model's reason for its inner iteration ([`super::thermal`]).
+//!
+//! The new node fields (the layers' viscosities averaged across the gap, and their mean
+//! temperatures) and hot clearances (from the solids' mean surface temperatures) are the
+//! targets the films ramp to, linearly over the next thermal step, as the lumped model's
+//! temperatures do. The shaft's ends and the housing's outside are held at the speed
+//! tables' temperatures at the update's speed (absent tables: adiabatic).
+//!
+//! At the start the systems are iterated with the static equilibrium to their fixed point.
+
+use crate::SimError;
+use crate::config::{RunUpCase, SolidsConfig, ThermalModel};
+use crate::film::FilmBearing;
+use crate::thermal::ClearanceLaw;
+use crate::thermal::energy::{Energy, EnergySolver, FlowField, JournalModel, Oil, RingModel};
+
+/// A film's node fields for the kernel: viscosity (Pa s) and temperature (K), row-major.
+pub(super) type NodeField = (Vec<f64>, Vec<f64>);
+
+/// What an update sets for one film.
+#[derive(Clone, Debug)]
+pub(super) struct Target {
+    /// The film's site.
+    pub site: usize,
+    /// Area-weighted mean oil temperature, K (the film's reported temperature).
+    pub temperature: f64,
+    /// Hot clearance change, m.
+    pub clearance: f64,
+    /// The node fields.
+    pub field: NodeField,
+    /// Mean surface temperatures of its journal and bore, K.
+    pub solids: [f64; 2],
+}
+
+/// The films that share one energy system.
+#[derive(Clone, Debug)]
+enum Films3d {
+    /// A film between the shaft and the housing: its site and clearance law.
+    Journal(usize, Option<ClearanceLaw>),
+    /// A semi-floating ring: its inner and outer films' sites and clearance laws.
+    Ring([usize; 2], [Option<ClearanceLaw>; 2]),
+}
+
+/// One energy system of a run-up.
+#[derive(Clone, Debug)]
+pub(super) struct Group3d {
+    films: Films3d,
+    model: ThermalModel,
+    solids: SolidsConfig,
+    layers: usize,
+    oil: Oil,
+    supply: f64,
+    carry_over: f64,
+    /// Journal radius and clearance (m) of the (inner) film.
+    inner: (f64, f64),
+    /// A ring's outer radius and outer clearance, m.
+    outer: (f64, f64),
+}
+
+/// A group's working data.
+#[derive(Clone, Debug, Default)]
+pub(super) struct GroupRun {
+    solver: EnergySolver,
+    /// Every unknown's temperature at the last update, K (empty before the first).
+    last: Vec<f64>,
+    /// At the update before it, K: the films ran on the ramp between the two.
+    before: Vec<f64>,
+}
+
+impl GroupRun {
+    /// The films reached the last update's state (at the start, where each sweep applies it
+    /// in full).
+    pub(super) fn settle(&mut self) {
+        self.before.clone_from(&self.last);
+    }
+
+    /// The largest change of any temperature between the last two updates, K.
+    pub(super) fn change(&self) -> f64 {
+        if self.before.len() != self.last.len() {
+            return f64::INFINITY;
+        }
+        self.last
+            .iter()
+            .zip(&self.before)
+            .fold(0.0, |a, (t, b)| a.max((t - b).abs()))
+    }
+}
+
+impl Group3d {
+    /// The 3-D groups of `case` (journal films and rings, in site order), empty unless its
+    /// model is a 3-D one.
+    pub(super) fn of(case: &RunUpCase) -> Vec<Self> {
+        let th = &case.thermal;
+        if !th.model.is_3d() {
+            return Vec::new();
+        }
+        let e = th.expansion.as_ref();
+        let mut groups = Vec::new();
+        let mut site = 0;
+        for f in &case.film {
+            let g = &f.geometry;
+            let films = match &f.ring {
+                None => {
+                    let law = ClearanceLaw::of(e, g.radius, g.clearance, |e| e.journal, |e| e.bore);
+                    site += 1;
+                    Films3d::Journal(site - 1, law)
+                }
+                Some(r) => {
+                    let o = &r.outer;
+                    let laws = [
+                        ClearanceLaw::of(e, g.radius, g.clearance, |e| e.journal, |e| e.ring),
+                        ClearanceLaw::of(e, o.radius, o.clearance, |e| e.ring, |e| e.bore),
+                    ];
+                    site += 2;
+                    Films3d::Ring([site - 2, site - 1], laws)
+                }
+            };
+            groups.push(Self {
+                films,
+                model: th.model,
+                solids: th.solids.unwrap_or_default(),
+                layers: th.layers,
+                oil: crate::thermal::oil(&f.fluid),
+                supply: th.supply_temperature.unwrap_or(f.fluid.temperature),
+                carry_over: th.carry_over,
+                inner: (g.radius, g.clearance),
+                outer: f
+                    .ring
+                    .as_ref()
+                    .map_or((0.0, 0.0), |r| (r.outer.radius, r.outer.clearance)),
+            });
+        }
+        groups
+    }
+
+    /// The sites of the group's films.
+    pub(super) fn sites(&self) -> Vec<usize> {
+        match &self.films {
+            Films3d::Journal(s, _) => vec![*s],
+            Films3d::Ring(s, _) => s.to_vec(),
+        }
+    }
+
+    /// Solves the group's system for the flow fields `flows` (by site; the films ran on the
+    /// ramp between `run`'s last two updates), the shaft's ends at `shaft` and the housing's
+    /// outside at `housing` (K; `None`: adiabatic): the films' targets, and the system's
+    /// relative energy-balance error.
+    pub(super) fn update(
+        &self,
+        run: &mut GroupRun,
+        flows: &[Option<FlowField>],
+        shaft: Option<f64>,
+        housing: Option<f64>,
+    ) -> Result<(Vec<Target>, f64), SimError> {
+        let flow = |s: usize| {
+            flows.get(s).and_then(Option::as_ref).ok_or_else(|| {
+                SimError::Numerics(format!("3-D thermal update: no flow field of film {s}"))
+            })
+        };
+        // The cells ran at the ramp's midpoint. The first solve (of the start) takes the
+        // dissipation as the films released it, at their uniform temperatures: a plain
+        // substitution, which the start's sweeps then continue.
+        let released = |start: &[f64], run: &GroupRun| -> Option<Vec<f64>> {
+            if run.last.len() != start.len() {
+                return None;
+            }
+            if run.before.len() != start.len() {
+                return Some(run.last.clone());
+            }
+            Some(
+                run.last
+                    .iter()
+                    .zip(&run.before)
+                    .map(|(a, b)| 0.5 * (a + b))
+                    .collect(),
+            )
+        };
+        let target = |site: usize, e: &Energy, flow: &FlowField, law: &Option<ClearanceLaw>| {
+            let (journal, bore) = (e.journal_surface(flow), e.bore_surface(flow));
+            Target {
+                site,
+                temperature: e.mean_oil(flow),
+                clearance: law.map_or(0.0, |l| l.change(bore, journal)),
+                field: e.kernel_fields(&self.oil),
+                solids: [journal, bore],
+            }
+        };
+        let (targets, temperature, error) = match &self.films {
+            Films3d::Journal(site, law) => {
+                let (journal, bore) = crate::thermal::journal_sides(
+                    self.model,
+                    &self.solids,
+                    self.inner.0,
+                    shaft,
+                    housing,
+                );
+                let model = JournalModel {
+                    nz: self.layers,
+                    oil: self.oil,
+                    supply_temperature: self.supply,
+                    carry_over: self.carry_over,
+                    radius: self.inner.0,
+                    clearance: self.inner.1,
+                    journal,
+                    bore,
+                };
+                let f = flow(*site)?;
+                let start = model.start(f);
+                let previous = if run.last.len() == start.len() {
+                    run.last.clone()
+                } else {
+                    start.clone()
+                };
+                let at = released(&start, run);
+                let e = model.solve_released(&mut run.solver, f, &previous, at.as_deref())?;
+                let err = e.ledger.rel_error();
+                (vec![target(*site, &e, f, law)], e.temperature, err)
+            }
+            Films3d::Ring([si, so], [li, lo]) => {
+                let model = RingModel {
+                    nz: self.layers,
+                    oil: self.oil,
+                    supply_temperature: self.supply,
+                    carry_over: self.carry_over,
+                    inner: self.inner,
+                    outer: self.outer,
+                    spinning: false,
+                    solids: crate::thermal::ring_solids(
+                        self.model,
+                        &self.solids,
+                        self.outer.0,
+                        shaft,
+                        housing,
+                    ),
+                };
+                let (fi, fo) = (flow(*si)?, flow(*so)?);
+                let start = model.start(fi, fo);
+                let previous = if run.last.len() == start.len() {
+                    run.last.clone()
+                } else {
+                    start.clone()
+                };
+                let at = released(&start, run);
+                let e = model.solve_released(&mut run.solver, fi, fo, &previous, at.as_deref())?;
+                let err = e.ledger.rel_error();
+                (
+                    vec![target(*si, &e.inner, fi, li), target(*so, &e.outer, fo, lo)],
+                    e.inner.temperature,
+                    err,
+                )
+            }
+        };
+        run.before = std::mem::replace(&mut run.last, temperature);
+        Ok((targets, error))
+    }
+}
+
+/// Sets `film`'s node fields to the share `u` in [0, 1] of the way from `from` to `to`.
+pub(super) fn apply_field(
+    film: &mut dyn FilmBearing,
+    from: Option<&NodeField>,
+    to: &NodeField,
+    u: f64,
+) -> Result<(), SimError> {
+    let Some(from) = from else {
+        return film.set_viscosity_field(Some((&to.0, &to.1)));
+    };
+    let lerp = |a: &[f64], b: &[f64]| -> Vec<f64> {
+        a.iter().zip(b).map(|(a, b)| a + u * (b - a)).collect()
+    };
+    let eta = lerp(&from.0, &to.0);
+    let temp = lerp(&from.1, &to.1);
+    film.set_viscosity_field(Some((&eta, &temp)))
+}
