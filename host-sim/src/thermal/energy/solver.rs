@@ -14,10 +14,17 @@
 //! solids, the gap's layers together) to the Krylov solve: GMRES(40) took ~140 iterations
 //! at 14 k unknowns and ~320 at a ring's 30 k, most of their time in the orthogonalisation.
 //! BiCGSTAB halves the time (no orthogonalisation, ~65 and ~115 iterations of two products
-//! each); the coarse level (~250 aggregates, a dense LU) halves the iterations again. A
-//! downwind order of the unknowns did not change ILU(0)'s iterations (143 either way: the
-//! assembly's order already follows the rotation), nor did a reverse Cuthill-McKee order
-//! help (143 against 120 before the reference shift).
+//! each); a coarse level of ~250 aggregates (a dense LU) halved the iterations again, and
+//! one of ~n/8 (a sparse LU: a ring's ~2-4 k aggregates) halves them once more (~25 at
+//! 30 k). The coarse correction's `A z` is `(A P) y`, `A P` kept with the factors (a row's
+//! couplings summed by aggregate: a fraction of a product). A downwind order of the
+//! unknowns did not change ILU(0)'s iterations (143 either way: the assembly's order
+//! already follows the rotation), nor did a reverse Cuthill-McKee order help (143 against
+//! 120 before the reference shift).
+//!
+//! The preconditioner is kept between solves while its iterations stay within a quarter
+//! of those it took fresh (a run-up's next update, a Picard iterate: the matrix changed a
+//! little); BiCGSTAB still meets the tolerance on the current matrix.
 //!
 //! The pattern (the rows' sorted columns, structurally symmetric) is rebuilt only when an
 //! assembly has an entry outside it: a layer's flow turning between two iterates (its
@@ -27,32 +34,44 @@
 use crate::SimError;
 use faer::Mat;
 use faer::linalg::solvers::Solve;
+use faer::sparse::linalg::solvers::Lu;
 use faer::sparse::{SparseColMat, Triplet};
 
 /// Relative residual of the Krylov solve: `‖b − A x‖₂ ≤ TOL ‖b‖₂`.
 const TOL: f64 = 1e-12;
 /// Krylov vectors before a restart.
 const RESTART: usize = 40;
-/// Most aggregates of the coarse level (its dense LU, `~n_c³/3` flops a solve, stays a
-/// few ms).
-const COARSE: usize = 300;
+/// Unknowns per aggregate of the coarse level, at least (its sparse LU is cheap; more
+/// aggregates take fewer iterations: at a ring's 30 k unknowns ~250 of them took ~50, ~2000
+/// ~25, ~4000 ~20).
+const PER_AGGREGATE: usize = 8;
 /// Iterations before the direct solve takes over.
 const MAX_ITERATIONS: usize = 600;
 
 /// A reusable solver of the energy system: keep one between the solves of a fixed-point
-/// iteration (the matrix's pattern and the work vectors are kept; a new pattern is
-/// detected and rebuilt).
+/// iteration or of a run-up (the matrix's pattern, the preconditioner and the work vectors
+/// are kept; a new pattern is detected and rebuilt).
+///
+/// The preconditioner (the incomplete factors and the coarse level's LU) is kept from one
+/// solve to the next while the iterations it takes stay near those it took when it was
+/// factored (the matrix changed little: a Picard iterate, the next step of a run-up); it is
+/// factored again when they grow, when BiCGSTAB fails with it, or each solve after
+/// [`EnergySolver::set_reuse`]`(false)`. A stale preconditioner is still a fixed
+/// approximation of the inverse: the solve meets the same tolerance on the current matrix.
 #[derive(Clone, Debug, Default)]
 pub struct EnergySolver {
     n: usize,
     /// Row starts (CSR), `n + 1`.
     row_ptr: Vec<usize>,
     /// Columns, sorted within each row.
-    col: Vec<usize>,
+    col: Vec<u32>,
     /// The diagonal's position in each row.
     diag: Vec<usize>,
     /// Where each assembled entry lands.
     slot: Vec<usize>,
+    /// The (row, column) of each assembled entry the slots were found for: an assembly
+    /// with the same sequence fills the matrix without searching.
+    slotted: Vec<(u32, u32)>,
     /// The solver's order: unknown `u` is row `inv[u]` (`perm[inv[u]] = u`). The assembly's
     /// own order for now (film columns layer by layer along the rotation, grooves, shaft,
     /// shell): reverse Cuthill-McKee and downwind orders were measured no better for
@@ -64,23 +83,41 @@ pub struct EnergySolver {
     val: Vec<f64>,
     /// Its incomplete factors (L unit lower, U upper: the matrix's pattern).
     ilu: Vec<f64>,
+    /// The inverse of U's diagonal.
+    dinv: Vec<f64>,
     /// The coarse level: each unknown's aggregate (solver order), empty without one.
     agg: Vec<usize>,
     /// Aggregates.
     nc: usize,
-    /// The coarse matrix `Pᵀ A P` (`P` the aggregates' indicator), factored in place
-    /// (dense LU without pivoting, row-major `nc × nc`).
-    coarse: Vec<f64>,
     /// Whether the coarse factorisation succeeded (else ILU(0) alone).
     coarse_ok: bool,
+    /// The sparse LU (faer) of the coarse matrix `Pᵀ A P` (`P` the aggregates' indicator).
+    coarse_lu: Option<Lu<usize, f64>>,
+    /// `A P` (CSR, `n × nc`: each row's couplings summed by aggregate), of the values the
+    /// preconditioner was factored from.
+    ap_ptr: Vec<usize>,
+    /// Its columns (aggregates).
+    ap_col: Vec<u32>,
+    /// Its values.
+    ap_val: Vec<f64>,
+    /// Whether the preconditioner holds factors of this pattern.
+    factored: bool,
+    /// Iterations of the last solve with freshly factored preconditioner.
+    fresh_iterations: usize,
+    /// Factor the preconditioner each solve (no reuse).
+    no_reuse: bool,
     /// Krylov basis, `(RESTART + 1) · n`.
     basis: Vec<f64>,
-    /// Scratch.
+    /// Work vectors of BiCGSTAB, `7 n`.
     work: Vec<f64>,
+    /// The coarse level's work vector, `nc`.
+    cwork: Vec<f64>,
     /// Statistics of the last solve.
     last: SolveStats,
     /// Patterns built (a new one each time the assembly's entries moved).
     patterns: usize,
+    /// Preconditioners factored.
+    factorisations: usize,
 }
 
 /// What the last solve did.
@@ -92,6 +129,9 @@ pub struct SolveStats {
     pub residual: f64,
     /// Whether the direct solve took over.
     pub direct: bool,
+    /// Whether the preconditioner was factored for this solve (else kept from an earlier
+    /// one).
+    pub fresh: bool,
 }
 
 impl EnergySolver {
@@ -110,11 +150,23 @@ impl EnergySolver {
         self.patterns
     }
 
+    /// Preconditioners factored so far.
+    pub fn factorisations(&self) -> usize {
+        self.factorisations
+    }
+
+    /// Whether the preconditioner may be kept between solves (the default) or is factored
+    /// for each.
+    pub fn set_reuse(&mut self, reuse: bool) {
+        self.no_reuse = !reuse;
+    }
+
     /// Points each of `entries` at its place in the kept pattern; false (a new pattern is
     /// needed) if one has none. The pattern is structurally symmetric, so a flow that turns
     /// between two assemblies (a layer's convection changing side with the viscosity
     /// profile) stays in it.
     fn reslot(&mut self, n: usize, entries: &[Triplet<usize, usize, f64>]) -> bool {
+        self.slotted.clear();
         if self.n != n || self.row_ptr.len() != n + 1 {
             return false;
         }
@@ -125,86 +177,86 @@ impl EnergySolver {
             }
             let r = self.inv[e.row];
             let (a, b) = (self.row_ptr[r], self.row_ptr[r + 1]);
-            match self.col[a..b].binary_search(&self.inv[e.col]) {
+            match self.col[a..b].binary_search(&(self.inv[e.col] as u32)) {
                 Ok(k) => *s = a + k,
                 Err(_) => return false,
             }
         }
+        self.slotted
+            .extend(entries.iter().map(|e| (e.row as u32, e.col as u32)));
         true
     }
 
     /// Builds the pattern of `entries` in the assembly's order and the coarse level's
     /// aggregates (of the current values: the couplings' strengths).
     fn build(&mut self, n: usize, entries: &[Triplet<usize, usize, f64>]) -> Result<(), SimError> {
+        if n > u32::MAX as usize {
+            return Err(SimError::Numerics(format!(
+                "energy system: {n} unknowns are too many"
+            )));
+        }
         self.perm = (0..n).collect();
         self.inv = (0..n).collect();
         self.build_in_order(n, entries)?;
         self.agg.clear();
         self.nc = 0;
+        self.factored = false;
         self.fill(entries);
-        (self.agg, self.nc) = aggregate(n, &self.row_ptr, &self.col, &self.val, COARSE);
+        (self.agg, self.nc) = aggregate(
+            n,
+            &self.row_ptr,
+            &self.col,
+            &self.val,
+            (n / PER_AGGREGATE).max(1),
+        );
         Ok(())
     }
 
-    /// The coarse matrix of the current values, factored; false (and no coarse level) if a
-    /// pivot is not positive and finite.
+    /// The coarse matrix of the current values, factored, and `A P`; false (and no coarse
+    /// level) if a pivot is not positive and finite.
     fn factor_coarse(&mut self) -> bool {
         let nc = self.nc;
         self.coarse_ok = false;
         if nc == 0 {
             return false;
         }
-        let a = &mut self.coarse;
-        a.clear();
-        a.resize(nc * nc, 0.0);
+        // A P, row by row (a row's few aggregates merged by a linear search).
+        self.ap_ptr.clear();
+        self.ap_col.clear();
+        self.ap_val.clear();
+        self.ap_ptr.push(0);
         for i in 0..self.n {
-            let ai = self.agg[i] * nc;
+            let start = self.ap_col.len();
             for p in self.row_ptr[i]..self.row_ptr[i + 1] {
-                a[ai + self.agg[self.col[p]]] += self.val[p];
-            }
-        }
-        for k in 0..nc {
-            let d = a[k * nc + k];
-            if !(d > 0.0 && d.is_finite()) {
-                return false;
-            }
-            for i in k + 1..nc {
-                let l = a[i * nc + k];
-                if l == 0.0 {
-                    continue;
-                }
-                let l = l / d;
-                a[i * nc + k] = l;
-                let (top, bottom) = a.split_at_mut(i * nc);
-                let rk = &top[k * nc + k + 1..k * nc + nc];
-                for (x, y) in bottom[k + 1..nc].iter_mut().zip(rk) {
-                    *x -= l * y;
+                let g = self.agg[self.col[p] as usize] as u32;
+                match self.ap_col[start..].iter().position(|&c| c == g) {
+                    Some(k) => self.ap_val[start + k] += self.val[p],
+                    None => {
+                        self.ap_col.push(g);
+                        self.ap_val.push(self.val[p]);
+                    }
                 }
             }
+            self.ap_ptr.push(self.ap_col.len());
         }
+        self.coarse_lu = None;
+        let mut t = Vec::with_capacity(self.ap_col.len());
+        for i in 0..self.n {
+            let g = self.agg[i];
+            for p in self.ap_ptr[i]..self.ap_ptr[i + 1] {
+                t.push(Triplet::new(g, self.ap_col[p] as usize, self.ap_val[p]));
+            }
+        }
+        let Ok(m) = SparseColMat::<usize, f64>::try_new_from_triplets(nc, nc, &t) else {
+            return false;
+        };
+        match m.sp_lu() {
+            Ok(lu) => self.coarse_lu = Some(lu),
+            Err(_) => return false,
+        }
+        self.cwork.resize(nc, 0.0);
         self.coarse_ok = true;
         true
-    }
-
-    /// `z += P A_c⁻¹ Pᵀ r`.
-    fn coarse_correct(&self, r: &[f64], z: &mut [f64]) {
-        let nc = self.nc;
-        let a = &self.coarse;
-        let mut y = vec![0.0; nc];
-        for (i, ri) in r.iter().enumerate() {
-            y[self.agg[i]] += ri;
-        }
-        for i in 0..nc {
-            let s = dot(&a[i * nc..i * nc + i], &y[..i]);
-            y[i] -= s;
-        }
-        for i in (0..nc).rev() {
-            let s = dot(&a[i * nc + i + 1..(i + 1) * nc], &y[i + 1..]);
-            y[i] = (y[i] - s) / a[i * nc + i];
-        }
-        for (zi, &g) in z.iter_mut().zip(&self.agg) {
-            *zi += y[g];
-        }
     }
 
     /// The matrix's values from `entries` (the pattern built).
@@ -213,6 +265,37 @@ impl EnergySolver {
         for (e, &s) in entries.iter().zip(&self.slot) {
             self.val[s] += e.val;
         }
+    }
+
+    /// The matrix's values from `entries` in the kept pattern, an entry's slot searched for
+    /// again only where its (row, column) is not the one the slot was found for (a flow
+    /// that turned); false (a new pattern is needed) if one is outside it.
+    fn refill(&mut self, n: usize, entries: &[Triplet<usize, usize, f64>]) -> bool {
+        if self.n != n || self.row_ptr.len() != n + 1 {
+            return false;
+        }
+        self.slot.resize(entries.len(), 0);
+        self.slotted.resize(entries.len(), (u32::MAX, u32::MAX));
+        self.val.fill(0.0);
+        for ((e, s), rc) in entries.iter().zip(&mut self.slot).zip(&mut self.slotted) {
+            if e.row != rc.0 as usize || e.col != rc.1 as usize {
+                if e.row >= n || e.col >= n {
+                    return false;
+                }
+                let r = self.inv[e.row];
+                let (a, b) = (self.row_ptr[r], self.row_ptr[r + 1]);
+                match self.col[a..b].binary_search(&(self.inv[e.col] as u32)) {
+                    Ok(k) => *s = a + k,
+                    Err(_) => {
+                        *rc = (u32::MAX, u32::MAX);
+                        return false;
+                    }
+                }
+                *rc = (e.row as u32, e.col as u32);
+            }
+            self.val[*s] += e.val;
+        }
+        true
     }
 
     /// Builds the pattern with the unknowns in the order `inv`: each row's columns of
@@ -231,18 +314,18 @@ impl EnergySolver {
                     e.row, e.col
                 )));
             }
-            let (r, c) = (self.inv[e.row], self.inv[e.col]);
+            let (r, c) = (self.inv[e.row] as u32, self.inv[e.col] as u32);
             pairs.push((r, c));
             pairs.push((c, r));
         }
         // An empty diagonal is kept as an explicit zero (the factorisation reports it).
-        pairs.extend((0..n).map(|r| (r, r)));
+        pairs.extend((0..n as u32).map(|r| (r, r)));
         pairs.sort_unstable();
         pairs.dedup();
         self.row_ptr.clear();
         self.row_ptr.resize(n + 1, 0);
         for &(r, _) in &pairs {
-            self.row_ptr[r + 1] += 1;
+            self.row_ptr[r as usize + 1] += 1;
         }
         for r in 0..n {
             self.row_ptr[r + 1] += self.row_ptr[r];
@@ -252,11 +335,14 @@ impl EnergySolver {
         self.diag.clear();
         for r in 0..n {
             let (a, b) = (self.row_ptr[r], self.row_ptr[r + 1]);
-            let k = self.col[a..b].binary_search(&r).unwrap_or_default();
+            let k = self.col[a..b]
+                .binary_search(&(r as u32))
+                .unwrap_or_default();
             self.diag.push(a + k);
         }
         self.val.resize(self.col.len(), 0.0);
         self.ilu.resize(self.col.len(), 0.0);
+        self.dinv.resize(n, 0.0);
         self.patterns += 1;
         if !self.reslot(n, entries) {
             return Err(SimError::Numerics(
@@ -264,6 +350,15 @@ impl EnergySolver {
             ));
         }
         Ok(())
+    }
+
+    /// The preconditioner of the current values: the coarse level and ILU(0); false if
+    /// ILU(0) failed.
+    fn refactor(&mut self) -> bool {
+        self.factorisations += 1;
+        self.factor_coarse();
+        self.factored = self.factor();
+        self.factored
     }
 
     /// Solves `A x = b` (`A` the sum of `entries`), starting from `guess` (the last
@@ -275,10 +370,10 @@ impl EnergySolver {
         b: &[f64],
         guess: Option<&[f64]>,
     ) -> Result<Vec<f64>, SimError> {
-        if !self.reslot(n, entries) {
+        if !self.refill(n, entries) {
             self.build(n, entries)?;
+            self.fill(entries);
         }
-        self.fill(entries);
         let mut x = match guess {
             Some(g) if g.len() == n && g.iter().all(|v| v.is_finite()) => {
                 self.perm.iter().map(|&u| g[u]).collect()
@@ -286,17 +381,37 @@ impl EnergySolver {
             _ => vec![0.0; n],
         };
         let pb: Vec<f64> = self.perm.iter().map(|&u| b[u]).collect();
-        self.factor_coarse();
-        // BiCGSTAB; restarted GMRES from where it stopped if it did not converge (a
-        // breakdown); the direct solve if neither did.
-        let done = self.factor()
-            && (self.bicgstab(&pb, &mut x) || {
-                let before = self.last.iterations;
-                let ok = self.gmres(&pb, &mut x);
-                self.last.iterations += before;
-                ok
-            });
+        let reuse = self.factored && !self.no_reuse;
+        // BiCGSTAB (with the kept preconditioner, then a fresh one if that failed);
+        // restarted GMRES from where it stopped if it did not converge (a breakdown); the
+        // direct solve if neither did.
+        let mut fresh = !reuse;
+        let done = if reuse && self.bicgstab(&pb, &mut x) {
+            true
+        } else {
+            let before = if reuse { self.last.iterations } else { 0 };
+            if x.iter().any(|v| !v.is_finite()) {
+                x.fill(0.0);
+            }
+            fresh = true;
+            let ok = self.refactor()
+                && (self.bicgstab(&pb, &mut x) || {
+                    let before = self.last.iterations;
+                    let ok = self.gmres(&pb, &mut x);
+                    self.last.iterations += before;
+                    ok
+                });
+            self.last.iterations += before;
+            ok
+        };
+        self.last.fresh = fresh;
         if done {
+            // Factored again next time if the kept one has lost much.
+            if fresh {
+                self.fresh_iterations = self.last.iterations;
+            } else if self.last.iterations > self.fresh_iterations + self.fresh_iterations / 4 + 2 {
+                self.factored = false;
+            }
             let mut out = vec![0.0; n];
             for (k, &u) in self.perm.iter().enumerate() {
                 out[u] = x[k];
@@ -304,6 +419,7 @@ impl EnergySolver {
             x = out;
         }
         if !done {
+            self.factored = false;
             x = direct(n, entries, b)?;
             let px: Vec<f64> = self.perm.iter().map(|&u| x[u]).collect();
             let r = self.residual(&pb, &px);
@@ -330,85 +446,96 @@ impl EnergySolver {
         for i in 0..n {
             let (s, e) = (self.row_ptr[i], self.row_ptr[i + 1]);
             for p in s..e {
-                at[self.col[p]] = p;
+                at[self.col[p] as usize] = p;
             }
             for p in s..self.diag[i] {
-                let k = self.col[p];
-                let l = self.ilu[p] / self.ilu[self.diag[k]];
+                let k = self.col[p] as usize;
+                let l = self.ilu[p] * self.dinv[k];
                 self.ilu[p] = l;
                 for q in self.diag[k] + 1..self.row_ptr[k + 1] {
-                    let t = at[self.col[q]];
+                    let t = at[self.col[q] as usize];
                     if t != usize::MAX {
                         self.ilu[t] -= l * self.ilu[q];
                     }
                 }
             }
             for p in s..e {
-                at[self.col[p]] = usize::MAX;
+                at[self.col[p] as usize] = usize::MAX;
             }
             let d = self.ilu[self.diag[i]];
             if !(d > 0.0 && d.is_finite()) {
                 return false;
             }
+            self.dinv[i] = 1.0 / d;
         }
         true
     }
 
-    /// `v ← M⁻¹ v`: the coarse correction, then ILU(0) on what it leaves.
-    fn precondition(&self, v: &mut [f64]) {
+    /// `v ← M⁻¹ v`: the coarse correction `z = P A_c⁻¹ Pᵀ v`, then ILU(0) on what it
+    /// leaves: `z + (LU)⁻¹ (v − A z)` (`A z = (A P) y`, `y` the coarse solution).
+    fn precondition(&self, v: &mut [f64], y: &mut [f64]) {
         if !self.coarse_ok {
             self.ilu_solve(v);
             return;
         }
-        let mut z = vec![0.0; self.n];
-        self.coarse_correct(v, &mut z);
-        let mut r = vec![0.0; self.n];
-        self.product(&z, &mut r);
-        for (vi, ri) in v.iter_mut().zip(&r) {
-            *vi -= ri;
+        let nc = self.nc;
+        y.fill(0.0);
+        for (vi, &g) in v.iter().zip(&self.agg) {
+            y[g] += vi;
+        }
+        if let Some(lu) = &self.coarse_lu {
+            lu.solve_in_place(faer::MatMut::from_column_major_slice_mut(y, nc, 1));
+        }
+        for (vi, w) in v.iter_mut().zip(self.ap_ptr.windows(2)) {
+            let (c, x) = (&self.ap_col[w[0]..w[1]], &self.ap_val[w[0]..w[1]]);
+            *vi -= c
+                .iter()
+                .zip(x)
+                .map(|(&g, a)| a * y[g as usize])
+                .sum::<f64>();
         }
         self.ilu_solve(v);
-        for (vi, zi) in v.iter_mut().zip(&z) {
-            *vi += zi;
+        for (vi, &g) in v.iter_mut().zip(&self.agg) {
+            *vi += y[g];
         }
     }
 
     /// `v ← (LU)⁻¹ v`.
     fn ilu_solve(&self, v: &mut [f64]) {
+        let (rp, col, f) = (&self.row_ptr, &self.col, &self.ilu);
         for i in 0..self.n {
-            let mut s = v[i];
-            for p in self.row_ptr[i]..self.diag[i] {
-                s -= self.ilu[p] * v[self.col[p]];
-            }
-            v[i] = s;
+            let (a, d) = (rp[i], self.diag[i]);
+            let s = col[a..d]
+                .iter()
+                .zip(&f[a..d])
+                .map(|(&j, l)| l * v[j as usize])
+                .sum::<f64>();
+            v[i] -= s;
         }
         for i in (0..self.n).rev() {
-            let mut s = v[i];
-            for p in self.diag[i] + 1..self.row_ptr[i + 1] {
-                s -= self.ilu[p] * v[self.col[p]];
-            }
-            v[i] = s / self.ilu[self.diag[i]];
+            let (d, e) = (self.diag[i] + 1, rp[i + 1]);
+            let s = col[d..e]
+                .iter()
+                .zip(&f[d..e])
+                .map(|(&j, u)| u * v[j as usize])
+                .sum::<f64>();
+            v[i] = (v[i] - s) * self.dinv[i];
         }
     }
 
     /// `y ← A x`.
     fn product(&self, x: &[f64], y: &mut [f64]) {
-        for (i, yi) in y.iter_mut().enumerate() {
-            let mut s = 0.0;
-            for p in self.row_ptr[i]..self.row_ptr[i + 1] {
-                s += self.val[p] * x[self.col[p]];
-            }
-            *yi = s;
+        for (yi, w) in y.iter_mut().zip(self.row_ptr.windows(2)) {
+            let (c, a) = (&self.col[w[0]..w[1]], &self.val[w[0]..w[1]]);
+            *yi = c.iter().zip(a).map(|(&j, a)| a * x[j as usize]).sum();
         }
     }
 
     /// `‖b − A x‖₂ / ‖b‖₂`.
     fn residual(&mut self, b: &[f64], x: &[f64]) -> f64 {
-        let mut r = std::mem::take(&mut self.work);
-        r.resize(self.n, 0.0);
+        let mut r = vec![0.0; self.n];
         self.product(x, &mut r);
         let num = b.iter().zip(&r).map(|(b, a)| (b - a).powi(2)).sum::<f64>();
-        self.work = r;
         let den = norm(b);
         if den > 0.0 {
             num.sqrt() / den
@@ -427,64 +554,83 @@ impl EnergySolver {
             self.last = SolveStats::default();
             return true;
         }
-        let mut r = vec![0.0; n];
-        self.product(x, &mut r);
+        let mut work = std::mem::take(&mut self.work);
+        let mut y = std::mem::take(&mut self.cwork);
+        work.resize(7 * n, 0.0);
+        let (r, rest) = work.split_at_mut(n);
+        let (r0, rest) = rest.split_at_mut(n);
+        let (p, rest) = rest.split_at_mut(n);
+        let (v, rest) = rest.split_at_mut(n);
+        let (ph, rest) = rest.split_at_mut(n);
+        let (sh, t) = rest.split_at_mut(n);
+        self.product(x, r);
         for (ri, bi) in r.iter_mut().zip(b) {
             *ri = bi - *ri;
         }
-        let r0 = r.clone();
-        let (mut p, mut v) = (vec![0.0; n], vec![0.0; n]);
-        let (mut ph, mut sh, mut t) = (vec![0.0; n], vec![0.0; n], vec![0.0; n]);
+        r0.copy_from_slice(r);
+        p.fill(0.0);
+        v.fill(0.0);
         let (mut rho, mut alpha, mut omega) = (1.0, 1.0, 1.0);
         let mut iterations = 0;
-        let mut rel = norm(&r) / bn;
+        let mut rel = norm(r) / bn;
         while rel > TOL && iterations < MAX_ITERATIONS {
             iterations += 1;
-            let rho1 = dot(&r0, &r);
+            let rho1 = dot(r0, r);
             if rho1 == 0.0 || omega == 0.0 {
                 break;
             }
             let beta = rho1 / rho * alpha / omega;
             rho = rho1;
-            for ((pi, ri), vi) in p.iter_mut().zip(&r).zip(&v) {
+            for ((pi, ri), vi) in p.iter_mut().zip(&*r).zip(&*v) {
                 *pi = ri + beta * (*pi - omega * vi);
             }
-            ph.copy_from_slice(&p);
-            self.precondition(&mut ph);
-            self.product(&ph, &mut v);
-            let d = dot(&r0, &v);
+            ph.copy_from_slice(p);
+            self.precondition(ph, &mut y);
+            self.product(ph, v);
+            let d = dot(r0, v);
             if d == 0.0 {
                 break;
             }
             alpha = rho / d;
             // s = r − α v (in r).
-            for (ri, vi) in r.iter_mut().zip(&v) {
+            let mut ss = 0.0;
+            for (ri, vi) in r.iter_mut().zip(&*v) {
                 *ri -= alpha * vi;
+                ss += *ri * *ri;
             }
-            for (xi, pi) in x.iter_mut().zip(&ph) {
+            for (xi, pi) in x.iter_mut().zip(&*ph) {
                 *xi += alpha * pi;
             }
-            if norm(&r) / bn <= TOL {
+            if ss.sqrt() / bn <= TOL {
                 break;
             }
-            sh.copy_from_slice(&r);
-            self.precondition(&mut sh);
-            self.product(&sh, &mut t);
-            let tt = dot(&t, &t);
-            omega = if tt > 0.0 { dot(&t, &r) / tt } else { 0.0 };
-            for ((xi, si), (ri, ti)) in x.iter_mut().zip(&sh).zip(r.iter_mut().zip(&t)) {
+            sh.copy_from_slice(r);
+            self.precondition(sh, &mut y);
+            self.product(sh, t);
+            let (mut tt, mut ts) = (0.0, 0.0);
+            for (ti, ri) in t.iter().zip(&*r) {
+                tt += ti * ti;
+                ts += ti * ri;
+            }
+            omega = if tt > 0.0 { ts / tt } else { 0.0 };
+            let mut rr = 0.0;
+            for ((xi, si), (ri, ti)) in x.iter_mut().zip(&*sh).zip(r.iter_mut().zip(&*t)) {
                 *xi += omega * si;
                 *ri -= omega * ti;
+                rr += *ri * *ri;
             }
-            rel = norm(&r) / bn;
+            rel = rr.sqrt() / bn;
         }
-        self.product(x, &mut r);
-        let e = b.iter().zip(&r).map(|(b, a)| (b - a).powi(2)).sum::<f64>();
+        self.product(x, r);
+        let e = b.iter().zip(&*r).map(|(b, a)| (b - a).powi(2)).sum::<f64>();
         rel = e.sqrt() / bn;
+        self.work = work;
+        self.cwork = y;
         self.last = SolveStats {
             iterations,
             residual: rel,
             direct: false,
+            fresh: false,
         };
         rel <= TOL
     }
@@ -500,6 +646,7 @@ impl EnergySolver {
             return true;
         }
         let mut basis = std::mem::take(&mut self.basis);
+        let mut cy = std::mem::take(&mut self.cwork);
         basis.resize((m + 1) * n, 0.0);
         let mut w = vec![0.0; n];
         let mut z = vec![0.0; n];
@@ -530,7 +677,7 @@ impl EnergySolver {
                 iterations += 1;
                 // w = A M⁻¹ v_k.
                 z.copy_from_slice(&basis[k * n..(k + 1) * n]);
-                self.precondition(&mut z);
+                self.precondition(&mut z, &mut cy);
                 self.product(&z, &mut w);
                 // Modified Gram-Schmidt.
                 for i in 0..=k {
@@ -589,7 +736,7 @@ impl EnergySolver {
                     *zj += yi * vj;
                 }
             }
-            self.precondition(&mut z);
+            self.precondition(&mut z, &mut cy);
             for (xi, zi) in x.iter_mut().zip(&z) {
                 *xi += zi;
             }
@@ -602,10 +749,12 @@ impl EnergySolver {
             converged = rel <= TOL;
         }
         self.basis = basis;
+        self.cwork = cy;
         self.last = SolveStats {
             iterations,
             residual: rel,
             direct: false,
+            fresh: false,
         };
         converged
     }
@@ -618,7 +767,7 @@ impl EnergySolver {
 fn aggregate(
     n: usize,
     row_ptr: &[usize],
-    col: &[usize],
+    col: &[u32],
     val: &[f64],
     target: usize,
 ) -> (Vec<usize>, usize) {
@@ -636,7 +785,7 @@ fn aggregate(
     let mut adj: Vec<Vec<(usize, f64)>> = vec![Vec::new(); n];
     for i in 0..n {
         for p in row_ptr[i]..row_ptr[i + 1] {
-            let j = col[p];
+            let j = col[p] as usize;
             if j != i && val[p] < 0.0 {
                 adj[i].push((j, -val[p]));
                 adj[j].push((i, -val[p]));
