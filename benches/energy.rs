@@ -17,6 +17,10 @@
 //!   squeezing at 1 mm/s, 0.3 of its clearance off centre) on 80 × 13; 10 layers each, the
 //!   shaft as above, the ring (100 W/(m K), 7 cells through its wall, 80 around) and a 10 mm
 //!   housing (50 W/(m K), 5 cells, outside held at 370 K 5 mm away).
+//! - `sequence_fresh` and `sequence_reused` (80 × 13 and the ring): a run-up's updates, the
+//!   films' flows alternately scaled by 1 + 1e-3, each solve from the last one's
+//!   temperatures; the preconditioner factored for every solve, or kept (the default:
+//!   factored again only when its iterations grow).
 //!
 //! Measured (median per solve; the machine shared, load ~3 on 2 cores for the second
 //! figures): faer's sparse LU with partial pivoting each solve, 519 ms (80 × 13) and 1.04 s
@@ -28,6 +32,17 @@
 //! GMRES(40) and a coarse-level correction (~250 aggregates, dense LU) before ILU(0): warm
 //! 38 ms (80 × 13, 32 iterations, load ~1.8) and 136 ms (ring, 54-60 iterations, load
 //! ~1.5). Target: ≤ 50 ms warm for the ring (not met).
+//!
+//! Then (callgrind instructions per solve, ring, warm-started sequence; wall medians with
+//! the load of the run): a coarse level of ~n/8 aggregates on a sparse LU (iterations
+//! ~55 → ~25), `A P` kept for the coarse correction, no allocation in the Krylov loop, the
+//! slots of the entries that did not move not searched again: 1.45 G → 0.66 G fresh, 0.56 G with
+//! the preconditioner kept (1 factorisation in 173 solves). Wall, load ~3.5 on 2 cores
+//! (another build running): 80 × 13 warm 27 ms (~19 iterations), sequence 28 ms fresh and
+//! 19 ms kept (15-17 iterations), cold 65 ms; the ring warm 70 ms (25-28 iterations),
+//! sequence 75 ms fresh and 52 ms kept (18-20 iterations). Before, at load ~3: 44 ms
+//! (80 × 13 warm) and 125 ms (ring warm). Target ≤ 50 ms for the ring's kept-preconditioner
+//! update: at the edge on this loaded machine.
 //!
 //! `cargo bench --bench energy`.
 
@@ -89,6 +104,22 @@ fn outer_flow() -> FlowField {
         .expect("outer film fluxes");
     let eta = j.fluid.viscosity.at(SUPPLY);
     FlowField::of(&f, |_, _| eta)
+}
+
+/// `f` with its volume flows scaled by `s` (a nearby operating point: the next update of a
+/// run-up).
+fn scaled(f: &FlowField, s: f64) -> FlowField {
+    let mut g = f.clone();
+    for v in [
+        &mut g.poiseuille_x,
+        &mut g.couette_x,
+        &mut g.flow_y,
+        &mut g.storage,
+        &mut g.channel,
+    ] {
+        v.iter_mut().for_each(|x| *x *= s);
+    }
+    g
 }
 
 /// The converged film's flows and the energy model of the seed's sizes.
@@ -186,6 +217,30 @@ fn group<const NX: usize, const NY: usize>(g: &mut BenchmarkGroup<'_, WallTime>)
                 .ledger
         })
     });
+    // A run-up's updates: the flows alternately scaled by 1 + 1e-3, each solve from the
+    // last one's temperatures.
+    let flows = [flow.clone(), scaled(&flow, 1.0 + 1e-3)];
+    for (name, reuse) in [("sequence_fresh", false), ("sequence_reused", true)] {
+        let mut solver = EnergySolver::new();
+        solver.set_reuse(reuse);
+        let mut t = prev[1].clone();
+        let mut k = 0;
+        g.bench_function(name, |b| {
+            b.iter(|| {
+                k += 1;
+                let e = model
+                    .solve_with(&mut solver, black_box(&flows[k % 2]), black_box(&t))
+                    .expect("energy solve");
+                t = e.temperature;
+                e.ledger
+            })
+        });
+        eprintln!(
+            "{NX}x{NY} {name}: {k} solves, {} preconditioner(s) factored, last {:?}",
+            solver.factorisations(),
+            solver.stats()
+        );
+    }
 }
 
 fn energy_ring_80x13_nz10(cr: &mut Criterion) {
@@ -242,6 +297,36 @@ fn energy_ring_80x13_nz10(cr: &mut Criterion) {
                 .ledger
         })
     });
+    // A run-up's updates: the flows alternately scaled by 1 + 1e-3, each solve from the
+    // last one's temperatures.
+    let fis = [fi.clone(), scaled(&fi, 1.0 + 1e-3)];
+    let fos = [fo.clone(), scaled(&fo, 1.0 + 1e-3)];
+    for (name, reuse) in [("sequence_fresh", false), ("sequence_reused", true)] {
+        let mut solver = EnergySolver::new();
+        solver.set_reuse(reuse);
+        let mut t = prev[1].clone();
+        let mut k = 0;
+        g.bench_function(name, |b| {
+            b.iter(|| {
+                k += 1;
+                let e = model
+                    .solve_with(
+                        &mut solver,
+                        black_box(&fis[k % 2]),
+                        black_box(&fos[k % 2]),
+                        black_box(&t),
+                    )
+                    .expect("ring energy solve");
+                t = e.inner.temperature;
+                e.ledger
+            })
+        });
+        eprintln!(
+            "ring 80x13 {name}: {k} solves, {} preconditioner(s) factored, last {:?}",
+            solver.factorisations(),
+            solver.stats()
+        );
+    }
     g.finish();
 }
 
