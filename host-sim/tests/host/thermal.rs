@@ -235,13 +235,25 @@ fn a_lumped_thrust_face_carries_less_than_an_isothermal_one() {
 /// shaft and housing tables of the reference case), ramped through its whirl onset at the
 /// quick preset's rate from 12000 to 24000 rpm at rtol = atol = 1e-3, with the thermal step
 /// `step` (s) and the thermal model `model`: the summary's `whip_onset_f_rot`, the run's
-/// counts.
+/// counts (and `frame_f_rot`, the spectrogram's frame step in f_Rot).
 fn thermal_onset(model: &str, step: f64, dir: &std::path::Path) -> (f64, serde_json::Value) {
+    thermal_onset_on(model, step, (32, 8), dir)
+}
+
+/// [`thermal_onset`] on the films' grid `grid` (nx, ny), the summary's whip frequency as
+/// `whip_frequency_f` in the run's values.
+fn thermal_onset_on(
+    model: &str,
+    step: f64,
+    grid: (usize, usize),
+    dir: &std::path::Path,
+) -> (f64, serde_json::Value) {
+    let (nx, ny) = (format!("nx = {}", grid.0), format!("ny = {}", grid.1));
     let mut text = edited_example(
         "turbocharger_journal.toml",
         &[
-            ("nx = 48", "nx = 32"),
-            ("ny = 10", "ny = 8"),
+            ("nx = 48", &nx),
+            ("ny = 10", &ny),
             ("min_rpm = 4000.0", "min_rpm = 12000.0"),
             ("max_rpm = 40000.0", "max_rpm = 24000.0"),
             (
@@ -265,9 +277,13 @@ fn thermal_onset(model: &str, step: f64, dir: &std::path::Path) -> (f64, serde_j
         ),
         1,
     );
-    let case = dir.join(format!("case-{model}-{step:e}.toml"));
+    let tag = match grid {
+        (32, 8) => String::new(),
+        (nx, ny) => format!("-{nx}x{ny}"),
+    };
+    let case = dir.join(format!("case-{model}-{step:e}{tag}.toml"));
     std::fs::write(&case, text).unwrap();
-    let out = dir.join(format!("out-{model}-{step:e}"));
+    let out = dir.join(format!("out-{model}-{step:e}{tag}"));
     whirl_sim::cli::runup::run(&whirl_sim::cli::runup::RunUpArgs {
         case: Some(case),
         out: out.clone(),
@@ -283,7 +299,14 @@ fn thermal_onset(model: &str, step: f64, dir: &std::path::Path) -> (f64, serde_j
     let onset = summary["whip_onset_f_rot"]
         .as_f64()
         .expect("the turbocharger whirls between 12000 and 24000 rpm");
-    (onset, read("run.json"))
+    let mut run = read("run.json");
+    // The spectrogram's frame step in f_Rot: the onset detector's resolution.
+    let stft = &summary["stft"];
+    let hop = stft["hop_samples"].as_f64().unwrap() / stft["sample_rate_hz"].as_f64().unwrap();
+    let sweep = (24000.0 - 12000.0) / (24000.0 * (12000.0 / 18000.0));
+    run["frame_f_rot"] = serde_json::json!(hop * sweep);
+    run["whip_frequency_f"] = summary["whip_frequency_f"].clone();
+    (onset, run)
 }
 
 /// Acceptance: the run-up's thermal update converges in its step: halving it (5 ms to
@@ -331,19 +354,20 @@ fn turbocharger_whip_onset_converges_with_the_thermal_step() {
 
 /// The run-up's 3-D update ([`whirl_sim::runup`]'s energy systems, `model = "3d"`) on the
 /// case of [`turbocharger_whip_onset_converges_with_the_thermal_step`], at thermal steps of
-/// 5, 2.5 and 1.25 ms: the whip onset converges in the step at first order (each halving at
-/// least halves the change, within the onset's detection noise: [`ORDER_MIN`]), the films
-/// lagging the steady state by the ramp's step and a half. (An update is converged in
-/// itself: three Newton steps instead of one moved the onset by 0.03 %.) Every update's
-/// discrete system conserves energy to the acceptance's 1e-9, and the films heat over the
-/// ramp. Printed: the onsets, and the solves' wall time.
+/// 5, 2.5 and 1.25 ms: the whip onset converges in the step (the films lag the steady state
+/// by the ramp's step and a half, a first-order error): from 2.5 to 1.25 ms the onset moves
+/// by at most half of what it moved from 5 to 2.5 ms, and the seed's 5 ms step lies within
+/// [`ONSET_5MS_RTOL`] of the 1.25 ms onset (measured 1.7 %, 1.2 spectrogram frames: the
+/// figure docs/runup.md gives users). (An update is
+/// converged in itself: three Newton steps instead of one moved the onset by 0.03 %.) Every
+/// update's discrete system conserves energy to the acceptance's 1e-9, and the films heat
+/// over the ramp. Printed: the onsets, and the solves' wall time.
 #[test]
 fn three_d_run_up_whip_onset_converges_with_the_thermal_step() {
-    /// Observed order of the onset's convergence in the thermal step at least this (a first
-    /// order scheme: 1; the detection of the onset in the spectrogram's bins adds noise).
-    const ORDER_MIN: f64 = 0.7;
     /// The discrete system's energy balance (acceptance).
     const ENERGY_3D_RTOL: f64 = 1e-9;
+    /// The 5 ms step's onset error the docs promise (the converged value from 1.25 ms).
+    const ONSET_5MS_RTOL: f64 = 0.025;
     let dir = crate::support::temp_dir("thermal-step-3d");
     std::fs::copy(
         crate::support::example("turbocharger_rotor.toml"),
@@ -366,24 +390,100 @@ fn three_d_run_up_whip_onset_converges_with_the_thermal_step() {
         assert!(run["thermal_balance_error"].as_f64().unwrap() < ENERGY_3D_RTOL);
         assert_eq!(run["thermal_model"], "3d");
     }
-    let (d1, d2) = (
-        (runs[0].0 - runs[1].0).abs(),
-        (runs[1].0 - runs[2].0).abs(),
-    );
-    let order = (d1 / d2).log2();
+    let frame = runs[0].1["frame_f_rot"].as_f64().unwrap();
+    let (o5, o2, o1) = (runs[0].0, runs[1].0, runs[2].0);
     println!(
-        "changes {:.3} % and {:.3} %: observed order {order:.2}; the 5 ms onset's error \
-         (Richardson, first order) {:.2} %",
-        100.0 * d1 / runs[1].0,
-        100.0 * d2 / runs[2].0,
-        100.0 * (runs[0].0 - (2.0 * runs[2].0 - runs[1].0)).abs() / runs[2].0
+        "onset changes {:.3} % (5 -> 2.5 ms) and {:.3} % (2.5 -> 1.25 ms); a frame is {:.3} %",
+        100.0 * (o5 - o2) / o1,
+        100.0 * (o2 - o1) / o1,
+        100.0 * frame / o1
     );
-    assert!(order >= ORDER_MIN, "{d1} {d2}");
+    assert!((o5 / o1 - 1.0).abs() <= ONSET_5MS_RTOL, "{o5} {o1}");
+    assert!((o2 - o1).abs() <= 0.5 * (o5 - o2).abs(), "{o5} {o2} {o1}");
     let rec =
         whirl_sim::post::Recording::from_csv(&dir.join("out-3d-5e-3/timeseries.csv")).unwrap();
     let t = rec.column("temp_compressor_K").unwrap();
     println!("compressor film {:.2} K -> {:.2} K", t[0], t[t.len() - 1]);
     assert!(t[t.len() - 1] > t[0] + 1.0);
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// Kernel vs full model on the run-up's figures (the issue's agreement test, run-up part;
+/// the statics' part is `tests/validation/kernel_vs_full.rs`): the reduced model a
+/// firmware-sized kernel stands for (32 × 8 films, the lumped thermal state) against the full
+/// model (80 × 13 films, the 3-D thermal model with shaft and housing) on the case of
+/// [`turbocharger_whip_onset_converges_with_the_thermal_step`] (the reference turbocharger's
+/// rotor on its inner films, ramped through its whirl onset at the quick preset's rate),
+/// the difference split into its grid part (80 × 13 lumped against 32 × 8 lumped) and its
+/// thermal part (80 × 13 3-D against 80 × 13 lumped). Each bound is the measured difference
+/// plus about a third (as the statics' budget): the test holds the budget docs/thermal.md
+/// gives. (The run-up's films are f64 on the host; the f32 part is the statics' test's.)
+#[test]
+fn kernel_vs_full_run_up_onset_and_whip_frequency() {
+    /// |Δ onset| / onset, grid part: measured 0.60 %.
+    const GRID_ONSET: f64 = 0.008;
+    /// |Δ whip f| / f, grid part: measured 0.74 %.
+    const GRID_WHIP: f64 = 0.01;
+    /// |Δ onset| / onset, thermal part: measured 14.1 % (the 3-D films hotter: the onset
+    /// earlier).
+    const THERMAL_ONSET: f64 = 0.19;
+    /// |Δ whip f| / f, thermal part: measured 14.0 %.
+    const THERMAL_WHIP: f64 = 0.19;
+    let dir = crate::support::temp_dir("kernel-vs-full-runup");
+    std::fs::copy(
+        crate::support::example("turbocharger_rotor.toml"),
+        dir.join("turbocharger_rotor.toml"),
+    )
+    .unwrap();
+    let reduced = thermal_onset_on("lumped", 5e-3, (32, 8), &dir);
+    let fine = thermal_onset_on("lumped", 5e-3, (80, 13), &dir);
+    let full = thermal_onset_on("3d", 5e-3, (80, 13), &dir);
+    let whip = |r: &(f64, serde_json::Value)| r.1["whip_frequency_f"].as_f64().unwrap();
+    let rel = |a: f64, b: f64| (a / b - 1.0).abs();
+    for (name, r) in [
+        ("32x8 lumped", &reduced),
+        ("80x13 lumped", &fine),
+        ("80x13 3d", &full),
+    ] {
+        println!(
+            "{name}: onset f_Rot {:.4}, whip f {:.4}, {:.1} s wall",
+            r.0,
+            whip(r),
+            r.1["wall_time_s"].as_f64().unwrap_or(f64::NAN)
+        );
+    }
+    let parts = [
+        (
+            "grid",
+            rel(reduced.0, fine.0),
+            rel(whip(&reduced), whip(&fine)),
+        ),
+        (
+            "thermal",
+            rel(fine.0, full.0),
+            rel(whip(&fine), whip(&full)),
+        ),
+        (
+            "total",
+            rel(reduced.0, full.0),
+            rel(whip(&reduced), whip(&full)),
+        ),
+    ];
+    for (name, onset, f) in parts {
+        println!(
+            "{name}: onset {:.2} %, whip frequency {:.2} %",
+            100.0 * onset,
+            100.0 * f
+        );
+    }
+    assert!(
+        parts[0].1 <= GRID_ONSET && parts[0].2 <= GRID_WHIP,
+        "{parts:?}"
+    );
+    assert!(
+        parts[1].1 <= THERMAL_ONSET && parts[1].2 <= THERMAL_WHIP,
+        "{parts:?}"
+    );
     let _ = std::fs::remove_dir_all(&dir);
 }
 
