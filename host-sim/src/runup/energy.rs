@@ -92,6 +92,28 @@ impl GroupRun {
         self.before.clone_from(&self.last);
     }
 
+    /// The solve's starting temperatures and the cells' temperatures the flows released
+    /// their heat at (K, the layout of `start`, the model's starting vector): the last
+    /// update's, and the ramp's midpoint between the last two updates (the films ran on it).
+    /// The first solve (of the start) begins at `start` and takes the dissipation as the films
+    /// released it, at their uniform temperatures: a plain substitution, which the start's
+    /// sweeps then continue.
+    fn iterate_from(&self, start: Vec<f64>) -> (Vec<f64>, Option<Vec<f64>>) {
+        if self.last.len() != start.len() {
+            return (start, None);
+        }
+        let at = if self.before.len() == start.len() {
+            self.last
+                .iter()
+                .zip(&self.before)
+                .map(|(a, b)| 0.5 * (a + b))
+                .collect()
+        } else {
+            self.last.clone()
+        };
+        (self.last.clone(), Some(at))
+    }
+
     /// The largest change of any temperature between the last two updates, K.
     pub(super) fn change(&self) -> f64 {
         if self.before.len() != self.last.len() {
@@ -175,24 +197,6 @@ impl Group3d {
                 SimError::Numerics(format!("3-D thermal update: no flow field of film {s}"))
             })
         };
-        // The cells ran at the ramp's midpoint. The first solve (of the start) takes the
-        // dissipation as the films released it, at their uniform temperatures: a plain
-        // substitution, which the start's sweeps then continue.
-        let released = |start: &[f64], run: &GroupRun| -> Option<Vec<f64>> {
-            if run.last.len() != start.len() {
-                return None;
-            }
-            if run.before.len() != start.len() {
-                return Some(run.last.clone());
-            }
-            Some(
-                run.last
-                    .iter()
-                    .zip(&run.before)
-                    .map(|(a, b)| 0.5 * (a + b))
-                    .collect(),
-            )
-        };
         let target = |site: usize, e: &Energy, flow: &FlowField, law: &Option<ClearanceLaw>| {
             let (journal, bore) = (e.journal_surface(flow), e.bore_surface(flow));
             Target {
@@ -223,13 +227,7 @@ impl Group3d {
                     bore,
                 };
                 let f = flow(*site)?;
-                let start = model.start(f);
-                let previous = if run.last.len() == start.len() {
-                    run.last.clone()
-                } else {
-                    start.clone()
-                };
-                let at = released(&start, run);
+                let (previous, at) = run.iterate_from(model.start(f));
                 let e = model.solve_released(&mut run.solver, f, &previous, at.as_deref())?;
                 let err = e.ledger.rel_error();
                 (vec![target(*site, &e, f, law)], e.temperature, err)
@@ -252,13 +250,7 @@ impl Group3d {
                     ),
                 };
                 let (fi, fo) = (flow(*si)?, flow(*so)?);
-                let start = model.start(fi, fo);
-                let previous = if run.last.len() == start.len() {
-                    run.last.clone()
-                } else {
-                    start.clone()
-                };
-                let at = released(&start, run);
+                let (previous, at) = run.iterate_from(model.start(fi, fo));
                 let e = model.solve_released(&mut run.solver, fi, fo, &previous, at.as_deref())?;
                 let err = e.ledger.rel_error();
                 (

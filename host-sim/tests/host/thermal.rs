@@ -357,7 +357,7 @@ fn turbocharger_whip_onset_converges_with_the_thermal_step() {
 /// 5, 2.5 and 1.25 ms: the whip onset converges in the step (the films lag the steady state
 /// by the ramp's step and a half, a first-order error): from 2.5 to 1.25 ms the onset moves
 /// by at most half of what it moved from 5 to 2.5 ms, and the seed's 5 ms step lies within
-/// [`ONSET_5MS_RTOL`] of the 1.25 ms onset (measured 1.7 %, 1.2 spectrogram frames: the
+/// [`ONSET_5MS_RTOL`] of the 1.25 ms onset (measured 1.7 %, 3.7 spectrogram frames: the
 /// figure docs/runup.md gives users). (An update is
 /// converged in itself: three Newton steps instead of one moved the onset by 0.03 %.) Every
 /// update's discrete system conserves energy to the acceptance's 1e-9, and the films heat
