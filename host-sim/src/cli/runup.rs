@@ -285,6 +285,10 @@ pub fn run(args: &RunUpArgs) -> Result<String, SimError> {
             .model
             .is_3d()
             .then_some(st.thermal_energy_seconds),
+        thermal_energy_solves: case.thermal.model.is_3d().then(|| {
+            let (s, i, f) = st.thermal_energy_counts;
+            [s, i, f]
+        }),
         modified_reynolds: Some(films.iter().cloned().zip(model_reynolds).collect()),
         extra: Default::default(),
     };
@@ -325,9 +329,11 @@ pub fn run(args: &RunUpArgs) -> Result<String, SimError> {
             1e3 * case.thermal.step,
             st.thermal_seconds,
             if case.thermal.model.is_3d() {
+                let (s, i, f) = st.thermal_energy_counts;
                 format!(
-                    " ({:.2} s of it in the energy solves)",
-                    st.thermal_energy_seconds
+                    " ({:.2} s of it in {s} energy solves: {:.0} iterations each, {f} preconditioners)",
+                    st.thermal_energy_seconds,
+                    i as f64 / s.max(1) as f64
                 )
             } else {
                 String::new()

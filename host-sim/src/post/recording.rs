@@ -413,6 +413,10 @@ pub struct RunInfo {
     /// Of it, the 3-D energy systems' solves (`"adiabatic"`, `"3d"`), s.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub thermal_energy_wall_time_s: Option<f64>,
+    /// The 3-D energy systems' solves, their Krylov iterations and preconditioner
+    /// factorisations, `[solves, iterations, factorisations]`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub thermal_energy_solves: Option<[u64; 3]>,
     /// Each film's modified Reynolds number `ρ Ω c²/η` at the highest speed (fluid inertia,
     /// neglected by the Reynolds equation, matters above 1), by film name.
     #[serde(default)]

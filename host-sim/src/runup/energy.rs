@@ -83,6 +83,8 @@ pub(super) struct GroupRun {
     last: Vec<f64>,
     /// At the update before it, K: the films ran on the ramp between the two.
     before: Vec<f64>,
+    /// Krylov iterations of the group's solves so far.
+    pub(super) iterations: u64,
 }
 
 impl GroupRun {
@@ -112,6 +114,11 @@ impl GroupRun {
             self.last.clone()
         };
         (self.last.clone(), Some(at))
+    }
+
+    /// Preconditioner factorisations of the group's solver so far.
+    pub(super) fn factorisations(&self) -> u64 {
+        self.solver.factorisations() as u64
     }
 
     /// The largest change of any temperature between the last two updates, K.
@@ -261,6 +268,7 @@ impl Group3d {
             }
         };
         run.before = std::mem::replace(&mut run.last, temperature);
+        run.iterations += run.solver.stats().iterations as u64;
         Ok((targets, error))
     }
 }

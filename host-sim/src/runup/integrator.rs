@@ -115,6 +115,9 @@ pub struct RunStats {
     pub thermal_seconds: f64,
     /// Of it, the 3-D energy systems' solves (`"adiabatic"`, `"3d"`), s.
     pub thermal_energy_seconds: f64,
+    /// The 3-D energy systems' solves, their Krylov iterations and their preconditioner
+    /// factorisations (summed over the films' groups).
+    pub thermal_energy_counts: (u64, u64, u64),
 }
 
 /// The step control of a run: counters and the reason of the last rejection.
@@ -144,6 +147,10 @@ impl Integrator {
             thermal_balance_error: films.thermal.as_ref().map_or(0.0, |t| t.worst_balance),
             thermal_seconds: films.thermal.as_ref().map_or(0.0, |t| t.seconds),
             thermal_energy_seconds: films.thermal.as_ref().map_or(0.0, |t| t.energy_seconds),
+            thermal_energy_counts: films
+                .thermal
+                .as_ref()
+                .map_or((0, 0, 0), |t| t.energy_counts()),
             ..self.stats
         }
     }

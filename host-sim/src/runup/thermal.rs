@@ -120,6 +120,21 @@ pub(crate) struct ThermalRun {
     field_to: Vec<Option<NodeField>>,
 }
 
+impl ThermalRun {
+    /// The 3-D systems' solves so far: (solves, Krylov iterations, preconditioner
+    /// factorisations), summed over the groups.
+    pub(crate) fn energy_counts(&self) -> (u64, u64, u64) {
+        let solves = if self.energy.is_empty() {
+            0
+        } else {
+            self.updates * self.energy.len() as u64
+        };
+        self.energy.iter().fold((solves, 0, 0), |(s, i, f), g| {
+            (s, i + g.iterations, f + g.factorisations())
+        })
+    }
+}
+
 impl RunUpThermal {
     /// The thermal model of `case` (None when isothermal). Sites in the model's order: the
     /// `[[film]]` tables (a ring's inner and outer film), then the `[[thrust]]` faces.
