@@ -164,6 +164,25 @@ impl SolidsConfig {
     }
 }
 
+/// The 3-D model's keys of a `[thermal]` table: `layers`, and `solids` only with `"3d"`.
+fn check_three_d(
+    model: ThermalModel,
+    layers: usize,
+    solids: Option<&SolidsConfig>,
+) -> Result<(), SimError> {
+    check_layers("thermal.layers", layers)?;
+    if let Some(s) = solids {
+        if model != ThermalModel::ThreeD {
+            return Err(SimError::config(
+                "thermal.solids",
+                "the solids belong to model = \"3d\"",
+            ));
+        }
+        s.validate("thermal.solids.")?;
+    }
+    Ok(())
+}
+
 /// Layers across the gap of the 3-D model: `2..=40`.
 fn check_layers(key: &str, n: usize) -> Result<(), SimError> {
     if (2..=40).contains(&n) {
@@ -258,16 +277,7 @@ impl ThermalConfig {
             positive("thermal.supply_flow", q, "m^3/s")?;
         }
         unit_share("thermal.carry_over", self.carry_over)?;
-        check_layers("thermal.layers", self.layers)?;
-        if let Some(s) = &self.solids {
-            if self.model != ThermalModel::ThreeD {
-                return Err(SimError::config(
-                    "thermal.solids",
-                    "the solids belong to model = \"3d\"",
-                ));
-            }
-            s.validate("thermal.solids.")?;
-        }
+        check_three_d(self.model, self.layers, self.solids.as_ref())?;
         if self.model.is_3d() && self.supply_flow.is_some() {
             return Err(SimError::config(
                 "thermal.supply_flow",
@@ -389,16 +399,7 @@ impl RunUpThermalConfig {
     /// Checks the values.
     pub fn validate(&self) -> Result<(), SimError> {
         positive("thermal.step", self.step, "s")?;
-        check_layers("thermal.layers", self.layers)?;
-        if let Some(s) = &self.solids {
-            if self.model != ThermalModel::ThreeD {
-                return Err(SimError::config(
-                    "thermal.solids",
-                    "the solids belong to model = \"3d\"",
-                ));
-            }
-            s.validate("thermal.solids.")?;
-        }
+        check_three_d(self.model, self.layers, self.solids.as_ref())?;
         if let Some(t) = self.supply_temperature {
             positive("thermal.supply_temperature", t, "K")?;
         }

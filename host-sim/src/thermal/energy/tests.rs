@@ -85,18 +85,10 @@ fn model(nz: usize, journal: Side, bore: Side, carry_over: f64) -> JournalModel 
     }
 }
 
-/// The adiabatic Couette limit: a centred journal with one axial groove held at the
-/// (ambient) supply pressure carries the pure Couette flow `U h/2` per unit width around
-/// from the groove, and with adiabatic walls and no carry-over each row's bulk
-/// (flow-weighted) temperature rises by the shear's `η U²/h` per unit area over that flow:
-/// `T_b(x) = T_g + 2 η U x/(ρ c_p h²)` at `x` downstream of the groove's edge, `T_g` the
-/// groove's mixed temperature (fresh oil plus the groove's own shear over its outflow).
-/// The finite volumes' upwind balance is exact for it at any grid and any number of layers
-/// (the cross-gap distribution is not: the layers' share of the flow and of the heat
-/// differ): rounding only.
-#[test]
-fn adiabatic_couette_bulk_temperature_rises_linearly() {
-    const RTOL: f64 = 1e-9;
+/// The centred journal of the Couette tests with one 15° axial groove (full length, 0.2 mm
+/// deep) held at the ambient supply pressure, half-Sommerfeld, oil `fluid`: its flows at
+/// the supply temperature.
+fn groove_couette_flow<const NX: usize, const NY: usize>(fluid: Fluid<f64>) -> FlowField {
     let grooves = [AxialGroove {
         centre: 0.0,
         span: 15f64.to_radians(),
@@ -112,15 +104,57 @@ fn adiabatic_couette_bulk_temperature_rises_linearly() {
         supply_pressure: AMBIENT,
         edges: Edges::Ambient,
     };
-    let j = Journal::<f64, _, 48, 10>::new(
+    let j = Journal::<f64, _, NX, NY>::new(
         Grid::new(RADIUS, WIDTH).unwrap(),
         &gap,
         HalfSommerfeld,
-        oil(),
+        fluid,
         boundary,
     )
     .unwrap();
-    let flow = flows(&j, &centred());
+    flows(&j, &centred())
+}
+
+/// The groove's own balance in [`groove_couette_flow`]'s film: the Couette shear released in
+/// its nodes at `ETA` (W) and the Couette flow leaving it (m³/s). A groove node and the edge
+/// strips beside it (the half cells the groove's columns own) count; a strip carries its
+/// share of its row's flow.
+fn groove_balance(flow: &FlowField) -> (f64, f64) {
+    let (nx, ny) = (flow.nx, flow.ny);
+    let u = OMEGA * RADIUS;
+    let owner = |n: usize| match n % ny {
+        0 => n + 1,
+        j if j + 1 == ny => n - 1,
+        _ => n,
+    };
+    let in_groove = |n: usize| flow.kind[owner(n)] == NodeKind::Supply;
+    let (mut d_g, mut q_g) = (0.0, 0.0);
+    for n in 0..nx * ny {
+        if in_groove(n) {
+            d_g += ETA * u * u / flow.gap[n] * flow.area[n];
+            let east = ((n / ny + 1) % nx) * ny + n % ny;
+            if !in_groove(east) {
+                let o = owner(n);
+                q_g += flow.couette_x[o] * flow.area[n] / flow.area[o];
+            }
+        }
+    }
+    (d_g, q_g)
+}
+
+/// The adiabatic Couette limit: a centred journal with one axial groove held at the
+/// (ambient) supply pressure carries the pure Couette flow `U h/2` per unit width around
+/// from the groove, and with adiabatic walls and no carry-over each row's bulk
+/// (flow-weighted) temperature rises by the shear's `η U²/h` per unit area over that flow:
+/// `T_b(x) = T_g + 2 η U x/(ρ c_p h²)` at `x` downstream of the groove's edge, `T_g` the
+/// groove's mixed temperature (fresh oil plus the groove's own shear over its outflow).
+/// The finite volumes' upwind balance is exact for it at any grid and any number of layers
+/// (the cross-gap distribution is not: the layers' share of the flow and of the heat
+/// differ): rounding only.
+#[test]
+fn adiabatic_couette_bulk_temperature_rises_linearly() {
+    const RTOL: f64 = 1e-9;
+    let flow = groove_couette_flow::<48, 10>(oil());
     let mut m = model(6, Side::Adiabatic, Side::Adiabatic, 0.0);
     // The closed form leaves out conduction along the film (here ~1e-8 of the rise, at the
     // ends of the land where the linear profile stops); the bulk temperature does not
@@ -131,26 +165,7 @@ fn adiabatic_couette_bulk_temperature_rises_linearly() {
     let rc = 850.0 * 2000.0;
     let u = OMEGA * RADIUS;
     // The groove's mixed temperature from its own balance.
-    let (mut d_g, mut q_g) = (0.0, 0.0);
-    // A groove node and the edge strips beside it (the half cells the groove's columns
-    // own), whose flow is the strip's share of the edge row's face.
-    let owner = |n: usize| match n % ny {
-        0 => n + 1,
-        j if j + 1 == ny => n - 1,
-        _ => n,
-    };
-    let in_groove = |n: usize| flow.kind[owner(n)] == NodeKind::Supply;
-    for n in 0..nx * ny {
-        if in_groove(n) {
-            d_g += ETA * u * u / flow.gap[n] * flow.area[n];
-            let east = ((n / ny + 1) % nx) * ny + n % ny;
-            if !in_groove(east) {
-                // A strip carries its share of its row's flow.
-                let o = owner(n);
-                q_g += flow.couette_x[o] * flow.area[n] / flow.area[o];
-            }
-        }
-    }
+    let (d_g, q_g) = groove_balance(&flow);
     let t_g = SUPPLY + d_g / (rc * q_g);
     let g = e.cells.grooves[0];
     assert!(
@@ -367,36 +382,13 @@ fn released_dissipation_follows_the_viscosity_to_the_closed_form() {
     /// The iteration stops below this change, K.
     const NEWTON_TOL: f64 = 1e-10;
     fn errors<const NX: usize>() -> f64 {
-        let grooves = [AxialGroove {
-            centre: 0.0,
-            span: 15f64.to_radians(),
-            length: WIDTH,
-            depth: 2e-4,
-        }];
-        let gap = Grooved {
-            bore: PlainBore::new(CLEARANCE).unwrap(),
-            grooves: &grooves,
-        };
-        let boundary = Boundary {
-            ambient_pressure: AMBIENT,
-            supply_pressure: AMBIENT,
-            edges: Edges::Ambient,
-        };
         let mut fluid = oil();
         fluid.viscosity = Viscosity::Exponential {
             eta_ref: ETA,
             t_ref: SUPPLY,
             beta: BETA,
         };
-        let j = Journal::<f64, _, NX, 6>::new(
-            Grid::new(RADIUS, WIDTH).unwrap(),
-            &gap,
-            HalfSommerfeld,
-            fluid,
-            boundary,
-        )
-        .unwrap();
-        let flow = flows(&j, &centred());
+        let flow = groove_couette_flow::<NX, 6>(fluid);
         let ny = 6;
         let mut m = model(1, Side::Adiabatic, Side::Adiabatic, 0.0);
         m.oil = host_oil(&fluid);
@@ -431,23 +423,7 @@ fn released_dissipation_follows_the_viscosity_to_the_closed_form() {
             .unwrap();
         let rc = 850.0 * 2000.0;
         let u = OMEGA * RADIUS;
-        let owner = |n: usize| match n % ny {
-            0 => n + 1,
-            j if j + 1 == ny => n - 1,
-            _ => n,
-        };
-        let in_groove = |n: usize| flow.kind[owner(n)] == NodeKind::Supply;
-        let (mut d_g, mut q_g) = (0.0, 0.0);
-        for n in 0..NX * ny {
-            if in_groove(n) {
-                d_g += ETA * u * u / flow.gap[n] * flow.area[n];
-                let east = ((n / ny + 1) % NX) * ny + n % ny;
-                if !in_groove(east) {
-                    let o = owner(n);
-                    q_g += flow.couette_x[o] * flow.area[n] / flow.area[o];
-                }
-            }
-        }
+        let (d_g, q_g) = groove_balance(&flow);
         let eta = |t: f64| (-BETA * (t - SUPPLY)).exp();
         // rc q_g (T − T_s) = d_g η(T)/η₀, by Newton.
         let mut t_g = SUPPLY;
