@@ -54,8 +54,8 @@ use crate::Real;
 use crate::cavitation::Cavitation;
 use crate::error::{ParamError, SolveError, in_range, positive};
 use crate::film::{
-    Boundary, EarlierContent, FilmOutput, FilmState, Journal, Kinematics, SolveInfo, SolveOptions,
-    StorageTolerance, Transient, Workspace,
+    Boundary, EarlierContent, FilmFluxes, FilmOutput, FilmState, Journal, Kinematics, SolveInfo,
+    SolveOptions, StorageTolerance, Transient, Workspace,
 };
 use crate::fluid::Fluid;
 use crate::gap::{Gap, Pose, PoseRate};
@@ -600,6 +600,32 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Thrust<T, C, N
             self.film.accept_in(state, ws, &pk, transient)?;
         }
         Ok(())
+    }
+
+    /// The flows of pad `k`'s solved state face by face ([`Journal::fluxes_in`] in the pad's
+    /// own frame: pad 0's grid with the runner's tilt turned by `−θ_k`), into `out`. What a
+    /// 3-D energy equation convects; the node `(i, j)` of pad `k` is at the angle
+    /// [`Thrust::angle`]`(k, i)` and radius [`Thrust::radius`]`(j)`.
+    ///
+    /// Errors: [`SolveError::StateCount`] for a `k` beyond the pads, else as
+    /// [`Journal::fluxes_in`].
+    pub fn pad_fluxes_in<S>(
+        &self,
+        k: usize,
+        state: &FilmState<T, NX, NY>,
+        ws: &mut Workspace<T, NX, NY, S>,
+        kin: &ThrustKinematics<T>,
+        transient: &Transient<T>,
+        out: &mut FilmFluxes<T, NX, NY>,
+    ) -> Result<(), SolveError> {
+        if k >= self.n_pads() {
+            return Err(SolveError::StateCount {
+                expected: self.pads.pads as u16,
+                given: k.saturating_add(1).min(u16::MAX as usize) as u16,
+            });
+        }
+        let (_, pk) = pad_frame(kin, self.turn(k));
+        self.film.fluxes_in(state, ws, &pk, transient, out)
     }
 
     /// The storage's local error estimate over the step just solved

@@ -78,7 +78,7 @@ pub struct ThrustResult {
     pub mass_balance_rel_error: f64,
     /// Kernel Newton iterations of the last solve (the most of any pad).
     pub iterations: u16,
-    /// `"isothermal"` or `"lumped"` (`[thermal] model`).
+    /// `"isothermal"`, `"lumped"`, `"adiabatic"` or `"3d"` (`[thermal] model`).
     pub thermal_model: String,
     /// Fixed-point iterations of the thermal state (0 when isothermal).
     pub thermal_iterations: usize,
@@ -158,12 +158,8 @@ pub fn solve(case: &ThrustCase) -> Result<ThrustResult, SimError> {
                 ))
             })?
         }
-        // Refused by the case's validation; kept as an error, not a panic.
-        m @ (ThermalModel::Adiabatic | ThermalModel::ThreeD) => {
-            return Err(SimError::config(
-                "thermal.model",
-                format!("\"{}\" is not offered for a thrust face", m.name()),
-            ));
+        ThermalModel::Adiabatic | ThermalModel::ThreeD => {
+            three_d(case, film.as_mut(), land_gap, face)?
         }
     };
     Ok(ThrustResult {
@@ -265,4 +261,72 @@ fn table(r: &ThrustResult) -> String {
         }
     }
     t.trim_end().to_string()
+}
+
+/// The face at the fixed point of the 3-D thermal model ([`crate::thermal::energy`]), as
+/// `whirl bearing` finds a journal's: the pads' mean flow field (they share one temperature
+/// field) → the energy of one pad pitch of film (and the runner and the pads' ring for
+/// `"3d"`) → the layers' viscosities averaged across the gap back into every pad, relaxed,
+/// to [`FIXED_POINT_TOL`]. The report's journal is the runner's surface, its bore the pads'.
+fn three_d(
+    case: &ThrustCase,
+    film: &mut dyn ThrustBearing,
+    land_gap: f64,
+    face: impl Fn(&mut dyn ThrustBearing) -> Result<(ThrustMotion, ThrustLoad), SimError>,
+) -> Result<((ThrustMotion, ThrustLoad), ThermalReport, usize), SimError> {
+    use crate::thermal::energy::{EnergySolver, JournalModel};
+    let th = &case.thermal;
+    let g = &case.geometry;
+    let supply = th.supply_temperature.unwrap_or(case.fluid.temperature);
+    let (runner, pads) = crate::thermal::thrust_sides(
+        th.model,
+        &th.solids.unwrap_or_default(),
+        g.outer_radius - g.inner_radius,
+        th.journal_temperature,
+        th.bore_temperature,
+    );
+    let model = JournalModel {
+        nz: th.layers,
+        oil: crate::thermal::oil(&case.fluid),
+        supply_temperature: supply,
+        carry_over: th.carry_over,
+        // (Only a shell's geometry reads these; the plates take the film's own metric.)
+        radius: 0.5 * (g.inner_radius + g.outer_radius),
+        clearance: land_gap,
+        journal: runner,
+        bore: pads,
+    };
+    film.set_temperature(supply);
+    film.set_viscosity_field(None)?;
+    let mut state: Option<Vec<f64>> = None;
+    let mut solver = EnergySolver::new();
+    for k in 1..=FIXED_POINT_ITERATIONS {
+        let (m, l) = face(film)?;
+        let flow = film.flow_field()?;
+        let prev = state.take().unwrap_or_else(|| model.start(&flow));
+        let mut e = model.solve_with(&mut solver, &flow, &prev)?;
+        let change = e
+            .temperature
+            .iter()
+            .zip(&prev)
+            .fold(0.0f64, |a, (t, p)| a.max((t - p).abs()));
+        if change < FIXED_POINT_TOL {
+            let mut r = crate::thermal::energy::report(&e, &flow, supply, land_gap + m.axial);
+            // The system is one pad pitch; the face's heat is every pad's.
+            let pads = f64::from(g.pads);
+            r.heat_to_oil_W *= pads;
+            r.heat_to_solids_W *= pads;
+            r.dissipation_W *= pads;
+            return Ok(((m, l), r, k));
+        }
+        for (t, p) in e.temperature.iter_mut().zip(&prev) {
+            *t = p + FIXED_POINT_RELAXATION * (*t - p);
+        }
+        let (eta, temp) = e.kernel_fields(&model.oil);
+        film.set_viscosity_field(Some((&eta, &temp)))?;
+        state = Some(e.temperature);
+    }
+    Err(SimError::Numerics(format!(
+        "thrust film: the 3-D thermal state did not converge in {FIXED_POINT_ITERATIONS} iterations"
+    )))
 }

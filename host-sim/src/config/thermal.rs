@@ -53,6 +53,13 @@ fn default_layers() -> usize {
 /// of the film's edges (the seed's `l_i`, its Fig. 10; absent: adiabatic ends); the
 /// housing's outer surface gives heat to `thermal.bore_temperature` with the coefficient
 /// `housing_heat_transfer` (absent temperature: adiabatic outside).
+///
+/// A thrust face (`whirl thrust`) reads the same keys for its two plates: the runner (the
+/// shaft's collar, spinning) takes the shaft's conductivity, `shaft_cells` through its
+/// `runner_thickness`, and is held at `thermal.journal_temperature` at `shaft_end_distance`
+/// behind its back; the pads' ring takes the housing's conductivity, `housing_cells` through
+/// its `housing_thickness` (default: the pads' radial width) and gives heat from its back to
+/// `thermal.bore_temperature` through `housing_heat_transfer`. The ring keys do not apply.
 #[derive(Clone, Copy, Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct SolidsConfig {
@@ -76,6 +83,8 @@ pub struct SolidsConfig {
     /// Cells through the housing wall (default 5, the seed's).
     #[serde(default = "default_housing_cells")]
     pub housing_cells: usize,
+    /// A thrust face's runner (collar) thickness, m (default: the pads' radial width).
+    pub runner_thickness: Option<f64>,
     /// Distance beyond each film edge where the shaft is at `thermal.journal_temperature`,
     /// m (default 5e-3).
     #[serde(default = "default_shaft_end_distance")]
@@ -121,6 +130,7 @@ impl Default for SolidsConfig {
             ring_cells: default_ring_cells(),
             housing_conductivity: default_housing_conductivity(),
             housing_thickness: None,
+            runner_thickness: None,
             housing_cells: default_housing_cells(),
             shaft_end_distance: default_shaft_end_distance(),
             housing_heat_transfer: default_housing_heat_transfer(),
@@ -141,6 +151,9 @@ impl SolidsConfig {
         )?;
         if let Some(t) = self.housing_thickness {
             positive(&k("housing_thickness"), t, "m")?;
+        }
+        if let Some(t) = self.runner_thickness {
+            positive(&k("runner_thickness"), t, "m")?;
         }
         non_negative(&k("shaft_end_distance"), self.shaft_end_distance, "m")?;
         positive(

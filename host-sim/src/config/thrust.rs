@@ -124,14 +124,15 @@ impl ThrustCase {
         self.geometry.validate("geometry.")?;
         self.fluid.validate("")?;
         self.thermal.validate(false)?;
-        if self.thermal.model.is_3d() {
-            return Err(SimError::config(
-                "thermal.model",
-                format!(
-                    "\"{}\" is offered for journal films so far; a thrust face takes \"isothermal\" or \"lumped\"",
-                    self.thermal.model.name()
-                ),
-            ));
+        if let Some(s) = &self.thermal.solids {
+            let ring = s.ring_cells != super::SolidsConfig::default().ring_cells
+                || s.ring_conductivity != super::SolidsConfig::default().ring_conductivity;
+            if ring {
+                return Err(SimError::config(
+                    "thermal.solids",
+                    "a thrust face has no floating ring: ring_cells and ring_conductivity do not apply",
+                ));
+            }
         }
         if self.thermal.expansion.is_some() {
             return Err(SimError::config(

@@ -9,8 +9,8 @@ use super::cavitation::{WithCavitation, with_cavitation};
 use crate::SimError;
 use crate::config::{CavitationConfig, EdgeConfig, FluidConfig, ThrustGeometryConfig};
 use whirl_kernel::{
-    Boundary, Cavitation, Edges, Field, FilmState, SolveOptions, StorageTolerance, Thrust,
-    ThrustKinematics, ThrustOutput, ThrustPads, TimeScheme, Transient, Workspace,
+    Boundary, Cavitation, Edges, Field, FilmFluxes, FilmState, SolveOptions, StorageTolerance,
+    Thrust, ThrustKinematics, ThrustOutput, ThrustPads, TimeScheme, Transient, Workspace,
 };
 
 /// The keys that define one thrust face, shared by `whirl thrust` and the run-up.
@@ -154,6 +154,17 @@ pub trait ThrustBearing: Send {
     fn temperature(&self) -> f64;
     /// Sets the film temperature of the next solves, K.
     fn set_temperature(&mut self, kelvin: f64);
+    /// The flows of the last solve face by face on one pad's grid, the mean of the pads'
+    /// (with the node viscosities they used): what the 3-D energy equation convects
+    /// ([`crate::thermal::energy`]). The pads share one temperature field, so their mean
+    /// flow is the one its energy balance takes (each pad's field conserves its mass, so
+    /// the mean does too; at zero tilt every pad's field is the same). Errors before any
+    /// solve.
+    fn flow_field(&mut self) -> Result<crate::thermal::energy::FlowField, SimError>;
+    /// Sets a viscosity (Pa s) and temperature (K) per node of one pad's grid (row-major
+    /// `i·ny + j`) for the next solves of every pad, or clears them (`None`: the uniform
+    /// [`ThrustBearing::temperature`] again).
+    fn set_viscosity_field(&mut self, field: Option<(&[f64], &[f64])>) -> Result<(), SimError>;
 }
 
 struct KernelThrust<C: Cavitation<f64>, const NX: usize, const NY: usize> {
@@ -308,7 +319,7 @@ impl<C: Cavitation<f64> + Send + Copy + 'static, const NX: usize, const NY: usiz
             _ => None,
         };
         self.thrust
-            .accept(&mut self.states, &kin, &transient)
+            .accept_in(&mut self.states, &self.ws, &kin, &transient)
             .map_err(|e| self.error("accepting the time step", e))?;
         self.accepted.clone_from(&self.states);
         Ok(())
@@ -319,7 +330,7 @@ impl<C: Cavitation<f64> + Send + Copy + 'static, const NX: usize, const NY: usiz
             return Ok(());
         };
         self.thrust
-            .accept(&mut self.states, &kin, &transient)
+            .accept_in(&mut self.states, &self.ws, &kin, &transient)
             .map_err(|e| self.error("accepting a step's first stage", e))
     }
 
@@ -370,6 +381,57 @@ impl<C: Cavitation<f64> + Send + Copy + 'static, const NX: usize, const NY: usiz
 
     fn set_temperature(&mut self, kelvin: f64) {
         self.temperature = kelvin;
+    }
+
+    fn flow_field(&mut self) -> Result<crate::thermal::energy::FlowField, SimError> {
+        let Some((kin, transient)) = self.last else {
+            return Err(SimError::Numerics(format!(
+                "thrust film {}: no solve yet, so no flow field",
+                self.name
+            )));
+        };
+        let uniform = self.thrust.film().fluid.viscosity.at(self.temperature);
+        let eta: Option<Box<Field<f64, NX, NY>>> = self.ws.viscosity_field().map(|e| Box::new(*e));
+        let mut f = Box::new(FilmFluxes::<f64, NX, NY>::new());
+        let n = self.states.len();
+        let mut mean: Option<crate::thermal::energy::FlowField> = None;
+        for k in 0..n {
+            self.thrust
+                .pad_fluxes_in(k, &self.states[k], &mut self.ws, &kin, &transient, &mut f)
+                .map_err(|e| self.error(&format!("flow field of pad {k}"), e))?;
+            let pad = crate::thermal::energy::FlowField::of(&f, |i, j| {
+                eta.as_ref().map_or(uniform, |e| e[i][j])
+            });
+            let m = mean.get_or_insert_with(|| pad.zeroed());
+            m.add_scaled(&pad, 1.0 / n as f64)?;
+        }
+        mean.ok_or_else(|| SimError::Numerics(format!("thrust film {}: no pads", self.name)))
+    }
+
+    fn set_viscosity_field(&mut self, field: Option<(&[f64], &[f64])>) -> Result<(), SimError> {
+        let Some((eta, temp)) = field else {
+            self.ws.clear_temperature_field();
+            return Ok(());
+        };
+        if eta.len() != NX * NY || temp.len() != NX * NY {
+            return Err(SimError::Numerics(format!(
+                "thrust film {}: a field of {} viscosities and {} temperatures for {NX} x {NY} nodes",
+                self.name,
+                eta.len(),
+                temp.len()
+            )));
+        }
+        let mut e = Box::new([[0.0; NY]; NX]);
+        let mut t = Box::new([[0.0; NY]; NX]);
+        for i in 0..NX {
+            for j in 0..NY {
+                e[i][j] = eta[i * NY + j];
+                t[i][j] = temp[i * NY + j];
+            }
+        }
+        self.ws.set_viscosity_field(&e, &t).map_err(|err| {
+            SimError::Numerics(format!("thrust film {}: viscosity field: {err}", self.name))
+        })
     }
 }
 

@@ -95,6 +95,41 @@ pub fn journal_sides(
     )
 }
 
+/// The runner's and the pads' sides of a thrust face whose pads are `pad_width` (m) wide
+/// radially, in the 3-D model `model` (`[thermal.solids]` as [`crate::config::SolidsConfig`]
+/// maps them): for `"3d"` the runner (spinning) held at `runner` (K) behind its back at the
+/// solids' `shaft_end_distance`, and the pads' ring giving heat to `pads` (K) through
+/// `housing_heat_transfer` (absent temperatures: adiabatic backs); for `"adiabatic"` two
+/// adiabatic walls.
+pub fn thrust_sides(
+    model: crate::config::ThermalModel,
+    solids: &crate::config::SolidsConfig,
+    pad_width: f64,
+    runner: Option<f64>,
+    pads: Option<f64>,
+) -> (energy::Side, energy::Side) {
+    use energy::Side;
+    if model != crate::config::ThermalModel::ThreeD {
+        return (Side::Adiabatic, Side::Adiabatic);
+    }
+    (
+        Side::Plate {
+            thickness: solids.runner_thickness.unwrap_or(pad_width),
+            conductivity: solids.shaft_conductivity,
+            nz: solids.shaft_cells,
+            spins: true,
+            back: runner.map(|t| (t, solids.shaft_end_distance)),
+        },
+        Side::Plate {
+            thickness: solids.housing_thickness.unwrap_or(pad_width),
+            conductivity: solids.housing_conductivity,
+            nz: solids.housing_cells,
+            spins: false,
+            back: pads.map(|t| (t, housing_outside(solids))),
+        },
+    )
+}
+
 /// The solids of a floating ring (outer radius `outer_radius`, m) in the 3-D model `model`
 /// (`None` for `"adiabatic"`), held as [`journal_sides`] holds a journal's.
 pub fn ring_solids(

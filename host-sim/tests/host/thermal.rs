@@ -230,6 +230,84 @@ fn a_lumped_thrust_face_carries_less_than_an_isothermal_one() {
     assert!(hot.thermal.energy_balance_rel_error < ENERGY_RTOL);
 }
 
+/// The 3-D thrust face (one pad pitch, the pads' mean flow, the face's heat as every pad's),
+/// half-Sommerfeld: with an isoviscous oil the temperature changes nothing, so the 3-D face's film and its
+/// dissipation are the isothermal one's, pad scaling included (rounding: the fixed point's
+/// film solves are warm restarts of one converged film); with the viscosity falling with
+/// temperature the adiabatic face, whose heat all stays in its oil, runs hotter than the
+/// conjugate one whose runner and pads take heat to their held backs, and carries less at
+/// its fixed gap than the isothermal face; every balance closes to the discrete system's
+/// 1e-9.
+#[test]
+fn a_three_d_thrust_face_heats_its_oil_and_keeps_the_isoviscous_film() {
+    const FILM_RTOL: f64 = 1e-9;
+    const BALANCE_RTOL: f64 = 1e-9;
+    // Half-Sommerfeld: the two-phase film's gas solubility follows the temperature too.
+    let text = |oil: &str, thermal: &str| {
+        let mut t = edited_example(
+            "thrust.toml",
+            &[
+                ("viscosity = 0.01 ", oil),
+                ("load = 200.0 ", "gap = 1.2e-5 "),
+                ("model = \"two-phase\" ", "model = \"half-sommerfeld\" "),
+            ],
+        );
+        t.push_str(thermal);
+        t
+    };
+    let solve = |oil: &str, t: &str| {
+        whirl_sim::cli::thrust::solve(&ThrustCase::from_toml(&text(oil, t)).unwrap()).unwrap()
+    };
+    let three_d = |model: &str| {
+        format!(
+            "\n[thermal]\nmodel = \"{model}\"\nsupply_temperature = 343.15\n\
+             journal_temperature = 350.0\nbore_temperature = 345.0\nlayers = 6\n"
+        )
+    };
+    let iso_oil = "viscosity = 0.01 ";
+    let iso = solve(iso_oil, "");
+    let flat = solve(iso_oil, &three_d("3d"));
+    println!(
+        "isoviscous thrust face: {:.6} N / {:.6} N, dissipation {:.6} W / {:.6} W",
+        iso.axial_force_N,
+        flat.axial_force_N,
+        iso.thermal.dissipation_W,
+        flat.thermal.dissipation_W
+    );
+    assert!((flat.axial_force_N - iso.axial_force_N).abs() < FILM_RTOL * iso.axial_force_N);
+    assert!(
+        (flat.thermal.dissipation_W - iso.thermal.dissipation_W).abs()
+            < FILM_RTOL * iso.thermal.dissipation_W
+    );
+    assert!(flat.thermal.mean_temperature_K > 343.15);
+    let oil = "exponential = { eta_ref = 0.01, t_ref = 353.15, beta = 0.03 } ";
+    let iso = solve(oil, "");
+    let adiabatic = solve(oil, &three_d("adiabatic"));
+    let conj = solve(oil, &three_d("3d"));
+    for (name, r) in [("adiabatic", &adiabatic), ("3d", &conj)] {
+        let t = &r.thermal;
+        println!(
+            "thrust {name}: {:.3} N at mean {:.3} K (max {:.3} K), runner {:.3} K, pads {:.3} K, to oil {:.3} W, to solids {:.3} W of {:.3} W, balance {:.1e}, {} iterations",
+            r.axial_force_N,
+            t.mean_temperature_K,
+            t.max_temperature_K,
+            t.journal_temperature_K,
+            t.bore_temperature_K,
+            t.heat_to_oil_W,
+            t.heat_to_solids_W,
+            t.dissipation_W,
+            t.energy_balance_rel_error,
+            r.thermal_iterations
+        );
+        assert!(t.energy_balance_rel_error < BALANCE_RTOL, "{name}");
+        assert_eq!(r.thermal_model, name);
+    }
+    assert_eq!(adiabatic.thermal.heat_to_solids_W, 0.0);
+    assert!(conj.thermal.heat_to_solids_W.abs() > 1e-3 * conj.thermal.dissipation_W);
+    assert!(adiabatic.thermal.max_temperature_K > conj.thermal.max_temperature_K);
+    assert!(adiabatic.axial_force_N < iso.axial_force_N);
+}
+
 /// The onset of the reference turbocharger on its inner films (fixed bores fed at 3 bar,
 /// 32 x 8 two-phase films, an exponential oil of β = 0.0234/K, lumped thermal state, the
 /// shaft and housing tables of the reference case), ramped through its whirl onset at the

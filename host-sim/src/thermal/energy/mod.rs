@@ -68,7 +68,7 @@ mod tests;
 
 pub use film::FilmCells;
 pub use ring::{RingEnergy, RingModel, RingSolids};
-pub use solids::{Shaft, Shell};
+pub use solids::{Plate, Shaft, Shell};
 pub use solver::{EnergySolver, SolveStats};
 pub use sparse::HeatLedger;
 
@@ -356,6 +356,22 @@ pub enum Side {
         /// (K, m), or adiabatic outside.
         outside: Option<(f64, f64)>,
     },
+    /// A flat plate behind a thrust face's film ([`Plate`]: the runner on the journal's
+    /// side, the pads on the bore's): thickness (m), conductivity W/(m K), cells through it,
+    /// whether it spins (one cell around per row: the runner), and the temperature held
+    /// behind its back with its distance.
+    Plate {
+        /// Thickness, m.
+        thickness: f64,
+        /// W/(m K).
+        conductivity: f64,
+        /// Cells through the plate.
+        nz: usize,
+        /// Spins under the film (the runner): each row's heat averaged around.
+        spins: bool,
+        /// (K, m), or an adiabatic back.
+        back: Option<(f64, f64)>,
+    },
 }
 
 /// The 3-D thermal model of one journal film between its two sides.
@@ -379,6 +395,17 @@ pub struct JournalModel {
     pub bore: Side,
 }
 
+/// Where a [`JournalModel`]'s unknowns sit: the film's cells, then its solids.
+struct Layout {
+    cells: FilmCells,
+    shaft: Option<Shaft>,
+    shell: Option<Shell>,
+    journal_plate: Option<Plate>,
+    bore_plate: Option<Plate>,
+    /// Number of unknowns.
+    end: usize,
+}
+
 /// A solved energy system of one film and its solids.
 #[derive(Clone, Debug)]
 pub struct Energy {
@@ -390,6 +417,10 @@ pub struct Energy {
     pub journal_shell: Option<Shell>,
     /// The shell around the bore, if modelled.
     pub shell: Option<Shell>,
+    /// The plate on the journal's side (a thrust face's runner), if modelled.
+    pub journal_plate: Option<Plate>,
+    /// The plate on the bore's side (a thrust face's pads), if modelled.
+    pub bore_plate: Option<Plate>,
     /// Every unknown's temperature, K.
     pub temperature: Vec<f64>,
     /// Where the heat went.
@@ -403,19 +434,39 @@ pub struct Energy {
 impl JournalModel {
     /// The unknowns' starting temperatures for `flow`: the supply temperature everywhere.
     pub fn start(&self, flow: &FlowField) -> Vec<f64> {
-        let (cells, shaft, shell) = self.layout(flow);
-        let n = shell
-            .as_ref()
-            .map(|s| s.offset + s.len())
-            .or(shaft.as_ref().map(|s| s.offset + s.len()))
-            .unwrap_or(cells.end);
-        vec![self.supply_temperature; n]
+        vec![self.supply_temperature; self.layout(flow).end]
     }
 
-    fn layout(&self, flow: &FlowField) -> (FilmCells, Option<Shaft>, Option<Shell>) {
+    fn layout(&self, flow: &FlowField) -> Layout {
         let cells = FilmCells::new(flow, self.nz, 0);
         let rows = flow.row_widths();
         let mut next = cells.end;
+        let plate = |side: &Side, next: &mut usize| match side {
+            Side::Plate {
+                thickness,
+                conductivity,
+                nz,
+                spins,
+                back,
+            } => {
+                let p = Plate {
+                    thickness: *thickness,
+                    conductivity: *conductivity,
+                    nt: if *spins { 1 } else { flow.nx },
+                    nx: flow.nx,
+                    nz: *nz,
+                    arcs: flow.dx.clone(),
+                    rows: rows.clone(),
+                    back: *back,
+                    offset: *next,
+                };
+                *next += p.len();
+                Some(p)
+            }
+            _ => None,
+        };
+        let journal_plate = plate(&self.journal, &mut next);
+        let bore_plate = plate(&self.bore, &mut next);
         let shaft = match &self.journal {
             Side::Shaft {
                 conductivity,
@@ -443,7 +494,7 @@ impl JournalModel {
                 outside,
             } => {
                 let inner = self.radius + self.clearance;
-                Some(Shell {
+                let s = Shell {
                     inner,
                     outer: inner + thickness,
                     conductivity: *conductivity,
@@ -452,11 +503,20 @@ impl JournalModel {
                     rows,
                     outside: *outside,
                     offset: next,
-                })
+                };
+                next += s.len();
+                Some(s)
             }
             _ => None,
         };
-        (cells, shaft, shell)
+        Layout {
+            cells,
+            shaft,
+            shell,
+            journal_plate,
+            bore_plate,
+            end: next,
+        }
     }
 
     /// Solves the energy of `flow`'s film with the layers' viscosities at `previous` (a
@@ -492,9 +552,15 @@ impl JournalModel {
         previous: &[f64],
         released_at: Option<&[f64]>,
     ) -> Result<Energy, SimError> {
-        let (cells, shaft, shell) = self.layout(flow);
-        let n = self.start(flow).len();
         flow.check("film")?;
+        let Layout {
+            cells,
+            shaft,
+            shell,
+            journal_plate,
+            bore_plate,
+            end: n,
+        } = self.layout(flow);
         if previous.len() != n || released_at.is_some_and(|r| r.len() != n) {
             return Err(SimError::Numerics(format!(
                 "energy system: {} starting and {} release temperatures for {n} unknowns",
@@ -520,8 +586,24 @@ impl JournalModel {
             ),
             None => (Vec::new(), Vec::new()),
         };
+        let (jn, jr) = match &journal_plate {
+            Some(p) => (
+                (0..nn).map(|m| p.cell(0, m % flow.ny, 0)).collect(),
+                vec![p.surface_resistance(); nn],
+            ),
+            None => (jn, jr),
+        };
+        let (bn, br) = match &bore_plate {
+            Some(p) => (
+                (0..nn)
+                    .map(|m| p.cell(p.around(m / flow.ny), m % flow.ny, 0))
+                    .collect(),
+                vec![p.surface_resistance(); nn],
+            ),
+            None => (bn, br),
+        };
         let journal = match &self.journal {
-            Side::Shaft { .. } => Wall::Solid {
+            Side::Shaft { .. } | Side::Plate { .. } => Wall::Solid {
                 node: &jn,
                 resistance: &jr,
             },
@@ -529,7 +611,7 @@ impl JournalModel {
             _ => Wall::Adiabatic,
         };
         let bore = match &self.bore {
-            Side::Shell { .. } => Wall::Solid {
+            Side::Shell { .. } | Side::Plate { .. } => Wall::Solid {
                 node: &bn,
                 resistance: &br,
             },
@@ -556,6 +638,9 @@ impl JournalModel {
         if let Some(s) = &shell {
             s.assemble(&mut sys);
         }
+        for p in journal_plate.iter().chain(&bore_plate) {
+            p.assemble(&mut sys);
+        }
         let temperature = sys.solve_with(solver, Some(previous))?;
         let ledger = sys.audit(&temperature);
         let fixed = |s: &Side| match s {
@@ -567,6 +652,8 @@ impl JournalModel {
             shaft,
             journal_shell: None,
             shell,
+            journal_plate,
+            bore_plate,
             temperature,
             ledger,
             journal_fixed: fixed(&self.journal),
@@ -625,6 +712,9 @@ impl Energy {
         if let Some(s) = &self.journal_shell {
             return s.surface_mean(&self.temperature, true);
         }
+        if let Some(p) = &self.journal_plate {
+            return p.surface_mean(&self.temperature);
+        }
         self.journal_fixed
             .unwrap_or_else(|| self.layer_mean(flow, 0))
     }
@@ -633,6 +723,9 @@ impl Energy {
     pub fn bore_surface(&self, flow: &FlowField) -> f64 {
         if let Some(s) = &self.shell {
             return s.surface_mean(&self.temperature, false);
+        }
+        if let Some(p) = &self.bore_plate {
+            return p.surface_mean(&self.temperature);
         }
         self.bore_fixed
             .unwrap_or_else(|| self.layer_mean(flow, self.cells.nz - 1))

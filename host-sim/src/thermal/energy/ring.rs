@@ -272,6 +272,8 @@ impl RingModel {
             shell,
             temperature: temperature.clone(),
             ledger: part(tag),
+            journal_plate: None,
+            bore_plate: None,
             journal_fixed: None,
             bore_fixed: None,
         };

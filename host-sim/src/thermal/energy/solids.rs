@@ -210,3 +210,123 @@ impl Shell {
         s / v
     }
 }
+
+/// A flat plate under (or over) a thrust face's film, on one pad pitch of its polar grid:
+/// the runner's collar (`nt = 1`: it spins far faster than the heat diffuses around it, so
+/// each radial row's cells see the heat of the whole row, as the shaft sees a journal
+/// film's) or the pads' ring (`nt` the film's columns: fixed, 3-D). `nz` cells through its
+/// thickness from the film's surface (`m = 0`) to its back, on the film's rows; around, the
+/// pitch repeats (every pad alike); the inner and outer rims are adiabatic. The pads' ring is
+/// one solid across the feed grooves (the grooves are cut into it). The in-plane metric is
+/// the film's own: each row's column arc `arcs[j]` (m, `r_j Δθ`) and radial width `rows[j]`.
+#[derive(Clone, Debug)]
+pub struct Plate {
+    /// Thickness, m.
+    pub thickness: f64,
+    /// Thermal conductivity, W/(m K).
+    pub conductivity: f64,
+    /// Cells around the pitch: 1 (spinning) or the film's columns.
+    pub nt: usize,
+    /// The film's columns over the pitch.
+    pub nx: usize,
+    /// Cells through the thickness.
+    pub nz: usize,
+    /// Arc length of one film column on each row, m.
+    pub arcs: Vec<f64>,
+    /// Radial width of each row's cells, m.
+    pub rows: Vec<f64>,
+    /// A prescribed temperature behind the back face and the distance from it where it
+    /// holds, (K, m); `None`: an adiabatic back.
+    pub back: Option<(f64, f64)>,
+    /// First unknown.
+    pub offset: usize,
+}
+
+impl Plate {
+    /// Number of unknowns.
+    pub fn len(&self) -> usize {
+        self.nt * self.rows.len() * self.nz
+    }
+
+    /// Whether it has no unknowns.
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+
+    /// Unknown of cell (around `it`, row `j`, through the plate `m`: 0 at the film).
+    pub fn cell(&self, it: usize, j: usize, m: usize) -> usize {
+        self.offset + (it * self.rows.len() + j) * self.nz + m
+    }
+
+    /// The plate's cell around of film column `i`.
+    pub fn around(&self, i: usize) -> usize {
+        if self.nt == 1 {
+            0
+        } else {
+            i * self.nt / self.nx
+        }
+    }
+
+    fn dz(&self) -> f64 {
+        self.thickness / self.nz as f64
+    }
+
+    /// Film columns per plate cell around.
+    fn columns(&self) -> f64 {
+        self.nx as f64 / self.nt as f64
+    }
+
+    /// Resistance of a surface cell's half towards the film, m² K/W.
+    pub fn surface_resistance(&self) -> f64 {
+        0.5 * self.dz() / self.conductivity
+    }
+
+    /// Face area of a cell of row `j` towards the film (and through the plate), m².
+    fn area(&self, j: usize) -> f64 {
+        self.columns() * self.arcs[j] * self.rows[j]
+    }
+
+    /// Assembles the conduction (and the back, if prescribed).
+    pub(super) fn assemble(&self, sys: &mut Assembly) {
+        let (nt, nz, lam) = (self.nt, self.nz, self.conductivity);
+        let dz = self.dz();
+        let ny = self.rows.len();
+        let cols = self.columns();
+        for it in 0..nt {
+            for j in 0..ny {
+                let a = self.area(j);
+                for m in 0..nz {
+                    let c = self.cell(it, j, m);
+                    if m + 1 < nz {
+                        sys.link(c, self.cell(it, j, m + 1), lam * a / dz);
+                    }
+                    if nt > 1 {
+                        let n = self.cell((it + 1) % nt, j, m);
+                        sys.link(c, n, lam * self.rows[j] * dz / (cols * self.arcs[j]));
+                    }
+                    if j + 1 < ny {
+                        let arc = 0.5 * cols * (self.arcs[j] + self.arcs[j + 1]);
+                        let l = 0.5 * (self.rows[j] + self.rows[j + 1]);
+                        sys.link(c, self.cell(it, j + 1, m), lam * arc * dz / l);
+                    }
+                }
+                if let Some((t, l)) = self.back {
+                    sys.fixed_link(self.cell(it, j, nz - 1), t, lam * a / (0.5 * dz + l));
+                }
+            }
+        }
+    }
+
+    /// Mean temperature of the surface cells towards the film, K (by area).
+    pub fn surface_mean(&self, t: &[f64]) -> f64 {
+        let (mut s, mut w) = (0.0, 0.0);
+        for it in 0..self.nt {
+            for j in 0..self.rows.len() {
+                let a = self.area(j);
+                s += t[self.cell(it, j, 0)] * a;
+                w += a;
+            }
+        }
+        s / w
+    }
+}

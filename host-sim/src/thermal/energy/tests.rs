@@ -466,3 +466,264 @@ fn released_dissipation_follows_the_viscosity_to_the_closed_form() {
         0.9..=1.1,
     );
 }
+
+// ---- Thrust faces: one pad pitch of the polar film between the runner and the pads. ----
+
+const PAD_INNER: f64 = 0.008;
+const PAD_OUTER: f64 = 0.016;
+const PAD_GAP: f64 = 30e-6;
+const PADS: u8 = 8;
+
+/// A face of 8 pads with grooves `groove_deg` wide (0.2 mm deep), its land gap `PAD_GAP`,
+/// taper `taper` (m over 60 % of the arc), edges and supply at `supply` (Pa), and `cav`.
+fn thrust_face<C: Cavitation<f64>, const NX: usize, const NY: usize>(
+    groove_deg: f64,
+    cav: C,
+    fluid: Fluid<f64>,
+    taper: f64,
+    supply: f64,
+    centrifugal: bool,
+) -> whirl_kernel::Thrust<f64, C, NX, NY> {
+    let pads =
+        whirl_kernel::ThrustPads::new(PADS, groove_deg.to_radians(), 0.6, taper, PAD_GAP, 2e-4)
+            .unwrap();
+    let boundary = Boundary {
+        ambient_pressure: AMBIENT,
+        supply_pressure: supply,
+        edges: Edges::Ambient,
+    };
+    whirl_kernel::Thrust::new(
+        PAD_INNER,
+        PAD_OUTER,
+        pads,
+        cav,
+        fluid,
+        boundary,
+        centrifugal,
+    )
+    .unwrap()
+}
+
+/// The pads' mean flow field at `kin` (as the host's thrust film gives it) and the face's
+/// dissipation over its pads, W.
+fn thrust_flows<C: Cavitation<f64>, const NX: usize, const NY: usize>(
+    t: &whirl_kernel::Thrust<f64, C, NX, NY>,
+    kin: &whirl_kernel::ThrustKinematics<f64>,
+) -> (FlowField, f64) {
+    let n = t.n_pads();
+    let mut states = vec![FilmState::<f64, NX, NY>::new(AMBIENT); n];
+    let mut w = Box::new(Workspace::<f64, NX, NY>::new());
+    let opts = SolveOptions::default();
+    let out = t.solve(&mut states, &mut w, kin, &opts).unwrap();
+    let eta = t.film().fluid.viscosity.at(kin.temperature);
+    let mut f = Box::new(FilmFluxes::new());
+    let mut mean: Option<FlowField> = None;
+    for (k, s) in states.iter().enumerate() {
+        t.pad_fluxes_in(k, s, &mut w, kin, &opts.transient, &mut f)
+            .unwrap();
+        let pad = FlowField::of(&f, |_, _| eta);
+        mean.get_or_insert_with(|| pad.zeroed())
+            .add_scaled(&pad, 1.0 / n as f64)
+            .unwrap();
+    }
+    (mean.unwrap(), out.dissipation)
+}
+
+/// The adiabatic Couette limit of a thrust face: flat pads parallel to the runner with the
+/// grooves at the ambient pressure carry no pressure flow, only the Couette flow
+/// `u h/2` (per unit radial width) of the runner's `u = ω r`, so with adiabatic walls and
+/// no carry-over each row's bulk (flow-weighted) temperature rises from the groove's mixed
+/// temperature by `2 η u x/(ρ c_p h²)` at `x = r θ` past the groove's edge: a rise that grows
+/// as `r²` across the pad (the polar film's metric and speeds). The rim rows' half strips
+/// move with the rows beside them (the model's edge strips), so those two rows rise by the
+/// pair's shear over the pair's flow, `Σ η u² A/h / (ρ c_p Σ u h w/2)` per column (`A`, `w`
+/// each row's cell area and radial width). Exact for the upwind volumes at any grid (as
+/// the journal's): rounding only.
+#[test]
+fn adiabatic_couette_thrust_pad_bulk_temperature_rises_with_radius_squared() {
+    const RTOL: f64 = 1e-9;
+    const NZ: usize = 6;
+    let (nx, ny) = (30, 12);
+    // 9° = 6 cells of the 45° pitch: the groove's edges on faces (the nodes sit at half
+    // cells from the groove's centre), as the journal's Couette test has them, so each land
+    // node is whole cells downstream of the edge.
+    let t = thrust_face::<_, 30, 12>(9.0, HalfSommerfeld, oil(), 0.0, AMBIENT, false);
+    let kin = whirl_kernel::ThrustKinematics::steady(0.0, OMEGA, SUPPLY);
+    let (flow, _) = thrust_flows(&t, &kin);
+    let mut m = model(NZ, Side::Adiabatic, Side::Adiabatic, 0.0);
+    m.oil.conductivity = 1e-12;
+    let e = m.solve(&flow, &m.start(&flow)).unwrap();
+    assert!(e.ledger.rel_error() < RTOL, "{:?}", e.ledger);
+    let rc = 850.0 * 2000.0;
+    let t_g = e.temperature[e.cells.grooves[0]];
+    assert!(t_g > SUPPLY, "the groove's own shear warms its oil");
+    let width = flow.row_widths();
+    // Closed-form rise per column of row `jj` with the rows `merged` into it.
+    let rise = |merged: &[usize]| {
+        let (mut heat, mut q) = (0.0, 0.0);
+        for &j in merged {
+            let r = t.radius(j);
+            let u = OMEGA * r;
+            let dx = r * std::f64::consts::TAU / f64::from(PADS) / nx as f64;
+            heat += ETA * u * u / PAD_GAP * dx * width[j];
+            q += u * PAD_GAP / 2.0 * width[j];
+        }
+        heat / (rc * q)
+    };
+    let mut sc = vec![0.0; NZ];
+    let mut checked = 0;
+    let mut trailing = Vec::new();
+    for jj in 1..ny - 1 {
+        let r = t.radius(jj);
+        let u = OMEGA * r;
+        assert!((flow.journal_speed[jj] - u).abs() < 1e-12 * u);
+        super::profile::Profile::new(&[ETA; NZ]).couette_shares(u, 0.0, &mut sc);
+        let per_column = match jj {
+            1 => rise(&[0, 1]),
+            j if j == ny - 2 => rise(&[j, j + 1]),
+            j => rise(&[j]),
+        };
+        let first = (0..nx)
+            .find(|&i| {
+                flow.kind[i * ny + jj] == NodeKind::Supply
+                    && flow.kind[((i + 1) % nx) * ny + jj] != NodeKind::Supply
+            })
+            .unwrap();
+        let mut count = 0;
+        let mut i = (first + 1) % nx;
+        let mut last = 0.0;
+        while flow.kind[i * ny + jj] != NodeKind::Supply {
+            count += 1;
+            let n = i * ny + jj;
+            let bulk: f64 = (0..NZ).map(|k| sc[k] * e.cell(n, k)).sum();
+            let want = t_g + per_column * count as f64;
+            assert!(
+                (bulk - want).abs() < RTOL * (want - SUPPLY),
+                "row {jj}, column {i}: {bulk} vs {want}"
+            );
+            last = bulk - t_g;
+            checked += 1;
+            i = (i + 1) % nx;
+        }
+        if (2..ny - 2).contains(&jj) {
+            trailing.push((r, last));
+        }
+    }
+    assert!(checked > 200, "{checked}");
+    // The interior rows' trailing rise over r² is one constant across the pad.
+    let k0 = trailing[0].1 / trailing[0].0.powi(2);
+    for (r, rise) in &trailing {
+        assert!((rise / (r * r) - k0).abs() < RTOL * k0, "{r}: {rise}");
+    }
+}
+
+/// Conduction through a plate: with its film side held at `T₁` and its back at `T₂` the
+/// heat through the pads' ring (3-D, `nt` = the film's columns) and through the spinning
+/// runner (one cell around a row) is `λ A (T₁ − T₂)/t` with `A` one pitch's sector
+/// `θ_p (r_o² − r_i²)/2`: the film's rows (half rows at the rims, arcs `r_j Δθ`) integrate
+/// `r dr` exactly, and the volumes are exact for the linear profile.
+#[test]
+fn thrust_plates_conduct_their_sector() {
+    /// The sparse solve's own tolerance (measured 1.8e-11).
+    const RTOL: f64 = 1e-9;
+    let t = thrust_face::<_, 15, 8>(10.0, HalfSommerfeld, oil(), 2e-5, 3e5, false);
+    let kin = whirl_kernel::ThrustKinematics::steady(0.0, OMEGA, SUPPLY);
+    let (flow, _) = thrust_flows(&t, &kin);
+    let (lam, thick, t1, t2) = (40.0, 4e-3, 380.0, 330.0);
+    let pitch = std::f64::consts::TAU / f64::from(PADS);
+    let exact = lam * pitch * 0.5 * (PAD_OUTER.powi(2) - PAD_INNER.powi(2)) * (t1 - t2) / thick;
+    for nt in [1, flow.nx] {
+        let p = Plate {
+            thickness: thick,
+            conductivity: lam,
+            nt,
+            nx: flow.nx,
+            nz: 5,
+            arcs: flow.dx.clone(),
+            rows: flow.row_widths(),
+            back: Some((t2, 0.0)),
+            offset: 0,
+        };
+        let mut sys = Assembly::new(p.len());
+        p.assemble(&mut sys);
+        let g = |j: usize| {
+            let cols = flow.nx as f64 / nt as f64;
+            lam * cols * p.arcs[j] * p.rows[j] / (0.5 * thick / 5.0)
+        };
+        for it in 0..nt {
+            for j in 0..flow.ny {
+                sys.fixed_link(p.cell(it, j, 0), t1, g(j));
+            }
+        }
+        let temp = sys.solve().unwrap();
+        let mut q = 0.0;
+        for it in 0..nt {
+            for j in 0..flow.ny {
+                q += g(j) * (t1 - temp[p.cell(it, j, 0)]);
+            }
+        }
+        assert!((q - exact).abs() < RTOL * exact, "nt {nt}: {q} vs {exact}");
+        assert!((p.surface_mean(&temp) - (t1 - 0.1 * (t1 - t2))).abs() < 1e-9);
+    }
+}
+
+/// The discrete energy balance of a thrust face as `whirl thrust` meets it: tapered pads,
+/// grooves at 3 bar, two-phase with free-draining rims, the runner tilted and squeezing
+/// (each pad's flow differs, so their mean is the pitch's), the centrifugal flow, a
+/// viscosity falling with temperature, carry-over, the runner and the pads' ring with
+/// their backs held: the heat released equals the heat the oil carries away plus the heat
+/// through the backs to the direct solve's rounding, and the heat released is the face's
+/// dissipation per pad.
+#[test]
+fn conjugate_thrust_face_conserves_energy() {
+    const RTOL: f64 = 1e-9;
+    let mut fluid = oil();
+    fluid.viscosity = Viscosity::Exponential {
+        eta_ref: 0.008,
+        t_ref: 363.15,
+        beta: 0.0234,
+    };
+    let t = thrust_face::<_, 30, 12>(10.0, fixtures::two_phase(), fluid, 2.5e-5, 3e5, true);
+    let mut kin = whirl_kernel::ThrustKinematics::steady(0.0, OMEGA * 8.0, 363.15);
+    kin.tilt = [2e-4, -1e-4];
+    kin.axial_rate = -2e-3;
+    let (flow, dissipation) = thrust_flows(&t, &kin);
+    let mut m = model(
+        8,
+        Side::Plate {
+            thickness: 6e-3,
+            conductivity: 45.0,
+            nz: 5,
+            spins: true,
+            back: Some((375.0, 5e-3)),
+        },
+        Side::Plate {
+            thickness: 8e-3,
+            conductivity: 50.0,
+            nz: 4,
+            spins: false,
+            back: Some((365.0, 5e-3)),
+        },
+        0.8,
+    );
+    m.oil = host_oil(&fluid);
+    m.supply_temperature = 353.15;
+    let mut prev = m.start(&flow);
+    for _ in 0..3 {
+        let e = m.solve(&flow, &prev).unwrap();
+        let l = e.ledger;
+        assert!(l.rel_error() < RTOL, "{l:?}");
+        let per_pad = dissipation / f64::from(PADS);
+        assert!(
+            (l.sources - per_pad).abs() < 1e-12 * per_pad,
+            "released {} vs the face's {per_pad} per pad",
+            l.sources
+        );
+        assert!(
+            l.fixed.abs() > 1e-3 * l.sources,
+            "the backs take heat: {l:?}"
+        );
+        assert!(e.journal_plate.is_some() && e.bore_plate.is_some());
+        prev = e.temperature;
+    }
+}
