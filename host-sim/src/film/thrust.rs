@@ -668,6 +668,12 @@ impl super::FilmBearing for ThrustAsFilm {
     fn set_clearance_change(&mut self, _change: f64) -> Result<(), SimError> {
         Ok(())
     }
+    fn flow_field(&mut self) -> Result<crate::thermal::energy::FlowField, SimError> {
+        self.film.flow_field()
+    }
+    fn set_viscosity_field(&mut self, field: Option<(&[f64], &[f64])>) -> Result<(), SimError> {
+        self.film.set_viscosity_field(field)
+    }
 }
 
 /// The value of a table of `(x, y)` points (increasing in x) at `x`: linear between points,

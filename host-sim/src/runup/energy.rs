@@ -1,5 +1,7 @@
 //! The run-up's 3-D thermal state (`[thermal] model = "adiabatic"` or `"3d"`): each journal
-//! film and each semi-floating ring (its two films, the ring) is one conjugate energy system
+//! film, each semi-floating ring (its two films, the ring) and each thrust face without a
+//! temperature table (one pad pitch between the runner and the pads' ring, the pads' mean
+//! flow: [`crate::film::ThrustBearing::flow_field`]) is one conjugate energy system
 //! ([`crate::thermal::energy`]), solved on the thermal step from the step's time-mean flow
 //! fields; the films take the layers' viscosities back as node fields.
 //!
@@ -22,7 +24,8 @@
 //! temperatures) and hot clearances (from the solids' mean surface temperatures) are the
 //! targets the films ramp to, linearly over the next thermal step, as the lumped model's
 //! temperatures do. The shaft's ends and the housing's outside are held at the speed
-//! tables' temperatures at the update's speed (absent tables: adiabatic).
+//! tables' temperatures at the update's speed (absent tables: adiabatic); a thrust face's
+//! runner is held at the shaft's, the back of its pads' ring at the housing's.
 //!
 //! At the start the systems are iterated with the static equilibrium to their fixed point.
 
@@ -30,7 +33,7 @@ use crate::SimError;
 use crate::config::{RunUpCase, SolidsConfig, ThermalModel};
 use crate::film::FilmBearing;
 use crate::thermal::ClearanceLaw;
-use crate::thermal::energy::{Energy, EnergySolver, FlowField, JournalModel, Oil, RingModel};
+use crate::thermal::energy::{Energy, EnergySolver, FlowField, JournalModel, Oil, RingModel, Side};
 
 /// A film's node fields for the kernel: viscosity (Pa s) and temperature (K), row-major.
 pub(super) type NodeField = (Vec<f64>, Vec<f64>);
@@ -57,6 +60,10 @@ enum Films3d {
     Journal(usize, Option<ClearanceLaw>),
     /// A semi-floating ring: its inner and outer films' sites and clearance laws.
     Ring([usize; 2], [Option<ClearanceLaw>; 2]),
+    /// A thrust face without a temperature table between the runner and the pads: its site
+    /// and the pads' radial width (m). Its gap is the runner's axial position: no clearance
+    /// law.
+    Thrust(usize, f64),
 }
 
 /// One energy system of a run-up.
@@ -177,13 +184,31 @@ impl Group3d {
                     .map_or((0.0, 0.0), |r| (r.outer.radius, r.outer.clearance)),
             });
         }
+        for t in &case.thrust {
+            // A face with a temperature table keeps it (the seed's way for its thrust films).
+            if t.temperature_table.is_empty() {
+                let g = &t.geometry;
+                groups.push(Self {
+                    films: Films3d::Thrust(site, g.outer_radius - g.inner_radius),
+                    model: th.model,
+                    solids: th.solids.unwrap_or_default(),
+                    layers: th.layers,
+                    oil: crate::thermal::oil(&t.fluid),
+                    supply: th.supply_temperature.unwrap_or(t.fluid.temperature),
+                    carry_over: th.carry_over,
+                    inner: (0.5 * (g.inner_radius + g.outer_radius), t.land_gap),
+                    outer: (0.0, 0.0),
+                });
+            }
+            site += 1;
+        }
         groups
     }
 
     /// The sites of the group's films.
     pub(super) fn sites(&self) -> Vec<usize> {
         match &self.films {
-            Films3d::Journal(s, _) => vec![*s],
+            Films3d::Journal(s, _) | Films3d::Thrust(s, _) => vec![*s],
             Films3d::Ring(s, _) => s.to_vec(),
         }
     }
@@ -216,28 +241,20 @@ impl Group3d {
         };
         let (targets, temperature, error) = match &self.films {
             Films3d::Journal(site, law) => {
-                let (journal, bore) = crate::thermal::journal_sides(
+                let sides = crate::thermal::journal_sides(
                     self.model,
                     &self.solids,
                     self.inner.0,
                     shaft,
                     housing,
                 );
-                let model = JournalModel {
-                    nz: self.layers,
-                    oil: self.oil,
-                    supply_temperature: self.supply,
-                    carry_over: self.carry_over,
-                    radius: self.inner.0,
-                    clearance: self.inner.1,
-                    journal,
-                    bore,
-                };
-                let f = flow(*site)?;
-                let (previous, at) = run.iterate_from(model.start(f));
-                let e = model.solve_released(&mut run.solver, f, &previous, at.as_deref())?;
-                let err = e.ledger.rel_error();
-                (vec![target(*site, &e, f, law)], e.temperature, err)
+                self.single(run, *site, flow(*site)?, sides, law, &target)?
+            }
+            // The runner's back at the shaft's table, the pads' ring's at the housing's.
+            Films3d::Thrust(site, width) => {
+                let sides =
+                    crate::thermal::thrust_sides(self.model, &self.solids, *width, shaft, housing);
+                self.single(run, *site, flow(*site)?, sides, &None, &target)?
             }
             Films3d::Ring([si, so], [li, lo]) => {
                 let model = RingModel {
@@ -270,6 +287,34 @@ impl Group3d {
         run.before = std::mem::replace(&mut run.last, temperature);
         run.iterations += run.solver.stats().iterations as u64;
         Ok((targets, error))
+    }
+}
+
+impl Group3d {
+    /// The update of a group of one film between `sides` ([`Group3d::update`]).
+    fn single(
+        &self,
+        run: &mut GroupRun,
+        site: usize,
+        f: &FlowField,
+        (journal, bore): (Side, Side),
+        law: &Option<ClearanceLaw>,
+        target: &impl Fn(usize, &Energy, &FlowField, &Option<ClearanceLaw>) -> Target,
+    ) -> Result<(Vec<Target>, Vec<f64>, f64), SimError> {
+        let model = JournalModel {
+            nz: self.layers,
+            oil: self.oil,
+            supply_temperature: self.supply,
+            carry_over: self.carry_over,
+            radius: self.inner.0,
+            clearance: self.inner.1,
+            journal,
+            bore,
+        };
+        let (previous, at) = run.iterate_from(model.start(f));
+        let e = model.solve_released(&mut run.solver, f, &previous, at.as_deref())?;
+        let err = e.ledger.rel_error();
+        Ok((vec![target(site, &e, f, law)], e.temperature, err))
     }
 }
 

@@ -24,9 +24,9 @@
 //! At the start the thermal state is iterated with the static equilibrium to its fixed
 //! point.
 //!
-//! With a 3-D model (`"adiabatic"`, `"3d"`) the journal films and rings are 3-D energy
-//! systems ([`super::energy`]) and take node fields, on the same thermal step and ramp; the
-//! thrust faces without a temperature table keep the lumped balance here.
+//! With a 3-D model (`"adiabatic"`, `"3d"`) the journal films, rings and thrust faces
+//! without a temperature table are 3-D energy systems ([`super::energy`]) and take node
+//! fields, on the same thermal step and ramp.
 
 use super::Model;
 use super::energy::{Group3d, GroupRun, NodeField, apply_field};
@@ -184,8 +184,9 @@ impl RunUpThermal {
             }
         }
         for t in &case.thrust {
-            // A face with a temperature table keeps it (the seed's way for its thrust films).
-            if t.temperature_table.is_empty() {
+            // A face with a temperature table keeps it (the seed's way for its thrust films);
+            // with a 3-D model the others are 3-D groups.
+            if t.temperature_table.is_empty() && !th.model.is_3d() {
                 groups.push(Group::Alone(Box::new(film_model(site, &t.fluid, None))));
             }
             site += 1;

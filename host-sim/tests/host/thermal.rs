@@ -579,3 +579,90 @@ fn three_d_run_up_refuses_a_full_floating_ring() {
         "{e}"
     );
 }
+
+/// The run-up's 3-D thrust faces against `whirl thrust`: the reference turbocharger with
+/// `model = "3d"` iterates its thermal state with the static equilibrium at the start
+/// (here 20 000 rpm); each thrust face's energy system there (one pad pitch, the runner held at the
+/// shaft table's temperature, the pads' ring at the housing table's) must be the one the
+/// statics find for the same face alone at the same gap, speed, oil and solids. Two paths:
+/// the run-up's start sweeps with the dissipation following the viscosity
+/// (`solve_released`) against the statics' relaxed Picard iteration. The tolerance: the
+/// start's sweeps stop at 1e-3 K and the run-up's face sees the collar's small tilt under
+/// the rotor's weight, whose effect on the pads' mean is second order.
+#[test]
+fn three_d_run_up_thrust_faces_start_where_the_statics_put_them() {
+    const TEMPERATURE_ATOL: f64 = 5e-3;
+    let text = edited_example(
+        "turbocharger.toml",
+        &[("model = \"lumped\" ", "model = \"3d\" ")],
+    );
+    let mut case = whirl_sim::runup::RunUpCase::from_toml(&text).unwrap();
+    for f in &mut case.film {
+        (f.grid.nx, f.grid.ny) = (32, 8);
+    }
+    // Started at 20 000 rpm, where the faces' oil warms by several kelvin.
+    case.speed.min_rpm = 20000.0;
+    let rotor = case.rotor(&crate::support::examples_dir()).unwrap();
+    let run = whirl_sim::runup::RunUp::new(&case, &rotor).unwrap();
+    let s = run.sample();
+    let names = run.film_names();
+    let table = |t: &[[f64; 2]], rpm: f64| {
+        let (a, b) = (t[0], t[t.len() - 1]);
+        a[1] + (b[1] - a[1]) * ((rpm - a[0]) / (b[0] - a[0])).clamp(0.0, 1.0)
+    };
+    let th = &case.thermal;
+    for face in &case.thrust {
+        let k = names.iter().position(|n| *n == face.name).unwrap();
+        let f = &s.films[k];
+        let g = &face.geometry;
+        let statics = format!(
+            "[geometry]\ninner_radius = {}\nouter_radius = {}\npads = {}\ngroove_deg = {}\n\
+             taper_fraction = {}\ntaper_depth = {}\n\
+             [fluid]\ndensity = 850.0\ntemperature = 363.15\n\
+             exponential = {{ eta_ref = 0.008, t_ref = 363.15, beta = 0.0234 }}\n\
+             [operating]\nspeed_rpm = {}\ngap = {}\nsupply_pressure = {}\n\
+             [cavitation]\nmodel = \"two-phase\"\n[grid]\nper_pad = {:?}\n\
+             [thermal]\nmodel = \"3d\"\nsupply_temperature = {}\ncarry_over = {}\n\
+             journal_temperature = {}\nbore_temperature = {}\n",
+            g.inner_radius,
+            g.outer_radius,
+            g.pads,
+            g.groove_deg,
+            g.taper_fraction,
+            g.taper_depth,
+            s.speed_rpm,
+            face.land_gap + f.position[0],
+            face.supply_pressure.unwrap(),
+            face.grid.per_pad,
+            th.supply_temperature.unwrap(),
+            th.carry_over,
+            table(&th.shaft_temperature, s.speed_rpm),
+            table(&th.housing_temperature, s.speed_rpm),
+        );
+        let r = whirl_sim::cli::thrust::solve(&ThrustCase::from_toml(&statics).unwrap()).unwrap();
+        println!(
+            "{} at {:.0} rpm, gap {:.4e} m: run-up {:.4} K (runner {:.4}, pads {:.4}), statics {:.4} K (runner {:.4}, pads {:.4})",
+            face.name,
+            s.speed_rpm,
+            face.land_gap + f.position[0],
+            f.temperature,
+            f.solids[0],
+            f.solids[1],
+            r.thermal.mean_temperature_K,
+            r.thermal.journal_temperature_K,
+            r.thermal.bore_temperature_K
+        );
+        assert!(f.temperature > th.supply_temperature.unwrap() + 1.0);
+        for (a, b) in [
+            (f.temperature, r.thermal.mean_temperature_K),
+            (f.solids[0], r.thermal.journal_temperature_K),
+            (f.solids[1], r.thermal.bore_temperature_K),
+        ] {
+            assert!(
+                (a - b).abs() < TEMPERATURE_ATOL,
+                "{}: {a} vs {b}",
+                face.name
+            );
+        }
+    }
+}
