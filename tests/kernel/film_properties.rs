@@ -1241,31 +1241,88 @@ fn half_sommerfeld_equals_two_phase_in_a_full_film() {
 /// footprint entered the faces, the volumes and the force integrals: 4.6 %, 2.1 % and
 /// 0.29 %, a sawtooth that jumped as an edge crossed a node).
 const RTOL_GROOVE_EDGE_POSITION: f64 = 0.01;
-/// The firmware's 32 × 8 misses the 1 % (measured 2.6 % both models; before: 5.7 %). Two
-/// parts: the grid's own sub-cell rotation error, which the grooves do not cause (turning
-/// the journal alone in the plain bore moves the force by 0.7 % two-phase and 1.2 %
-/// half-Sommerfeld there: the minimum film and the rupture line between nodes), and the
-/// solution near grooves 1.8 cells wide, held at the supply pressure on one or two nodes
-/// of a row as their edges move. Not the quadrature's: without the axial end corrections
-/// the spread is 2.7 % as well, and moving a share of an edge column's end corrections to
-/// its neighbour (the strip between the groove's edge and the cell boundary) moved it by
-/// ±0.1 % only (measured, then dropped). Bound with a third of margin; left open in the
-/// film-fidelity work.
+/// The firmware's 32 × 8 misses the 1 % (measured 2.6 % both models; before: 5.7 %); bound
+/// with a third of margin. Where the 2.6 % comes from is measured by
+/// [`axial_groove_edges_alone_and_the_journal_alone`]: the groove edges' own part is 2.9 %,
+/// the journal's (the grid's rotation error) 1.2-1.3 %, the two partly cancelling in the
+/// whole turn.
 const RTOL_GROOVE_EDGE_POSITION_32X8: f64 = 0.035;
 
+/// The whole turn of [`axial_groove_force_is_independent_of_the_edge_position`] moves two
+/// things through the cells at once: the groove edges and the journal's pressure field (the
+/// minimum film, the peak, the rupture line), and a grid has a sub-cell error for each. Here
+/// they are moved one at a time, each against the 160 × 26 film of the same geometry (the
+/// physics changes with either turn alone): the spread over the cell of the difference
+/// between the grid's force and the reference's, relative to the reference force.
+///
+/// The groove edges alone (the grooves turned through a cell, the journal's pose held on the
+/// grid) — the acceptance's own measure, "force independent of where the groove edge falls in
+/// a cell": measured two-phase / half-Sommerfeld 0.27 % / 0.18 % at 80 × 13, within the 1 %.
+const RTOL_GROOVE_EDGES_ALONE: f64 = 0.01;
+/// ... at 48 × 10: measured 1.09 % / 0.996 %: two-phase just over the 1 % that the whole turn
+/// meets there (0.93 %: the journal's part, below, cancels some of it). Bound with a third of
+/// margin.
+const RTOL_GROOVE_EDGES_ALONE_48X10: f64 = 0.015;
+/// ... at 32 × 8: measured 2.92 % / 2.97 %: the groove edges themselves, not the grid's
+/// rotation error, are what misses the 1 % on the firmware's grid. Measured splits of it
+/// (not asserted: they need the film's integrals of a given pressure field):
+///
+/// - the solution and the quadrature take about equal parts: the 32 × 8 integrals applied to
+///   the 160 × 29 solution sampled at the 32 × 8 nodes (the grids' nodes coincide) spread by
+///   1.2 % / 1.9 % as the whole bearing turns, the 32 × 8 solution against those sampled
+///   values by 2.1 % / 2.2 % (the 160 × 29 film itself moves by 0.2 % over these turns);
+/// - most of the solution's part sits at the grooves' axial ends: through grooves (over the
+///   whole width, no ends) leave 0.6 % / 0.3 % of it, grooves of 45 % to 65 % of the width
+///   0.9 % to 1.5 %, the 70 % grooves here 2.1 % / 2.2 % (their ends 5 % of a row spacing
+///   from the first land row). Beside a groove's axial end the first land row is held near
+///   the supply pressure on the columns of the fed nodes only: the edge across the width is
+///   placed inside its cell, the groove's extent along that row is not;
+/// - the pressure the grooves shape is not resolved at 32 cells: the lower groove cuts the
+///   film's 20 bar peak down to the supply pressure over 1.6 cells, and the 5 bar hump
+///   between its trailing edge and the minimum film is 2.5 cells wide.
+///
+/// Tried and measured, then dropped (none reaches 1 %): the first Euler-Maclaurin correction
+/// of the circumferential integrals at each groove edge (the quadratic through the edge and
+/// the two land nodes: the quadrature's part 1.2 % → 0.7 % / 1.9 % → 1.5 %, the whole turn
+/// 2.6 % → 2.4 % / 2.2 %); the faces beside a groove's edge as wide as the land volumes
+/// they bound (their conductances scaled to the volumes' extents: the whole turn 2.6 % →
+/// 2.4 % / 2.3 %, through grooves worse, 1.6 % → 2.2 % / 1.8 % → 2.0 %); the exact
+/// integral of the positive part of the linear interpolant for half-Sommerfeld's clip (the plain bore's rotation error 1.2 % → 0.3 % of its force, the grooved film's 2.6 %
+/// unchanged). Splitting by the plain bore at the same pose (grooved − plain) does not
+/// measure the grooves' part: the grooves take the plain film's peak into their supply (the
+/// plain bore carries 1.8 kN here, the grooved one 0.93 kN), so its rotation error is not the
+/// grooved film's, and the difference spreads by 2.9 % / 4.5 % (two-phase with held edges: a
+/// plain bore has no supply to drain them), more than the grooved film itself.
+const RTOL_GROOVE_EDGES_ALONE_32X8: f64 = 0.035;
+/// The journal alone (its displacement turned through a cell, the grooves held on the grid):
+/// the grid's own rotation error, the minimum film, the peak and the rupture line falling
+/// between nodes; measured 0.41 % / 0.24 % at 48 × 10, 0.08 % / 0.10 % at 80 × 13.
+const RTOL_JOURNAL_TURN: f64 = 0.01;
+/// ... at 32 × 8: measured 1.31 % / 1.16 % (the plain bore at the same pose: 0.7 % / 1.2 % of
+/// its own force). Bound with a half of margin.
+const RTOL_JOURNAL_TURN_32X8: f64 = 0.02;
+/// The reference's own part: the 160 × 26 film's force against the 320 × 52 one's moves by
+/// at most 0.064 % over the largest of these turns, a 32 × 8 cell, either turn alone
+/// (two-phase, measured once: the 320 × 52 solves take 20 s), a fifteenth of the smallest
+/// bound above.
+const REFERENCE_SPREAD: f64 = 6.4e-4;
+
+/// Force on the journal in the grid's frame with the two axial grooves turned by
+/// `groove_turn` and the journal's displacement by `journal_turn` (rad).
 fn grooved_pair_force<C: Cavitation<f64>, const NX: usize, const NY: usize>(
     cav: C,
-    turn: f64,
+    groove_turn: f64,
+    journal_turn: f64,
 ) -> [f64; 2] {
     let g = [
         AxialGroove {
-            centre: FRAC_PI_2 + turn,
+            centre: FRAC_PI_2 + groove_turn,
             span: 0.35,
             length: 0.7 * PLAIN_WIDTH,
             depth: 2e-4,
         },
         AxialGroove {
-            centre: -FRAC_PI_2 + turn,
+            centre: -FRAC_PI_2 + groove_turn,
             span: 0.35,
             length: 0.7 * PLAIN_WIDTH,
             depth: 2e-4,
@@ -1289,7 +1346,7 @@ fn grooved_pair_force<C: Cavitation<f64>, const NX: usize, const NY: usize>(
     )
     .unwrap();
     // Load downwards: the journal sits below the centre, between the grooves.
-    let a = -FRAC_PI_2 + 0.5 + turn;
+    let a = -FRAC_PI_2 + 0.5 + journal_turn;
     let e = 0.6 * PLAIN_CLEARANCE;
     let (mut s, mut ws) = boxed::<f64, NX, NY>(AMBIENT);
     let o = j
@@ -1300,17 +1357,42 @@ fn grooved_pair_force<C: Cavitation<f64>, const NX: usize, const NY: usize>(
             &SolveOptions::default(),
         )
         .unwrap();
-    rotate(o.force, -turn)
+    o.force
 }
 
+/// Turns per cell of the sweeps.
+const TURN_STEPS: usize = 8;
+
 fn groove_edge_spread<C: Cavitation<f64>, const NX: usize, const NY: usize>(cav: C) -> f64 {
-    const STEPS: usize = 8;
     let dth = TAU / NX as f64;
-    let f0 = grooved_pair_force::<C, NX, NY>(cav, 0.0);
+    let f0 = grooved_pair_force::<C, NX, NY>(cav, 0.0, 0.0);
     let mut worst: f64 = 0.0;
-    for k in 1..=STEPS {
-        let f = grooved_pair_force::<C, NX, NY>(cav, dth * k as f64 / STEPS as f64);
+    for k in 1..=TURN_STEPS {
+        let t = dth * k as f64 / TURN_STEPS as f64;
+        let f = rotate(grooved_pair_force::<C, NX, NY>(cav, t, t), -t);
         worst = worst.max(norm2([f[0] - f0[0], f[1] - f0[1]]) / norm2(f0));
+    }
+    worst
+}
+
+/// The spread over a cell of the `NX × NY` film's force error against the 160 × 26 film of
+/// the same geometry, with the grooves turned (`grooves`) or the journal (`!grooves`) by
+/// fractions of an `NX` cell, relative to the reference force at the start.
+fn error_spread<C: Cavitation<f64>, const NX: usize, const NY: usize>(
+    cav: C,
+    grooves: bool,
+) -> f64 {
+    let dth = TAU / NX as f64;
+    let mut first = None;
+    let mut worst: f64 = 0.0;
+    for k in 0..=TURN_STEPS {
+        let t = dth * k as f64 / TURN_STEPS as f64;
+        let (tg, tj) = if grooves { (t, 0.0) } else { (0.0, t) };
+        let f = grooved_pair_force::<C, NX, NY>(cav, tg, tj);
+        let r = grooved_pair_force::<C, 160, 26>(cav, tg, tj);
+        let e = [f[0] - r[0], f[1] - r[1]];
+        let (e0, n0) = *first.get_or_insert((e, norm2(r)));
+        worst = worst.max(norm2([e[0] - e0[0], e[1] - e0[1]]) / n0);
     }
     worst
 }
@@ -1367,5 +1449,79 @@ fn axial_groove_force_is_independent_of_the_edge_position() {
             spread < tol,
             "{name}: force moves by {spread:e} with the groove edge position"
         );
+    }
+}
+
+#[test]
+fn axial_groove_edges_alone_and_the_journal_alone() {
+    let tp = fixtures::two_phase::<f64>();
+    let hs = HalfSommerfeld;
+    // (name, groove edges alone, journal alone, their bounds)
+    let rows = [
+        (
+            "two-phase 32x8",
+            error_spread::<_, 32, 8>(tp, true),
+            error_spread::<_, 32, 8>(tp, false),
+            RTOL_GROOVE_EDGES_ALONE_32X8,
+            RTOL_JOURNAL_TURN_32X8,
+        ),
+        (
+            "two-phase 48x10",
+            error_spread::<_, 48, 10>(tp, true),
+            error_spread::<_, 48, 10>(tp, false),
+            RTOL_GROOVE_EDGES_ALONE_48X10,
+            RTOL_JOURNAL_TURN,
+        ),
+        (
+            "two-phase 80x13",
+            error_spread::<_, 80, 13>(tp, true),
+            error_spread::<_, 80, 13>(tp, false),
+            RTOL_GROOVE_EDGES_ALONE,
+            RTOL_JOURNAL_TURN,
+        ),
+        (
+            "half-Sommerfeld 32x8",
+            error_spread::<_, 32, 8>(hs, true),
+            error_spread::<_, 32, 8>(hs, false),
+            RTOL_GROOVE_EDGES_ALONE_32X8,
+            RTOL_JOURNAL_TURN_32X8,
+        ),
+        (
+            "half-Sommerfeld 48x10",
+            error_spread::<_, 48, 10>(hs, true),
+            error_spread::<_, 48, 10>(hs, false),
+            RTOL_GROOVE_EDGES_ALONE_48X10,
+            RTOL_JOURNAL_TURN,
+        ),
+        (
+            "half-Sommerfeld 80x13",
+            error_spread::<_, 80, 13>(hs, true),
+            error_spread::<_, 80, 13>(hs, false),
+            RTOL_GROOVE_EDGES_ALONE,
+            RTOL_JOURNAL_TURN,
+        ),
+    ];
+    for (name, edges, journal, _, _) in rows {
+        println!(
+            "{name}: force error spread against 160x26 as the groove edges alone cross a cell \
+             {edges:.2e}, as the journal alone does {journal:.2e}"
+        );
+    }
+    for (name, edges, journal, tol_edges, tol_journal) in rows {
+        assert!(
+            edges < tol_edges,
+            "{name}: the groove edges alone move the force by {edges:e}"
+        );
+        assert!(
+            journal < tol_journal,
+            "{name}: the journal's turn alone moves the force by {journal:e}"
+        );
+        // What is measured must stand clear of the reference's own variation.
+        assert!(edges > 2.0 * REFERENCE_SPREAD, "{name}: precondition");
+    }
+    // The groove edges' part converges at second order: each refinement (x1.5, x1.67) cuts
+    // it at least by half (measured x2.7 and x4).
+    for m in [0, 3] {
+        assert!(rows[m + 1].1 < 0.5 * rows[m].1 && rows[m + 2].1 < 0.5 * rows[m + 1].1);
     }
 }
