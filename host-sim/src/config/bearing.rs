@@ -435,17 +435,6 @@ impl BearingCase {
         }
         self.thermal.validate(self.ring.is_some())?;
         if let Some(r) = &self.ring {
-            // The torque balance's bracket puts the ring at rest on its contact, where the
-            // outer film's equilibrium under a 3-D viscosity field did not converge (measured
-            // on the example ring): not offered until that is solved.
-            if self.thermal.model == super::ThermalModel::ThreeD
-                && r.kind == super::RingKind::FullFloating
-            {
-                return Err(SimError::config(
-                    "thermal.model",
-                    "\"3d\" is offered for semi-floating rings so far; a full-floating ring takes \"isothermal\", \"lumped\" or \"adiabatic\"",
-                ));
-            }
             r.validate("ring.", g)?;
             if op.position.is_some() {
                 return Err(SimError::config(

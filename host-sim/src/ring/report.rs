@@ -44,10 +44,11 @@ pub struct RingResult {
     pub oil_balance_rel_error: f64,
     /// Total power loss, W.
     pub power_loss_W: f64,
-    /// Film temperatures (inner, outer), K: the fluid temperature, or the lumped energy
-    /// balance's with `[thermal] model = "lumped"`.
+    /// Film temperatures (inner, outer), K: the fluid temperature, the lumped energy
+    /// balance's with `[thermal] model = "lumped"`, or each film's mean oil temperature with
+    /// the 3-D models.
     pub film_temperatures_K: [f64; 2],
-    /// `"isothermal"` or `"lumped"`.
+    /// `"isothermal"`, `"lumped"`, `"adiabatic"` or `"3d"`.
     pub thermal_model: String,
     /// Ring temperature, K (the lumped model's; the fluid temperature when isothermal).
     pub ring_temperature_K: f64,
@@ -137,7 +138,19 @@ pub fn run(case: &BearingCase) -> Result<RingResult, SimError> {
     let viscosity = case.fluid.kernel().viscosity;
     let reynolds =
         |c: f64, t: f64| modified_reynolds(case.fluid.density, omega, c, viscosity.at(t));
-    let [ti, to] = st.temperatures;
+    let supply_t = th.supply_temperature.unwrap_or(case.fluid.temperature);
+    let three_d = st.energy.as_ref().map(|f| {
+        [
+            three_d_report(f, true, supply_t, fr.inner.mean_clearance()),
+            three_d_report(f, false, supply_t, fr.outer.mean_clearance()),
+        ]
+    });
+    // Under the 3-D models each film's temperature is its oil's mean (the films' viscosity
+    // is a field; the mean stands for it in the figures that take one temperature).
+    let [ti, to] = match &three_d {
+        Some([i, o]) => [i.mean_temperature_K, o.mean_temperature_K],
+        None => st.temperatures,
+    };
     let inner = FilmReport::new(
         &st.inner,
         fr.inner_clearance,
@@ -148,7 +161,6 @@ pub fn run(case: &BearingCase) -> Result<RingResult, SimError> {
         fr.outer_clearance,
         reynolds(ring.outer.clearance, to),
     );
-    let supply_t = th.supply_temperature.unwrap_or(case.fluid.temperature);
     let supply = st.outer.load.supply_flow + st.inner.load.channel_flow;
     let side = st.outer.load.side_flow + st.inner.load.side_flow;
     Ok(RingResult {
@@ -175,7 +187,7 @@ pub fn run(case: &BearingCase) -> Result<RingResult, SimError> {
         channel_flows_m3_s: st.inner.load.channel_flows[..fr.channels].to_vec(),
         side_flow_m3_s: side,
         power_loss_W: st.inner.load.power_loss + st.outer.load.power_loss,
-        film_temperatures_K: st.temperatures,
+        film_temperatures_K: [ti, to],
         thermal_model: th.model.name().into(),
         ring_temperature_K: match (&st.thermal, &st.energy) {
             (Some(t), _) => t.ring,
@@ -185,18 +197,18 @@ pub fn run(case: &BearingCase) -> Result<RingResult, SimError> {
                 .unwrap_or_else(|| f.energy.inner.bore_surface(&f.inner)),
             _ => case.fluid.temperature,
         },
-        inner_thermal: match (&st.thermal, &st.energy) {
+        inner_thermal: match (&st.thermal, &three_d) {
             (Some(t), _) => ThermalReport::of(&t.inner, fr.inner.mean_clearance()),
-            (_, Some(f)) => three_d_report(f, true, supply_t, fr.inner.mean_clearance()),
+            (_, Some([i, _])) => *i,
             _ => ThermalReport::isothermal(
                 ti,
                 st.inner.load.flows.dissipation,
                 fr.inner.mean_clearance(),
             ),
         },
-        outer_thermal: match (&st.thermal, &st.energy) {
+        outer_thermal: match (&st.thermal, &three_d) {
             (Some(t), _) => ThermalReport::of(&t.outer, fr.outer.mean_clearance()),
-            (_, Some(f)) => three_d_report(f, false, supply_t, fr.outer.mean_clearance()),
+            (_, Some([_, o])) => *o,
             _ => ThermalReport::isothermal(
                 to,
                 st.outer.load.flows.dissipation,

@@ -129,6 +129,9 @@ impl FloatingRing {
         g: [f64; 2],
         omega: f64,
     ) -> Result<RingState, SimError> {
+        if self.energy.is_some() && self.kind == RingKind::FullFloating {
+            return self.three_d_spinning(load, g, omega);
+        }
         let (_, st) = ring_speed_statics(self.kind, omega, "full-floating ring", |w| {
             let st = self.at_ring_speed(load, g, omega, w)?;
             Ok((
@@ -210,14 +213,48 @@ impl FloatingRing {
         omega: f64,
         ring_speed: f64,
     ) -> Result<RingState, SimError> {
+        self.three_d_loop(|ring| ring.isothermal(load, g, omega, ring_speed))
+    }
+
+    /// A full-floating ring with the 3-D model: the torque balance inside the fixed point.
+    /// Each iterate finds the ring's speed and both films' equilibria at the films' current
+    /// viscosity fields, then solves the energy of that state (the spinning ring one cell
+    /// around: it averages its films' heat). Solving the whole 3-D fixed point at each trial
+    /// speed instead put the bracket's end at rest, where the outer film carries the ring on
+    /// its contact and the fixed point of its thin, hot contact zone did not converge.
+    fn three_d_spinning(
+        &mut self,
+        load: [f64; 2],
+        g: [f64; 2],
+        omega: f64,
+    ) -> Result<RingState, SimError> {
+        let kind = self.kind;
+        self.three_d_loop(|ring| {
+            let (_, st) = ring_speed_statics(kind, omega, "full-floating ring", |w| {
+                let st = ring.isothermal(load, g, omega, w)?;
+                Ok((
+                    st.inner.load.torque_bushing + st.outer.load.torque_journal,
+                    st,
+                ))
+            })?;
+            Ok(st)
+        })
+    }
+
+    /// The 3-D fixed point around `solve` (both films' statics at their current viscosity
+    /// fields and clearances; its last solves are the state returned).
+    fn three_d_loop(
+        &mut self,
+        mut solve: impl FnMut(&mut Self) -> Result<RingState, SimError>,
+    ) -> Result<RingState, SimError> {
         use crate::thermal::{FIXED_POINT_ITERATIONS, FIXED_POINT_RELAXATION, FIXED_POINT_TOL};
         let Some(th) = self.energy.clone() else {
-            return self.isothermal(load, g, omega, ring_speed);
+            return solve(self);
         };
         let mut state: Option<Vec<f64>> = None;
         let mut solver = crate::thermal::energy::EnergySolver::new();
         for _ in 0..FIXED_POINT_ITERATIONS {
-            let mut st = self.isothermal(load, g, omega, ring_speed)?;
+            let mut st = solve(self)?;
             let fi = self.inner.flow_field()?;
             let fo = self.outer.flow_field()?;
             let prev = state.take().unwrap_or_else(|| th.model.start(&fi, &fo));

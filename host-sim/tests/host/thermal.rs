@@ -308,6 +308,190 @@ fn a_three_d_thrust_face_heats_its_oil_and_keeps_the_isoviscous_film() {
     assert!(adiabatic.axial_force_N < iso.axial_force_N);
 }
 
+/// The 3-D models of `whirl bearing` (`"adiabatic"`, `"3d"`): the lumped model's JSON keys,
+/// the discrete energy balance to the acceptance's 1e-9, and the physics in order:
+/// adiabatic walls keep every watt in the oil and run hottest; the conducting shaft and
+/// housing take heat and cool the film; without a viscosity–temperature dependence the
+/// film's equilibrium is the isothermal one (the temperature then feeds nothing back).
+#[test]
+fn three_d_journal_keys_balance_and_limits() {
+    /// The discrete system's energy balance (direct sparse solve: rounding).
+    const ENERGY_3D_RTOL: f64 = 1e-9;
+    let walls = "journal_temperature = 330.0\nbore_temperature = 325.0\n";
+    let lumped = journal(0.03, &format!("{LUMPED}{walls}"));
+    let adiabatic = journal(0.03, "\n[thermal]\nmodel = \"adiabatic\"\n");
+    let cond = journal(0.03, &format!("\n[thermal]\nmodel = \"3d\"\n{walls}"));
+    let keys = |r: &BearingResult| {
+        let v = serde_json::to_value(r).unwrap();
+        let mut k: Vec<String> = v.as_object().unwrap().keys().cloned().collect();
+        k.sort();
+        k
+    };
+    assert_eq!(keys(&lumped), keys(&cond));
+    for (name, r) in [("adiabatic", &adiabatic), ("3d", &cond)] {
+        let t = &r.thermal;
+        println!("{name}: eps {:.4}, {t:?}", r.film.eccentricity_ratio);
+        assert_eq!(r.thermal_model, name);
+        assert!(r.thermal_iterations > 1);
+        assert!(t.energy_balance_rel_error < ENERGY_3D_RTOL, "{name}");
+        assert!(
+            (t.heat_to_oil_W + t.heat_to_solids_W - t.dissipation_W).abs()
+                < ENERGY_3D_RTOL * t.dissipation_W
+        );
+        // The heat the 3-D film releases is the film's friction power (the kernel's
+        // dissipation at the converged viscosity field; the power loss is the torque's,
+        // which differs by the Euler-Maclaurin correction of the edges' half cells).
+        assert!((t.dissipation_W - r.film.power_loss_W).abs() < 0.01 * r.film.power_loss_W);
+        assert!(t.max_temperature_K > t.mean_temperature_K);
+        assert!(t.mean_temperature_K > 323.15);
+    }
+    assert_eq!(adiabatic.thermal.heat_to_solids_W, 0.0);
+    assert!(cond.thermal.heat_to_solids_W > 0.0);
+    assert!(adiabatic.thermal.mean_temperature_K > cond.thermal.mean_temperature_K);
+    assert!(adiabatic.thermal.max_temperature_K > cond.thermal.max_temperature_K);
+    // Hotter oil is thinner: the adiabatic film runs more eccentric.
+    assert!(adiabatic.film.eccentricity_ratio > cond.film.eccentricity_ratio);
+    let iso = journal(0.0, "");
+    let flat = journal(0.0, "\n[thermal]\nmodel = \"adiabatic\"\n");
+    assert!((flat.film.eccentricity_ratio - iso.film.eccentricity_ratio).abs() < 1e-9);
+    assert!(flat.thermal.mean_temperature_K > 323.15 + 1.0);
+}
+
+/// A floating ring with the 3-D models (the example ring, exponential oil): the lumped
+/// ring's JSON keys, the whole system's energy balance to 1e-9; adiabatic, the inner film
+/// keeps its heat (none to the walls) and runs hotter than with the solids conducting; with
+/// them, the ring takes the inner film's heat and passes it on (the outer film then takes
+/// heat from the ring: a negative heat to solids) and sits between the inner film and the
+/// housing.
+#[test]
+fn three_d_floating_ring_balances_and_passes_its_heat_on() {
+    const ENERGY_3D_RTOL: f64 = 1e-9;
+    let text = |model: &str| {
+        edited_example(
+            "floating_ring.toml",
+            &[(
+                "viscosity = 0.008 ",
+                "exponential = { eta_ref = 0.008, t_ref = 363.15, beta = 0.0234 } ",
+            )],
+        ) + &format!(
+            "\n[thermal]\nmodel = \"{model}\"\njournal_temperature = 373.0\nbore_temperature = 368.0\n"
+        )
+    };
+    let run = |model: &str| ring::run(&BearingCase::from_toml(&text(model)).unwrap()).unwrap();
+    let (lumped, adiabatic, cond) = (run("lumped"), run("adiabatic"), run("3d"));
+    let keys = |r: &ring::RingResult| {
+        let v = serde_json::to_value(r).unwrap();
+        let mut k: Vec<String> = v.as_object().unwrap().keys().cloned().collect();
+        k.sort();
+        k
+    };
+    assert_eq!(keys(&lumped), keys(&cond));
+    for (name, r) in [("adiabatic", &adiabatic), ("3d", &cond)] {
+        let (i, o) = (&r.inner_thermal, &r.outer_thermal);
+        println!(
+            "ring {name}: ring {:.2} K; inner {:.2} K mean, {:.1} W to solids; outer {:.2} K, {:.1} W",
+            r.ring_temperature_K,
+            i.mean_temperature_K,
+            i.heat_to_solids_W,
+            o.mean_temperature_K,
+            o.heat_to_solids_W
+        );
+        // (Each film's heat to its solids is what its oil does not carry away: the
+        // system's balance is the check.)
+        assert!(i.energy_balance_rel_error < ENERGY_3D_RTOL, "{name}");
+        assert_eq!(i.energy_balance_rel_error, o.energy_balance_rel_error);
+        // The films' one-temperature figures are their oils' means, not the supply's.
+        assert_eq!(
+            r.film_temperatures_K,
+            [i.mean_temperature_K, o.mean_temperature_K]
+        );
+        assert!(i.mean_temperature_K > 363.15 + 1.0, "{name}");
+    }
+    let (i, o) = (&adiabatic.inner_thermal, &adiabatic.outer_thermal);
+    assert!(i.heat_to_solids_W.abs() < 1e-6 * i.dissipation_W);
+    assert!(o.heat_to_solids_W.abs() < 1e-6 * i.dissipation_W);
+    let (ci, co) = (&cond.inner_thermal, &cond.outer_thermal);
+    assert!(i.mean_temperature_K > ci.mean_temperature_K);
+    assert!(ci.heat_to_solids_W > 0.0 && co.heat_to_solids_W < 0.0);
+    assert!(cond.ring_temperature_K < ci.max_temperature_K);
+    assert!(cond.ring_temperature_K > co.bore_temperature_K);
+}
+
+/// A full-floating ring with the 3-D models: the torque balance inside the fixed point (the
+/// ring's speed found at each iterate's viscosity fields; the spinning ring one cell around).
+/// The system balances to 1e-9 and the ring spins between rest and half the shaft's speed
+/// (Petroff's limit of equal films, which the hotter, thinner inner film lowers); as with a
+/// semi-floating ring, the adiabatic inner film runs hotter than the conducting one and
+/// the ring passes the inner film's heat on.
+#[test]
+fn three_d_full_floating_ring_spins_balances_and_passes_its_heat_on() {
+    const ENERGY_3D_RTOL: f64 = 1e-9;
+    let text = |model: &str| {
+        edited_example(
+            "floating_ring.toml",
+            &[
+                (
+                    "viscosity = 0.008 ",
+                    "exponential = { eta_ref = 0.008, t_ref = 363.15, beta = 0.0234 } ",
+                ),
+                ("kind = \"semi-floating\"", "kind = \"full-floating\""),
+            ],
+        ) + &format!(
+            "\n[thermal]\nmodel = \"{model}\"\njournal_temperature = 373.0\nbore_temperature = 368.0\n"
+        )
+    };
+    let run = |model: &str| ring::run(&BearingCase::from_toml(&text(model)).unwrap()).unwrap();
+    let (lumped, adiabatic, cond) = (run("lumped"), run("adiabatic"), run("3d"));
+    for (name, r) in [
+        ("lumped", &lumped),
+        ("adiabatic", &adiabatic),
+        ("3d", &cond),
+    ] {
+        let (i, o) = (&r.inner_thermal, &r.outer_thermal);
+        println!(
+            "full-floating {name}: ring at {:.4} of the shaft's speed, {:.2} K; inner {:.2} K mean, {:.1} W to solids; outer {:.2} K, {:.1} W",
+            r.ring_speed_ratio,
+            r.ring_temperature_K,
+            i.mean_temperature_K,
+            i.heat_to_solids_W,
+            o.mean_temperature_K,
+            o.heat_to_solids_W
+        );
+        assert!(
+            r.ring_speed_ratio > 0.0 && r.ring_speed_ratio < 0.5,
+            "{name}"
+        );
+    }
+    for r in [&adiabatic, &cond] {
+        assert!(r.inner_thermal.energy_balance_rel_error < ENERGY_3D_RTOL);
+    }
+    let (i, ci, co) = (
+        &adiabatic.inner_thermal,
+        &cond.inner_thermal,
+        &cond.outer_thermal,
+    );
+    assert!(i.heat_to_solids_W.abs() < 1e-6 * i.dissipation_W);
+    assert!(i.mean_temperature_K > ci.mean_temperature_K);
+    assert!(ci.heat_to_solids_W > 0.0 && co.heat_to_solids_W < 0.0);
+    assert!(cond.ring_temperature_K > co.bore_temperature_K);
+}
+
+/// A thrust face has no floating ring: the ring keys of `[thermal.solids]` are refused by
+/// key.
+#[test]
+fn a_thrust_face_refuses_the_ring_solids_by_key() {
+    let thrust = edited_example("thrust.toml", &[])
+        + "\n[thermal]\nmodel = \"3d\"\n[thermal.solids]\nring_cells = 3\n";
+    let err = ThrustCase::from_toml(&thrust)
+        .and_then(|c| c.validate())
+        .unwrap_err()
+        .to_string();
+    assert!(
+        err.contains("thermal.solids") && err.contains("ring"),
+        "{err}"
+    );
+}
+
 /// The onset of the reference turbocharger on its inner films (fixed bores fed at 3 bar,
 /// 32 x 8 two-phase films, an exponential oil of β = 0.0234/K, lumped thermal state, the
 /// shaft and housing tables of the reference case), ramped through its whirl onset at the
