@@ -1,0 +1,331 @@
+//! The model-based part: the kernel's film at the measured static position, at a slow rate.
+//!
+//! From the static position of the journal in its bearing (the orbit mean of a block,
+//! [`crate::Block::static_position`]), the speed and the oil temperature, one update solves
+//! the film quasi-statically at that position (the journal at rest there: the film then
+//! carries exactly the static load), so
+//!
+//! - the bearing load is minus the film force on the journal, N;
+//! - the minimum film thickness and the friction power come from the same solve;
+//! - the lumped film temperature comes from the kernel's energy balance
+//!   ([`whirl_kernel::LumpedFilm`], adiabatic walls) of that solve's dissipation and flows:
+//!   one fixed-point step per update (the next update solves at the temperature this one
+//!   found, so a slow-rate model converges over a few updates without costing more solves);
+//! - the linear stability margin comes from the film's translational stiffness `K` and
+//!   damping `C` at that position (the kernel's sensitivity solve, [`Journal::coefficients_translational`]):
+//!   for a rigid journal of mass `m` on this film (Lund), a whirl root `s = iω` exists at
+//!   `m ω² = K_eq = (K_xx C_yy + K_yy C_xx − K_xy C_yx − K_yx C_xy)/(C_xx + C_yy)` and
+//!   `ω² = ((K_xx − K_eq)(K_yy − K_eq) − K_xy K_yx)/(C_xx C_yy − C_xy C_yx)`: the whirl
+//!   ratio is `ω/Ω`, the critical mass `K_eq/ω²`, and the margin `m_crit/m − 1` (stable
+//!   above 0).
+//!
+//! # Coordinates
+//!
+//! The position is the journal centre relative to the bore centre in the film's frame
+//! (x, y; the kernel's `e_X`, `e_Y`), m: the caller maps the probes' zero (calibrated at the
+//! bore centre, e.g. from a clearance sweep at rest) and axes onto it.
+//!
+//! # What the caller provides / owns
+//!
+//! The film itself (a kernel [`Journal`] in `f32` at a reduced grid, built once from the
+//! bearing's geometry and oil) is passed to each update, so the model's memory (state and
+//! workspace, the sizes of the film's grid) can sit in a `static` on firmware. The 2x2
+//! algebra is closed form (no linear-algebra crate: nothing larger than 2x2 is solved here).
+
+use whirl_kernel::{
+    Cavitation, FilmFlows, FilmState, Journal, Kinematics, LumpedFilm, ParamError, Pose,
+    SolveError, SolveOptions, Workspace,
+};
+
+/// Standard gravity, m/s²: the journal mass of a gravity-loaded bearing from its load.
+pub const GRAVITY: f32 = 9.806_65;
+
+/// Why an update failed. The model keeps its last good state; the caller keeps its last
+/// good [`FilmEstimate`].
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
+pub enum ModelError {
+    /// An input is out of range (the payload names it and its unit).
+    Input(ParamError),
+    /// The film solve or its linearisation failed.
+    Solve(SolveError),
+}
+
+impl From<ParamError> for ModelError {
+    fn from(e: ParamError) -> Self {
+        Self::Input(e)
+    }
+}
+
+impl From<SolveError> for ModelError {
+    fn from(e: SolveError) -> Self {
+        Self::Solve(e)
+    }
+}
+
+impl core::fmt::Display for ModelError {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        match self {
+            Self::Input(e) => write!(f, "monitor model input: {e}"),
+            Self::Solve(e) => write!(f, "monitor model film solve: {e}"),
+        }
+    }
+}
+
+impl core::error::Error for ModelError {}
+
+/// What one update is given.
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
+pub struct ModelInput {
+    /// Static position of the journal relative to the bore centre `(x, y)`, m.
+    pub position: [f32; 2],
+    /// Speed, rev/min.
+    pub speed_rpm: f32,
+    /// Oil temperature, K: the supply temperature when the model has a thermal balance
+    /// ([`FilmModel::with_thermal`]), else the film temperature itself.
+    pub temperature: f32,
+}
+
+/// The linear stability of the journal on its film.
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
+pub struct Stability {
+    /// Whirl frequency of the threshold root over the running speed, dimensionless.
+    pub whirl_ratio: f32,
+    /// Journal mass at which this film becomes unstable at this speed, kg.
+    pub critical_mass: f32,
+    /// `critical_mass / mass − 1`, dimensionless: > 0 stable, < 0 unstable.
+    pub margin: f32,
+}
+
+/// The model's estimates at one update.
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
+pub struct FilmEstimate {
+    /// Static load on the bearing (the force the journal puts on the film) `(x, y)`, N.
+    pub load: [f32; 2],
+    /// Its magnitude, N.
+    pub load_magnitude: f32,
+    /// Minimum film thickness, m.
+    pub min_film: f32,
+    /// Friction power of the film, W.
+    pub power_loss: f32,
+    /// Film temperature the solve ran at, K.
+    pub film_temperature: f32,
+    /// Film temperature of the lumped balance of this solve, K (the next update's
+    /// [`FilmEstimate::film_temperature`]); without a thermal balance the input temperature.
+    pub balance_temperature: f32,
+    /// Translational stiffness `[[K_xx, K_xy], [K_yx, K_yy]]`, N/m.
+    pub stiffness: [[f32; 2]; 2],
+    /// Translational damping, N·s/m.
+    pub damping: [[f32; 2]; 2],
+    /// Linear stability; `None` where the film has no whirl root at this speed
+    /// (stable for any mass) or the coefficients are degenerate.
+    pub stability: Option<Stability>,
+    /// Newton iterations of the film solve.
+    pub iterations: u16,
+}
+
+/// The model's memory: the film's state and workspace (grid `NX × NY`, `f32`), the thermal
+/// balance and the journal mass.
+pub struct FilmModel<const NX: usize, const NY: usize> {
+    state: FilmState<f32, NX, NY>,
+    workspace: Workspace<f32, NX, NY>,
+    thermal: Option<LumpedFilm<f32>>,
+    mass: Option<f32>,
+    film_temperature: Option<f32>,
+}
+
+impl<const NX: usize, const NY: usize> FilmModel<NX, NY> {
+    /// An isothermal model (the input temperature is the film's), the journal mass from the
+    /// load over [`GRAVITY`] (a gravity-loaded bearing). `const`: it can sit in a `static`.
+    pub const fn new(ambient_pressure: f32) -> Self {
+        Self {
+            state: FilmState::new(ambient_pressure),
+            workspace: Workspace::new(),
+            thermal: None,
+            mass: None,
+            film_temperature: None,
+        }
+    }
+
+    /// Adds the lumped thermal balance (the input temperature is then the supply's).
+    pub fn with_thermal(mut self, thermal: LumpedFilm<f32>) -> Result<Self, ParamError> {
+        thermal.validate()?;
+        self.thermal = Some(thermal);
+        Ok(self)
+    }
+
+    /// Sets the thermal balance in place (`None`: isothermal).
+    pub fn set_thermal(&mut self, thermal: Option<LumpedFilm<f32>>) -> Result<(), ParamError> {
+        if let Some(t) = &thermal {
+            t.validate()?;
+        }
+        self.thermal = thermal;
+        self.film_temperature = None;
+        Ok(())
+    }
+
+    /// Sets the journal's share of the rotor mass, kg (`None`: the load over [`GRAVITY`]).
+    pub fn set_mass(&mut self, mass: Option<f32>) -> Result<(), ParamError> {
+        if let Some(m) = mass
+            && !(m > 0.0 && m.is_finite())
+        {
+            return Err(ParamError::NonPositive("journal mass (kg)"));
+        }
+        self.mass = mass;
+        Ok(())
+    }
+
+    /// Forgets the warm start and the thermal fixed point (after a fault or a restart).
+    pub fn reset(&mut self) {
+        self.state.reset();
+        self.film_temperature = None;
+    }
+
+    /// One update: the film at `input`'s position and speed (see the module docs).
+    pub fn update<C: Cavitation<f32>>(
+        &mut self,
+        film: &Journal<f32, C, NX, NY>,
+        input: &ModelInput,
+    ) -> Result<FilmEstimate, ModelError> {
+        let [x, y] = input.position;
+        for (v, what) in [
+            (x, "static position x (m)"),
+            (y, "static position y (m)"),
+            (input.speed_rpm, "speed (rpm)"),
+            (input.temperature, "temperature (K)"),
+        ] {
+            if !v.is_finite() {
+                return Err(ParamError::NonFinite(what).into());
+            }
+        }
+        if !(input.speed_rpm > 0.0) {
+            return Err(ParamError::NonPositive("speed (rpm)").into());
+        }
+        if !(input.temperature > 0.0) {
+            return Err(ParamError::NonPositive("temperature (K)").into());
+        }
+        let omega = input.speed_rpm * (core::f32::consts::TAU / 60.0);
+        let film_temperature = match self.thermal {
+            Some(_) => self.film_temperature.unwrap_or(input.temperature),
+            None => input.temperature,
+        };
+        let kin = Kinematics::steady(
+            Pose {
+                ex: x,
+                ey: y,
+                gx: 0.0,
+                gy: 0.0,
+            },
+            omega,
+            film_temperature,
+        );
+        let opts = SolveOptions::default();
+        let out = match film.solve(&mut self.state, &mut self.workspace, &kin, &opts) {
+            Ok(out) => out,
+            Err(e) => {
+                self.state.reset();
+                return Err(e.into());
+            }
+        };
+        let balance_temperature = match &self.thermal {
+            Some(th) => {
+                let th = LumpedFilm {
+                    supply_temperature: input.temperature,
+                    ..*th
+                };
+                let (t, _) = th.film_temperature(&FilmFlows::of(&out), None, None)?;
+                self.film_temperature = Some(t);
+                t
+            }
+            None => film_temperature,
+        };
+        let c = film.coefficients_translational(&self.state, &mut self.workspace, &kin, &opts)?;
+        let k = [
+            [c.stiffness[0][0], c.stiffness[0][1]],
+            [c.stiffness[1][0], c.stiffness[1][1]],
+        ];
+        let d = [
+            [c.damping[0][0], c.damping[0][1]],
+            [c.damping[1][0], c.damping[1][1]],
+        ];
+        let load = [-out.force[0], -out.force[1]];
+        let load_magnitude = libm::sqrtf(load[0] * load[0] + load[1] * load[1]);
+        let mass = self.mass.unwrap_or(load_magnitude / GRAVITY);
+        Ok(FilmEstimate {
+            load,
+            load_magnitude,
+            min_film: out.h_min,
+            power_loss: out.power_loss,
+            film_temperature,
+            balance_temperature,
+            stiffness: k,
+            damping: d,
+            stability: stability(&k, &d, omega, mass),
+            iterations: out.info.iterations,
+        })
+    }
+}
+
+/// Lund's threshold of a rigid journal of `mass` (kg) on a film with stiffness `k` (N/m) and
+/// damping `d` (N·s/m) at speed `omega` (rad/s): see the module docs. `None` without a whirl
+/// root (ω² ≤ 0) or with degenerate coefficients.
+pub fn stability(k: &[[f32; 2]; 2], d: &[[f32; 2]; 2], omega: f32, mass: f32) -> Option<Stability> {
+    let trace = d[0][0] + d[1][1];
+    let det_c = d[0][0] * d[1][1] - d[0][1] * d[1][0];
+    if !(trace > 0.0) || !(det_c > 0.0) || !(omega > 0.0) {
+        return None;
+    }
+    let k_eq =
+        (k[0][0] * d[1][1] + k[1][1] * d[0][0] - k[0][1] * d[1][0] - k[1][0] * d[0][1]) / trace;
+    let w2 = ((k[0][0] - k_eq) * (k[1][1] - k_eq) - k[0][1] * k[1][0]) / det_c;
+    if !(w2 > 0.0) || !(k_eq > 0.0) {
+        return None;
+    }
+    let critical_mass = k_eq / w2;
+    let margin = if mass > 0.0 {
+        critical_mass / mass - 1.0
+    } else {
+        f32::NAN
+    };
+    let s = Stability {
+        whirl_ratio: libm::sqrtf(w2) / omega,
+        critical_mass,
+        margin,
+    };
+    (s.whirl_ratio.is_finite() && s.critical_mass.is_finite()).then_some(s)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// At the critical mass the rigid journal's characteristic determinant
+    /// `det(K − m ω_w² I + i ω_w C)` vanishes, real and imaginary parts alike, and the whirl
+    /// ratio is ω_w/Ω: an independent check of the closed form on made-up coefficients of a
+    /// cross-coupled film.
+    #[test]
+    fn threshold_root_is_on_the_imaginary_axis() {
+        let k = [[2.0e7, 3.5e7], [-1.2e7, 1.4e7]];
+        let d = [[4.0e4, 1.1e4], [0.9e4, 6.0e4]];
+        let omega = 1000.0;
+        let s = stability(&k, &d, omega, 1.0).unwrap();
+        let (m, w) = (s.critical_mass as f64, (s.whirl_ratio * omega) as f64);
+        let a = |i: usize, j: usize| k[i][j] as f64 - if i == j { m * w * w } else { 0.0 };
+        let b = |i: usize, j: usize| w * d[i][j] as f64;
+        // (a00 + i b00)(a11 + i b11) − (a01 + i b01)(a10 + i b10)
+        let re = a(0, 0) * a(1, 1) - b(0, 0) * b(1, 1) - (a(0, 1) * a(1, 0) - b(0, 1) * b(1, 0));
+        let im = a(0, 0) * b(1, 1) + b(0, 0) * a(1, 1) - (a(0, 1) * b(1, 0) + b(0, 1) * a(1, 0));
+        let scale = (k[0][0] as f64).powi(2);
+        assert!(
+            re.abs() < 1e-5 * scale && im.abs() < 1e-5 * scale,
+            "{re} {im}"
+        );
+        assert!((s.margin - (s.critical_mass - 1.0)).abs() < 1e-6 * s.critical_mass);
+        // Symmetric stiffness with diagonal damping (no circulatory force) has no whirl root.
+        let d_diag = [[4.0e4, 0.0], [0.0, 6.0e4]];
+        assert!(stability(&[[2e7, 5e6], [5e6, 1e7]], &d_diag, omega, 1.0).is_none());
+    }
+}
