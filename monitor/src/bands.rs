@@ -370,38 +370,38 @@ impl BandTracker {
         block.static_position = [a.re, a.im];
         block.drift = [b.re, b.im];
         block.envelope = [0.5 * (s.hi[0] - s.lo[0]), 0.5 * (s.hi[1] - s.lo[1])];
-        // Bin magnitudes with the line removed, as radii (m): a tone A e^{±i2π(k)u} sums to
-        // A·s0.
+        // Bins with the line removed, as radii (m): a tone A e^{±i2πku} sums to A·s0.
         let inv = 1.0 / s.s0;
-        let mut fwd = [0.0f32; BINS];
-        let mut bwd = [0.0f32; BINS];
-        let mut fc = [Complex::ZERO; BINS];
-        let mut bc = [Complex::ZERO; BINS];
+        let mut fwd = [Complex::ZERO; BINS];
+        let mut bwd = [Complex::ZERO; BINS];
+        // Squared radii for the peak search (a square root only where a radius is read).
+        let mut fsq = [0.0f32; BINS];
+        let mut bsq = [0.0f32; BINS];
         for k in 1..BINS {
-            let (h, v) = line_leakage(k);
+            let (h, v) = LINE_LEAKAGE[k];
             // Forward: a·H_k + b·(i v_k); backward: a·H_k − b·(i v_k).
             let ib = Complex::new(-b.im * v, b.re * v);
             let line = a.scale(h);
             let f = s.forward[k - 1].sub(line.add(ib)).scale(inv);
             let g = s.backward[k - 1].sub(line.sub(ib)).scale(inv);
-            fc[k] = f;
-            bc[k] = g;
-            fwd[k] = f.norm();
-            bwd[k] = g.norm();
+            fwd[k] = f;
+            bwd[k] = g;
+            fsq[k] = f.norm_sq();
+            bsq[k] = g.norm_sq();
         }
-        block.sync_forward = fc[SYNC];
-        block.sync_backward = bc[SYNC];
+        block.sync_forward = fwd[SYNC];
+        block.sync_backward = bwd[SYNC];
         // The strongest subsynchronous bin of either direction.
         let (mut kf, mut kb) = (SUB_FIRST, SUB_FIRST);
         for k in SUB_FIRST..=SUB_LAST {
-            if fwd[k] > fwd[kf] {
+            if fsq[k] > fsq[kf] {
                 kf = k;
             }
-            if bwd[k] > bwd[kb] {
+            if bsq[k] > bsq[kb] {
                 kb = k;
             }
         }
-        let (spec, other, k, direction) = if fwd[kf] >= bwd[kb] {
+        let (spec, other, k, direction) = if fsq[kf] >= bsq[kb] {
             (&fwd, &bwd, kf, Direction::Forward)
         } else {
             (&bwd, &fwd, kb, Direction::Backward)
@@ -413,38 +413,44 @@ impl BandTracker {
             ratio,
             frequency: ratio * block.speed_rpm / 60.0,
             direction,
-            counter_amplitude: other[k],
+            counter_amplitude: other[k].norm(),
         };
         block
     }
 }
 
-/// The Hann-windowed spectrum of the unit line: `(H_k, v_k)` with `∫ w e^{−i2πku} du = H_k`
-/// and `∫ w (u − ½) e^{−i2πku} du = i v_k` over the block (`w = (1 − cos 2πu)/2`):
-/// `H_0 = ½`, `H_1 = −¼`, else 0; `v_1 = 3/(16π)`, `v_k = −1/(4π k (k² − 1))` for `k ≥ 2`.
-fn line_leakage(k: usize) -> (f32, f32) {
-    let kf = k as f32;
-    match k {
-        0 => (0.5, 0.0),
-        1 => (-0.25, 3.0 / (16.0 * PI)),
-        _ => (0.0, -1.0 / (4.0 * PI * kf * (kf * kf - 1.0))),
+/// The Hann-windowed spectrum of the unit line, bin by bin: `(H_k, v_k)` with
+/// `∫ w e^{−i2πku} du = H_k` and `∫ w (u − ½) e^{−i2πku} du = i v_k` over the block
+/// (`w = (1 − cos 2πu)/2`): `H_0 = ½`, `H_1 = −¼`, else 0; `v_1 = 3/(16π)`,
+/// `v_k = −1/(4π k (k² − 1))` for `k ≥ 2`. A table: the block's end reads it, not a division
+/// per bin.
+const LINE_LEAKAGE: [(f32, f32); BINS] = {
+    let mut t = [(0.0f32, 0.0f32); BINS];
+    t[0] = (0.5, 0.0);
+    t[1] = (-0.25, 3.0 / (16.0 * PI));
+    let mut k = 2;
+    while k < BINS {
+        let kf = k as f32;
+        t[k] = (0.0, -1.0 / (4.0 * PI * kf * (kf * kf - 1.0)));
+        k += 1;
     }
-}
+    t
+};
 
-/// The offset (bins, −½..½) and amplitude of a tone near bin `k` of the magnitudes `m`
+/// The offset (bins, −½..½) and amplitude of a tone near bin `k` of the bins `m`
 /// (Hann window): from the ratio `α` of the larger neighbour to the peak,
 /// `d = (2α − 1)/(1 + α)` and the amplitude `m_k / W(d)` with `W(d) = sinc(d)/(1 − d²)`, both
 /// exact for the continuous window. The 1x bin's main lobe reaches bin 19, so the last
 /// subsynchronous bin looks left only; bin 0 is empty after the trend fit, so bin 1 looks
 /// right only.
-fn hann_peak(m: &[f32; BINS], k: usize) -> (f32, f32) {
-    let peak = m[k];
+fn hann_peak(m: &[Complex; BINS], k: usize) -> (f32, f32) {
+    let peak = m[k].norm();
     if !(peak > 0.0) {
         return (0.0, 0.0);
     }
-    let left = if k > SUB_FIRST { m[k - 1] } else { 0.0 };
+    let left = if k > SUB_FIRST { m[k - 1].norm() } else { 0.0 };
     let right = if k < SUB_LAST && k + 1 < BINS {
-        m[k + 1]
+        m[k + 1].norm()
     } else {
         0.0
     };

@@ -12,7 +12,8 @@
 //!   one fixed-point step per update (the next update solves at the temperature this one
 //!   found, so a slow-rate model converges over a few updates without costing more solves);
 //! - the linear stability margin comes from the film's translational stiffness `K` and
-//!   damping `C` at that position (the kernel's sensitivity solve, [`Journal::coefficients_translational`]):
+//!   damping `C` at that position (the kernel's sensitivity solve, [`Journal::coefficients_translational_in`], whose
+//!   slim workspace holds 4 right-hand sides):
 //!   for a rigid journal of mass `m` on this film (Lund), a whirl root `s = iω` exists at
 //!   `m ω² = K_eq = (K_xx C_yy + K_yy C_xx − K_xy C_yx − K_yx C_xy)/(C_xx + C_yy)` and
 //!   `ω² = ((K_xx − K_eq)(K_yy − K_eq) − K_xy K_yx)/(C_xx C_yy − C_xy C_yx)`: the whirl
@@ -34,7 +35,7 @@
 
 use whirl_kernel::{
     Cavitation, FilmFlows, FilmState, Journal, Kinematics, LumpedFilm, ParamError, Pose,
-    SolveError, SolveOptions, Workspace,
+    SolveError, SolveOptions, TranslationalWorkspace, Workspace,
 };
 
 /// Standard gravity, m/s²: the journal mass of a gravity-loaded bearing from its load.
@@ -131,19 +132,27 @@ pub struct FilmEstimate {
 /// balance and the journal mass.
 pub struct FilmModel<const NX: usize, const NY: usize> {
     state: FilmState<f32, NX, NY>,
-    workspace: Workspace<f32, NX, NY>,
+    workspace: TranslationalWorkspace<f32, NX, NY>,
     thermal: Option<LumpedFilm<f32>>,
     mass: Option<f32>,
     film_temperature: Option<f32>,
 }
 
+impl<const NX: usize, const NY: usize> Default for FilmModel<NX, NY> {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
 impl<const NX: usize, const NY: usize> FilmModel<NX, NY> {
     /// An isothermal model (the input temperature is the film's), the journal mass from the
-    /// load over [`GRAVITY`] (a gravity-loaded bearing). `const`: it can sit in a `static`.
-    pub const fn new(ambient_pressure: f32) -> Self {
+    /// load over [`GRAVITY`] (a gravity-loaded bearing). `const` and all zero: in a `static`
+    /// it goes to zero-initialised memory (.bss), not into the flash image (the first solve
+    /// is cold and starts from the film's own ambient pressure).
+    pub const fn new() -> Self {
         Self {
-            state: FilmState::new(ambient_pressure),
-            workspace: Workspace::new(),
+            state: FilmState::new(0.0),
+            workspace: Workspace::translational(),
             thermal: None,
             mass: None,
             film_temperature: None,
@@ -242,7 +251,8 @@ impl<const NX: usize, const NY: usize> FilmModel<NX, NY> {
             }
             None => film_temperature,
         };
-        let c = film.coefficients_translational(&self.state, &mut self.workspace, &kin, &opts)?;
+        let c =
+            film.coefficients_translational_in(&self.state, &mut self.workspace, &kin, &opts)?;
         let k = [
             [c.stiffness[0][0], c.stiffness[0][1]],
             [c.stiffness[1][0], c.stiffness[1][1]],

@@ -59,9 +59,78 @@ impl<T: Real, const NX: usize, const NY: usize> Default for CoefficientScratch<T
     }
 }
 
+/// The scratch of [`Journal::coefficients_translational_in`] alone: its 4 right-hand sides
+/// (4 pressure fields, against the 51 of a [`CoefficientScratch`]), for firmware that
+/// linearises a translating journal and nothing else (condition monitoring's stability
+/// margin). A [`TranslationalWorkspace`] serves [`Journal::solve`] and that call.
+pub struct TranslationalScratch<T, const NX: usize, const NY: usize> {
+    translational: Columns<T, NX, NY, 4>,
+}
+
+impl<T: Real, const NX: usize, const NY: usize> TranslationalScratch<T, NX, NY> {
+    /// Size in pressure fields (`NX·NY` values of `T` each).
+    pub const FIELDS: usize = 4;
+
+    /// Zeroed scratch (`const`: it can sit in a `static`).
+    pub const fn new() -> Self {
+        Self {
+            translational: [[[T::ZERO; 4]; NY]; NX],
+        }
+    }
+}
+
+impl<T: Real, const NX: usize, const NY: usize> Default for TranslationalScratch<T, NX, NY> {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+/// A workspace for [`Journal::solve`] and [`Journal::coefficients_translational_in`]: the
+/// Newton memory and a [`TranslationalScratch`].
+pub type TranslationalWorkspace<T, const NX: usize, const NY: usize> =
+    Workspace<T, NX, NY, TranslationalScratch<T, NX, NY>>;
+
+impl<T: Real, const NX: usize, const NY: usize>
+    Workspace<T, NX, NY, TranslationalScratch<T, NX, NY>>
+{
+    const ZERO: Self = Self {
+        solver: Solver::new(),
+        scratch: TranslationalScratch::new(),
+    };
+
+    /// Zeroed workspace for [`Journal::solve`] and
+    /// [`Journal::coefficients_translational_in`] (a [`TranslationalWorkspace`]), `const`
+    /// as [`Workspace::new`].
+    #[inline(always)]
+    pub const fn translational() -> Self {
+        Self::ZERO
+    }
+}
+
 impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize, const P: bool>
     Journal<T, C, NX, NY, P>
 {
+    /// [`Journal::coefficients_translational`] with the slim [`TranslationalWorkspace`]: the
+    /// same columns, bitwise the same values.
+    pub fn coefficients_translational_in(
+        &self,
+        state: &FilmState<T, NX, NY>,
+        ws: &mut TranslationalWorkspace<T, NX, NY>,
+        kin: &Kinematics<T>,
+        opts: &SolveOptions<T>,
+    ) -> Result<Coefficients<T>, SolveError> {
+        let Workspace { solver, scratch } = ws;
+        let columns = [0, 1, 4, 5];
+        self.coefficients_of(
+            state,
+            solver,
+            &mut scratch.translational,
+            kin,
+            opts,
+            columns,
+        )
+    }
+
     /// Linearised coefficients at the converged state of the last [`Journal::solve`] with the
     /// same `kin` (sensitivity solves with the Newton Jacobian; row kinds frozen): the
     /// fixed-boundary derivative of the discrete film. How it compares with the derivative of

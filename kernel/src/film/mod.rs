@@ -150,7 +150,7 @@ mod storage;
 use assembly::Row;
 pub(crate) use build::Polar;
 use build::{ChannelNode, Geometry};
-pub use coefficients::CoefficientScratch;
+pub use coefficients::{CoefficientScratch, TranslationalScratch, TranslationalWorkspace};
 pub use fluxes::{FilmFluxes, NodeKind};
 pub use history::{EarlierContent, StorageTolerance};
 pub use inputs::{

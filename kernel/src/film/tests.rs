@@ -958,3 +958,25 @@ fn viscosity_field_at_the_law_is_the_temperature_field() {
     assert!(w2.set_viscosity_field(&eta, &t).is_err());
     assert!(!w2.has_temperature_field());
 }
+
+/// The slim workspace's translational coefficients are the full workspace's, bit for bit
+/// (the same factorisation and right-hand sides; only the scratch's size differs).
+#[test]
+fn translational_workspace_gives_the_same_coefficients() {
+    let j = fixtures::plain_journal::<f64, _, 32, 8>(fixtures::two_phase()).unwrap();
+    let (mut s, mut ws) = boxed::<32, 8>();
+    let mut s2 = s.clone();
+    let mut slim = Box::new(TranslationalWorkspace::<f64, 32, 8>::translational());
+    let k = kin(0.3 * PLAIN_CLEARANCE, -0.4 * PLAIN_CLEARANCE);
+    let opts = SolveOptions::default();
+    j.solve(&mut s, &mut ws, &k, &opts).unwrap();
+    j.solve(&mut s2, &mut slim, &k, &opts).unwrap();
+    let full = j
+        .coefficients_translational(&s, &mut ws, &k, &opts)
+        .unwrap();
+    let thin = j
+        .coefficients_translational_in(&s2, &mut slim, &k, &opts)
+        .unwrap();
+    assert_eq!(full, thin);
+    assert!(full.stiffness[0][0] != 0.0 && full.damping[1][1] != 0.0);
+}
