@@ -36,6 +36,10 @@ enum Command {
     /// Nonlinear run-up through the speed range on oil films solved at every step; without a
     /// case, the built-in reference turbocharger at the quick preset.
     Runup(whirl_sim::cli::runup::RunUpArgs),
+    /// Condition monitoring of a recorded probe signal (a CSV or a run folder) with the
+    /// firmware's library: whirl onset, whip lock-in, 1x alarm, static-position drift, and
+    /// the bearing load from the static position.
+    Monitor(whirl_sim::cli::monitor::MonitorArgs),
 }
 
 fn main() -> std::process::ExitCode {
@@ -47,6 +51,7 @@ fn main() -> std::process::ExitCode {
             Command::Report(args) => whirl_sim::cli::report::run(&args)?,
             Command::Runup(args) => println!("{}", whirl_sim::cli::runup::run(&args)?),
             Command::Thrust(args) => println!("{}", whirl_sim::cli::thrust::run(&args)?),
+            Command::Monitor(args) => println!("{}", whirl_sim::cli::monitor::run(&args)?),
         }
         Ok(())
     })();

@@ -3,6 +3,7 @@
 
 pub mod bearing;
 pub mod modes;
+pub mod monitor;
 pub mod report;
 pub mod runup;
 pub mod thrust;
