@@ -133,7 +133,10 @@ pub struct FilmEstimate {
 pub struct FilmModel<const NX: usize, const NY: usize> {
     state: FilmState<f32, NX, NY>,
     workspace: TranslationalWorkspace<f32, NX, NY>,
-    thermal: Option<LumpedFilm<f32>>,
+    /// The thermal balance, used while `thermal_on` (a flag, not an `Option`: the model's
+    /// initial value stays all zero, so a `static` model sits in .bss).
+    thermal: LumpedFilm<f32>,
+    thermal_on: bool,
     mass: Option<f32>,
     film_temperature: Option<f32>,
 }
@@ -153,7 +156,15 @@ impl<const NX: usize, const NY: usize> FilmModel<NX, NY> {
         Self {
             state: FilmState::new(0.0),
             workspace: Workspace::translational(),
-            thermal: None,
+            thermal: LumpedFilm {
+                supply_temperature: 0.0,
+                carry_over: 0.0,
+                supply_flow: None,
+                density: 0.0,
+                specific_heat: 0.0,
+                conductivity: 0.0,
+            },
+            thermal_on: false,
             mass: None,
             film_temperature: None,
         }
@@ -161,8 +172,7 @@ impl<const NX: usize, const NY: usize> FilmModel<NX, NY> {
 
     /// Adds the lumped thermal balance (the input temperature is then the supply's).
     pub fn with_thermal(mut self, thermal: LumpedFilm<f32>) -> Result<Self, ParamError> {
-        thermal.validate()?;
-        self.thermal = Some(thermal);
+        self.set_thermal(Some(thermal))?;
         Ok(self)
     }
 
@@ -170,8 +180,9 @@ impl<const NX: usize, const NY: usize> FilmModel<NX, NY> {
     pub fn set_thermal(&mut self, thermal: Option<LumpedFilm<f32>>) -> Result<(), ParamError> {
         if let Some(t) = &thermal {
             t.validate()?;
+            self.thermal = *t;
         }
-        self.thermal = thermal;
+        self.thermal_on = thermal.is_some();
         self.film_temperature = None;
         Ok(())
     }
@@ -217,9 +228,10 @@ impl<const NX: usize, const NY: usize> FilmModel<NX, NY> {
             return Err(ParamError::NonPositive("temperature (K)").into());
         }
         let omega = input.speed_rpm * (core::f32::consts::TAU / 60.0);
-        let film_temperature = match self.thermal {
-            Some(_) => self.film_temperature.unwrap_or(input.temperature),
-            None => input.temperature,
+        let film_temperature = if self.thermal_on {
+            self.film_temperature.unwrap_or(input.temperature)
+        } else {
+            input.temperature
         };
         let kin = Kinematics::steady(
             Pose {
@@ -239,17 +251,16 @@ impl<const NX: usize, const NY: usize> FilmModel<NX, NY> {
                 return Err(e.into());
             }
         };
-        let balance_temperature = match &self.thermal {
-            Some(th) => {
-                let th = LumpedFilm {
-                    supply_temperature: input.temperature,
-                    ..*th
-                };
-                let (t, _) = th.film_temperature(&FilmFlows::of(&out), None, None)?;
-                self.film_temperature = Some(t);
-                t
-            }
-            None => film_temperature,
+        let balance_temperature = if self.thermal_on {
+            let th = LumpedFilm {
+                supply_temperature: input.temperature,
+                ..self.thermal
+            };
+            let (t, _) = th.film_temperature(&FilmFlows::of(&out), None, None)?;
+            self.film_temperature = Some(t);
+            t
+        } else {
+            film_temperature
         };
         let c =
             film.coefficients_translational_in(&self.state, &mut self.workspace, &kin, &opts)?;
