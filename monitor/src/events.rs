@@ -213,31 +213,29 @@ impl Detector {
         }
         self.prev_sub = Some((amp, b.time, b.speed_rpm));
         // Whip lock-in while whirling.
-        if self.whirl.active && !self.locked {
-            if let Some((f0, w0)) = self.lock_ref {
-                let f = b.speed_rpm / 60.0;
-                let df = f - f0;
-                if df.abs() > LOCK_SPAN * f0 {
-                    let slope = (b.sub.frequency - w0) / df;
-                    if slope < cfg.lock_slope {
-                        self.lock_count = self.lock_count.saturating_add(1);
-                        if self.lock_count >= n {
-                            self.locked = true;
-                            emit(Event {
-                                time: b.time,
-                                speed_rpm: b.speed_rpm,
-                                kind: EventKind::WhipLockIn {
-                                    frequency: b.sub.frequency,
-                                    ratio: b.sub.ratio,
-                                    slope,
-                                },
-                            });
-                        }
-                    } else {
-                        self.lock_count = 0;
+        if let (true, false, Some((f0, w0))) = (self.whirl.active, self.locked, self.lock_ref) {
+            let f = b.speed_rpm / 60.0;
+            let df = f - f0;
+            if df.abs() > LOCK_SPAN * f0 {
+                let slope = (b.sub.frequency - w0) / df;
+                if slope < cfg.lock_slope {
+                    self.lock_count = self.lock_count.saturating_add(1);
+                    if self.lock_count >= n {
+                        self.locked = true;
+                        emit(Event {
+                            time: b.time,
+                            speed_rpm: b.speed_rpm,
+                            kind: EventKind::WhipLockIn {
+                                frequency: b.sub.frequency,
+                                ratio: b.sub.ratio,
+                                slope,
+                            },
+                        });
                     }
-                    self.lock_ref = Some((f, b.sub.frequency));
+                } else {
+                    self.lock_count = 0;
                 }
+                self.lock_ref = Some((f, b.sub.frequency));
             }
         }
         // 1x amplitude.

@@ -96,7 +96,7 @@ impl MonitorConfig {
         if self.persistence == 0 {
             return Err(ParamError::NonPositive("persistence (blocks)"));
         }
-        if !self.lock_slope.is_finite() || !(self.lock_slope > 0.0 && self.lock_slope < 1.0) {
+        if !(self.lock_slope > 0.0 && self.lock_slope < 1.0) {
             return Err(ParamError::OutOfRange("whip lock slope (-), in (0, 1)"));
         }
         Ok(())

@@ -349,4 +349,68 @@ mod tests {
         let d_diag = [[4.0e4, 0.0], [0.0, 6.0e4]];
         assert!(stability(&[[2e7, 5e6], [5e6, 1e7]], &d_diag, omega, 1.0).is_none());
     }
+
+    /// The lumped film temperature, one fixed-point step per update, converges over updates
+    /// to the temperature at which the film's own dissipation balances the oil's heat (the
+    /// kernel's `LumpedFilm` of a solve at that temperature gives it back within 0.05 K),
+    /// and lies above the supply temperature.
+    #[test]
+    fn lumped_temperature_converges_over_updates() {
+        use whirl_kernel::{Boundary, Edges, Fluid, Grid, Journal, PlainBore, TwoPhase, Viscosity};
+        const FIXED_POINT_TOL_K: f32 = 0.05;
+        let fluid = Fluid {
+            density: 850.0f32,
+            specific_heat: 2000.0,
+            conductivity: 0.13,
+            // ISO VG 32-like Vogel law: 15 mPa s near 330 K.
+            viscosity: Viscosity::Vogel {
+                a: 5.0e-5,
+                b: 900.0,
+                c: -170.0,
+            },
+        };
+        let film = Journal::<f32, _, 24, 6>::new(
+            Grid::new(0.0125, 0.0125).unwrap(),
+            &PlainBore::new(40e-6).unwrap(),
+            TwoPhase::new(1.0e5, 293.15, 0.01, 0.085).unwrap(),
+            fluid,
+            Boundary {
+                ambient_pressure: 1.0e5,
+                supply_pressure: 1.0e5,
+                edges: Edges::Ambient,
+            },
+        )
+        .unwrap();
+        let thermal = LumpedFilm {
+            supply_temperature: 313.15,
+            carry_over: 0.8,
+            supply_flow: None,
+            density: 850.0,
+            specific_heat: 2000.0,
+            conductivity: 0.13,
+        };
+        let mut model = std::boxed::Box::new(FilmModel::<24, 6>::new());
+        model.set_thermal(Some(thermal)).unwrap();
+        let input = ModelInput {
+            position: [8e-6, -16e-6],
+            speed_rpm: 9000.0,
+            temperature: 313.15,
+        };
+        let mut last = None;
+        for _ in 0..30 {
+            last = Some(model.update(&film, &input).unwrap());
+        }
+        let e = last.unwrap();
+        eprintln!(
+            "film {} K, balance {} K, load {:?} N",
+            e.film_temperature, e.balance_temperature, e.load
+        );
+        assert!(e.film_temperature > 313.15 + 1.0, "{e:?}");
+        assert!(
+            (e.balance_temperature - e.film_temperature).abs() < FIXED_POINT_TOL_K,
+            "{} vs {}",
+            e.balance_temperature,
+            e.film_temperature
+        );
+    }
 }

@@ -9,3 +9,4 @@
 //!   position, the model the load.
 
 mod load;
+mod runup;
