@@ -18,8 +18,9 @@
 //! (`cargo test --test monitor runup -- --nocapture` prints the figures).
 
 use whirl_monitor::MonitorConfig;
-use whirl_sim::cli::monitor::{AnalyseOptions, analyse, pairs};
+use whirl_sim::cli::monitor::{AnalyseOptions, ModelFilm, analyse, pairs};
 use whirl_sim::cli::runup::{RunUpArgs, run};
+use whirl_sim::config::BearingCase;
 use whirl_sim::post::recording::{Recording, RunInfo, column};
 
 /// The issue's acceptance: the onset within 2 % of the speed range.
@@ -69,6 +70,16 @@ fn noise(seed: &mut u64) -> f64 {
     s * 3.0f64.sqrt()
 }
 
+/// The load estimate against the run-up's own film force (the block's mean of `fx_`,
+/// `fy_`), for the blocks below the whirl onset (in whirl and whip the orbit's mean is no
+/// longer the quasi-static equilibrium): the issue's 5 %.
+const RUNUP_LOAD_RTOL: f64 = 0.05;
+
+/// The Jeffcott example's bearings as a `whirl bearing` case (`examples/jeffcott.toml`).
+const JEFFCOTT_BEARING: &str = "[geometry]\nradius = 0.0125\nwidth = 0.0125\nclearance = 4.0e-5\n\
+    [fluid]\ndensity = 850.0\nviscosity = 0.015\n[operating]\nspeed_rpm = 3000.0\n\
+    load = [0.0, -60.0]\n[cavitation]\nmodel = \"two-phase\"\nedges = \"ambient\"\n";
+
 fn check(case: Option<&str>, name: &str) {
     let out = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join(format!("monitor-{name}"));
     let args = RunUpArgs {
@@ -107,8 +118,14 @@ fn check(case: Option<&str>, name: &str) {
         temperature: None,
         case_temperature: 323.15,
     };
-    let report = analyse(&rec, &pairs[..1], &config, None, &opts).unwrap();
+    let bearing = case
+        .is_some()
+        .then(|| ModelFilm::from_case(&BearingCase::from_toml(JEFFCOTT_BEARING).unwrap()).unwrap());
+    let report = analyse(&rec, &pairs, &config, bearing.as_ref(), &opts).unwrap();
     let p = &report.first;
+    if bearing.is_some() {
+        check_load(&rec, &report.pairs[1..], p.whirl_onset_s.unwrap());
+    }
     let onset_rpm = p
         .whirl_onset_rpm
         .unwrap_or_else(|| panic!("{name}: no whirl onset; events {:?}", p.events));
@@ -131,6 +148,42 @@ fn check(case: Option<&str>, name: &str) {
         (ratio - want_ratio).abs() < RATIO_TOL,
         "{name}: ratio {ratio} vs {want_ratio}"
     );
+}
+
+/// Each journal pair's load estimate below the onset against its film's mean force.
+fn check_load(rec: &Recording, pairs: &[whirl_sim::cli::monitor::PairReport], onset_s: f64) {
+    let time = rec.time();
+    let t0 = time[0];
+    let mut worst = 0.0f64;
+    for p in pairs {
+        let fx = rec.column(&column::fx(&p.name)).unwrap();
+        let fy = rec.column(&column::fy(&p.name)).unwrap();
+        let mut n = 0;
+        for (b, e) in &p.block_list {
+            let Some(e) = e else { continue };
+            // 20 revolutions around the block's centre, in time.
+            let half = 10.0 / (b.speed_rpm as f64 / 60.0);
+            if t0 + b.time + half >= onset_s {
+                continue;
+            }
+            let idx: Vec<usize> = (0..time.len())
+                .filter(|&i| (time[i] - t0 - b.time).abs() <= half)
+                .collect();
+            let mean = |c: &[f64]| idx.iter().map(|&i| c[i]).sum::<f64>() / idx.len() as f64;
+            // The load on the film is minus the film's force on the journal.
+            let (wx, wy) = (-mean(fx), -mean(fy));
+            let w = wx.hypot(wy);
+            let err = (e.load[0] as f64 - wx).hypot(e.load[1] as f64 - wy) / w;
+            worst = worst.max(err);
+            n += 1;
+        }
+        assert!(n >= 3, "{}: {n} blocks below the onset", p.name);
+    }
+    eprintln!(
+        "load estimate against the run-up's film force below the onset: {:.2} % at worst",
+        100.0 * worst
+    );
+    assert!(worst < RUNUP_LOAD_RTOL, "load error {worst}");
 }
 
 #[test]

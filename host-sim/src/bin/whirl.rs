@@ -36,9 +36,7 @@ enum Command {
     /// Nonlinear run-up through the speed range on oil films solved at every step; without a
     /// case, the built-in reference turbocharger at the quick preset.
     Runup(whirl_sim::cli::runup::RunUpArgs),
-    /// Condition monitoring of a recorded probe signal (a CSV or a run folder) with the
-    /// firmware's library: whirl onset, whip lock-in, 1x alarm, static-position drift, and
-    /// the bearing load from the static position.
+    // No doc comment: it would replace the command's own long help (MonitorArgs).
     Monitor(whirl_sim::cli::monitor::MonitorArgs),
 }
 
