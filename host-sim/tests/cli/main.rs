@@ -8,6 +8,7 @@ mod support;
 
 mod bearing;
 mod modes;
+mod monitor;
 mod report;
 mod runup;
 mod thrust;
