@@ -155,7 +155,7 @@ fn monitor_expected(out: &std::path::Path, perturb: bool) {
 /// zero at 4 500 rpm to 12 µm at 8 000 rpm and locks onto the rotor's natural frequency
 /// (0.47 × 6 500 rpm) from 6 500 rpm on (oil whip). Quantised to the recording's counts.
 fn synthetic_recording() -> Vec<u8> {
-    use std::f64::consts::TAU;
+    use core::f64::consts::TAU;
     let rate = recording::RATE as f64;
     let (rpm0, rpm1, duration) = (2500.0f64, 8000.0f64, 3.0f64);
     let rpm = |t: f64| rpm0 + (rpm1 - rpm0) * t / duration;

@@ -52,7 +52,13 @@ fn whirl_monitor_json_keys_and_files() {
     assert!((1.8..2.4).contains(&onset), "onset {onset} s");
     let ratio = v["whirl_ratio"].as_f64().unwrap();
     assert!((ratio - 0.44).abs() < 0.005, "ratio {ratio}");
-    assert_eq!(v["events"][0]["kind"], "whirl_onset");
+    // (The 10 µm of 1x may raise a synchronous alarm first: the whirl's onset is one of
+    // the events.)
+    let events = v["events"].as_array().unwrap();
+    assert!(
+        events.iter().any(|e| e["kind"] == "whirl_onset"),
+        "no whirl_onset event: {events:?}"
+    );
     // No bearing case: no film model figures.
     assert!(v["estimated_load_N"].is_null());
     for f in ["monitor.png", "monitor_blocks.csv"] {
@@ -69,11 +75,16 @@ fn whirl_monitor_names_the_missing_column() {
     let err = String::from_utf8_lossy(&out.stderr);
     assert_eq!(err.lines().count(), 1, "{err}");
     assert!(err.contains("`y_m` (m)"), "{err}");
+    let good = write_csv(&temp_dir("monitor-bad-flag"), "time_s,speed_rpm,x_m,y_m");
     let out = run([
         "monitor".as_ref(),
-        csv.as_os_str(),
+        good.as_os_str(),
         "--whirl-threshold=-1".as_ref(),
     ]);
+    assert!(!out.status.success());
     let err = String::from_utf8_lossy(&out.stderr);
-    assert!(err.contains("--whirl-threshold") && err.contains(", m"), "{err}");
+    assert!(
+        err.contains("--whirl-threshold") && err.contains(", m"),
+        "{err}"
+    );
 }

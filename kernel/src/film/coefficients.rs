@@ -551,7 +551,12 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize, const P: bool>
     ) -> [[T; 4]; K] {
         let mut dq = [[T::ZERO; 4]; K];
         self.force_weights(state, |i, j, w| {
-            for (dqk, &v) in dq.iter_mut().zip(dp[i][j].iter()) {
+            // (`get`: the weights' nodes are the grid's; the checked form keeps the slim
+            // workspace's instantiation free of a bounds panic the optimiser left in.)
+            let Some(col) = dp.get(i).and_then(|r| r.get(j)) else {
+                return;
+            };
+            for (dqk, &v) in dq.iter_mut().zip(col.iter()) {
                 for (q, wk) in dqk.iter_mut().zip(w.iter()) {
                     *q += *wk * v;
                 }
@@ -631,17 +636,22 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize, const P: bool>
     fn load_slope(&self, state: &FilmState<T, NX, NY>, i: usize, j: usize, p_amb: T) -> T {
         // `load()` clamps a drained edge node's extrapolated pressure to the model's floor:
         // there the load does not move with the pressure.
+        // (`get`: a node of the grid; the checked form keeps a bounds panic out of the
+        // instantiations the optimiser does not see through.)
+        let Some(&p) = state.pressure.get(i).and_then(|r| r.get(j)) else {
+            return T::ZERO;
+        };
         if let Some(fl) = self.cavitation.floor()
-            && state.pressure[i][j] < fl
+            && p < fl
         {
             return T::ZERO;
         }
         let clips = self.cavitation.load_pressure(-T::ONE) == T::ZERO;
         if !clips {
             // dp/du of the film pressure: 1, or 0 in a JFO cavitated zone.
-            return self.cavitation.film_pressure(state.pressure[i][j]).1;
+            return self.cavitation.film_pressure(p).1;
         }
-        let g = state.pressure[i][j] - p_amb;
+        let g = p - p_amb;
         let half = |gn: T| -> T {
             if (g > T::ZERO) == (gn > T::ZERO) {
                 if g > T::ZERO { T::ONE } else { T::ZERO }
