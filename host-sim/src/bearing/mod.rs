@@ -264,6 +264,8 @@ fn three_d(
     let mut state: Option<Vec<f64>> = None;
     // The energy system's pattern and work vectors, kept across the iterations.
     let mut solver = EnergySolver::new();
+    let mut picard = crate::thermal::Picard::default();
+    let mut last = f64::INFINITY;
     for k in 1..=FIXED_POINT_ITERATIONS {
         let (m, l, d) = solve(case, film)?;
         let flow = film.flow_field()?;
@@ -278,19 +280,21 @@ fn three_d(
             law.change(e.bore_surface(&flow), e.journal_surface(&flow))
         });
         let dc = film.clearance_change();
-        if change < FIXED_POINT_TOL && (dc_next - dc).abs() < 1e-11 {
+        if picard.converged(change, (dc_next - dc).abs(), 1e-11) {
             let report = crate::thermal::energy::report(&e, &flow, supply, film.mean_clearance());
             return Ok((m, l, d, report, k, ThermalField { energy: e, flow }));
         }
+        let w = picard.relaxation();
         for (t, p) in e.temperature.iter_mut().zip(&prev) {
-            *t = p + FIXED_POINT_RELAXATION * (*t - p);
+            *t = p + w * (*t - p);
         }
         let (eta, temp) = e.kernel_fields(&model.oil);
         film.set_viscosity_field(Some((&eta, &temp)))?;
-        film.set_clearance_change(dc + FIXED_POINT_RELAXATION * (dc_next - dc))?;
+        film.set_clearance_change(dc + w * (dc_next - dc))?;
         state = Some(e.temperature);
+        last = change;
     }
     Err(SimError::Numerics(format!(
-        "bearing film: the 3-D thermal state did not converge in {FIXED_POINT_ITERATIONS} iterations"
+        "bearing film: the 3-D thermal state did not converge in {FIXED_POINT_ITERATIONS} iterations (the last changed a temperature by {last:.3e} K)"
     )))
 }

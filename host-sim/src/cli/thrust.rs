@@ -300,6 +300,8 @@ fn three_d(
     film.set_viscosity_field(None)?;
     let mut state: Option<Vec<f64>> = None;
     let mut solver = EnergySolver::new();
+    let mut picard = crate::thermal::Picard::default();
+    let mut last = f64::INFINITY;
     for k in 1..=FIXED_POINT_ITERATIONS {
         let (m, l) = face(film)?;
         let flow = film.flow_field()?;
@@ -310,7 +312,7 @@ fn three_d(
             .iter()
             .zip(&prev)
             .fold(0.0f64, |a, (t, p)| a.max((t - p).abs()));
-        if change < FIXED_POINT_TOL {
+        if picard.converged(change, 0.0, f64::INFINITY) {
             let mut r = crate::thermal::energy::report(&e, &flow, supply, land_gap + m.axial);
             // The system is one pad pitch; the face's heat is every pad's.
             let pads = f64::from(g.pads);
@@ -319,14 +321,16 @@ fn three_d(
             r.dissipation_W *= pads;
             return Ok(((m, l), r, k));
         }
+        let w = picard.relaxation();
         for (t, p) in e.temperature.iter_mut().zip(&prev) {
-            *t = p + FIXED_POINT_RELAXATION * (*t - p);
+            *t = p + w * (*t - p);
         }
         let (eta, temp) = e.kernel_fields(&model.oil);
         film.set_viscosity_field(Some((&eta, &temp)))?;
         state = Some(e.temperature);
+        last = change;
     }
     Err(SimError::Numerics(format!(
-        "thrust film: the 3-D thermal state did not converge in {FIXED_POINT_ITERATIONS} iterations"
+        "thrust film: the 3-D thermal state did not converge in {FIXED_POINT_ITERATIONS} iterations (the last changed a temperature by {last:.3e} K)"
     )))
 }

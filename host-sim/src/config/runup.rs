@@ -576,15 +576,6 @@ impl RunUpCase {
             f.fluid.validate(&prefix)?;
             if let Some(r) = &f.ring {
                 r.validate(&format!("{prefix}ring."), &f.geometry)?;
-                if self.thermal.model.is_3d() && r.kind == super::ring::RingKind::FullFloating {
-                    return Err(SimError::config(
-                        format!("{prefix}ring.kind"),
-                        format!(
-                            "thermal.model = \"{}\" is offered for semi-floating rings so far; a full-floating ring's run-up takes \"isothermal\" or \"lumped\"",
-                            self.thermal.model.name()
-                        ),
-                    ));
-                }
             }
             f.cavitation.validate(
                 &prefix,

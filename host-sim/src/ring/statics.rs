@@ -247,12 +247,14 @@ impl FloatingRing {
         &mut self,
         mut solve: impl FnMut(&mut Self) -> Result<RingState, SimError>,
     ) -> Result<RingState, SimError> {
-        use crate::thermal::{FIXED_POINT_ITERATIONS, FIXED_POINT_RELAXATION, FIXED_POINT_TOL};
+        use crate::thermal::{FIXED_POINT_ITERATIONS, Picard};
         let Some(th) = self.energy.clone() else {
             return solve(self);
         };
         let mut state: Option<Vec<f64>> = None;
         let mut solver = crate::thermal::energy::EnergySolver::new();
+        let mut picard = Picard::default();
+        let mut last = f64::INFINITY;
         for _ in 0..FIXED_POINT_ITERATIONS {
             let mut st = solve(self)?;
             let fi = self.inner.flow_field()?;
@@ -278,7 +280,7 @@ impl FloatingRing {
                 .iter()
                 .zip(targets)
                 .fold(0.0f64, |a, (f, t)| a.max((t - f.clearance_change()).abs()));
-            if change < FIXED_POINT_TOL && moved_c < CLEARANCE_TOL {
+            if picard.converged(change, moved_c, CLEARANCE_TOL) {
                 st.energy = Some(Box::new(RingField {
                     energy: e,
                     inner: fi,
@@ -286,9 +288,10 @@ impl FloatingRing {
                 }));
                 return Ok(st);
             }
+            let w = picard.relaxation();
             let mut relaxed = e.inner.temperature.clone();
             for (t, p) in relaxed.iter_mut().zip(&prev) {
-                *t = p + FIXED_POINT_RELAXATION * (*t - p);
+                *t = p + w * (*t - p);
             }
             e.inner.temperature.clone_from(&relaxed);
             e.outer.temperature.clone_from(&relaxed);
@@ -299,13 +302,14 @@ impl FloatingRing {
                 let (eta, temp) = view.kernel_fields(&th.model.oil);
                 film.set_viscosity_field(Some((&eta, &temp)))?;
                 let dc = film.clearance_change();
-                film.set_clearance_change(dc + FIXED_POINT_RELAXATION * (target - dc))?;
+                film.set_clearance_change(dc + w * (target - dc))?;
             }
             state = Some(relaxed);
+            last = change;
         }
-        Err(SimError::Numerics(
-            "floating ring: the 3-D thermal state did not converge".into(),
-        ))
+        Err(SimError::Numerics(format!(
+            "floating ring: the 3-D thermal state did not converge in {FIXED_POINT_ITERATIONS} iterations (the last changed a temperature by {last:.3e} K)"
+        )))
     }
 
     fn isothermal(

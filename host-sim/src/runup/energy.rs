@@ -1,5 +1,6 @@
 //! The run-up's 3-D thermal state (`[thermal] model = "adiabatic"` or `"3d"`): each journal
-//! film, each semi-floating ring (its two films, the ring) and each thrust face without a
+//! film, each floating ring (its two films, the ring; a full-floating ring's shell one cell
+//! around, as it spins) and each thrust face without a
 //! temperature table (one pad pitch between the runner and the pads' ring, the pads' mean
 //! flow: [`crate::film::ThrustBearing::flow_field`]) is one conjugate energy system
 //! ([`crate::thermal::energy`]), solved on the thermal step from the step's time-mean flow
@@ -58,8 +59,10 @@ pub(super) struct Target {
 enum Films3d {
     /// A film between the shaft and the housing: its site and clearance law.
     Journal(usize, Option<ClearanceLaw>),
-    /// A semi-floating ring: its inner and outer films' sites and clearance laws.
-    Ring([usize; 2], [Option<ClearanceLaw>; 2]),
+    /// A floating ring: its inner and outer films' sites and clearance laws, and whether it
+    /// spins (full-floating: its shell one cell around, the films' time-mean flows carrying
+    /// the ring's surface speeds).
+    Ring([usize; 2], [Option<ClearanceLaw>; 2], bool),
     /// A thrust face without a temperature table between the runner and the pads: its site
     /// and the pads' radial width (m). Its gap is the runner's axial position: no clearance
     /// law.
@@ -166,7 +169,11 @@ impl Group3d {
                         ClearanceLaw::of(e, o.radius, o.clearance, |e| e.ring, |e| e.bore),
                     ];
                     site += 2;
-                    Films3d::Ring([site - 2, site - 1], laws)
+                    Films3d::Ring(
+                        [site - 2, site - 1],
+                        laws,
+                        r.kind == crate::config::RingKind::FullFloating,
+                    )
                 }
             };
             groups.push(Self {
@@ -209,7 +216,7 @@ impl Group3d {
     pub(super) fn sites(&self) -> Vec<usize> {
         match &self.films {
             Films3d::Journal(s, _) | Films3d::Thrust(s, _) => vec![*s],
-            Films3d::Ring(s, _) => s.to_vec(),
+            Films3d::Ring(s, _, _) => s.to_vec(),
         }
     }
 
@@ -256,7 +263,7 @@ impl Group3d {
                     crate::thermal::thrust_sides(self.model, &self.solids, *width, shaft, housing);
                 self.single(run, *site, flow(*site)?, sides, &None, &target)?
             }
-            Films3d::Ring([si, so], [li, lo]) => {
+            Films3d::Ring([si, so], [li, lo], spinning) => {
                 let model = RingModel {
                     nz: self.layers,
                     oil: self.oil,
@@ -264,7 +271,7 @@ impl Group3d {
                     carry_over: self.carry_over,
                     inner: self.inner,
                     outer: self.outer,
-                    spinning: false,
+                    spinning: *spinning,
                     solids: crate::thermal::ring_solids(
                         self.model,
                         &self.solids,

@@ -34,6 +34,84 @@ pub const FIXED_POINT_TOL: f64 = 1e-4;
 /// Under-relaxation of the statics' temperature update: the balance's slope is negative
 /// (hotter oil dissipates less), and a slope near −1 makes plain substitution oscillate.
 pub const FIXED_POINT_RELAXATION: f64 = 0.5;
+/// Iterations of a 3-D fixed point without progress after which its relaxation halves
+/// ([`Picard`]). (A cycle of the discrete films' switching measured 7 iterations long.)
+pub const FIXED_POINT_STALL_WINDOW: usize = 8;
+/// Progress of a 3-D fixed point ([`Picard`]): a change below this fraction of the reference
+/// change (the one at the last progress or halving). A converging substitution at the
+/// relaxation of 0.5 halves its change in an iteration or two; a stalled one drifts by a few
+/// per cent an iteration.
+pub const FIXED_POINT_PROGRESS: f64 = 0.5;
+/// Smallest relaxation of a stalled 3-D fixed point ([`Picard`]).
+pub const FIXED_POINT_MIN_RELAXATION: f64 = 1.0 / 8192.0;
+/// Largest residual a stalled 3-D fixed point may end with, K: the largest change of any
+/// unknown that one more unrelaxed substitution would make. The films' discrete switching (a
+/// node's row type: film or cavitated, an edge drained or held) makes the map jump: measured
+/// on the example semi-floating ring with an exponential oil between a shaft at 393.15 K and
+/// a housing at 378.15 K, the inner film's position jumped by 3.6 nm in 4.12 µm and the map
+/// by up to 0.29 K at one of the system's 27 811 unknowns (its mean oil by < 0.01 K), in a
+/// cycle of 7 substitutions that no relaxation of 0.5 leaves.
+pub const FIXED_POINT_JUMP_TOL: f64 = 0.5;
+
+/// The 3-D statics' fixed-point control: under-relaxed substitution
+/// ([`FIXED_POINT_RELAXATION`]) that halves its relaxation each time
+/// [`FIXED_POINT_STALL_WINDOW`] iterations pass without progress ([`FIXED_POINT_PROGRESS`]). Converged
+/// when the unrelaxed change is below [`FIXED_POINT_TOL`] (a fixed point), or, once stalled,
+/// when the relaxed step is below it and the unrelaxed change (the residual) below
+/// [`FIXED_POINT_JUMP_TOL`]: the iterate then sits at a jump of the discrete films' map,
+/// within its size of the fixed point the films' switching leaves out.
+#[derive(Clone, Copy, Debug)]
+pub struct Picard {
+    relaxation: f64,
+    best: f64,
+    since_best: usize,
+}
+
+impl Default for Picard {
+    fn default() -> Self {
+        Self {
+            relaxation: FIXED_POINT_RELAXATION,
+            best: f64::INFINITY,
+            since_best: 0,
+        }
+    }
+}
+
+impl Picard {
+    /// Whether the iterate whose unrelaxed substitution changes its unknowns by `change` at
+    /// most (K) and the clearances by `moved_c` (m, converged below `clearance_tol`) is the
+    /// answer; else records the change for the relaxation of the next step.
+    pub fn converged(&mut self, change: f64, moved_c: f64, clearance_tol: f64) -> bool {
+        if change < FIXED_POINT_TOL && moved_c < clearance_tol {
+            return true;
+        }
+        let r = self.relaxation;
+        if r < FIXED_POINT_RELAXATION
+            && change < FIXED_POINT_JUMP_TOL
+            && r * change < FIXED_POINT_TOL
+            && r * moved_c < clearance_tol
+        {
+            return true;
+        }
+        if change < FIXED_POINT_PROGRESS * self.best {
+            self.best = change;
+            self.since_best = 0;
+        } else {
+            self.since_best += 1;
+            if self.since_best >= FIXED_POINT_STALL_WINDOW && r > FIXED_POINT_MIN_RELAXATION {
+                self.relaxation = 0.5 * r;
+                self.since_best = 0;
+                self.best = change;
+            }
+        }
+        false
+    }
+
+    /// The relaxation of the next step.
+    pub fn relaxation(&self) -> f64 {
+        self.relaxation
+    }
+}
 
 /// The kernel's lumped model of a case's oil: supply temperature `supply` (K), carry-over,
 /// fresh supply flow, and the fluid's properties.
@@ -391,5 +469,55 @@ impl ThermalReport {
             hot_clearance_m: clearance,
             ..Self::default()
         }
+    }
+}
+
+#[cfg(test)]
+mod picard_tests {
+    use super::*;
+
+    /// Runs the controlled substitution `t ← t + w (f(t) − t)` from `t0`: the iterate and the
+    /// iterations it took, `None` if it did not converge in [`FIXED_POINT_ITERATIONS`].
+    fn iterate(f: impl Fn(f64) -> f64, t0: f64) -> Option<(f64, usize, f64)> {
+        let mut p = Picard::default();
+        let mut t = t0;
+        for k in 1..=FIXED_POINT_ITERATIONS {
+            let next = f(t);
+            if p.converged((next - t).abs(), 0.0, 1.0) {
+                return Some((next, k, p.relaxation()));
+            }
+            t += p.relaxation() * (next - t);
+        }
+        None
+    }
+
+    /// A smooth map whose slope of −1.5 makes plain substitution diverge (hotter oil
+    /// dissipates less): the relaxed substitution converges to its fixed point to the
+    /// tolerance without the relaxation ever halving.
+    #[test]
+    fn a_smooth_balance_converges_to_its_fixed_point_at_the_first_relaxation() {
+        let f = |t: f64| 400.0 - 1.5 * (t - 400.0);
+        let (t, _, w) = iterate(f, 363.15).unwrap();
+        assert!((t - 400.0).abs() < FIXED_POINT_TOL, "{t}");
+        assert_eq!(w, FIXED_POINT_RELAXATION);
+    }
+
+    /// A map whose two branches each point across a jump at 400 K (a film node switching its
+    /// row type there: below, the map is 0.05 K above the line through 400 K, above it
+    /// 0.05 K below) has no fixed point: the relaxed substitution cycles across the jump at
+    /// the first relaxation; the controller halves it until the iterate stops within the
+    /// jump's size of 400 K.
+    #[test]
+    fn a_balance_with_a_jump_ends_at_the_jump() {
+        const HALF_JUMP: f64 = 0.05;
+        let map = |half: f64| {
+            move |t: f64| 400.0 - 0.3 * (t - 400.0) + if t < 400.0 { half } else { -half }
+        };
+        let (t, k, w) = iterate(map(HALF_JUMP), 363.15).unwrap();
+        println!("ended at {t} K after {k} iterations, relaxation {w}");
+        assert!((t - 400.0).abs() < 2.0 * HALF_JUMP, "{t}");
+        assert!(w < FIXED_POINT_RELAXATION, "{w}");
+        // A jump beyond the residual allowed is not hidden.
+        assert!(iterate(map(FIXED_POINT_JUMP_TOL), 363.15).is_none());
     }
 }

@@ -417,6 +417,33 @@ fn three_d_floating_ring_balances_and_passes_its_heat_on() {
     assert!(cond.ring_temperature_K > co.bore_temperature_K);
 }
 
+/// The example semi-floating ring between a hot shaft (393.15 K) and housing (378.15 K),
+/// the reference turbocharger's tables at 40 000 rpm: the films' discrete switching (a
+/// node's row type) makes the 3-D fixed point's map jump, and a relaxation of 0.5 cycled
+/// across the jump for all 200 iterations (measured: 0.02-0.29 K at one unknown, the inner
+/// film's position by 3.6 nm). The controlled relaxation ends within the jump's size: the
+/// system balances to 1e-9, and the ring sits between the housing and the inner film.
+#[test]
+fn three_d_ring_between_hot_solids_converges_through_its_films_switching() {
+    const ENERGY_3D_RTOL: f64 = 1e-9;
+    let text = edited_example(
+        "floating_ring.toml",
+        &[(
+            "viscosity = 0.008 ",
+            "exponential = { eta_ref = 0.008, t_ref = 363.15, beta = 0.0234 } ",
+        )],
+    ) + "\n[thermal]\nmodel = \"3d\"\njournal_temperature = 393.15\nbore_temperature = 378.15\n";
+    let r = ring::run(&BearingCase::from_toml(&text).unwrap()).unwrap();
+    let (i, o) = (&r.inner_thermal, &r.outer_thermal);
+    println!(
+        "hot ring: ring {:.3} K; inner {:.3} K mean, {:.3} K max; outer {:.3} K",
+        r.ring_temperature_K, i.mean_temperature_K, i.max_temperature_K, o.mean_temperature_K
+    );
+    assert!(i.energy_balance_rel_error < ENERGY_3D_RTOL);
+    assert!(i.mean_temperature_K > 393.15);
+    assert!(r.ring_temperature_K > 378.15 && r.ring_temperature_K < i.max_temperature_K);
+}
+
 /// A full-floating ring with the 3-D models: the torque balance inside the fixed point (the
 /// ring's speed found at each iterate's viscosity fields; the spinning ring one cell around).
 /// The system balances to 1e-9 and the ring spins between rest and half the shaft's speed
@@ -749,19 +776,99 @@ fn kernel_vs_full_run_up_onset_and_whip_frequency() {
     let _ = std::fs::remove_dir_all(&dir);
 }
 
-/// A run-up's 3-D model takes semi-floating rings; a full-floating ring is refused by its
-/// key, naming the models it takes.
+/// A full-floating ring in a 3-D run-up: the compressor ring of the reference turbocharger
+/// made full-floating, started at 20 000 rpm, where the run-up's start iterates the energy
+/// systems with the static equilibrium (the ring's speed at its torque balance inside each
+/// sweep). Its ring must sit where `whirl bearing` puts the same ring alone (3-D, the same
+/// grid, oil, solids and expansion) under the film force the run-up's shaft puts on it, the
+/// shaft and housing at the tables' temperatures: two paths (the run-up's released sweeps
+/// against the statics' relaxed Picard iteration with the torque balance inside). The
+/// tolerances: the start's sweeps stop at 1e-3 K; the run-up's journal carries the rotor's
+/// small tilt, the statics' none, which moves the ring's speed and so the inner film's heat
+/// (measured: the speed ratio 0.42310 against 0.42323, the inner film's mean 7.3e-3 K off on
+/// a 17 K rise, the outer's 1.4e-3 K).
 #[test]
-fn three_d_run_up_refuses_a_full_floating_ring() {
-    let text = crate::support::example_text("turbocharger.toml")
-        .replacen("model = \"lumped\" ", "model = \"3d\" ", 1)
-        .replacen("kind = \"semi-floating\"", "kind = \"full-floating\"", 1);
-    let case = whirl_sim::runup::RunUpCase::from_toml(&text).unwrap();
-    let e = case.validate(100).unwrap_err().to_string();
-    assert!(
-        e.contains("film[0].ring.kind") && e.contains("\"lumped\""),
-        "{e}"
+fn three_d_run_up_full_floating_ring_starts_where_the_statics_put_it() {
+    const TEMPERATURE_ATOL: f64 = 0.02;
+    const SPEED_RATIO_ATOL: f64 = 1e-3;
+    let text = edited_example(
+        "turbocharger.toml",
+        &[
+            ("model = \"lumped\" ", "model = \"3d\" "),
+            (
+                "kind = \"semi-floating\"\nmass = 0.21 ",
+                "kind = \"full-floating\"\npolar_inertia = 1.48e-4\nmass = 0.21 ",
+            ),
+        ],
     );
+    let mut case = whirl_sim::runup::RunUpCase::from_toml(&text).unwrap();
+    for f in &mut case.film {
+        (f.grid.nx, f.grid.ny) = (32, 8);
+    }
+    case.speed.min_rpm = 20000.0;
+    let rotor = case.rotor(&crate::support::examples_dir()).unwrap();
+    let run = whirl_sim::runup::RunUp::new(&case, &rotor).unwrap();
+    let s = run.sample();
+    let th = &case.thermal;
+    let table = |t: &[[f64; 2]], rpm: f64| {
+        let (a, b) = (t[0], t[t.len() - 1]);
+        a[1] + (b[1] - a[1]) * ((rpm - a[0]) / (b[0] - a[0])).clamp(0.0, 1.0)
+    };
+    let f = &case.film[0];
+    let (inner, outer) = (&s.films[0], &s.films[1]);
+    // The film force on the journal is balanced by the load the shaft puts on it.
+    let load = [-inner.force[0], -inner.force[1]];
+    let bearing = BearingCase {
+        geometry: f.geometry.clone(),
+        fluid: f.fluid.clone(),
+        operating: whirl_sim::config::OperatingConfig {
+            speed_rpm: s.speed_rpm,
+            bushing_speed_rpm: 0.0,
+            load: Some(load),
+            position: None,
+            ambient_pressure: f.ambient_pressure,
+            supply_pressure: f.supply_pressure,
+        },
+        cavitation: f.cavitation.clone(),
+        grid: f.grid.clone(),
+        ring: f.ring.clone(),
+        thermal: whirl_sim::config::ThermalConfig {
+            model: th.model,
+            supply_temperature: th.supply_temperature,
+            layers: th.layers,
+            solids: th.solids,
+            supply_flow: None,
+            carry_over: th.carry_over,
+            journal_temperature: Some(table(&th.shaft_temperature, s.speed_rpm)),
+            bore_temperature: Some(table(&th.housing_temperature, s.speed_rpm)),
+            expansion: th.expansion,
+        },
+    };
+    let r = ring::run(&bearing).unwrap();
+    let ratio = s.ring_speeds_rpm[0] / s.speed_rpm;
+    println!(
+        "full-floating at {:.0} rpm: run-up ring at {ratio:.5} of the shaft, films {:.4} / {:.4} K, ring surfaces {:.4} / {:.4} K; statics {:.5}, {:.4} / {:.4} K, ring {:.4} K",
+        s.speed_rpm,
+        inner.temperature,
+        outer.temperature,
+        inner.solids[1],
+        outer.solids[0],
+        r.ring_speed_ratio,
+        r.inner_thermal.mean_temperature_K,
+        r.outer_thermal.mean_temperature_K,
+        r.ring_temperature_K,
+    );
+    assert!(ratio > 0.05 && ratio < 0.5, "{ratio}");
+    assert!((ratio - r.ring_speed_ratio).abs() < SPEED_RATIO_ATOL);
+    assert!(inner.temperature > th.supply_temperature.unwrap() + 1.0);
+    for (a, b) in [
+        (inner.temperature, r.inner_thermal.mean_temperature_K),
+        (outer.temperature, r.outer_thermal.mean_temperature_K),
+        (inner.solids[1], r.inner_thermal.bore_temperature_K),
+        (outer.solids[0], r.outer_thermal.journal_temperature_K),
+    ] {
+        assert!((a - b).abs() < TEMPERATURE_ATOL, "{a} vs {b}");
+    }
 }
 
 /// The run-up's 3-D thrust faces against `whirl thrust`: the reference turbocharger with
