@@ -101,6 +101,12 @@ pub struct TwoPhase<T> {
 }
 
 impl<T: Real> TwoPhase<T> {
+    /// Lowest saturation pressure at which the model's pointwise functions are finite, Pa
+    /// (physical ones are near 1 bar): below it the slope ∂F/∂p at p = 0, `a/a²` with
+    /// `a = α_B p_sat`, can overflow (an f32 `a²` underflowed at p0 = 1e-23 Pa; at a
+    /// temperature of 1e-308 K even an f64's did).
+    pub const MIN_SATURATION_PRESSURE: f64 = 1.0e-10;
+
     /// Builds a validated model.
     pub fn new(p0: T, t0: T, r_b0: T, alpha_b: T) -> Result<Self, ParamError> {
         positive(p0, "two-phase reference pressure p0 (Pa)")?;
@@ -112,15 +118,28 @@ impl<T: Real> TwoPhase<T> {
             T::ONE - T::EPSILON,
             "Bunsen coefficient alpha_B (-)",
         )?;
-        Ok(Self {
+        let model = Self {
             p0,
             t0,
             r_b0,
             alpha_b,
-        })
+        };
+        // The model's pressure scale (r_B0 + α_B) p0 and its saturation pressure at T0 must
+        // be numbers of the scalar, inside the domain of its functions: an f32 r_B0 of 7e31
+        // made the scale infinite, and `fraction` answered ∂F/∂p = NaN.
+        crate::error::in_range(
+            model.saturation_pressure(t0),
+            T::from_f64(Self::MIN_SATURATION_PRESSURE),
+            T::from_f64(f64::MAX),
+            "two-phase saturation pressure (1 + r_B0/alpha_B) p0 (Pa, at least 1e-10)",
+        )?;
+        Ok(model)
     }
 
-    /// Saturation pressure p_sat at temperature `t` (K), Pa: F = 1 at and above it.
+    /// Saturation pressure p_sat at temperature `t` (K), Pa: F = 1 at and above it. The
+    /// model's pointwise functions are finite wherever this is finite and at least
+    /// [`TwoPhase::MIN_SATURATION_PRESSURE`] (every film temperature; a film solve turns a
+    /// temperature outside into [`SolveError::NonFinite`](crate::SolveError)).
     #[inline]
     pub fn saturation_pressure(&self, t: T) -> T {
         (T::ONE + self.r_b0 / self.alpha_b) * self.p0 * t / self.t0

@@ -55,7 +55,9 @@ pub enum SolveError {
         j: u16,
     },
     /// An input (kinematics, temperature, time step) is NaN or infinite, or an iterate
-    /// became non-finite.
+    /// became non-finite, or a result would not be finite (a converged film whose force,
+    /// flow or power integrals overflow the scalar, e.g. at an absurd speed or squeeze
+    /// rate: no call returns a non-finite figure).
     NonFinite,
     /// The linear solve met a singular pivot (degenerate film, e.g. no pressure reference).
     Singular,

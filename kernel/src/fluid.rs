@@ -63,7 +63,8 @@ pub struct ViscosityTable<T> {
 impl<T: Real> ViscosityTable<T> {
     /// Builds the table from `points`, each `(temperature (K), viscosity η (Pa·s))`: 2 to
     /// [`MAX_VISCOSITY_POINTS`] points, temperatures finite, positive and strictly
-    /// increasing, viscosities finite and positive.
+    /// increasing, viscosities finite and positive (and their logarithm's exponential too:
+    /// not at the very end of the scalar's range).
     pub fn new(points: &[(T, T)]) -> Result<Self, ParamError> {
         if points.len() < 2 || points.len() > MAX_VISCOSITY_POINTS {
             return Err(ParamError::OutOfRange(
@@ -89,8 +90,16 @@ impl<T: Real> ViscosityTable<T> {
                 ));
             }
             positive(eta, "viscosity table viscosity (Pa s)")?;
+            let l = eta.ln();
+            // The table keeps ln η and gives η back as its exponential: a value at the end of
+            // the scalar's range (f32: 3.4e38, or a subnormal) would come back infinite or
+            // zero.
+            positive(
+                l.exp(),
+                "viscosity table viscosity (Pa s, within the scalar's range)",
+            )?;
             *t_slot = t;
-            *l_slot = eta.ln();
+            *l_slot = l;
             previous = Some(t);
         }
         // 2..=16 fits a u8.

@@ -70,6 +70,9 @@ impl<T: Real> Gap<T> for PlainBore<T> {
     }
 }
 
+/// Largest magnitude of [`Multilobe::first_lobe`] that [`Multilobe::new`] accepts, rad.
+pub const MAX_LOBE_ANGLE: f64 = 1.0e3;
+
 /// Multilobe bore: `n` equal lobes, lobe `k` centred at `θ_k = θ_0 + k·2π/n`, with
 /// `C = c_l − m·c_l·cos(θ − θ_k)` inside lobe `k` (smallest gap `c_l(1 − m)` at the lobe
 /// middle).
@@ -82,7 +85,7 @@ pub struct Multilobe<T> {
     pub lobe_clearance: T,
     /// Preload m, dimensionless (0 ≤ m < 1).
     pub preload: T,
-    /// Centre θ_0 of the first lobe, rad (from +X towards +Y).
+    /// Centre θ_0 of the first lobe, rad (from +X towards +Y; within ±[`MAX_LOBE_ANGLE`]).
     pub first_lobe: T,
 }
 
@@ -104,7 +107,15 @@ impl<T: Real> Multilobe<T> {
             T::ONE - T::from_f64(1e-6),
             "preload m (-)",
         )?;
-        crate::error::finite(first_lobe, "first lobe centre (rad)")?;
+        // Beyond a thousand turns an angle is a units error, and near the scalar's range
+        // the wrap onto the nearest lobe overflows (f32: a centre at 3.4e38 rad gave a NaN
+        // clearance).
+        in_range(
+            first_lobe,
+            -T::from_f64(MAX_LOBE_ANGLE),
+            T::from_f64(MAX_LOBE_ANGLE),
+            "first lobe centre (rad, within +-1000)",
+        )?;
         Ok(Self {
             lobes,
             lobe_clearance,

@@ -121,7 +121,9 @@ pub struct LumpedFilm<T> {
 pub struct OilPath<T> {
     /// `G_oil`, W/K: the heat the oil carries per kelvin of film temperature above supply.
     pub conductance: T,
-    /// `μ = (T_in − T_s)/(T_out − T_s)`, dimensionless, in [0, 1).
+    /// `μ = (T_in − T_s)/(T_out − T_s)`, dimensionless, in [0, 1] (1 where no fresh oil
+    /// reaches the lands: all the grooves feed is carried over, and the oil takes no heat
+    /// out, `G_oil = 0`).
     pub inlet_share: T,
     /// Oil entering the lands `Q_in`, m³/s.
     pub inflow: T,
@@ -220,8 +222,10 @@ impl<T: Real> LumpedFilm<T> {
         let rho_c = self.density * self.specific_heat;
         let (conductance, inlet_share) = if inflow > T::ZERO {
             let pool = fresh + carried;
+            // Two shares, each in [0, 1]: the product of the flows in the denominator
+            // underflowed for small flows (subnormal in f64, 1e-23 m^3/s in f32) to 0/0.
             let mu = if pool > T::ZERO {
-                feed * carried / (inflow * pool)
+                (feed / inflow) * (carried / pool)
             } else {
                 T::ZERO
             };
@@ -229,6 +233,12 @@ impl<T: Real> LumpedFilm<T> {
         } else {
             (T::ZERO, T::ZERO)
         };
+        // Flows at the end of the scalar's range overflow the oil's heat capacity flow.
+        if !conductance.is_finite() {
+            return Err(ParamError::NonFinite(
+                "oil path conductance 2 rho c_p Q_in (W/K): the flows overflow",
+            ));
+        }
         Ok(OilPath {
             conductance,
             inlet_share,

@@ -704,9 +704,13 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Thrust<T, C, N
         // The force is a smooth function of z: stop at a relative error well above the
         // film's own tolerance.
         let tol = opts.tolerance.sqrt() * T::from_f64(1e-2);
+        // The force residual of the last iterate relative to the load (what `NotConverged`
+        // reports).
+        let mut last = f32::INFINITY;
         for _ in 0..EQUILIBRIUM_ITERATIONS {
             let out = self.solve(states, ws, &k, opts)?;
             let r = out.axial_force - load;
+            last = (r.abs() / load).to_f32();
             if r.abs() <= tol * load {
                 return Ok((k, out));
             }
@@ -724,7 +728,7 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Thrust<T, C, N
         }
         Err(SolveError::NotConverged {
             iterations: EQUILIBRIUM_ITERATIONS,
-            residual: f32::INFINITY,
+            residual: last,
         })
     }
 }

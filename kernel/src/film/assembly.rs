@@ -176,6 +176,12 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize, const P: bool>
         kin: &Kinematics<T>,
         transient: &Transient<T>,
     ) -> Result<(), SolveError> {
+        // The boundary is public (validated when the film was built, but a caller may have
+        // changed it since): a non-finite pressure would start a cold solve from NaN.
+        let b = &self.boundary;
+        if !(b.ambient_pressure.is_finite() && b.supply_pressure.is_finite()) {
+            return Err(SolveError::NonFinite);
+        }
         let FaceConstants {
             kx,
             ky,

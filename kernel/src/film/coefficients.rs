@@ -254,7 +254,14 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize, const P: bool>
     ) -> Result<[[T; 4]; K], SolveError> {
         self.residual_derivatives(state, ws, kin, transient, columns, rhs)?;
         ws.sys.solve_many(rhs);
-        Ok(self.force_responses(state, rhs))
+        let d = self.force_responses(state, rhs);
+        // The film's derivatives can overflow the scalar where its results did not (a
+        // stiffness scales with 1/h⁴): no call returns a non-finite coefficient.
+        if d.iter().flatten().all(|v| v.is_finite()) {
+            Ok(d)
+        } else {
+            Err(SolveError::NonFinite)
+        }
     }
 
     /// `−∂R/∂q` of the flow rows for each coordinate of `columns` into `out[i][j][k]`

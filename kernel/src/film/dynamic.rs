@@ -342,6 +342,9 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize, const P: bool>
                 c[a][q] = -fi[a] / whirl;
             }
         }
+        if !k.iter().chain(c.iter()).flatten().all(|v| v.is_finite()) {
+            return Err(SolveError::NonFinite);
+        }
         Ok(Coefficients {
             stiffness: k,
             damping: c,

@@ -31,11 +31,15 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize, const P: bool>
         let tol = opts.tolerance.sqrt() * T::from_f64(1e-2);
         let e_max = T::from_f64(0.995) * self.min_clearance_centred();
         let max_outer = 60;
+        // The force residual of the last iterate relative to the load (what `NotConverged`
+        // reports).
+        let mut last = f32::INFINITY;
         for it in 0..max_outer {
             let out = self.solve(state, ws, &k, opts)?;
             let rx = out.force[0] + load[0];
             let ry = out.force[1] + load[1];
             let resid = (rx.sq() + ry.sq()).sqrt();
+            last = (resid / w.max(T::EPSILON)).to_f32();
             if resid <= tol * w.max(T::EPSILON) && it > 0 {
                 return Ok((k, out));
             }
@@ -77,7 +81,7 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize, const P: bool>
         }
         Err(SolveError::NotConverged {
             iterations: max_outer,
-            residual: f32::NAN,
+            residual: last,
         })
     }
 

@@ -34,7 +34,9 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize, const P: bool>
     /// Solves the film at the kinematic state `kin`, warm-starting from `state`.
     ///
     /// On success `state.pressure` holds the converged field. On error the state keeps the
-    /// last iterate (finite) and is marked cold. Uses the Newton memory of `ws` only, so any
+    /// last iterate (finite) and is marked cold; an error found before the first iterate (a
+    /// non-finite input or boundary pressure, a closed gap, a transient without its
+    /// history) leaves the state as it was. Uses the Newton memory of `ws` only, so any
     /// [`Workspace`] serves, a [`SolveWorkspace`](super::SolveWorkspace) too.
     pub fn solve<S>(
         &self,
@@ -51,8 +53,15 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize, const P: bool>
         let result = self.newton(state, ws, kin, opts);
         match result {
             Ok(info) => {
+                let out = self.output(state, ws, kin, info);
+                // A converged film whose integrals overflow the scalar (absurd speeds or
+                // squeeze rates: an f32 dissipation beyond 3.4e38 W) has no result to give.
+                if !out.is_finite() {
+                    state.warm = false;
+                    return Err(SolveError::NonFinite);
+                }
                 state.warm = true;
-                Ok(self.output(state, ws, kin, info))
+                Ok(out)
             }
             Err(e) => {
                 state.warm = false;

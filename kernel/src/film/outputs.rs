@@ -101,6 +101,42 @@ pub struct FilmOutput<T> {
     pub info: SolveInfo,
 }
 
+impl<T: crate::Real> FilmOutput<T> {
+    /// Whether every figure is finite (the solve's last check: an integral may overflow the
+    /// scalar at absurd kinematics although the film itself converged).
+    pub(crate) fn is_finite(&self) -> bool {
+        let scalars = [
+            self.h_min,
+            self.p_max,
+            self.fraction_min,
+            self.fraction_min_interior,
+            self.side_flow,
+            self.supply_flow,
+            self.channel_flow,
+            self.storage_flow,
+            self.cavitation_source,
+            self.mass_balance_error,
+            self.torque_journal,
+            self.torque_bushing,
+            self.power_loss,
+            self.dissipation,
+            self.groove_feed,
+            self.groove_return,
+            self.edge_inflow,
+            self.edge_outflow,
+            self.inverse_gap_area,
+        ];
+        scalars
+            .iter()
+            .chain(self.force.iter())
+            .chain(self.moment.iter())
+            .chain(self.edge_flows.iter())
+            .chain(self.channel_flows.iter())
+            .all(|v| v.is_finite())
+            && self.info.residual.is_finite()
+    }
+}
+
 /// Linearised film coefficients at a converged state.
 ///
 /// Generalised coordinates `q = (e_X, e_Y, g_X, g_Y)` (m, m, m/m, m/m) and the conjugate
