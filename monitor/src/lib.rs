@@ -23,6 +23,12 @@ use events::Detector;
 /// an alarm and a drift, each raised and cleared) between two reads.
 pub const EVENT_QUEUE: usize = 16;
 
+/// Largest probe displacement a sample may carry, m: no probe of a journal bearing reads a
+/// metre, so a larger value is a glitch or a unit error, and is skipped like a non-finite
+/// one ([`Monitor::push`]). (Without the bound a finite glitch of 4e19 m overflowed the
+/// block's f32 sums to an infinite 1x amplitude.)
+pub const MAX_DISPLACEMENT: f32 = 1.0;
+
 /// One sample of a probe pair, taken at the monitor's fixed sample rate.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 #[cfg_attr(feature = "defmt", derive(defmt::Format))]
@@ -136,10 +142,12 @@ impl Monitor {
 
     /// Feeds one sample (bounded time: no loop depends on the data). Returns the block this
     /// sample completed, if any; its events are in the queue ([`Monitor::pop_event`]). A
-    /// sample with a non-finite value or a negative speed is skipped and counted
-    /// ([`Monitor::rejected_samples`]); the angle then advances as if it had not been taken.
+    /// sample with a non-finite value, a displacement beyond ±[`MAX_DISPLACEMENT`] or a
+    /// negative speed is skipped and counted ([`Monitor::rejected_samples`]); the angle then
+    /// advances as if it had not been taken.
     pub fn push(&mut self, s: &Sample) -> Option<Block> {
-        if !(s.x.is_finite() && s.y.is_finite() && s.speed_rpm.is_finite() && s.speed_rpm >= 0.0) {
+        let within = |v: f32| v.abs() <= MAX_DISPLACEMENT;
+        if !(within(s.x) && within(s.y) && s.speed_rpm.is_finite() && s.speed_rpm >= 0.0) {
             self.rejected = self.rejected.saturating_add(1);
             return None;
         }
@@ -191,9 +199,20 @@ impl Monitor {
     }
 
     /// Sets the baseline of the static-position drift alarm, m (default: the first analysed
-    /// block's static position).
-    pub fn set_baseline(&mut self, position: [f32; 2]) {
+    /// block's static position). Errors (the baseline unchanged): a coordinate that is not
+    /// finite or beyond ±[`MAX_DISPLACEMENT`] (a drift from it would overflow, and no
+    /// block's position can be there).
+    pub fn set_baseline(&mut self, position: [f32; 2]) -> Result<(), ParamError> {
+        for v in position {
+            if !v.is_finite() {
+                return Err(ParamError::NonFinite("drift baseline (m)"));
+            }
+            if !(v.abs() <= MAX_DISPLACEMENT) {
+                return Err(ParamError::OutOfRange("drift baseline (m, within +-1 m)"));
+            }
+        }
         self.detector.baseline = Some(position);
+        Ok(())
     }
 }
 

@@ -292,11 +292,13 @@ impl<const NX: usize, const NY: usize> FilmModel<NX, NY> {
 
 /// Lund's threshold of a rigid journal of `mass` (kg) on a film with stiffness `k` (N/m) and
 /// damping `d` (N·s/m) at speed `omega` (rad/s): see the module docs. `None` without a whirl
-/// root (ω² ≤ 0) or with degenerate coefficients.
+/// root (ω² ≤ 0), with degenerate coefficients, or without a margin to give (a mass that
+/// is not positive, or so small that the margin overflows): every figure of a `Some` is
+/// finite.
 pub fn stability(k: &[[f32; 2]; 2], d: &[[f32; 2]; 2], omega: f32, mass: f32) -> Option<Stability> {
     let trace = d[0][0] + d[1][1];
     let det_c = d[0][0] * d[1][1] - d[0][1] * d[1][0];
-    if !(trace > 0.0) || !(det_c > 0.0) || !(omega > 0.0) {
+    if !(trace > 0.0) || !(det_c > 0.0) || !(omega > 0.0 && omega.is_finite()) {
         return None;
     }
     let k_eq =
@@ -316,7 +318,9 @@ pub fn stability(k: &[[f32; 2]; 2], d: &[[f32; 2]; 2], omega: f32, mass: f32) ->
         critical_mass,
         margin,
     };
-    (s.whirl_ratio.is_finite() && s.critical_mass.is_finite()).then_some(s)
+    // (A ratio or a critical mass that underflows to zero is no whirl root either.)
+    let finite = s.whirl_ratio.is_finite() && s.critical_mass.is_finite() && s.margin.is_finite();
+    (finite && s.whirl_ratio > 0.0 && s.critical_mass > 0.0).then_some(s)
 }
 
 #[cfg(test)]
