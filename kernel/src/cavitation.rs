@@ -52,6 +52,12 @@ pub trait Cavitation<T: Real>: Copy {
     }
     /// Lowest admissible absolute pressure, Pa (`None`: unbounded).
     fn floor(&self) -> Option<T>;
+    /// Checks the model's parameters (a film checks them when it is built: the models'
+    /// fields are public, so a model need not have come from its checked constructor).
+    /// Default: nothing to check.
+    fn validate(&self) -> Result<(), ParamError> {
+        Ok(())
+    }
     /// Universal variable u(p) of the Newton update and du/dp, at pressure `p` (Pa) and
     /// temperature `t` (K). Newton steps are taken in u: for the two-phase model u = F below
     /// saturation, so a step is linear in the lubricant fraction there. Default: u = p.
@@ -160,6 +166,11 @@ impl<T: Real> TwoPhase<T> {
 impl<T: Real> Cavitation<T> for TwoPhase<T> {
     const TREATMENT: Treatment = Treatment::Fraction;
     const SHEAR_SCALES_WITH_FRACTION: bool = true;
+
+    /// As [`TwoPhase::new`] (a struct literal with α_B = −0.45 gave fractions of −3).
+    fn validate(&self) -> Result<(), ParamError> {
+        Self::new(self.p0, self.t0, self.r_b0, self.alpha_b).map(|_| ())
+    }
 
     /// (S 17) with the clip F ≤ 1; ∂F/∂p = a/(a + (1−α)p)² below saturation.
     #[inline]
@@ -356,6 +367,11 @@ impl<T: Real> Cavitation<T> for ElrodAdams<T> {
     const TREATMENT: Treatment = Treatment::Fraction;
     const SHEAR_SCALES_WITH_FRACTION: bool = true;
     const PIECEWISE_LINEAR: bool = true;
+
+    /// As [`ElrodAdams::new`].
+    fn validate(&self) -> Result<(), ParamError> {
+        Self::new(self.p_cav).map(|_| ())
+    }
 
     /// θ of the universal variable `u` and `dθ/du`: 1 and 0 at and above `p_cav`,
     /// `1 + (u − p_cav)/P_s` and `1/P_s` below, down to the floor (θ = 0, where the slope is

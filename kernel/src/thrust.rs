@@ -492,10 +492,35 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Thrust<T, C, N
                 Some(t) => t.plus(&o),
             });
         }
-        total.ok_or(SolveError::StateCount {
+        let total = total.ok_or(SolveError::StateCount {
             expected: self.pads.pads as u16,
             given: 0,
-        })
+        })?;
+        // Each pad's figures are finite (the film solve checks them); their sum can still
+        // overflow (f32 dissipation at an absurd axial rate).
+        let o = &total;
+        let figures = [
+            o.axial_force,
+            o.moment[0],
+            o.moment[1],
+            o.friction_torque,
+            o.power_loss,
+            o.dissipation,
+            o.groove_feed,
+            o.groove_return,
+            o.edge_inflow,
+            o.edge_outflow,
+            o.inverse_gap_area,
+            o.inner_flow,
+            o.outer_flow,
+            o.supply_flow,
+            o.storage_flow,
+        ];
+        if figures.iter().all(|v| v.is_finite()) {
+            Ok(total)
+        } else {
+            Err(SolveError::NonFinite)
+        }
     }
 
     /// Linearised coefficients at the converged states of the last solve with the same

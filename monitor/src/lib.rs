@@ -96,6 +96,13 @@ impl MonitorConfig {
                 return Err(ParamError::NonPositive(what));
             }
         }
+        // The sample period too: a subnormal rate (1e-45 Hz) has an infinite period, and
+        // every block time came out NaN.
+        if !(1.0 / self.sample_rate).is_finite() {
+            return Err(ParamError::OutOfRange(
+                "sample rate (Hz), its period must be finite",
+            ));
+        }
         if self.hysteresis > 1.0 {
             return Err(ParamError::OutOfRange("hysteresis (-), in (0, 1]"));
         }

@@ -273,7 +273,11 @@ impl<const NX: usize, const NY: usize> FilmModel<NX, NY> {
             [c.damping[1][0], c.damping[1][1]],
         ];
         let load = [-out.force[0], -out.force[1]];
-        let load_magnitude = libm::sqrtf(load[0] * load[0] + load[1] * load[1]);
+        // (hypot: the squares of a load of 2e19 N overflowed where the load did not.)
+        let load_magnitude = libm::hypotf(load[0], load[1]);
+        if !(load_magnitude.is_finite() && out.power_loss.is_finite()) {
+            return Err(SolveError::NonFinite.into());
+        }
         let mass = self.mass.unwrap_or(load_magnitude / GRAVITY);
         Ok(FilmEstimate {
             load,
@@ -298,7 +302,7 @@ impl<const NX: usize, const NY: usize> FilmModel<NX, NY> {
 pub fn stability(k: &[[f32; 2]; 2], d: &[[f32; 2]; 2], omega: f32, mass: f32) -> Option<Stability> {
     let trace = d[0][0] + d[1][1];
     let det_c = d[0][0] * d[1][1] - d[0][1] * d[1][0];
-    if !(trace > 0.0) || !(det_c > 0.0) || !(omega > 0.0 && omega.is_finite()) {
+    if !(trace > 0.0 && det_c > 0.0 && omega > 0.0 && omega.is_finite()) {
         return None;
     }
     let k_eq =

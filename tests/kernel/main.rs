@@ -10,6 +10,7 @@ mod film_coefficient_check;
 mod film_dynamic;
 mod film_jfo;
 mod film_properties;
+mod fuzz_kernel;
 mod random_poses;
 mod thermal;
 mod thrust;

@@ -8,5 +8,6 @@
 //!   load back. This is the monitor's use in the field: the probes give the static
 //!   position, the model the load.
 
+mod fuzz_monitor;
 mod load;
 mod runup;

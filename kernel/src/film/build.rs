@@ -125,6 +125,7 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize, const P: bool>
         positive(boundary.ambient_pressure, "ambient pressure (Pa, absolute)")?;
         positive(boundary.supply_pressure, "supply pressure (Pa, absolute)")?;
         positive(fluid.density, "fluid density (kg/m^3)")?;
+        cavitation.validate()?;
         // The boundary rows hold the unknown at these pressures: they must be film pressures
         // of the model (for JFO at or above the cavitation pressure; always true otherwise).
         for (p, name) in [

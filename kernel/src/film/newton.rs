@@ -65,6 +65,12 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize, const P: bool>
             }
             Err(e) => {
                 state.warm = false;
+                // The documented promise: a failed solve leaves a finite field (a full step
+                // can overflow before the next residual finds it: f32, a bore at 1.7e16
+                // rad/s). Then the cold start's field, which the next solve would take.
+                if !state.pressure.iter().flatten().all(|v| v.is_finite()) {
+                    state.pressure = [[self.boundary.ambient_pressure; NY]; NX];
+                }
                 Err(e)
             }
         }
