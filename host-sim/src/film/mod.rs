@@ -198,3 +198,31 @@ pub trait FilmBearing: Send {
         ))
     }
 }
+
+/// One value per node of an `NX x NY` grid, boxed.
+pub(crate) type NodeGrid<const NX: usize, const NY: usize> = Box<[[f64; NY]; NX]>;
+
+/// Row-major node fields (`eta` Pa s, `temp` K, `NX * NY` each) as the kernel's grids, or an
+/// error naming `what` (the film) and the lengths.
+pub(crate) fn node_grids<const NX: usize, const NY: usize>(
+    what: &str,
+    eta: &[f64],
+    temp: &[f64],
+) -> Result<(NodeGrid<NX, NY>, NodeGrid<NX, NY>), SimError> {
+    if eta.len() != NX * NY || temp.len() != NX * NY {
+        return Err(SimError::Numerics(format!(
+            "{what}: a field of {} viscosities and {} temperatures for {NX} x {NY} nodes",
+            eta.len(),
+            temp.len()
+        )));
+    }
+    let mut e = Box::new([[0.0; NY]; NX]);
+    let mut t = Box::new([[0.0; NY]; NX]);
+    for i in 0..NX {
+        for j in 0..NY {
+            e[i][j] = eta[i * NY + j];
+            t[i][j] = temp[i * NY + j];
+        }
+    }
+    Ok((e, t))
+}

@@ -413,22 +413,7 @@ impl<C: Cavitation<f64> + Send + Copy + 'static, const NX: usize, const NY: usiz
             self.ws.clear_temperature_field();
             return Ok(());
         };
-        if eta.len() != NX * NY || temp.len() != NX * NY {
-            return Err(SimError::Numerics(format!(
-                "thrust film {}: a field of {} viscosities and {} temperatures for {NX} x {NY} nodes",
-                self.name,
-                eta.len(),
-                temp.len()
-            )));
-        }
-        let mut e = Box::new([[0.0; NY]; NX]);
-        let mut t = Box::new([[0.0; NY]; NX]);
-        for i in 0..NX {
-            for j in 0..NY {
-                e[i][j] = eta[i * NY + j];
-                t[i][j] = temp[i * NY + j];
-            }
-        }
+        let (e, t) = super::node_grids::<NX, NY>(&format!("thrust film {}", self.name), eta, temp)?;
         self.ws.set_viscosity_field(&e, &t).map_err(|err| {
             SimError::Numerics(format!("thrust film {}: viscosity field: {err}", self.name))
         })
