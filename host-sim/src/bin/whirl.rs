@@ -36,6 +36,9 @@ enum Command {
     /// Nonlinear run-up through the speed range on oil films solved at every step; without a
     /// case, the built-in reference turbocharger at the quick preset.
     Runup(whirl_sim::cli::runup::RunUpArgs),
+    /// The run-up's model linearised at a scan of constant speeds: unbalance response, damped
+    /// modes, linear unbalance resonance and oil-whip threshold (seconds, not minutes).
+    Linear(whirl_sim::cli::linear::LinearArgs),
     // No doc comment: it would replace the command's own long help (MonitorArgs).
     Monitor(whirl_sim::cli::monitor::MonitorArgs),
 }
@@ -48,6 +51,7 @@ fn main() -> std::process::ExitCode {
             Command::Bearing(args) => println!("{}", whirl_sim::cli::bearing::run(&args)?),
             Command::Report(args) => whirl_sim::cli::report::run(&args)?,
             Command::Runup(args) => println!("{}", whirl_sim::cli::runup::run(&args)?),
+            Command::Linear(args) => println!("{}", whirl_sim::cli::linear::run(&args)?),
             Command::Thrust(args) => println!("{}", whirl_sim::cli::thrust::run(&args)?),
             Command::Monitor(args) => println!("{}", whirl_sim::cli::monitor::run(&args)?),
         }

@@ -2,6 +2,7 @@
 //! argument struct (clap derive) and its `run` function.
 
 pub mod bearing;
+pub mod linear;
 pub mod modes;
 pub mod monitor;
 pub mod report;

@@ -54,6 +54,17 @@ pub struct ReportArgs {
     /// Write the data files and summary.json only, no PNGs.
     #[arg(long)]
     pub no_plots: bool,
+    /// Label of this run in report.html [default: the folder's name]
+    #[arg(long)]
+    pub label: Option<String>,
+    /// A second run folder to compare with (e.g. the half-Sommerfeld run of the same case):
+    /// it is post-processed with the same options, and DIR/report.html shows both runs side
+    /// by side (Table 1 rows and every figure)
+    #[arg(long, value_name = "DIR2")]
+    pub compare: Option<PathBuf>,
+    /// Label of the compared run [default: its folder's name]
+    #[arg(long, requires = "compare")]
+    pub compare_label: Option<String>,
 }
 
 impl ReportArgs {
@@ -63,6 +74,7 @@ impl ReportArgs {
             record_node: self.record_node.clone(),
             orbit_f_rot: self.orbits.clone(),
             plots: !self.no_plots,
+            label: self.label.clone(),
             ..ReportOptions::default()
         };
         if let Some(f) = self.orbits.iter().find(|f| !(f.is_finite() && **f > 0.0)) {
@@ -90,7 +102,37 @@ impl ReportArgs {
 /// Runs `whirl report`: writes the outputs into the folder, prints the summary JSON on stdout
 /// and the files written on stderr.
 pub fn run(args: &ReportArgs) -> Result<(), SimError> {
-    let summary = crate::post::report(&args.dir, &args.options()?)?;
+    let opts = args.options()?;
+    if args.compare.is_some() && !opts.plots {
+        return Err(SimError::config(
+            "--compare",
+            "compares the runs' figures in report.html, which --no-plots turns off",
+        ));
+    }
+    let summary = crate::post::report(&args.dir, &opts)?;
+    if let Some(other) = &args.compare {
+        let other_opts = ReportOptions {
+            label: args.compare_label.clone(),
+            ..opts.clone()
+        };
+        let other_summary = crate::post::report(other, &other_opts)?;
+        let label = |l: &Option<String>, d: &std::path::Path| {
+            l.clone().unwrap_or_else(|| crate::post::folder_label(d))
+        };
+        let path = crate::post::html::write(&[
+            crate::post::html::Run {
+                label: label(&args.label, &args.dir),
+                dir: &args.dir,
+                summary: &summary,
+            },
+            crate::post::html::Run {
+                label: label(&args.compare_label, other),
+                dir: other,
+                summary: &other_summary,
+            },
+        ])?;
+        eprintln!("wrote {} (both runs)", path.display());
+    }
     let json =
         serde_json::to_string_pretty(&summary).map_err(|e| SimError::output("stdout (JSON)", e))?;
     println!("{json}");

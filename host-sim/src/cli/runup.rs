@@ -183,9 +183,14 @@ impl Recorder {
     }
 }
 
-/// Runs the command; returns the summary text.
-pub fn run(args: &RunUpArgs) -> Result<String, SimError> {
-    let (mut case, rotor, name): (RunUpCase, RotorConfig, String) = match &args.case {
+/// A run-up case ready to run: the case file at `path` (its rotor file resolved), or the
+/// built-in turbocharger without one, with `preset` applied (`quick` for the built-in case
+/// when none is given). Returns the case, its rotor, its display name and the preset used.
+pub fn load(
+    path: Option<&Path>,
+    preset: Option<Preset>,
+) -> Result<(RunUpCase, RotorConfig, String, Option<Preset>), SimError> {
+    let (mut case, rotor, name): (RunUpCase, RotorConfig, String) = match path {
         Some(path) => {
             let (c, r) = RunUpCase::from_file(path)?;
             (c, r, path.display().to_string())
@@ -200,7 +205,7 @@ pub fn run(args: &RunUpArgs) -> Result<String, SimError> {
             (c, r, "built-in turbocharger".to_string())
         }
     };
-    let preset = args.preset.or(if args.case.is_none() {
+    let preset = preset.or(if path.is_none() {
         Some(Preset::Quick)
     } else {
         None
@@ -208,6 +213,12 @@ pub fn run(args: &RunUpArgs) -> Result<String, SimError> {
     if let Some(p) = preset {
         apply_preset(&mut case, p);
     }
+    Ok((case, rotor, name, preset))
+}
+
+/// Runs the command; returns the summary text.
+pub fn run(args: &RunUpArgs) -> Result<String, SimError> {
+    let (case, rotor, name, preset) = load(args.case.as_deref(), args.preset)?;
     let io = |p: &Path| {
         let p = p.display().to_string();
         move |e: std::io::Error| SimError::output(&p, e)

@@ -25,6 +25,7 @@
 //!
 //! Definitions of the spectrogram: [`spectrogram`]; of the figures of merit: [`merit`].
 
+pub mod html;
 pub mod merit;
 pub mod npy;
 pub mod plots;
@@ -68,8 +69,11 @@ pub struct ReportOptions {
     pub whip: WhipCriterion,
     /// Decades of amplitude shown by the spectrogram's colour scale.
     pub decades: f64,
-    /// Whether to draw the PNGs (the data files and `summary.json` are always written).
+    /// Whether to draw the PNGs and `report.html` (the data files and `summary.json` are
+    /// always written).
     pub plots: bool,
+    /// Label of the run in `report.html`. `None`: the folder's name.
+    pub label: Option<String>,
 }
 
 impl Default for ReportOptions {
@@ -82,6 +86,7 @@ impl Default for ReportOptions {
             whip: WhipCriterion::default(),
             decades: 3.0,
             plots: true,
+            label: None,
         }
     }
 }
@@ -527,13 +532,37 @@ pub fn report_recording(
         orbits,
         files,
     };
+    let mut summary = summary;
+    if opts.plots && first_error.is_none() {
+        summary.files.push(html::REPORT_FILE.into());
+    }
     let json = serde_json::to_string_pretty(&summary)
         .map_err(|e| SimError::output(dir.join(SUMMARY_FILE).display(), e))?;
     write_text(&dir.join(SUMMARY_FILE), &(json + "\n"))?;
+    if opts.plots && first_error.is_none() {
+        html::write(&[html::Run {
+            label: opts.label.clone().unwrap_or_else(|| folder_label(dir)),
+            dir,
+            summary: &summary,
+        }])?;
+    }
     match first_error {
         Some(e) => Err(e),
         None => Ok(summary),
     }
+}
+
+/// A run folder's name, as its label in `report.html`.
+pub fn folder_label(dir: &Path) -> String {
+    dir.canonicalize()
+        .ok()
+        .as_deref()
+        .unwrap_or(dir)
+        .file_name()
+        .map_or_else(
+            || dir.display().to_string(),
+            |n| n.to_string_lossy().into_owned(),
+        )
 }
 
 fn argmax(v: &[f64]) -> Option<usize> {

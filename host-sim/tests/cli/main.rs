@@ -7,8 +7,10 @@
 mod support;
 
 mod bearing;
+mod linear;
 mod modes;
 mod monitor;
 mod report;
+mod report_html;
 mod runup;
 mod thrust;
