@@ -43,17 +43,28 @@ enum Command {
     Monitor(whirl_sim::cli::monitor::MonitorArgs),
 }
 
+/// Prints a command's text on stdout. A reader that closed the pipe early (`whirl ... | head`)
+/// has what it wanted: that ends the command without an error (`println!` would panic).
+fn out(text: &str) -> std::io::Result<()> {
+    use std::io::Write;
+    let mut stdout = std::io::stdout().lock();
+    match writeln!(stdout, "{text}").and_then(|()| stdout.flush()) {
+        Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => Ok(()),
+        r => r,
+    }
+}
+
 fn main() -> std::process::ExitCode {
     let cli = Cli::parse();
     let result: anyhow::Result<()> = (|| {
         match cli.command {
             Command::Modes(args) => whirl_sim::cli::modes::run(&args)?,
-            Command::Bearing(args) => println!("{}", whirl_sim::cli::bearing::run(&args)?),
+            Command::Bearing(args) => out(&whirl_sim::cli::bearing::run(&args)?)?,
             Command::Report(args) => whirl_sim::cli::report::run(&args)?,
-            Command::Runup(args) => println!("{}", whirl_sim::cli::runup::run(&args)?),
-            Command::Linear(args) => println!("{}", whirl_sim::cli::linear::run(&args)?),
-            Command::Thrust(args) => println!("{}", whirl_sim::cli::thrust::run(&args)?),
-            Command::Monitor(args) => println!("{}", whirl_sim::cli::monitor::run(&args)?),
+            Command::Runup(args) => out(&whirl_sim::cli::runup::run(&args)?)?,
+            Command::Linear(args) => out(&whirl_sim::cli::linear::run(&args)?)?,
+            Command::Thrust(args) => out(&whirl_sim::cli::thrust::run(&args)?)?,
+            Command::Monitor(args) => out(&whirl_sim::cli::monitor::run(&args)?)?,
         }
         Ok(())
     })();

@@ -35,7 +35,8 @@ pub struct ReportArgs {
         long,
         value_name = "F_ROT,..",
         value_delimiter = ',',
-        default_value = "0.48,0.62,0.97"
+        default_value = "0.48,0.62,0.97",
+        allow_hyphen_values = true
     )]
     pub orbits: Vec<f64>,
     /// Spectrogram window, samples [default: sqrt(run duration / max speed in rev/s) in time,
@@ -46,10 +47,15 @@ pub struct ReportArgs {
     #[arg(long, value_name = "SAMPLES")]
     pub hop: Option<usize>,
     /// Whip threshold as a fraction of the highest 1x amplitude of the run.
-    #[arg(long, value_name = "RATIO", default_value_t = 0.2)]
+    #[arg(
+        long,
+        value_name = "RATIO",
+        default_value_t = 0.2,
+        allow_hyphen_values = true
+    )]
     pub whip_ratio: f64,
     /// Absolute whip threshold on the subsynchronous amplitude, m (overrides --whip-ratio).
-    #[arg(long, value_name = "M")]
+    #[arg(long, value_name = "M", allow_hyphen_values = true)]
     pub whip_threshold: Option<f64>,
     /// Write the data files and summary.json only, no PNGs.
     #[arg(long)]
@@ -135,7 +141,17 @@ pub fn run(args: &ReportArgs) -> Result<(), SimError> {
     }
     let json =
         serde_json::to_string_pretty(&summary).map_err(|e| SimError::output("stdout (JSON)", e))?;
-    println!("{json}");
+    {
+        use std::io::Write;
+        let mut stdout = std::io::stdout().lock();
+        match writeln!(stdout, "{json}").and_then(|()| stdout.flush()) {
+            // A reader that closed the pipe early has what it wanted.
+            Err(e) if e.kind() != std::io::ErrorKind::BrokenPipe => {
+                return Err(SimError::output("stdout", e));
+            }
+            _ => {}
+        }
+    }
     for f in &summary.files {
         eprintln!("wrote {}", args.dir.join(f).display());
     }

@@ -505,6 +505,15 @@ impl GeometryConfig {
             }
             if let Some(l) = gr.length {
                 positive(&key("length"), l, "m")?;
+                if l > g.width {
+                    return Err(SimError::config(
+                        key("length"),
+                        format!(
+                            "{l} m is longer than the bearing ({prefix}width = {} m)",
+                            g.width
+                        ),
+                    ));
+                }
             }
             non_negative(&key("depth"), gr.depth, "m")?;
         }

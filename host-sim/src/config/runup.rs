@@ -252,6 +252,17 @@ impl SpeedConfig {
         ] {
             positive(k, v, if k.ends_with("rpm") { "rev/min" } else { "s" })?;
         }
+        // Equal speeds are a run at constant speed; below is a run-down.
+        if self.table.is_none() && self.max_rpm < self.min_rpm {
+            return Err(SimError::config(
+                "speed.max_rpm",
+                format!(
+                    "{} rev/min is below speed.min_rpm = {} rev/min (a run-down: give \
+                     speed.table)",
+                    self.max_rpm, self.min_rpm
+                ),
+            ));
+        }
         Ok(())
     }
 }

@@ -202,6 +202,69 @@ impl<C: Cavitation<f64>, const NX: usize, const NY: usize> KernelFilm<C, NX, NY>
     }
 }
 
+/// Minimum film, as a fraction of the mean clearance, at which [`KernelFilm::capacity_along`]
+/// takes the film's force as its capacity: the journal nearly touching the bore.
+const CAPACITY_MIN_FILM: f64 = 0.01;
+/// Directions of the journal's displacement the capacity probe tries (every 15 degrees).
+const CAPACITY_DIRECTIONS: usize = 24;
+/// Bisection steps of the displacement in each direction (the largest feasible displacement
+/// to 0.4 % of 1.5 clearances).
+const CAPACITY_BISECTIONS: usize = 8;
+/// A load counts as beyond the capacity above this share of the probed capacity (the probe
+/// stops at a small but finite minimum film, so the true capacity lies a little higher).
+const CAPACITY_MARGIN: f64 = 0.95;
+
+impl<C: Cavitation<f64> + Send + Copy + 'static, const NX: usize, const NY: usize>
+    KernelFilm<C, NX, NY>
+{
+    /// The largest load along `load`'s direction the film carries at the speeds of `m`
+    /// (N): the film force opposing it, maximised over displacements of the journal in
+    /// [`CAPACITY_DIRECTIONS`] directions, each as far as the film stays at least
+    /// [`CAPACITY_MIN_FILM`] of the clearance thick. `None` if no displacement solves. Only
+    /// called when an equilibrium fails (a few hundred film solves).
+    fn capacity_along(&mut self, load: [f64; 2], m: &FilmMotion) -> Option<f64> {
+        let magnitude = load[0].hypot(load[1]);
+        if !(magnitude.is_finite() && magnitude > 0.0) {
+            return None;
+        }
+        let dir = [load[0] / magnitude, load[1] / magnitude];
+        let c = self.journal.mean_clearance();
+        let opts = SolveOptions::default();
+        // The probe's solves leave the film as the failed equilibrium left it.
+        let saved = self.state.clone();
+        let mut best: Option<f64> = None;
+        for k in 0..CAPACITY_DIRECTIONS {
+            let a = core::f64::consts::TAU * k as f64 / CAPACITY_DIRECTIONS as f64;
+            let (mut lo, mut hi) = (0.0, 1.5 * c);
+            let mut carried: Option<f64> = None;
+            for _ in 0..CAPACITY_BISECTIONS {
+                let r = 0.5 * (lo + hi);
+                let mut kin = self.kinematics(m);
+                kin.pose.ex = r * a.cos();
+                kin.pose.ey = r * a.sin();
+                kin.rate = PoseRate::default();
+                self.state.reset();
+                match self
+                    .journal
+                    .solve(&mut self.state, &mut self.ws, &kin, &opts)
+                {
+                    Ok(out) if out.h_min >= CAPACITY_MIN_FILM * c => {
+                        lo = r;
+                        // The film force on the journal opposes the load it carries.
+                        carried = Some(-(out.force[0] * dir[0] + out.force[1] * dir[1]));
+                    }
+                    _ => hi = r,
+                }
+            }
+            if let Some(f) = carried.filter(|f| f.is_finite()) {
+                best = Some(best.map_or(f, |b: f64| b.max(f)));
+            }
+        }
+        self.state = saved;
+        best
+    }
+}
+
 impl<C: Cavitation<f64> + Send + Copy + 'static, const NX: usize, const NY: usize> FilmBearing
     for KernelFilm<C, NX, NY>
 {
@@ -245,7 +308,13 @@ impl<C: Cavitation<f64> + Send + Copy + 'static, const NX: usize, const NY: usiz
         };
         // Built only on failure: no allocation on the solve's path.
         let error = |name: &str, e| SimError::Film {
-            context: format!("film {name} at pose {:?} m", m.pose),
+            context: match e {
+                whirl_kernel::SolveError::GapClosed { .. } => format!(
+                    "film {name}: the journal touches the bore at pose {:?} m",
+                    m.pose
+                ),
+                _ => format!("film {name} at pose {:?} m", m.pose),
+            },
             source: e,
         };
         let out = match self
@@ -294,13 +363,35 @@ impl<C: Cavitation<f64> + Send + Copy + 'static, const NX: usize, const NY: usiz
     ) -> Result<(FilmMotion, FilmLoad), SimError> {
         let opts = SolveOptions::default();
         let start = self.kinematics(m);
-        let (kin, out) = self
-            .journal
-            .equilibrium(&mut self.state, &mut self.ws, load, &start, &opts)
-            .map_err(|e| SimError::Film {
-                context: format!("film {}: equilibrium under load {load:?} N", self.name),
-                source: e,
-            })?;
+        let (kin, out) =
+            match self
+                .journal
+                .equilibrium(&mut self.state, &mut self.ws, load, &start, &opts)
+            {
+                Ok(v) => v,
+                Err(e) => {
+                    // A load beyond what the film can carry at this speed: say so, with the
+                    // capacity, instead of the solver's residual.
+                    let magnitude = load[0].hypot(load[1]);
+                    if let Some(capacity) = self.capacity_along(load, m)
+                        && magnitude > CAPACITY_MARGIN * capacity
+                    {
+                        return Err(SimError::Numerics(format!(
+                            "film {}: the load of {magnitude:.3e} N is beyond the film's capacity \
+                         at this speed and temperature: the journal would touch the bore \
+                         (with a minimum film of {:.0} % of the clearance, {:.2e} m, it \
+                         carries {capacity:.3e} N)",
+                            self.name,
+                            100.0 * CAPACITY_MIN_FILM,
+                            CAPACITY_MIN_FILM * self.journal.mean_clearance()
+                        )));
+                    }
+                    return Err(SimError::Film {
+                        context: format!("film {}: equilibrium under load {load:?} N", self.name),
+                        source: e,
+                    });
+                }
+            };
         self.last = Some((kin, opts.transient));
         let mut film_load = load_of(&out);
         self.linearise(&kin, &opts, linearise, &mut film_load)

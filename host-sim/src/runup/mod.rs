@@ -110,7 +110,22 @@ impl RunUp {
         let mut films = Films::new(films);
         let mut state = State::at_rest(model.n_dof(), model.max_step / 10.0);
         let omega = model.speed.speed(0.0);
-        model.equilibrium_at(&mut state, &mut films, omega)?;
+        model
+            .equilibrium_at(&mut state, &mut films, omega)
+            .map_err(|e| match e {
+                SimError::Film {
+                    context,
+                    source: source @ whirl_kernel::SolveError::GapClosed { .. },
+                } => SimError::Film {
+                    context: format!(
+                        "{context}; at the start speed ({:.1} rev/min) the films do not carry \
+                         the rotor: raise speed.min_rpm",
+                        crate::units::rpm(omega)
+                    ),
+                    source,
+                },
+                e => e,
+            })?;
         model.consistent_acceleration(&mut state, &mut films)?;
         model.thermal_start(&mut state, &mut films, omega)?;
         Ok(Self {
