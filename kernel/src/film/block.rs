@@ -36,9 +36,9 @@ pub(crate) struct BlockCyclic<T, const NX: usize, const NY: usize> {
     /// Super-diagonal `U_i` (coefficient of `x_{i+1}` in row block i).
     pub(crate) upper: Field<T, NX, NY>,
     /// Fill of the last block column, then `Z_i` after `factor`.
-    fill: [Block<T, NY>; NX],
+    pub(crate) fill: [Block<T, NY>; NX],
     /// Row permutations of the LU factors.
-    pivots: [[u8; NY]; NX],
+    pub(crate) pivots: [[u8; NY]; NX],
 }
 
 impl<T: Real, const NX: usize, const NY: usize> BlockCyclic<T, NX, NY> {

@@ -145,6 +145,7 @@ mod inputs;
 mod integration;
 mod newton;
 mod outputs;
+mod persist;
 mod storage;
 
 use assembly::Row;
@@ -158,6 +159,7 @@ pub use inputs::{
     TR_BDF2_GAMMA, TimeScheme, Transient,
 };
 pub use outputs::{Coefficients, FilmOutput, SolveInfo};
+pub use persist::StateVisitor;
 
 /// A film between a journal and a bore: geometry, cavitation model, fluid and boundary
 /// pressures. Built once, solved many times (`&self`).
