@@ -321,6 +321,44 @@ impl<C: Cavitation<f64> + Send + Copy + 'static, const NX: usize, const NY: usiz
         self.journal.mean_clearance()
     }
 
+    fn save_state(&mut self, out: &mut super::persist::Encoder) {
+        out.str(&format!("journal {} {NX}x{NY}", self.name));
+        self.journal.persist_clearance(out);
+        self.state.persist(out);
+        self.accepted.persist(out);
+        self.ws.persist(out);
+        out.bool(self.last.is_some());
+        let (kin, transient) = self.last.unwrap_or((
+            Kinematics::steady(Pose::default(), 0.0, 0.0),
+            Transient::QuasiStatic,
+        ));
+        out.kinematics(&kin);
+        out.transient(&transient);
+        out.scheme(self.scheme);
+        whirl_kernel::StateVisitor::reals(out, self.earlier.as_flattened_mut());
+        out.opt_f64(self.earlier_dt);
+        out.f64(self.temperature);
+    }
+
+    fn restore_state(&mut self, inp: &mut super::persist::Decoder<'_>) {
+        inp.check_tag(&format!("journal {} {NX}x{NY}", self.name));
+        if inp.failed() {
+            return;
+        }
+        self.journal.persist_clearance(inp);
+        self.state.persist(inp);
+        self.accepted.persist(inp);
+        self.ws.persist(inp);
+        let some = inp.bool();
+        let kin = inp.kinematics();
+        let transient = inp.transient();
+        self.last = some.then_some((kin, transient));
+        self.scheme = inp.scheme();
+        whirl_kernel::StateVisitor::reals(inp, self.earlier.as_flattened_mut());
+        self.earlier_dt = inp.opt_f64();
+        self.temperature = inp.f64();
+    }
+
     fn boxed_clone(&self) -> Box<dyn FilmBearing> {
         Box::new(Self {
             journal: self.journal,

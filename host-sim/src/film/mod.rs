@@ -25,6 +25,7 @@ mod cavitation;
 mod contact;
 mod equilibrium;
 mod journal;
+pub mod persist;
 mod report;
 mod thrust;
 
@@ -166,6 +167,14 @@ pub trait FilmBearing: Send {
     ) -> Result<(FilmMotion, FilmLoad), SimError>;
     /// Mean clearance of the bore, m.
     fn mean_clearance(&self) -> f64;
+    /// Writes everything of the film that its later solves read (kernel states, accepted
+    /// history, the workspace's Newton memory, the last solve's kinematics, temperature and
+    /// clearance) for a run's checkpoint: [`FilmBearing::restore_state`] on a film built from
+    /// the same case continues bit for bit.
+    fn save_state(&mut self, out: &mut persist::Encoder);
+    /// Reads back what [`FilmBearing::save_state`] wrote (a malformed payload marks the
+    /// decoder failed; the caller checks it).
+    fn restore_state(&mut self, inp: &mut persist::Decoder<'_>);
     /// A copy of this film with the same kernel state and accepted history and a fresh
     /// workspace (for an analysis that must leave this film as it is).
     fn boxed_clone(&self) -> Box<dyn FilmBearing>;

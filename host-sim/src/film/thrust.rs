@@ -150,6 +150,11 @@ pub trait ThrustBearing: Send {
     fn land_gap(&self) -> f64;
     /// A copy with the same states and history and a fresh workspace.
     fn boxed_clone(&self) -> Box<dyn ThrustBearing>;
+    /// [`super::FilmBearing::save_state`] of the face (every pad's state, the shared
+    /// workspace, the history).
+    fn save_state(&mut self, out: &mut super::persist::Encoder);
+    /// [`super::FilmBearing::restore_state`] of the face.
+    fn restore_state(&mut self, inp: &mut super::persist::Decoder<'_>);
     /// Film temperature of the next solves, K.
     fn temperature(&self) -> f64;
     /// Sets the film temperature of the next solves, K.
@@ -358,6 +363,76 @@ impl<C: Cavitation<f64> + Send + Copy + 'static, const NX: usize, const NY: usiz
 
     fn land_gap(&self) -> f64 {
         self.thrust.pads.land_gap
+    }
+
+    fn save_state(&mut self, out: &mut super::persist::Encoder) {
+        use whirl_kernel::StateVisitor;
+        out.str(&format!("thrust {} {NX}x{NY} {}", self.name, self.states.len()));
+        for st in self.states.iter_mut().chain(self.accepted.iter_mut()) {
+            st.persist(out);
+        }
+        self.ws.persist(out);
+        out.bool(self.last.is_some());
+        let (k, transient) = self.last.unwrap_or((
+            ThrustKinematics {
+                axial: 0.0,
+                tilt: [0.0; 2],
+                axial_rate: 0.0,
+                tilt_rate: [0.0; 2],
+                omega: 0.0,
+                temperature: 0.0,
+            },
+            Transient::QuasiStatic,
+        ));
+        let mut x = [
+            k.axial,
+            k.tilt[0],
+            k.tilt[1],
+            k.axial_rate,
+            k.tilt_rate[0],
+            k.tilt_rate[1],
+            k.omega,
+            k.temperature,
+        ];
+        out.reals(&mut x);
+        out.transient(&transient);
+        out.scheme(self.scheme);
+        for e in &mut self.earlier {
+            out.reals(e.as_flattened_mut());
+        }
+        out.opt_f64(self.earlier_dt);
+        out.f64(self.temperature);
+    }
+
+    fn restore_state(&mut self, inp: &mut super::persist::Decoder<'_>) {
+        use whirl_kernel::StateVisitor;
+        inp.check_tag(&format!("thrust {} {NX}x{NY} {}", self.name, self.states.len()));
+        if inp.failed() {
+            return;
+        }
+        for st in self.states.iter_mut().chain(self.accepted.iter_mut()) {
+            st.persist(inp);
+        }
+        self.ws.persist(inp);
+        let some = inp.bool();
+        let mut x = [0.0; 8];
+        inp.reals(&mut x);
+        let transient = inp.transient();
+        let k = ThrustKinematics {
+            axial: x[0],
+            tilt: [x[1], x[2]],
+            axial_rate: x[3],
+            tilt_rate: [x[4], x[5]],
+            omega: x[6],
+            temperature: x[7],
+        };
+        self.last = some.then_some((k, transient));
+        self.scheme = inp.scheme();
+        for e in &mut self.earlier {
+            inp.reals(e.as_flattened_mut());
+        }
+        self.earlier_dt = inp.opt_f64();
+        self.temperature = inp.f64();
     }
 
     fn boxed_clone(&self) -> Box<dyn ThrustBearing> {
@@ -634,6 +709,12 @@ impl super::FilmBearing for ThrustAsFilm {
     }
     fn mean_clearance(&self) -> f64 {
         self.film.land_gap()
+    }
+    fn save_state(&mut self, out: &mut super::persist::Encoder) {
+        self.film.save_state(out);
+    }
+    fn restore_state(&mut self, inp: &mut super::persist::Decoder<'_>) {
+        self.film.restore_state(inp);
     }
     fn boxed_clone(&self) -> Box<dyn super::FilmBearing> {
         Box::new(Self {

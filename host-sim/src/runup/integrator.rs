@@ -123,8 +123,8 @@ pub struct RunStats {
 /// The step control of a run: counters and the reason of the last rejection.
 #[derive(Clone, Debug, Default)]
 pub struct Integrator {
-    stats: RunStats,
-    last_reject: Option<String>,
+    pub(super) stats: RunStats,
+    pub(super) last_reject: Option<String>,
 }
 
 /// Why a step attempt ended without an accepted step.

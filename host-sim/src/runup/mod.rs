@@ -68,6 +68,7 @@
 //! Layer: uses [`crate::config`], [`crate::film`], [`crate::ring`] and [`crate::rotor`];
 //! used by the CLI.
 
+mod checkpoint;
 mod energy;
 mod forces;
 mod integrator;
@@ -158,10 +159,17 @@ impl RunUp {
         self.model.sample(&self.state, &self.films)
     }
 
-    /// Advances one accepted step (rejected attempts are retried with smaller steps).
+    /// Advances one accepted step (rejected attempts are retried with smaller steps). On an
+    /// error the motion and the films' histories are those of the last accepted step (a
+    /// checkpoint of it can be written).
     pub fn step(&mut self) -> Result<(), SimError> {
-        self.integrator
-            .step(&self.model, &mut self.state, &mut self.films)
+        let r = self
+            .integrator
+            .step(&self.model, &mut self.state, &mut self.films);
+        if r.is_err() {
+            self.films.reject();
+        }
+        r
     }
 
     /// Adds `velocity` (ẋ, ẏ in m/s) to the record node: an impulse that starts free motion

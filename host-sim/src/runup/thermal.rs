@@ -89,18 +89,18 @@ pub(crate) struct ThermalRun {
     /// Time of the next update, s.
     pub(crate) next: f64,
     /// Time integral of each film's flows since the last update.
-    acc: Vec<FilmFlows<f64>>,
+    pub(super) acc: Vec<FilmFlows<f64>>,
     /// Time integral of each film's temperature since the last update, K·s.
-    acc_temp: Vec<f64>,
+    pub(super) acc_temp: Vec<f64>,
     /// The last update's time, s: the films' state moves from `from` to `to` over the thermal
     /// step that follows it.
-    since: f64,
+    pub(super) since: f64,
     /// Each film's `(T, Δc)` (K, m) at the last update.
-    from: Vec<(f64, f64)>,
+    pub(super) from: Vec<(f64, f64)>,
     /// Each film's target `(T, Δc)` of the last update (`None`: not set by the state).
-    to: Vec<Option<(f64, f64)>>,
+    pub(super) to: Vec<Option<(f64, f64)>>,
     /// The interval they cover, s.
-    acc_t: f64,
+    pub(super) acc_t: f64,
     /// Each film's solids (journal, bore) temperatures at the last update, K.
     pub(crate) solids: Vec<[f64; 2]>,
     /// Updates so far.
@@ -112,12 +112,12 @@ pub(crate) struct ThermalRun {
     /// Wall time spent in the 3-D systems' solves (part of `seconds`), s.
     pub(crate) energy_seconds: f64,
     /// Each 3-D group's working data.
-    energy: Vec<GroupRun>,
+    pub(super) energy: Vec<GroupRun>,
     /// Time integral of each 3-D film's flow field since the last update.
-    acc_field: Vec<Option<FlowField>>,
+    pub(super) acc_field: Vec<Option<FlowField>>,
     /// Each 3-D film's node fields at the last update and its targets.
-    field_from: Vec<Option<NodeField>>,
-    field_to: Vec<Option<NodeField>>,
+    pub(super) field_from: Vec<Option<NodeField>>,
+    pub(super) field_to: Vec<Option<NodeField>>,
 }
 
 impl ThermalRun {
