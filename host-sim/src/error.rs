@@ -50,6 +50,23 @@ pub enum SimError {
         /// Why the last steps were rejected (a film failure, the corrector, the local error).
         reason: String,
     },
+    /// A run-up's checkpoint cannot be used (another case or build, a corrupt or truncated
+    /// file): the message says which file and why.
+    #[error("checkpoint: {0}")]
+    Checkpoint(String),
+    /// A run-up stopped on SIGINT or SIGTERM after finishing its step and writing its
+    /// checkpoint.
+    #[error(
+        "interrupted at t = {time:.6} s ({speed_rpm:.0} rpm); checkpoint and recording written; resume with `whirl runup --resume {dir}`"
+    )]
+    Interrupted {
+        /// Time of the last accepted step, s.
+        time: f64,
+        /// Speed there, rev/min.
+        speed_rpm: f64,
+        /// The run folder.
+        dir: String,
+    },
     /// A data file (e.g. a run's `timeseries.csv` or `run.json`) is missing, malformed or
     /// lacks a column that is needed. `reason` names the line or column; regenerate or fix
     /// the file.

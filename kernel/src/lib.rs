@@ -26,8 +26,8 @@ pub use error::{ParamError, SolveError};
 pub use film::{
     Boundary, Channel, CoefficientScratch, Coefficients, EarlierContent, Edges, FilmFluxes,
     FilmOutput, FilmState, Journal, Kinematics, MAX_CHANNELS, NodeKind, SolveInfo, SolveOnly,
-    SolveOptions, SolveWorkspace, StateVisitor, StorageTolerance, TR_BDF2_ERROR_CONSTANT, TR_BDF2_GAMMA,
-    TimeScheme, Transient, TranslationalScratch, TranslationalWorkspace, Workspace,
+    SolveOptions, SolveWorkspace, StateVisitor, StorageTolerance, TR_BDF2_ERROR_CONSTANT,
+    TR_BDF2_GAMMA, TimeScheme, Transient, TranslationalScratch, TranslationalWorkspace, Workspace,
 };
 pub use fluid::{Fluid, MAX_VISCOSITY_POINTS, Viscosity, ViscosityTable};
 pub use gap::{

@@ -88,6 +88,9 @@ fn check(case: Option<&str>, name: &str) {
         preset: None,
         quiet: true,
         json: true,
+        checkpoint_every: 0.0,
+        checkpoint_every_steps: None,
+        resume: None,
     };
     run(&args).unwrap();
     let r = reference(&out);

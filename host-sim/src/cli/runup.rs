@@ -39,6 +39,35 @@ pub struct RunUpArgs {
     /// Print summary.json on stdout instead of the summary table.
     #[arg(long)]
     pub json: bool,
+    /// Write a checkpoint (DIR/checkpoint.bin, the state of the whole run) every SECONDS of
+    /// wall time, so a run that is killed can be resumed with `--resume DIR`. 0: never. A
+    /// run also writes one when it stops on SIGINT/SIGTERM (Ctrl-C: it finishes its step,
+    /// writes, and exits) and when a solver failure ends it.
+    #[arg(long, value_name = "SECONDS", default_value_t = 30.0)]
+    pub checkpoint_every: f64,
+    /// Also write a checkpoint every STEPS accepted steps (reproducible checkpoint times,
+    /// for tests).
+    #[arg(long, value_name = "STEPS")]
+    pub checkpoint_every_steps: Option<u64>,
+    /// Continue the run in DIR from its last checkpoint (the previous one if the last is
+    /// corrupt or truncated; from t = 0 if there is none yet): same case and preset as the
+    /// interrupted run (taken from DIR/resume.json unless CASE is given), and the same
+    /// timeseries.csv and summary.json figures as a run that was never interrupted. A
+    /// checkpoint of another case or build is refused. DIR replaces --out.
+    #[arg(long, value_name = "DIR")]
+    pub resume: Option<PathBuf>,
+}
+
+/// Set by SIGINT/SIGTERM: the run-up stops after its step with a checkpoint.
+static STOP: std::sync::atomic::AtomicBool = std::sync::atomic::AtomicBool::new(false);
+
+/// What `--resume DIR` needs to rebuild the run: `DIR/resume.json`, written at the start.
+#[derive(serde::Serialize, serde::Deserialize)]
+struct ResumeInfo {
+    /// The case file (absolute), `None` for the built-in case.
+    case: Option<PathBuf>,
+    /// The preset given (`None`: the case as written or the built-in's default).
+    preset: Option<String>,
 }
 
 /// Resolution presets.
@@ -95,6 +124,8 @@ struct Recorder {
     next: f64,
     prev: Option<Sample>,
     rows: u64,
+    /// Bytes written (header included).
+    bytes: u64,
 }
 
 impl Recorder {
@@ -111,14 +142,58 @@ impl Recorder {
         for f in films {
             header.extend(column::film(f));
         }
-        writeln!(out, "{}", header.join(",")).map_err(err)?;
+        let header = header.join(",");
+        writeln!(out, "{header}").map_err(err)?;
         Ok(Self {
             out,
             dt,
             next: 0.0,
             prev: None,
             rows: 0,
+            bytes: header.len() as u64 + 1,
         })
+    }
+
+    /// Continues the file at `path` from a checkpoint's position: cut back to the bytes it
+    /// had then (a killed run may have written more), appended to from there; `prev` is the
+    /// run's sample at the checkpoint.
+    fn resume(
+        path: &Path,
+        dt: f64,
+        pos: &super::checkpoint::Position,
+        prev: Sample,
+    ) -> Result<Self, SimError> {
+        let err = |e: std::io::Error| SimError::output(path.display(), e);
+        let file = std::fs::OpenOptions::new()
+            .write(true)
+            .open(path)
+            .map_err(err)?;
+        let len = file.metadata().map_err(err)?.len();
+        if len < pos.csv_bytes {
+            return Err(SimError::Checkpoint(format!(
+                "{} has {len} bytes, fewer than the {} of the checkpoint: the recording \
+                 does not belong to it; run without --resume to start over",
+                path.display(),
+                pos.csv_bytes
+            )));
+        }
+        file.set_len(pos.csv_bytes).map_err(err)?;
+        let mut file = file;
+        std::io::Seek::seek(&mut file, std::io::SeekFrom::Start(pos.csv_bytes)).map_err(err)?;
+        Ok(Self {
+            out: std::io::BufWriter::new(file),
+            dt,
+            next: pos.next_sample,
+            prev: Some(prev),
+            rows: pos.rows,
+            bytes: pos.csv_bytes,
+        })
+    }
+
+    /// Writes out what is buffered and syncs it (before a checkpoint names its length).
+    fn sync(&mut self) -> std::io::Result<()> {
+        self.out.flush()?;
+        self.out.get_ref().sync_data()
     }
 
     fn observe(&mut self, s: Sample) -> std::io::Result<()> {
@@ -169,6 +244,7 @@ impl Recorder {
                     );
                 }
                 writeln!(self.out, "{line}")?;
+                self.bytes += line.len() as u64 + 1;
                 self.rows += 1;
                 self.next += self.dt;
                 if self.rows.is_multiple_of(2000) {
@@ -183,9 +259,71 @@ impl Recorder {
     }
 }
 
+/// Writes a checkpoint of `run` into `dir` with the recorder's position (its buffered rows
+/// written and synced first, so the length the checkpoint names is on disk).
+fn write_checkpoint(
+    run: &mut RunUp,
+    rec: &mut Recorder,
+    dir: &Path,
+    case_hash: u64,
+    wall_s: f64,
+) -> Result<u64, SimError> {
+    rec.sync()
+        .map_err(|e| SimError::output(dir.join("timeseries.csv").display(), e))?;
+    let payload = run.save()?;
+    let pos = super::checkpoint::Position {
+        csv_bytes: rec.bytes,
+        rows: rec.rows,
+        next_sample: rec.next,
+        wall_s,
+        time: run.time(),
+        speed_rpm: run.sample().speed_rpm,
+    };
+    super::checkpoint::write(dir, case_hash, &pos, &payload)
+}
+
 /// Runs the command; returns the summary text.
 pub fn run(args: &RunUpArgs) -> Result<String, SimError> {
-    let (mut case, rotor, name): (RunUpCase, RotorConfig, String) = match &args.case {
+    let io = |p: &Path| {
+        let p = p.display().to_string();
+        move |e: std::io::Error| SimError::output(&p, e)
+    };
+    let out_dir = args.resume.clone().unwrap_or_else(|| args.out.clone());
+    // The case and preset of a resumed run: as given, else as the run was started with.
+    let stored: Option<ResumeInfo> = match (&args.resume, &args.case) {
+        (Some(dir), None) => {
+            let file = dir.join("resume.json");
+            let text = std::fs::read_to_string(&file).map_err(|e| {
+                SimError::Checkpoint(format!(
+                    "{}: {e}: {} holds no run to resume; give its case, `whirl runup CASE \
+                     --resume DIR`",
+                    file.display(),
+                    dir.display()
+                ))
+            })?;
+            Some(
+                serde_json::from_str(&text)
+                    .map_err(|e| SimError::Checkpoint(format!("{}: {e}", file.display())))?,
+            )
+        }
+        _ => None,
+    };
+    let case_path = args
+        .case
+        .clone()
+        .or_else(|| stored.as_ref().and_then(|s| s.case.clone()));
+    let preset_arg = match (
+        args.preset,
+        stored.as_ref().and_then(|s| s.preset.as_deref()),
+    ) {
+        (Some(p), _) => Some(p),
+        (None, Some(p)) => Some(
+            Preset::from_str(p, true)
+                .map_err(|e| SimError::Checkpoint(format!("resume.json: preset {p:?}: {e}")))?,
+        ),
+        (None, None) => None,
+    };
+    let (mut case, rotor, name): (RunUpCase, RotorConfig, String) = match &case_path {
         Some(path) => {
             let (c, r) = RunUpCase::from_file(path)?;
             (c, r, path.display().to_string())
@@ -200,7 +338,7 @@ pub fn run(args: &RunUpArgs) -> Result<String, SimError> {
             (c, r, "built-in turbocharger".to_string())
         }
     };
-    let preset = args.preset.or(if args.case.is_none() {
+    let preset = preset_arg.or(if case_path.is_none() {
         Some(Preset::Quick)
     } else {
         None
@@ -208,19 +346,65 @@ pub fn run(args: &RunUpArgs) -> Result<String, SimError> {
     if let Some(p) = preset {
         apply_preset(&mut case, p);
     }
-    let io = |p: &Path| {
-        let p = p.display().to_string();
-        move |e: std::io::Error| SimError::output(&p, e)
+    if !(args.checkpoint_every >= 0.0 && args.checkpoint_every.is_finite()) {
+        return Err(SimError::config(
+            "--checkpoint-every",
+            "seconds of wall time, >= 0 (0: no periodic checkpoints)",
+        ));
+    }
+    // The resolved case (every key, its defaults and the preset applied, and the rotor
+    // tables): a checkpoint of any other case is refused.
+    let case_hash = super::checkpoint::fnv64(format!("{case:?}\n{rotor:?}\n{preset:?}").as_bytes());
+    std::fs::create_dir_all(&out_dir).map_err(io(&out_dir))?;
+    let resume_json = out_dir.join("resume.json");
+    let info = ResumeInfo {
+        case: case_path
+            .as_ref()
+            .map(|p| std::fs::canonicalize(p).unwrap_or_else(|_| p.clone())),
+        preset: preset_arg.map(|p| format!("{p:?}").to_lowercase()),
     };
-    std::fs::create_dir_all(&args.out).map_err(io(&args.out))?;
+    let text = serde_json::to_string_pretty(&info)
+        .map_err(|e| SimError::output(resume_json.display(), e))?;
+    std::fs::write(&resume_json, text).map_err(io(&resume_json))?;
+    // SIGINT / SIGTERM: finish the step, write a checkpoint, stop. (A second handler, as
+    // when the library runs twice in one process, is refused and not needed.)
+    STOP.store(false, std::sync::atomic::Ordering::SeqCst);
+    let _ = ctrlc::set_handler(|| STOP.store(true, std::sync::atomic::Ordering::SeqCst));
     let start = std::time::Instant::now();
     let mut run = RunUp::new(&case, &rotor)?;
     let films = run.film_names();
     let max_hz = case.speed.max_rpm / 60.0;
     let dt_out = 1.0 / (max_hz * case.output.samples_per_revolution);
-    let csv = args.out.join("timeseries.csv");
-    let mut rec = Recorder::new(&csv, dt_out, run.record_name(), &films)?;
-    rec.observe(run.sample()).map_err(io(&csv))?;
+    let csv = out_dir.join("timeseries.csv");
+    let mut warnings = Vec::new();
+    let loaded = match &args.resume {
+        Some(_) => super::checkpoint::load(&out_dir, case_hash, &mut warnings)?,
+        None => None,
+    };
+    for w in &warnings {
+        eprintln!("whirl: warning: {w}");
+    }
+    let (mut rec, wall_before) = match &loaded {
+        Some(c) => {
+            run.restore(&c.payload)
+                .map_err(|e| SimError::Checkpoint(format!("{}: {e}", c.file.display())))?;
+            if !args.quiet {
+                eprintln!(
+                    "whirl: resuming from {} at t = {:.6} s ({:.0} rpm)",
+                    c.file.display(),
+                    c.position.time,
+                    c.position.speed_rpm
+                );
+            }
+            let rec = Recorder::resume(&csv, dt_out, &c.position, run.sample())?;
+            (rec, c.position.wall_s)
+        }
+        None => {
+            let mut rec = Recorder::new(&csv, dt_out, run.record_name(), &films)?;
+            rec.observe(run.sample()).map_err(io(&csv))?;
+            (rec, 0.0)
+        }
+    };
     let bar = if args.quiet {
         indicatif::ProgressBar::hidden()
     } else {
@@ -234,10 +418,58 @@ pub fn run(args: &RunUpArgs) -> Result<String, SimError> {
         b
     };
     let end = run.end_time();
+    let mut last_checkpoint = std::time::Instant::now();
+    let mut checkpoints = true;
+    let stopped = || STOP.load(std::sync::atomic::Ordering::SeqCst);
     while run.time() < end * (1.0 - 1e-12) {
-        run.step()?;
+        if let Err(e) = run.step() {
+            // The run stops: keep what was recorded and a checkpoint of the last accepted
+            // step (its motion and the films' accepted histories).
+            bar.finish_and_clear();
+            let wall = wall_before + start.elapsed().as_secs_f64();
+            let saved = checkpoints
+                && write_checkpoint(&mut run, &mut rec, &out_dir, case_hash, wall).is_ok();
+            let _ = rec.sync();
+            return Err(SimError::Numerics(format!(
+                "{e}; the recording up to t = {:.6} s is kept in {}{}",
+                run.time(),
+                csv.display(),
+                if saved {
+                    format!(
+                        ", a checkpoint of that step in {}",
+                        out_dir.join(super::checkpoint::LATEST).display()
+                    )
+                } else {
+                    String::new()
+                }
+            )));
+        }
         rec.observe(run.sample()).map_err(io(&csv))?;
         let st = run.stats();
+        let due = (args.checkpoint_every > 0.0
+            && last_checkpoint.elapsed().as_secs_f64() >= args.checkpoint_every)
+            || args
+                .checkpoint_every_steps
+                .is_some_and(|k| k > 0 && st.steps.is_multiple_of(k));
+        if stopped() || (due && checkpoints) {
+            let wall = wall_before + start.elapsed().as_secs_f64();
+            if let Err(e) = write_checkpoint(&mut run, &mut rec, &out_dir, case_hash, wall) {
+                if stopped() {
+                    return Err(e);
+                }
+                eprintln!("whirl: warning: {e}; no further checkpoints");
+                checkpoints = false;
+            }
+            last_checkpoint = std::time::Instant::now();
+        }
+        if stopped() {
+            bar.finish_and_clear();
+            return Err(SimError::Interrupted {
+                time: run.time(),
+                speed_rpm: run.sample().speed_rpm,
+                dir: out_dir.display().to_string(),
+            });
+        }
         if st.steps % 20 == 0 {
             let s = run.sample();
             bar.set_position((1000.0 * run.time() / end) as u64);
@@ -252,7 +484,7 @@ pub fn run(args: &RunUpArgs) -> Result<String, SimError> {
     }
     bar.finish_and_clear();
     rec.out.flush().map_err(io(&csv))?;
-    let wall = start.elapsed().as_secs_f64();
+    let wall = wall_before + start.elapsed().as_secs_f64();
     let model_reynolds = run
         .model()
         .modified_reynolds(crate::units::rad_per_s(case.speed.max_rpm));
@@ -292,11 +524,11 @@ pub fn run(args: &RunUpArgs) -> Result<String, SimError> {
         modified_reynolds: Some(films.iter().cloned().zip(model_reynolds).collect()),
         extra: Default::default(),
     };
-    let run_json = args.out.join("run.json");
+    let run_json = out_dir.join("run.json");
     let text =
         serde_json::to_string_pretty(&info).map_err(|e| SimError::output(run_json.display(), e))?;
     std::fs::write(&run_json, text).map_err(io(&run_json))?;
-    let summary = crate::post::report(&args.out, &crate::post::ReportOptions::default())?;
+    let summary = crate::post::report(&out_dir, &crate::post::ReportOptions::default())?;
     if args.json {
         return serde_json::to_string_pretty(&summary)
             .map_err(|e| SimError::output("stdout (JSON)", e));
@@ -351,7 +583,7 @@ pub fn run(args: &RunUpArgs) -> Result<String, SimError> {
     } else {
         String::new()
     };
-    Ok(head + &edges + &summary_table(&summary, &args.out))
+    Ok(head + &edges + &summary_table(&summary, &out_dir))
 }
 
 /// The seed's Table 1 figures and each film's extremes, for the terminal (`f_Rot` = speed /

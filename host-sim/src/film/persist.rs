@@ -149,7 +149,10 @@ impl<'a> Decoder<'a> {
     pub fn f64s_of(&mut self, n: usize, what: &str) -> Vec<f64> {
         let v = self.f64s();
         if v.len() != n {
-            self.fail(&format!("{what}: {} values where the model has {n}", v.len()));
+            self.fail(&format!(
+                "{what}: {} values where the model has {n}",
+                v.len()
+            ));
             return vec![0.0; n];
         }
         v

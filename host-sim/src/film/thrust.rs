@@ -367,7 +367,11 @@ impl<C: Cavitation<f64> + Send + Copy + 'static, const NX: usize, const NY: usiz
 
     fn save_state(&mut self, out: &mut super::persist::Encoder) {
         use whirl_kernel::StateVisitor;
-        out.str(&format!("thrust {} {NX}x{NY} {}", self.name, self.states.len()));
+        out.str(&format!(
+            "thrust {} {NX}x{NY} {}",
+            self.name,
+            self.states.len()
+        ));
         for st in self.states.iter_mut().chain(self.accepted.iter_mut()) {
             st.persist(out);
         }
@@ -406,7 +410,11 @@ impl<C: Cavitation<f64> + Send + Copy + 'static, const NX: usize, const NY: usiz
 
     fn restore_state(&mut self, inp: &mut super::persist::Decoder<'_>) {
         use whirl_kernel::StateVisitor;
-        inp.check_tag(&format!("thrust {} {NX}x{NY} {}", self.name, self.states.len()));
+        inp.check_tag(&format!(
+            "thrust {} {NX}x{NY} {}",
+            self.name,
+            self.states.len()
+        ));
         if inp.failed() {
             return;
         }

@@ -381,7 +381,10 @@ mod tests {
         let (ba, bb) = (bytes(&mut a), bytes(&mut b));
         assert_eq!(ba.len(), bb.len());
         let first = ba.iter().zip(&bb).position(|(x, y)| x != y);
-        assert_eq!(first, None, "{name}: checkpoints differ from byte {first:?}");
+        assert_eq!(
+            first, None,
+            "{name}: checkpoints differ from byte {first:?}"
+        );
         // A truncated or foreign payload is refused.
         let mut c = build(name);
         assert!(c.restore(&saved[..saved.len() - 1]).is_err());

@@ -10,5 +10,6 @@ mod bearing;
 mod modes;
 mod monitor;
 mod report;
+mod resume;
 mod runup;
 mod thrust;

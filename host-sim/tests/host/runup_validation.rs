@@ -328,6 +328,9 @@ fn turbocharger_whip_onset_converges_with_the_tolerance() {
             preset: None,
             quiet: true,
             json: false,
+            checkpoint_every: 0.0,
+            checkpoint_every_steps: None,
+            resume: None,
         })
         .unwrap();
         let summary: serde_json::Value =

@@ -579,6 +579,9 @@ fn thermal_onset_on(
         preset: None,
         quiet: true,
         json: false,
+        checkpoint_every: 0.0,
+        checkpoint_every_steps: None,
+        resume: None,
     })
     .unwrap();
     let read = |f: &str| -> serde_json::Value {
