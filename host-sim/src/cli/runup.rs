@@ -20,6 +20,11 @@ const BUILTIN_ROTOR: &str = include_str!("../../../examples/turbocharger_rotor.t
 /// Results go to DIR: timeseries.csv (streamed while running), run.json, the resolved case,
 /// and the post-processing (spectrogram, envelope, eccentricities, orbits, summary.json; see
 /// docs/output.md). A progress bar on stderr shows simulated time, speed and steps per second.
+///
+/// A long run can be stopped and continued: it writes a checkpoint every 30 s of wall time
+/// and on Ctrl-C (SIGINT/SIGTERM: it finishes its step, writes, exits), and
+/// `whirl runup --resume DIR` continues it with the same results as a run that was never
+/// stopped (docs/runup.md, "Checkpoints and resuming").
 #[derive(Args, Debug)]
 pub struct RunUpArgs {
     /// Case file (TOML); see docs/runup.md. Default: the built-in turbocharger.

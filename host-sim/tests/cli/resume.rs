@@ -241,3 +241,47 @@ fn runup_resume_turbocharger_after_kill_is_bitwise() {
     killed_and_resumed(&case, &reference, &dir.join("killed"), &ck, 1000);
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// A solver failure ends the run (here a 20 g m unbalance makes the journal touch the bore:
+/// the step size collapses) with the time, speed, film and reason, keeps the recording up to
+/// the last accepted step and writes a checkpoint of that step.
+#[test]
+fn runup_failure_keeps_the_recording_and_a_checkpoint() {
+    let dir = temp_dir("runup-failure");
+    let case = jeffcott_case(&dir, "0.4");
+    let text = std::fs::read_to_string(&case).unwrap().replacen(
+        "magnitude = 1.0e-5 ",
+        "magnitude = 2.0e-2 ",
+        1,
+    );
+    assert!(
+        text.contains("magnitude = 2.0e-2 "),
+        "precondition: unbalance set"
+    );
+    std::fs::write(&case, text).unwrap();
+    let out = dir.join("out");
+    let o = spawn(&case, &out, &["--checkpoint-every", "0"])
+        .wait_with_output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(!o.status.success());
+    for key in [
+        "step size collapsed",
+        " s (",
+        "rpm",
+        "film left",
+        "gap closed",
+        "timeseries.csv",
+        "checkpoint.bin",
+    ] {
+        assert!(err.contains(key), "{key:?} missing: {err}");
+    }
+    assert!(!err.contains("panicked"), "{err}");
+    let rows = std::fs::read_to_string(out.join("timeseries.csv"))
+        .unwrap()
+        .lines()
+        .count();
+    assert!(rows > 100, "the recording is kept ({rows} lines)");
+    assert!(out.join("checkpoint.bin").exists());
+    let _ = std::fs::remove_dir_all(&dir);
+}
