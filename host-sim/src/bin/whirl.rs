@@ -47,7 +47,10 @@ fn main() -> std::process::ExitCode {
             Command::Modes(args) => whirl_sim::cli::modes::run(&args)?,
             Command::Bearing(args) => println!("{}", whirl_sim::cli::bearing::run(&args)?),
             Command::Report(args) => whirl_sim::cli::report::run(&args)?,
-            Command::Runup(args) => println!("{}", whirl_sim::cli::runup::run(&args)?),
+            Command::Runup(args) => {
+                whirl_sim::cli::runup::stop_on_signals()?;
+                println!("{}", whirl_sim::cli::runup::run(&args)?);
+            }
             Command::Thrust(args) => println!("{}", whirl_sim::cli::thrust::run(&args)?),
             Command::Monitor(args) => println!("{}", whirl_sim::cli::monitor::run(&args)?),
         }

@@ -35,9 +35,17 @@ pub fn fnv64(data: &[u8]) -> u64 {
 pub fn build_id() -> String {
     static ID: std::sync::OnceLock<String> = std::sync::OnceLock::new();
     ID.get_or_init(|| {
+        // FNV-1a over 8-byte words: the executable is large (a debug build 250 MB).
         let exe = std::env::current_exe()
             .and_then(std::fs::read)
-            .map_or(0, |b| fnv64(&b));
+            .map_or(0, |b| {
+                let words = b.chunks_exact(8);
+                let tail = fnv64(words.remainder());
+                words.fold(tail ^ b.len() as u64, |h, w| {
+                    let w = u64::from_le_bytes(w.try_into().unwrap_or([0; 8]));
+                    (h ^ w).wrapping_mul(0x0100_0000_01b3)
+                })
+            });
         format!("whirl {} ({exe:016x})", env!("CARGO_PKG_VERSION"))
     })
     .clone()

@@ -66,6 +66,15 @@ pub struct RunUpArgs {
 /// Set by SIGINT/SIGTERM: the run-up stops after its step with a checkpoint.
 static STOP: std::sync::atomic::AtomicBool = std::sync::atomic::AtomicBool::new(false);
 
+/// Makes SIGINT (Ctrl-C) and SIGTERM stop a running [`run`] cleanly: it finishes its step,
+/// writes its checkpoint and recording, and returns [`SimError::Interrupted`]. The `whirl`
+/// binary installs it; a library caller that wants it calls it once (it replaces the
+/// process's default action for these signals).
+pub fn stop_on_signals() -> Result<(), SimError> {
+    ctrlc::set_handler(|| STOP.store(true, std::sync::atomic::Ordering::SeqCst))
+        .map_err(|e| SimError::Numerics(format!("cannot handle SIGINT/SIGTERM: {e}")))
+}
+
 /// What `--resume DIR` needs to rebuild the run: `DIR/resume.json`, written at the start.
 #[derive(serde::Serialize, serde::Deserialize)]
 struct ResumeInfo {
@@ -371,10 +380,7 @@ pub fn run(args: &RunUpArgs) -> Result<String, SimError> {
     let text = serde_json::to_string_pretty(&info)
         .map_err(|e| SimError::output(resume_json.display(), e))?;
     std::fs::write(&resume_json, text).map_err(io(&resume_json))?;
-    // SIGINT / SIGTERM: finish the step, write a checkpoint, stop. (A second handler, as
-    // when the library runs twice in one process, is refused and not needed.)
     STOP.store(false, std::sync::atomic::Ordering::SeqCst);
-    let _ = ctrlc::set_handler(|| STOP.store(true, std::sync::atomic::Ordering::SeqCst));
     let start = std::time::Instant::now();
     let mut run = RunUp::new(&case, &rotor)?;
     let films = run.film_names();
