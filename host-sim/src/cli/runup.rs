@@ -370,6 +370,16 @@ pub fn run(args: &RunUpArgs) -> Result<String, SimError> {
     // tables): a checkpoint of any other case is refused.
     let case_hash = super::checkpoint::fnv64(format!("{case:?}\n{rotor:?}\n{preset:?}").as_bytes());
     std::fs::create_dir_all(&out_dir).map_err(io(&out_dir))?;
+    // The checkpoint is checked before anything is written: a refused one leaves the
+    // folder as it was.
+    let mut warnings = Vec::new();
+    let loaded = match &args.resume {
+        Some(_) => super::checkpoint::load(&out_dir, case_hash, &mut warnings)?,
+        None => None,
+    };
+    for w in &warnings {
+        eprintln!("whirl: warning: {w}");
+    }
     let resume_json = out_dir.join("resume.json");
     let info = ResumeInfo {
         case: case_path
@@ -387,14 +397,6 @@ pub fn run(args: &RunUpArgs) -> Result<String, SimError> {
     let max_hz = case.speed.max_rpm / 60.0;
     let dt_out = 1.0 / (max_hz * case.output.samples_per_revolution);
     let csv = out_dir.join("timeseries.csv");
-    let mut warnings = Vec::new();
-    let loaded = match &args.resume {
-        Some(_) => super::checkpoint::load(&out_dir, case_hash, &mut warnings)?,
-        None => None,
-    };
-    for w in &warnings {
-        eprintln!("whirl: warning: {w}");
-    }
     let (mut rec, wall_before) = match &loaded {
         Some(c) => {
             run.restore(&c.payload)

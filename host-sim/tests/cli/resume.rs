@@ -197,7 +197,9 @@ fn runup_resume_after_kill_sigint_and_corrupt_checkpoint_is_bitwise() {
         );
     }
 
-    // A checkpoint of another case (a longer ramp) is refused.
+    // A checkpoint of another case (a longer ramp) is refused, and the folder is left as it
+    // was (its resume.json still names its own case).
+    let before = std::fs::read(killed.join("resume.json")).unwrap();
     let other = jeffcott_case(&dir, "0.5");
     let o = whirl()
         .arg("runup")
@@ -212,6 +214,7 @@ fn runup_resume_after_kill_sigint_and_corrupt_checkpoint_is_bitwise() {
         err.contains("another case") && !err.contains("panicked"),
         "{err}"
     );
+    assert_eq!(std::fs::read(killed.join("resume.json")).unwrap(), before);
     let _ = std::fs::remove_dir_all(&dir);
 }
 
