@@ -61,7 +61,10 @@ fn main() -> std::process::ExitCode {
             Command::Modes(args) => whirl_sim::cli::modes::run(&args)?,
             Command::Bearing(args) => out(&whirl_sim::cli::bearing::run(&args)?)?,
             Command::Report(args) => whirl_sim::cli::report::run(&args)?,
-            Command::Runup(args) => out(&whirl_sim::cli::runup::run(&args)?)?,
+            Command::Runup(args) => {
+                whirl_sim::cli::runup::stop_on_signals()?;
+                out(&whirl_sim::cli::runup::run(&args)?)?;
+            }
             Command::Linear(args) => out(&whirl_sim::cli::linear::run(&args)?)?,
             Command::Thrust(args) => out(&whirl_sim::cli::thrust::run(&args)?)?,
             Command::Monitor(args) => out(&whirl_sim::cli::monitor::run(&args)?)?,

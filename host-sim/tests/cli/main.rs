@@ -13,5 +13,6 @@ mod modes;
 mod monitor;
 mod report;
 mod report_html;
+mod resume;
 mod runup;
 mod thrust;
