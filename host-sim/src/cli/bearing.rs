@@ -24,21 +24,28 @@ pub struct BearingArgs {
 
 /// Runs the command; returns the text to print.
 pub fn run(args: &BearingArgs) -> Result<String, SimError> {
-    let case = BearingCase::from_file(&args.case)?;
+    run_case(&BearingCase::from_file(&args.case)?, args.json)
+}
+
+/// Solves a loaded case (a journal film, or a floating ring when it has `[ring]`) and
+/// returns what `whirl bearing` prints: the JSON of `--json` when `json`, else the table.
+/// Warnings go to stderr. The Python package calls this too, so its results are the
+/// command's to the last bit.
+pub fn run_case(case: &BearingCase, json: bool) -> Result<String, SimError> {
     if case.ring.is_some() {
         case.validate()?;
-        let r = crate::ring::run(&case)?;
+        let r = crate::ring::run(case)?;
         warn_inertia("inner", &r.inner);
         warn_inertia("outer", &r.outer);
-        return if args.json {
-            json(&r)
+        return if json {
+            self::json(&r)
         } else {
             Ok(ring_table(&r))
         };
     }
-    let r = bearing::run(&case)?;
+    let r = bearing::run(case)?;
     warn_inertia("journal", &r.film);
-    if args.json { json(&r) } else { Ok(table(&r)) }
+    if json { self::json(&r) } else { Ok(table(&r)) }
 }
 
 /// A warning on stderr when a film's modified Reynolds number exceeds

@@ -8,7 +8,7 @@ use serde::Serialize;
 
 use crate::SimError;
 use crate::config::ModesCase;
-use crate::rotor::{Campbell, ModalOptions, RAD_PER_S_PER_RPM, Reduction, campbell};
+use crate::rotor::{Campbell, ModalOptions, RAD_PER_S_PER_RPM, Reduction, Rotor, campbell};
 
 /// Arguments of `whirl modes`.
 #[derive(Debug, Clone, clap::Args)]
@@ -82,14 +82,8 @@ impl ModesReport {
     }
 }
 
-/// Runs `whirl modes`: results on stdout, the plot path (if any) on stderr.
-pub fn run(args: &ModesArgs) -> Result<(), SimError> {
-    let path = args.rotor.display().to_string();
-    let text = std::fs::read_to_string(&args.rotor).map_err(|e| SimError::Parse {
-        path: path.clone(),
-        reason: e.to_string(),
-    })?;
-    let case = ModesCase::from_toml(&path, &text)?;
+/// The rotor of a loaded case and its Campbell diagram over `analysis.speeds_rpm`.
+pub fn solve(case: &ModesCase) -> Result<(Rotor, Campbell), SimError> {
     let speeds = case.speeds()?;
     let rotor = case.rotor().build()?;
     let mut options = ModalOptions::new(case.analysis.modes);
@@ -99,13 +93,28 @@ pub fn run(args: &ModesArgs) -> Result<(), SimError> {
         None => {}
     }
     let diagram = campbell(&rotor, &speeds, &options)?;
+    Ok((rotor, diagram))
+}
+
+/// The text of `whirl modes --json` (the Python package calls this too).
+pub fn json(report: &ModesReport) -> Result<String, SimError> {
+    serde_json::to_string_pretty(report).map_err(|e| SimError::output("stdout (JSON)", e))
+}
+
+/// Runs `whirl modes`: results on stdout, the plot path (if any) on stderr.
+pub fn run(args: &ModesArgs) -> Result<(), SimError> {
+    let path = args.rotor.display().to_string();
+    let text = std::fs::read_to_string(&args.rotor).map_err(|e| SimError::Parse {
+        path: path.clone(),
+        reason: e.to_string(),
+    })?;
+    let case = ModesCase::from_toml(&path, &text)?;
+    let (rotor, diagram) = solve(&case)?;
     let report = ModesReport::new(&diagram);
     let out_err = |e: std::io::Error| SimError::output("stdout", e);
     let mut out = std::io::stdout().lock();
     if args.json {
-        let json = serde_json::to_string_pretty(&report)
-            .map_err(|e| SimError::output("stdout (JSON)", e))?;
-        writeln!(out, "{json}").map_err(out_err)?;
+        writeln!(out, "{}", json(&report)?).map_err(out_err)?;
     } else {
         write_table(&mut out, &report, rotor.n_nodes(), rotor.total_mass()).map_err(out_err)?;
     }

@@ -185,18 +185,13 @@ impl Recorder {
 
 /// Runs the command; returns the summary text.
 pub fn run(args: &RunUpArgs) -> Result<String, SimError> {
-    let (mut case, rotor, name): (RunUpCase, RotorConfig, String) = match &args.case {
+    let (case, rotor, name): (RunUpCase, RotorConfig, String) = match &args.case {
         Some(path) => {
             let (c, r) = RunUpCase::from_file(path)?;
             (c, r, path.display().to_string())
         }
         None => {
-            let c = RunUpCase::from_toml(BUILTIN_CASE)?;
-            let mut r =
-                ModesCase::from_toml("examples/turbocharger_rotor.toml", BUILTIN_ROTOR)?.rotor();
-            c.replace_film_bearings(&mut r);
-            r.unbalance.extend(c.unbalance.iter().cloned());
-            r.bearing.extend(c.bearing.iter().cloned());
+            let (c, r) = builtin()?;
             (c, r, "built-in turbocharger".to_string())
         }
     };
@@ -205,6 +200,29 @@ pub fn run(args: &RunUpArgs) -> Result<String, SimError> {
     } else {
         None
     });
+    run_case(args, case, &rotor, &name, preset)
+}
+
+/// The built-in reference turbocharger (examples/turbocharger.toml) and its rotor.
+pub fn builtin() -> Result<(RunUpCase, RotorConfig), SimError> {
+    let c = RunUpCase::from_toml(BUILTIN_CASE)?;
+    let mut r = ModesCase::from_toml("examples/turbocharger_rotor.toml", BUILTIN_ROTOR)?.rotor();
+    c.replace_film_bearings(&mut r);
+    r.unbalance.extend(c.unbalance.iter().cloned());
+    r.bearing.extend(c.bearing.iter().cloned());
+    Ok((c, r))
+}
+
+/// Runs a loaded case (`name` is the case's name in run.json) at `preset` into `args.out`,
+/// with `args.quiet` and `args.json` as the command's (`args.case` and `args.preset` are not
+/// read); returns what `whirl runup` prints. The Python package calls this too.
+pub fn run_case(
+    args: &RunUpArgs,
+    mut case: RunUpCase,
+    rotor: &RotorConfig,
+    name: &str,
+    preset: Option<Preset>,
+) -> Result<String, SimError> {
     if let Some(p) = preset {
         apply_preset(&mut case, p);
     }
@@ -214,7 +232,7 @@ pub fn run(args: &RunUpArgs) -> Result<String, SimError> {
     };
     std::fs::create_dir_all(&args.out).map_err(io(&args.out))?;
     let start = std::time::Instant::now();
-    let mut run = RunUp::new(&case, &rotor)?;
+    let mut run = RunUp::new(&case, rotor)?;
     let films = run.film_names();
     let max_hz = case.speed.max_rpm / 60.0;
     let dt_out = 1.0 / (max_hz * case.output.samples_per_revolution);
@@ -258,7 +276,7 @@ pub fn run(args: &RunUpArgs) -> Result<String, SimError> {
         .modified_reynolds(crate::units::rad_per_s(case.speed.max_rpm));
     let st = run.stats();
     let info = RunInfo {
-        case: Some(name.clone()),
+        case: Some(name.to_string()),
         max_speed_rpm: Some(case.speed.max_rpm),
         min_speed_rpm: Some(case.speed.min_rpm),
         duration_s: Some(case.speed.duration),

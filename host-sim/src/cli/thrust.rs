@@ -192,9 +192,14 @@ pub fn solve(case: &ThrustCase) -> Result<ThrustResult, SimError> {
 
 /// Runs the command; returns the text to print.
 pub fn run(args: &ThrustArgs) -> Result<String, SimError> {
-    let case = ThrustCase::from_file(&args.case)?;
-    let r = solve(&case)?;
-    if args.json {
+    run_case(&ThrustCase::from_file(&args.case)?, args.json)
+}
+
+/// Solves a loaded case and returns what `whirl thrust` prints: the JSON of `--json` when
+/// `json`, else the table (the Python package calls this too).
+pub fn run_case(case: &ThrustCase, json: bool) -> Result<String, SimError> {
+    let r = solve(case)?;
+    if json {
         serde_json::to_string_pretty(&r).map_err(|e| SimError::output("stdout (JSON)", e))
     } else {
         Ok(table(&r))
