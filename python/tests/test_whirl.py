@@ -149,3 +149,25 @@ def test_monitor_equals_cli(cli_json, jeffcott):
 def test_runup_invalid_preset():
     with pytest.raises(whirl.WhirlError, match="preset"):
         whirl.runup(EXAMPLES / "jeffcott.toml", preset="fast")
+
+
+def test_runup_releases_the_interpreter(tmp_path):
+    # A short run-up in a thread; the main thread keeps running Python meanwhile. Were the
+    # interpreter held during the run, the loop would not get to run until it returned.
+    import threading
+    import time
+
+    case = whirl.apply_edits(
+        whirl.load_case(EXAMPLES / "jeffcott.toml"), {"speed.duration": 0.2}
+    )
+    t = threading.Thread(target=whirl.runup, args=(case, "quick", tmp_path))
+    ticks = 0
+    start = time.perf_counter()
+    t.start()
+    while t.is_alive():
+        ticks += 1
+        time.sleep(0.001)
+    elapsed = time.perf_counter() - start
+    assert (tmp_path / "summary.json").exists()
+    # Sleeps of 1 ms: at least one tick per 10 ms of the run (a loaded machine sleeps long).
+    assert ticks > 0.1 * elapsed / 0.001, (ticks, elapsed)
