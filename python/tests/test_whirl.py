@@ -1,6 +1,5 @@
 """The package against the `whirl` command: same JSON, same floats, same messages."""
 
-import json
 import pickle
 from pathlib import Path
 
@@ -8,7 +7,7 @@ import numpy as np
 import pytest
 
 import whirl
-from conftest import EXAMPLES, ROOT
+from conftest import EXAMPLES
 
 
 def test_installed_not_the_source_tree():
