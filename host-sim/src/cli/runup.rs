@@ -273,6 +273,40 @@ impl Recorder {
     }
 }
 
+/// The built-in reference turbocharger (examples/turbocharger.toml) and its rotor.
+pub fn builtin() -> Result<(RunUpCase, RotorConfig), SimError> {
+    let c = RunUpCase::from_toml(BUILTIN_CASE)?;
+    let mut r = ModesCase::from_toml("examples/turbocharger_rotor.toml", BUILTIN_ROTOR)?.rotor();
+    c.replace_film_bearings(&mut r);
+    r.unbalance.extend(c.unbalance.iter().cloned());
+    r.bearing.extend(c.bearing.iter().cloned());
+    Ok((c, r))
+}
+
+/// The case file at `path` (its rotor file resolved) or the built-in turbocharger without
+/// one, with its display name.
+fn read_case(path: Option<&Path>) -> Result<(RunUpCase, RotorConfig, String), SimError> {
+    match path {
+        Some(path) => {
+            let (c, r) = RunUpCase::from_file(path)?;
+            Ok((c, r, path.display().to_string()))
+        }
+        None => {
+            let (c, r) = builtin()?;
+            Ok((c, r, "built-in turbocharger".to_string()))
+        }
+    }
+}
+
+/// The preset a run uses: the one given, else `quick` for the built-in case.
+fn preset_for(path: Option<&Path>, preset: Option<Preset>) -> Option<Preset> {
+    preset.or(if path.is_none() {
+        Some(Preset::Quick)
+    } else {
+        None
+    })
+}
+
 /// A run-up case ready to run: the case file at `path` (its rotor file resolved), or the
 /// built-in turbocharger without one, with `preset` applied (`quick` for the built-in case
 /// when none is given). Returns the case, its rotor, its display name and the preset used.
@@ -280,26 +314,8 @@ pub fn load(
     path: Option<&Path>,
     preset: Option<Preset>,
 ) -> Result<(RunUpCase, RotorConfig, String, Option<Preset>), SimError> {
-    let (mut case, rotor, name): (RunUpCase, RotorConfig, String) = match path {
-        Some(path) => {
-            let (c, r) = RunUpCase::from_file(path)?;
-            (c, r, path.display().to_string())
-        }
-        None => {
-            let c = RunUpCase::from_toml(BUILTIN_CASE)?;
-            let mut r =
-                ModesCase::from_toml("examples/turbocharger_rotor.toml", BUILTIN_ROTOR)?.rotor();
-            c.replace_film_bearings(&mut r);
-            r.unbalance.extend(c.unbalance.iter().cloned());
-            r.bearing.extend(c.bearing.iter().cloned());
-            (c, r, "built-in turbocharger".to_string())
-        }
-    };
-    let preset = preset.or(if path.is_none() {
-        Some(Preset::Quick)
-    } else {
-        None
-    });
+    let (mut case, rotor, name) = read_case(path)?;
+    let preset = preset_for(path, preset);
     if let Some(p) = preset {
         apply_preset(&mut case, p);
     }
@@ -331,11 +347,6 @@ fn write_checkpoint(
 
 /// Runs the command; returns the summary text.
 pub fn run(args: &RunUpArgs) -> Result<String, SimError> {
-    let io = |p: &Path| {
-        let p = p.display().to_string();
-        move |e: std::io::Error| SimError::output(&p, e)
-    };
-    let out_dir = args.resume.clone().unwrap_or_else(|| args.out.clone());
     // The case and preset of a resumed run: as given, else as the run was started with.
     let stored: Option<ResumeInfo> = match (&args.resume, &args.case) {
         (Some(dir), None) => {
@@ -370,7 +381,51 @@ pub fn run(args: &RunUpArgs) -> Result<String, SimError> {
         ),
         (None, None) => None,
     };
-    let (case, rotor, name, preset) = load(case_path.as_deref(), preset_arg)?;
+    let (case, rotor, name) = read_case(case_path.as_deref())?;
+    let preset = preset_for(case_path.as_deref(), preset_arg);
+    let info = ResumeInfo {
+        case: case_path
+            .as_ref()
+            .map(|p| std::fs::canonicalize(p).unwrap_or_else(|_| p.clone())),
+        preset: preset_arg.map(|p| format!("{p:?}").to_lowercase()),
+    };
+    run_loaded(args, case, &rotor, &name, preset, &info)
+}
+
+/// Runs a loaded case (`name` is the case's name in run.json) at `preset` into `args.out`
+/// (or the folder of `args.resume`), with the command's other options (`args.case` and
+/// `args.preset` are not read); returns what `whirl runup` prints. The Python package calls
+/// this too. Its run folder's `resume.json` names no case file: resume it with its case.
+pub fn run_case(
+    args: &RunUpArgs,
+    case: RunUpCase,
+    rotor: &RotorConfig,
+    name: &str,
+    preset: Option<Preset>,
+) -> Result<String, SimError> {
+    let info = ResumeInfo {
+        case: None,
+        preset: preset.map(|p| format!("{p:?}").to_lowercase()),
+    };
+    run_loaded(args, case, rotor, name, preset, &info)
+}
+
+fn run_loaded(
+    args: &RunUpArgs,
+    mut case: RunUpCase,
+    rotor: &RotorConfig,
+    name: &str,
+    preset: Option<Preset>,
+    info: &ResumeInfo,
+) -> Result<String, SimError> {
+    if let Some(p) = preset {
+        apply_preset(&mut case, p);
+    }
+    let io = |p: &Path| {
+        let p = p.display().to_string();
+        move |e: std::io::Error| SimError::output(&p, e)
+    };
+    let out_dir = args.resume.clone().unwrap_or_else(|| args.out.clone());
     if !(args.checkpoint_every >= 0.0 && args.checkpoint_every.is_finite()) {
         return Err(SimError::config(
             "--checkpoint-every",
@@ -392,13 +447,7 @@ pub fn run(args: &RunUpArgs) -> Result<String, SimError> {
         eprintln!("whirl: warning: {w}");
     }
     let resume_json = out_dir.join("resume.json");
-    let info = ResumeInfo {
-        case: case_path
-            .as_ref()
-            .map(|p| std::fs::canonicalize(p).unwrap_or_else(|_| p.clone())),
-        preset: preset_arg.map(|p| format!("{p:?}").to_lowercase()),
-    };
-    let text = serde_json::to_string_pretty(&info)
+    let text = serde_json::to_string_pretty(info)
         .map_err(|e| SimError::output(resume_json.display(), e))?;
     std::fs::write(&resume_json, text).map_err(io(&resume_json))?;
     STOP.store(false, std::sync::atomic::Ordering::SeqCst);
@@ -514,7 +563,7 @@ pub fn run(args: &RunUpArgs) -> Result<String, SimError> {
         .modified_reynolds(crate::units::rad_per_s(case.speed.max_rpm));
     let st = run.stats();
     let info = RunInfo {
-        case: Some(name.clone()),
+        case: Some(name.to_string()),
         max_speed_rpm: Some(case.speed.max_rpm),
         min_speed_rpm: Some(case.speed.min_rpm),
         duration_s: Some(case.speed.duration),
