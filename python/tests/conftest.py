@@ -19,17 +19,23 @@ def cli():
     It is built in python/'s workspace, release, as the extension module is: the same
     compiled dependencies (a build of the root workspace would compile them all again,
     its proc-macro crates' features differ), and the command and the package link the
-    same whirl-sim code."""
-    target = Path(os.environ.get("CARGO_TARGET_DIR", ROOT / "python" / "target"))
-    subprocess.run(
-        [
-            "cargo", "build", "--release", "--manifest-path", "python/Cargo.toml",
-            "-p", "whirl-sim", "--bin", "whirl",
-        ],
-        cwd=ROOT,
-        check=True,
-    )
-    exe = target / "release" / "whirl"
+    same whirl-sim code. `WHIRL_CLI` names an already built binary instead."""
+    given = os.environ.get("WHIRL_CLI")
+    if given:
+        # A `whirl` binary built from this checkout elsewhere (CI: the root workspace's,
+        # which its tests built already); it runs the same whirl-sim code.
+        exe = Path(given)
+    else:
+        target = Path(os.environ.get("CARGO_TARGET_DIR", ROOT / "python" / "target"))
+        subprocess.run(
+            [
+                "cargo", "build", "--release", "--manifest-path", "python/Cargo.toml",
+                "-p", "whirl-sim", "--bin", "whirl",
+            ],
+            cwd=ROOT,
+            check=True,
+        )
+        exe = target / "release" / "whirl"
 
     def run(*args):
         p = subprocess.run(
