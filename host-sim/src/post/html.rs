@@ -11,7 +11,7 @@ use base64::Engine;
 use super::Summary;
 use crate::SimError;
 
-/// Name of the page [`write`] writes.
+/// Name of the page [`write()`] writes.
 pub const REPORT_FILE: &str = "report.html";
 
 /// The seed's Table 1 and its lubricant-fraction figures (Ziese et al., J. Eng. Gas Turbines

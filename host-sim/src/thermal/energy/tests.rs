@@ -7,6 +7,7 @@ use whirl_kernel::{
     AxialGroove, Boundary, Cavitation, Edges, FilmState, Fluid, Grid, Grooved, HalfSommerfeld,
     Journal, Kinematics, PlainBore, Pose, PoseRate, SolveOptions, Workspace,
 };
+use whirl_kernel::{FilmFluxes, NodeKind};
 
 const OMEGA: f64 = 6000.0 / 60.0 * std::f64::consts::TAU;
 const RADIUS: f64 = 0.025;
