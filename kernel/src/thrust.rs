@@ -554,7 +554,11 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Thrust<T, C, N
                 let mut local = [[T::ZERO; 3]; 3];
                 for (a, &qa) in COLUMNS.iter().enumerate() {
                     for (b, &qb) in COLUMNS.iter().enumerate() {
-                        local[a][b] = pad[qa][qb];
+                        // (`get`: the columns are constants on the pad's 4 x 4, which the
+                        // optimiser does not always see.)
+                        if let Some(&v) = pad.get(qa).and_then(|row| row.get(qb)) {
+                            local[a][b] = v;
+                        }
                     }
                 }
                 for a in 0..3 {

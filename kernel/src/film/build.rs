@@ -453,6 +453,9 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize, const P: bool>
     /// Gap h at node (i, j) for `pose`, m.
     #[inline]
     pub(super) fn h_node(&self, pose: &Pose<T>, i: usize, j: usize) -> T {
+        // (The clamps are no-ops for the nodes of the grid that every caller passes; they
+        // keep the indices provably in range where this is not inlined.)
+        let (i, j) = (i % NX, j.min(NY - 1));
         let g = &self.geometry;
         if P {
             let r = self.radius_at(j);
@@ -465,6 +468,9 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize, const P: bool>
     /// Gap h at the x-face east of cell i, m.
     #[inline]
     pub(super) fn h_face(&self, pose: &Pose<T>, i: usize, j: usize) -> T {
+        // (The clamps are no-ops for the faces of the grid that every caller passes; they
+        // keep the indices provably in range where this is not inlined.)
+        let (i, j) = (i % NX, j.min(NY - 1));
         let g = &self.geometry;
         if P {
             let r = self.radius_at(j);
@@ -477,6 +483,9 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize, const P: bool>
     /// dh/dt at node (i, j), m/s.
     #[inline]
     pub(super) fn hdot_node(&self, rate: &PoseRate<T>, i: usize, j: usize) -> T {
+        // (The clamps are no-ops for the nodes of the grid that every caller passes; they
+        // keep the indices provably in range where this is not inlined.)
+        let (i, j) = (i % NX, j.min(NY - 1));
         let g = &self.geometry;
         if P {
             let r = self.radius_at(j);

@@ -581,8 +581,12 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize, const P: bool>
     ) -> [T; 4] {
         let mut dq = [T::ZERO; 4];
         self.force_weights(state, |i, j, w| {
-            for (q, wk) in dq.iter_mut().zip(w.iter()) {
-                *q += *wk * dp[i][j];
+            // (`get`: the closure is not always inlined into `force_weights`, whose nodes are
+            // on the grid.)
+            if let Some(&d) = dp.get(i).and_then(|row| row.get(j)) {
+                for (q, wk) in dq.iter_mut().zip(w.iter()) {
+                    *q += *wk * d;
+                }
             }
         });
         dq

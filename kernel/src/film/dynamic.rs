@@ -229,24 +229,32 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize, const P: bool>
                     break;
                 }
             }
-            // Back-substitution H y = g, x += V y.
+            // Back-substitution H y = g, x += V y. (`used` is at most GMRES_RESTART, so
+            // every `get` below is `Some`; the optimiser does not always see it.)
             let mut y = [(T::ZERO, T::ZERO); GMRES_RESTART];
             for l in (0..used).rev() {
-                let mut acc = g[l];
-                for (q, yq) in y.iter().enumerate().take(used).skip(l + 1) {
-                    let t = mul(h[l][q], *yq);
+                let (Some(&gl), Some(hl)) = (g.get(l), h.get(l)) else {
+                    break;
+                };
+                let mut acc = gl;
+                for (hq, yq) in hl.iter().zip(y.iter()).take(used).skip(l + 1) {
+                    let t = mul(*hq, *yq);
                     acc = (acc.0 - t.0, acc.1 - t.1);
                 }
-                let d = h[l][l];
+                let Some(&d) = hl.get(l) else {
+                    break;
+                };
                 let dd = d.0 * d.0 + d.1 * d.1;
                 if dd == T::ZERO {
                     return Err(SolveError::NonFinite);
                 }
                 // acc / d.
-                y[l] = (
-                    (acc.0 * d.0 + acc.1 * d.1) / dd,
-                    (acc.1 * d.0 - acc.0 * d.1) / dd,
-                );
+                if let Some(yl) = y.get_mut(l) {
+                    *yl = (
+                        (acc.0 * d.0 + acc.1 * d.1) / dd,
+                        (acc.1 * d.0 - acc.0 * d.1) / dd,
+                    );
+                }
             }
             for (l, yl) in y.iter().enumerate().take(used) {
                 for i in 0..NX {

@@ -101,8 +101,12 @@ impl<T: Real, const NX: usize, const NY: usize> FilmFluxes<T, NX, NY> {
         }
     }
 
-    /// Net outflow of node `(i, j)` through its four faces, m³/s.
+    /// Net outflow of node `(i, j)` through its four faces, m³/s; NaN for a node outside the
+    /// grid (`i >= NX` or `j >= NY`).
     pub fn net_outflow(&self, i: usize, j: usize) -> T {
+        if i >= NX || j >= NY {
+            return T::ZERO / T::ZERO;
+        }
         let iw = (i + NX - 1) % NX;
         let mut q = self.poiseuille_x[i][j] + self.couette_x[i][j]
             - self.poiseuille_x[iw][j]

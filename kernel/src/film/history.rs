@@ -50,6 +50,9 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize, const P: bool>
         i: usize,
         j: usize,
     ) -> (T, T) {
+        // (The clamps are no-ops for the nodes of the grid that every caller passes; they
+        // keep the indices provably in range where this is not inlined.)
+        let (i, j) = (i % NX, j.min(NY - 1));
         if state.depth > 0 {
             (state.volume_prev[i][j], state.volume_prev2[i][j])
         } else {
@@ -80,6 +83,9 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize, const P: bool>
         i: usize,
         j: usize,
     ) -> T {
+        // (The clamps are no-ops for the nodes of the grid that every caller passes; they
+        // keep the indices provably in range where this is not inlined.)
+        let (i, j) = (i % NX, j.min(NY - 1));
         let h = self.h_node(&kin.pose, i, j);
         let f = self
             .cavitation
