@@ -36,6 +36,8 @@ pub mod expected_monitor {
     include!(concat!(env!("OUT_DIR"), "/expected_monitor.rs"));
 }
 
+#[cfg(feature = "panic-gate")]
+pub mod gate;
 pub mod icount;
 pub mod monitor;
 

@@ -12,7 +12,6 @@
 #![no_main]
 
 use core::hint::black_box;
-use core::panic::PanicInfo;
 
 use cortex_m_rt::entry;
 use whirl_firmware::cases::CASES;
@@ -53,28 +52,4 @@ fn main() -> ! {
     }
 }
 
-#[cfg(not(feature = "panic-sites"))]
-#[allow(
-    unsafe_code,
-    reason = "the gate relies on a deliberately undefined symbol"
-)]
-mod never {
-    unsafe extern "C" {
-        /// Defined nowhere, on purpose.
-        pub safe fn whirl_kernel_panic_path_is_reachable() -> !;
-    }
-}
-
-#[cfg(not(feature = "panic-sites"))]
-#[panic_handler]
-fn panic(_: &PanicInfo) -> ! {
-    never::whirl_kernel_panic_path_is_reachable()
-}
-
-/// With `panic-sites` the gate links anyway, so `tools/panic-sites` can disassemble it and
-/// list the source lines that still reach this handler.
-#[cfg(feature = "panic-sites")]
-#[panic_handler]
-fn panic(_: &PanicInfo) -> ! {
-    cortex_m::asm::udf()
-}
+whirl_firmware::gate_panic_handler!();
