@@ -105,7 +105,7 @@ impl<T: Real, const NX: usize, const NY: usize> FilmFluxes<T, NX, NY> {
     /// grid (`i >= NX` or `j >= NY`).
     pub fn net_outflow(&self, i: usize, j: usize) -> T {
         if i >= NX || j >= NY {
-            return T::ZERO / T::ZERO;
+            return T::from_f64(f64::NAN);
         }
         let iw = (i + NX - 1) % NX;
         let mut q = self.poiseuille_x[i][j] + self.couette_x[i][j]
