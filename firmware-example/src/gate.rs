@@ -326,7 +326,7 @@ fn journal_model<T: Real, C: Cavitation<T>>(cav: C) {
     let _ = opaque(j.coefficients_translational(&state, &mut ws, &kin, &opts));
     if opaque(false) {
         let mut slim = TranslationalWorkspace::<T, NX, NY>::translational();
-        let mut s2 = state.clone();
+        let mut s2 = state;
         if opaque(j.solve(&mut s2, &mut slim, &kin, &opts)).is_ok() {
             let _ = opaque(j.coefficients_translational_in(&s2, &mut slim, &kin, &opts));
         }
