@@ -37,7 +37,7 @@
 //!   `Grooved::clearance`, `Grid::{dtheta, dy, theta, y, y_weight}`,
 //!   `ThrustPads::{pitch, pad_arc, pad_start, clearance}`, `Viscosity::{at, validate_at}`,
 //!   `ViscosityTable::{new, points, at}`, `Fluid::validate_at`.
-//! - Thermal: `LumpedFilm::{oil_path, film_temperature, wall_conductance, temperatures,
+//! - Thermal: `LumpedFilm::{validate, oil_path, film_temperature, wall_conductance, temperatures,
 //!   balance}`, `FilmFlows::add_scaled`, `ThermalNetwork::{new, link, to_fixed, source,
 //!   solve}` (opaque node indices), `ThermalClearance::{relative_clearance, clearance,
 //!   relative_clearance_at, clearance_at}`.
@@ -520,6 +520,7 @@ fn thermal<T: Real>() -> Result<(), ParamError> {
         other_inflow: x(),
         inverse_gap_area: x(),
     };
+    let _ = opaque(l.validate());
     let _ = opaque(flows.add_scaled(&flows, x()));
     let _ = opaque(l.oil_path(&flows));
     let walls = [opaque(Some(T::ONE)), opaque(Some(T::ONE))];
