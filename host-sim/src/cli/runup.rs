@@ -452,7 +452,7 @@ fn run_loaded(
     std::fs::write(&resume_json, text).map_err(io(&resume_json))?;
     STOP.store(false, std::sync::atomic::Ordering::SeqCst);
     let start = std::time::Instant::now();
-    let mut run = RunUp::new(&case, &rotor)?;
+    let mut run = RunUp::new(&case, rotor)?;
     let films = run.film_names();
     let max_hz = case.speed.max_rpm / 60.0;
     let dt_out = 1.0 / (max_hz * case.output.samples_per_revolution);
