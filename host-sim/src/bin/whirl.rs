@@ -26,8 +26,8 @@ enum Command {
     /// with the shaft, ring and housing conducting for "3d"). Case format:
     /// docs/bearing-case.md, thermal keys: docs/thermal.md; example: examples/bearing.toml.
     Bearing(whirl_sim::cli::bearing::BearingArgs),
-    /// Post-process a run-up folder: spectrogram, envelope, eccentricities, orbits and
-    /// summary.json (resonance, oil whip onset and frequency).
+    /// Post-process a run-up folder: spectrogram, envelope, eccentricities, orbits,
+    /// summary.json (resonance, oil whip onset and frequency) and report.html.
     Report(whirl_sim::cli::report::ReportArgs),
     /// One thrust-bearing face (tapered sector pads, feed grooves): the film at a gap or the
     /// axial equilibrium under a load, tilting moments, friction, flows and the 3x3

@@ -10,18 +10,25 @@ use crate::post::ReportOptions;
 #[derive(Debug, Clone, clap::Args)]
 #[command(
     about = "Post-process a run-up folder: spectrogram, envelope, eccentricities, lubricant \
-             fraction, orbits and summary.json (resonance, oil whip onset and frequency)",
+             fraction, orbits, summary.json (resonance, oil whip onset and frequency) and \
+             report.html",
     long_about = "Post-process a run-up folder.\n\n\
         Reads DIR/timeseries.csv and DIR/run.json (written by the run-up) and writes into DIR: \
         summary.json (synchronous resonance f_Rot, oil whip onset f_Rot and frequency f, \
         maximum envelope amplitude, plus the run's cost from run.json), spectrogram.png \
         (waterfall: f_Rot = speed / max speed against f = frequency / max speed, with the 1x \
         and 0.5x lines), envelope.png, eccentricity.png, fmin.png, orbit_<node>.png, \
-        orbit_<film>.png, and NumPy-loadable data: timeseries.npy + columns.txt, \
-        spectrogram.npy, spectrogram_f_rot.npy, spectrogram_f.npy, frames.csv. \
-        Every file, column and key is defined in docs/output.md.\n\n\
+        orbit_<film>.png, temperature.png and clearance.png (when the thermal state moves), \
+        report.html (one self-contained page: the seed paper's Table 1 next to the run's \
+        figures, and every plot; open it in a browser), and NumPy-loadable data: \
+        timeseries.npy + columns.txt, spectrogram.npy, spectrogram_f_rot.npy, \
+        spectrogram_f.npy, frames.csv. Every file, column and key is defined in \
+        docs/output.md.\n\n\
+        --compare DIR2 puts a second run (post-processed with the same options) on the same \
+        report.html, side by side: e.g. the two-phase and the half-Sommerfeld run of a case.\n\n\
         The summary is also printed on stdout as JSON.\n\n\
-        Example: whirl report runs/seed --orbits 0.48,0.62,0.97"
+        Examples: whirl report runs/seed --orbits 0.48,0.62,0.97\n\
+        whirl report runs/two-phase --label two-phase --compare runs/hs --compare-label half-Sommerfeld"
 )]
 pub struct ReportArgs {
     /// Run folder holding timeseries.csv (and run.json).
@@ -57,7 +64,7 @@ pub struct ReportArgs {
     /// Absolute whip threshold on the subsynchronous amplitude, m (overrides --whip-ratio).
     #[arg(long, value_name = "M", allow_hyphen_values = true)]
     pub whip_threshold: Option<f64>,
-    /// Write the data files and summary.json only, no PNGs.
+    /// Write the data files and summary.json only, no PNGs and no report.html.
     #[arg(long)]
     pub no_plots: bool,
     /// Label of this run in report.html [default: the folder's name]
