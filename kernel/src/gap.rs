@@ -70,6 +70,10 @@ impl<T: Real> Gap<T> for PlainBore<T> {
     }
 }
 
+/// Smallest minimum clearance `c_l (1 − m)` of a lobed bore that [`Multilobe::new`]
+/// accepts, m: a nanometre (a real bore's is microns).
+pub const MIN_BORE_CLEARANCE: f64 = 1e-9;
+
 /// Largest magnitude of [`Multilobe::first_lobe`] that [`Multilobe::new`] accepts, rad.
 pub const MAX_LOBE_ANGLE: f64 = 1.0e3;
 
@@ -107,6 +111,13 @@ impl<T: Real> Multilobe<T> {
             T::ONE - T::from_f64(1e-6),
             "preload m (-)",
         )?;
+        // A bore thinner than a nanometre anywhere is a units error, and a subnormal lobe
+        // clearance (5e-324 m) rounded the film's gap to 0.
+        if !(lobe_clearance * (T::ONE - preload) >= T::from_f64(MIN_BORE_CLEARANCE)) {
+            return Err(ParamError::OutOfRange(
+                "minimum bore clearance c_l (1 - m) (m, at least 1e-9)",
+            ));
+        }
         // Beyond a thousand turns an angle is a units error, and near the scalar's range
         // the wrap onto the nearest lobe overflows (f32: a centre at 3.4e38 rad gave a NaN
         // clearance).

@@ -239,6 +239,9 @@ pub struct BandTracker {
 
 /// Radians of shaft angle per block.
 const BLOCK_ANGLE: f32 = TAU * BLOCK_REVOLUTIONS as f32;
+/// Longest step, as a fraction of the block, whose phasor rotation takes the Taylor series:
+/// a = 2π du ≤ 0.16 rad, where the series to a⁶ is below f32 rounding.
+const TAYLOR_MAX_STEP: f32 = 0.16 / TAU;
 
 impl BandTracker {
     /// A tracker for samples `dt` seconds apart (the caller validates `dt`).
@@ -273,6 +276,12 @@ impl BandTracker {
         if self.u >= 1.0 {
             finished = Some(self.finish());
             self.u = (self.u - 1.0).clamp(0.0, 1.0);
+            let (s, c) = libm::sincosf(TAU * self.u);
+            self.p1 = Complex::new(c, s);
+        } else if du > TAYLOR_MAX_STEP {
+            // A step too long for the series (a speed glitch, or fewer than 2 samples per
+            // revolution): the phasor from the angle itself. The series' error grows as a⁸
+            // and its Newton step then diverges: a glitch of 8.3e6 rpm at 5.2 kHz gave NaN.
             let (s, c) = libm::sincosf(TAU * self.u);
             self.p1 = Complex::new(c, s);
         } else {

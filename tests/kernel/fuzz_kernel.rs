@@ -2111,3 +2111,38 @@ fn regression_equilibrium_not_converged_reports_a_number() {
         Err(e) => panic!("{e:?}"),
     }
 }
+
+/// A converged two-phase solve at −24 058 K (a kinematics temperature below absolute zero)
+/// returned lubricant fractions of −0.97: the temperature must be positive.
+#[test]
+fn regression_negative_temperature_is_refused() {
+    let cav = whirl_kernel::TwoPhase::new(5.0e4, 263.835, 1e-3, 0.0425).unwrap();
+    let j = whirl_kernel::fixtures::plain_journal_with::<f64, _, NX, NY>(0.005, 0.005, 2.5e-5, cav)
+        .unwrap();
+    let mut s = Box::new(FilmState::new(1e5));
+    let mut ws = Box::new(Workspace::<f64, NX, NY>::new());
+    for t in [-24_058.1, 0.0] {
+        let k = Kinematics::steady(Pose::default(), 0.0, t);
+        assert!(
+            matches!(
+                j.solve(&mut s, &mut ws, &k, &SolveOptions::default()),
+                Err(SolveError::NonFinite)
+            ),
+            "a film at {t} K is refused"
+        );
+    }
+    let k = Kinematics::steady(Pose::default(), 100.0, 263.835);
+    let o = j
+        .solve(&mut s, &mut ws, &k, &SolveOptions::default())
+        .unwrap();
+    assert!((0.0..=1.0).contains(&o.fraction_min));
+}
+
+/// A lobed bore of subnormal lobe clearance (5e-324 m) was accepted and its gap rounded to
+/// 0: a minimum clearance below a nanometre is refused.
+#[test]
+fn regression_subnormal_lobe_clearance_is_refused() {
+    assert!(Multilobe::<f64>::new(4, 5e-324, 0.857_656, -3.3e-12).is_err());
+    assert!(Multilobe::<f64>::new(3, 1e-9, 0.5, 0.0).is_err());
+    assert!(Multilobe::<f32>::new(3, 4.0e-5, 0.3, 1.57).is_ok());
+}

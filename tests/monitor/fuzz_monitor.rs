@@ -605,3 +605,38 @@ fn regression_out_of_range_baseline_is_refused() {
     assert!(m.set_baseline([f32::NAN, 0.0]).is_err());
     assert!(m.set_baseline([1e-5, -2e-5]).is_ok());
 }
+
+/// Speed glitches of 1e6 and 8.3e6 rpm at 5.2 kHz turned a step's shaft angle into up to
+/// 4 rad, where the phasor's Taylor rotation (accurate to 0.16 rad) and its Newton step
+/// diverge: the block's 1x was NaN. Long steps now take the phasor from the angle itself.
+#[test]
+fn regression_speed_glitch_keeps_the_blocks_finite() {
+    let rate = 5186.363_f32;
+    let mut m = Monitor::new(MonitorConfig::new(rate, 1.5e-6)).unwrap();
+    let n = 3631usize;
+    let mut blocks = 0;
+    for i in 0..n {
+        let speed_rpm = match i {
+            3225 => 1.0e6,
+            3586 => 8_321_422.5,
+            _ => 3207.9724 * i as f32 / n as f32,
+        };
+        m.push(&Sample {
+            x: 0.0,
+            y: 0.0,
+            speed_rpm,
+        });
+        if let Some(b) = m.last_block()
+            && b.index >= blocks
+        {
+            blocks = b.index + 1;
+            let sync = [b.sync_forward, b.sync_backward];
+            assert!(
+                sync.iter().all(|c| c.re.is_finite() && c.im.is_finite()),
+                "block {} has a non-finite 1x: {b:?}",
+                b.index
+            );
+        }
+    }
+    assert!(blocks > 1, "the glitches close blocks");
+}

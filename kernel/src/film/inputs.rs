@@ -168,7 +168,8 @@ pub struct Kinematics<T> {
     /// solve's workspace holds a temperature field
     /// ([`Workspace::set_temperature_field`](super::Workspace::set_temperature_field)) the
     /// field's node temperatures replace it for both, and this one is only checked to be
-    /// finite.
+    /// finite and positive (an absolute temperature; a negative one gave the two-phase
+    /// film a lubricant fraction of −0.97).
     pub temperature: T,
 }
 
@@ -201,6 +202,7 @@ impl<T: Real> Kinematics<T> {
         ]
         .iter()
         .all(|v| v.is_finite())
+            && self.temperature > T::ZERO
     }
 }
 
