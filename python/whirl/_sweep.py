@@ -71,21 +71,21 @@ def sweep(
         futures = client.map(
             run_one, [run] * n, [base] * n, changes, [kwargs] * n, pure=False
         )
-        out = []
-        for edits, f in zip(changes, futures):
-            try:
-                out.append(f.result())
-            except Exception as e:  # noqa: BLE001 - a lost worker fails its case only
-                out.append({"edits": edits, "error": f"{type(e).__name__}: {e}"})
-        return out
+        return _collect(changes, futures)
     ctx = multiprocessing.get_context("spawn")
     workers = max_workers or min(len(changes), multiprocessing.cpu_count())
     with concurrent.futures.ProcessPoolExecutor(workers, mp_context=ctx) as pool:
         futures = [pool.submit(run_one, run, base, c, kwargs) for c in changes]
-        out = []
-        for edits, f in zip(changes, futures):
-            try:
-                out.append(f.result())
-            except Exception as e:  # noqa: BLE001 - a crashed worker fails its case only
-                out.append({"edits": edits, "error": f"{type(e).__name__}: {e}"})
-        return out
+        return _collect(changes, futures)
+
+
+def _collect(changes, futures):
+    """The futures' results in order; a future that raises (a lost or crashed worker)
+    fails its own case only: `{"edits": ..., "error": "Type: message"}`."""
+    out = []
+    for edits, f in zip(changes, futures):
+        try:
+            out.append(f.result())
+        except Exception as e:  # noqa: BLE001 - one case's failure, the others kept
+            out.append({"edits": edits, "error": f"{type(e).__name__}: {e}"})
+    return out
