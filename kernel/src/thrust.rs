@@ -338,6 +338,20 @@ pub struct ThrustCoefficients<T> {
     pub damping: [[T; 3]; 3],
 }
 
+impl<T: Real> ThrustCoefficients<T> {
+    /// The sum of two sets of coefficients (two pads', two faces').
+    pub fn plus(&self, o: &Self) -> Self {
+        let mut out = *self;
+        for a in 0..3 {
+            for b in 0..3 {
+                out.stiffness[a][b] += o.stiffness[a][b];
+                out.damping[a][b] += o.damping[a][b];
+            }
+        }
+        out
+    }
+}
+
 /// The internal coordinates of `(z, β_X, β_Y)` in the film's pose columns.
 const COLUMNS: [usize; 3] = [0, 2, 3];
 
@@ -451,6 +465,17 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Thrust<T, C, N
         T::from_usize(k) * self.pads.pitch()
     }
 
+    fn check_pad(&self, k: usize) -> Result<(), SolveError> {
+        if k < self.n_pads() {
+            Ok(())
+        } else {
+            Err(SolveError::StateCount {
+                expected: self.pads.pads as u16,
+                given: k.saturating_add(1).min(u16::MAX as usize) as u16,
+            })
+        }
+    }
+
     fn check(&self, n: usize) -> Result<(), SolveError> {
         if n == self.n_pads() {
             Ok(())
@@ -476,22 +501,66 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Thrust<T, C, N
         self.check(states.len())?;
         let mut total: Option<ThrustOutput<T>> = None;
         for (k, state) in states.iter_mut().enumerate() {
-            let ((s, c), pk) = pad_frame(kin, self.turn(k));
             // The workspace's factors are the previous pad's: a chord step on them rarely
             // contracts enough, and the refactorisation after it costs a second iteration
             // (measured: warm solves 2 iterations per pad instead of 1, 919 against 793 us
-            // for the 8 pads at 30 x 12).
+            // for the 8 pads at 30 x 12). A workspace per pad keeps each pad's own
+            // factors: [`Thrust::solve_pad`].
             ws.forget_factors();
-            let out = self.film.solve(state, ws, &pk, opts)?;
-            let mut o = ThrustOutput::of(&out, kin.omega);
-            // M = R(θ_k) M'.
-            let m = o.moment;
-            o.moment = [c * m[0] - s * m[1], s * m[0] + c * m[1]];
+            let o = self.solve_pad(k, state, ws, kin, opts)?;
             total = Some(match total {
                 None => o,
                 Some(t) => t.plus(&o),
             });
         }
+        self.total(total)
+    }
+
+    /// Solves pad `k` alone at `kin` (the runner in the bearing's frame), warm-starting
+    /// from its `state` and, for chord steps, from the factors `ws` holds: give each pad a
+    /// workspace of its own and they are that pad's own from its last solve (a pad's
+    /// successive solves in a run-up are close, so its old factors contract). Its output
+    /// in the bearing's frame; [`Thrust::sum`] adds the pads' in pad order to what
+    /// [`Thrust::solve`] returns.
+    ///
+    /// Errors: [`SolveError::StateCount`] for a `k` beyond the pads, else as
+    /// [`Journal::solve`].
+    pub fn solve_pad<S>(
+        &self,
+        k: usize,
+        state: &mut FilmState<T, NX, NY>,
+        ws: &mut Workspace<T, NX, NY, S>,
+        kin: &ThrustKinematics<T>,
+        opts: &SolveOptions<T>,
+    ) -> Result<ThrustOutput<T>, SolveError> {
+        self.check_pad(k)?;
+        let ((s, c), pk) = pad_frame(kin, self.turn(k));
+        let out = self.film.solve(state, ws, &pk, opts)?;
+        let mut o = ThrustOutput::of(&out, kin.omega);
+        // M = R(θ_k) M'.
+        let m = o.moment;
+        o.moment = [c * m[0] - s * m[1], s * m[0] + c * m[1]];
+        Ok(o)
+    }
+
+    /// The bearing's output from its pads' ([`Thrust::solve_pad`] of every pad, in pad
+    /// order): forces, torques and flows added, extremes and diagnostics combined as
+    /// [`Thrust::solve`] does. Errors: [`SolveError::StateCount`] unless there is one
+    /// output per pad; [`SolveError::NonFinite`] if a sum overflows.
+    pub fn sum(&self, pads: &[ThrustOutput<T>]) -> Result<ThrustOutput<T>, SolveError> {
+        self.check(pads.len())?;
+        let mut total: Option<ThrustOutput<T>> = None;
+        for o in pads {
+            total = Some(match total {
+                None => *o,
+                Some(t) => t.plus(o),
+            });
+        }
+        self.total(total)
+    }
+
+    /// The summed output, checked: one at all, and finite.
+    fn total(&self, total: Option<ThrustOutput<T>>) -> Result<ThrustOutput<T>, SolveError> {
         let total = total.ok_or(SolveError::StateCount {
             expected: self.pads.pads as u16,
             given: 0,
@@ -539,38 +608,59 @@ impl<T: Real, C: Cavitation<T>, const NX: usize, const NY: usize> Thrust<T, C, N
             damping: [[T::ZERO; 3]; 3],
         };
         for (k, state) in states.iter().enumerate() {
-            let ((s, c), pk) = pad_frame(kin, self.turn(k));
-            let cf = self.film.coefficients(state, ws, &pk, opts)?;
-            // K = T K' Tᵀ with T = diag(1, R(θ_k)): the pad's (z, β') to the bearing's.
-            let t = [
-                [T::ONE, T::ZERO, T::ZERO],
-                [T::ZERO, c, -s],
-                [T::ZERO, s, c],
-            ];
-            for (m, pad) in [
-                (&mut out.stiffness, &cf.stiffness),
-                (&mut out.damping, &cf.damping),
-            ] {
-                let mut local = [[T::ZERO; 3]; 3];
-                for (a, &qa) in COLUMNS.iter().enumerate() {
-                    for (b, &qb) in COLUMNS.iter().enumerate() {
-                        // (`get`: the columns are constants on the pad's 4 x 4, which the
-                        // optimiser does not always see.)
-                        if let Some(&v) = pad.get(qa).and_then(|row| row.get(qb)) {
-                            local[a][b] = v;
-                        }
+            out = out.plus(&self.pad_coefficients(k, state, ws, kin, opts)?);
+        }
+        Ok(out)
+    }
+
+    /// Pad `k`'s share of [`Thrust::coefficients`] at its converged `state` of the last
+    /// solve with the same `kin`, in the bearing's frame (the pads' shares add up, in pad
+    /// order, to the bearing's coefficients). Errors: [`SolveError::StateCount`] for a `k`
+    /// beyond the pads, else as [`Journal::coefficients`].
+    pub fn pad_coefficients(
+        &self,
+        k: usize,
+        state: &FilmState<T, NX, NY>,
+        ws: &mut Workspace<T, NX, NY>,
+        kin: &ThrustKinematics<T>,
+        opts: &SolveOptions<T>,
+    ) -> Result<ThrustCoefficients<T>, SolveError> {
+        self.check_pad(k)?;
+        let mut out = ThrustCoefficients {
+            stiffness: [[T::ZERO; 3]; 3],
+            damping: [[T::ZERO; 3]; 3],
+        };
+        let ((s, c), pk) = pad_frame(kin, self.turn(k));
+        let cf = self.film.coefficients(state, ws, &pk, opts)?;
+        // K = T K' Tᵀ with T = diag(1, R(θ_k)): the pad's (z, β') to the bearing's.
+        let t = [
+            [T::ONE, T::ZERO, T::ZERO],
+            [T::ZERO, c, -s],
+            [T::ZERO, s, c],
+        ];
+        for (m, pad) in [
+            (&mut out.stiffness, &cf.stiffness),
+            (&mut out.damping, &cf.damping),
+        ] {
+            let mut local = [[T::ZERO; 3]; 3];
+            for (a, &qa) in COLUMNS.iter().enumerate() {
+                for (b, &qb) in COLUMNS.iter().enumerate() {
+                    // (`get`: the columns are constants on the pad's 4 x 4, which the
+                    // optimiser does not always see.)
+                    if let Some(&v) = pad.get(qa).and_then(|row| row.get(qb)) {
+                        local[a][b] = v;
                     }
                 }
-                for a in 0..3 {
-                    for b in 0..3 {
-                        let mut v = T::ZERO;
-                        for p in 0..3 {
-                            for q in 0..3 {
-                                v += t[a][p] * local[p][q] * t[b][q];
-                            }
+            }
+            for a in 0..3 {
+                for b in 0..3 {
+                    let mut v = T::ZERO;
+                    for p in 0..3 {
+                        for q in 0..3 {
+                            v += t[a][p] * local[p][q] * t[b][q];
                         }
-                        m[a][b] += v;
                     }
+                    m[a][b] = v;
                 }
             }
         }

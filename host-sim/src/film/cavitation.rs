@@ -11,7 +11,7 @@ pub(crate) trait WithCavitation {
     /// What is built.
     type Output;
     /// Builds it with `model`.
-    fn with<C: Cavitation<f64> + Send + Copy + 'static>(
+    fn with<C: Cavitation<f64> + Send + Sync + Copy + 'static>(
         self,
         model: C,
     ) -> Result<Self::Output, SimError>;

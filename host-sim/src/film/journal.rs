@@ -214,7 +214,7 @@ const CAPACITY_BISECTIONS: usize = 8;
 /// stops at a small but finite minimum film, so the true capacity lies a little higher).
 const CAPACITY_MARGIN: f64 = 0.95;
 
-impl<C: Cavitation<f64> + Send + Copy + 'static, const NX: usize, const NY: usize>
+impl<C: Cavitation<f64> + Send + Sync + Copy + 'static, const NX: usize, const NY: usize>
     KernelFilm<C, NX, NY>
 {
     /// The largest load along `load`'s direction the film carries at the speeds of `m`
@@ -265,8 +265,8 @@ impl<C: Cavitation<f64> + Send + Copy + 'static, const NX: usize, const NY: usiz
     }
 }
 
-impl<C: Cavitation<f64> + Send + Copy + 'static, const NX: usize, const NY: usize> FilmBearing
-    for KernelFilm<C, NX, NY>
+impl<C: Cavitation<f64> + Send + Sync + Copy + 'static, const NX: usize, const NY: usize>
+    FilmBearing for KernelFilm<C, NX, NY>
 {
     fn dynamic_coefficients(&mut self, m: &FilmMotion, whirl: f64) -> Result<Matrices4, SimError> {
         let kin = self.kinematics(m);
@@ -633,7 +633,7 @@ pub fn build_film(
     name: &str,
     prefix: &str,
 ) -> Result<Box<dyn FilmBearing>, SimError> {
-    fn make<C: Cavitation<f64> + Send + Copy + 'static, const NX: usize, const NY: usize>(
+    fn make<C: Cavitation<f64> + Send + Sync + Copy + 'static, const NX: usize, const NY: usize>(
         spec: &FilmSpec<'_>,
         cav: C,
         name: &str,
@@ -661,7 +661,7 @@ pub fn build_film(
     }
     impl<const NX: usize, const NY: usize> WithCavitation for Make<'_, '_, NX, NY> {
         type Output = Box<dyn FilmBearing>;
-        fn with<C: Cavitation<f64> + Send + Copy + 'static>(
+        fn with<C: Cavitation<f64> + Send + Sync + Copy + 'static>(
             self,
             model: C,
         ) -> Result<Self::Output, SimError> {

@@ -176,7 +176,11 @@ struct KernelThrust<C: Cavitation<f64>, const NX: usize, const NY: usize> {
     thrust: Thrust<f64, C, NX, NY>,
     states: Vec<FilmState<f64, NX, NY>>,
     accepted: Vec<FilmState<f64, NX, NY>>,
-    ws: Box<Workspace<f64, NX, NY>>,
+    /// A workspace per pad: each pad's solves keep their own factorisation for the chord
+    /// steps of the next (one shared workspace refactors every pad every solve), and the
+    /// pads solve in parallel. Pad 0's serves the calls on all pads at once (acceptance,
+    /// storage error, flow field, equilibrium); every one holds the same temperature field.
+    ws: Vec<Box<Workspace<f64, NX, NY>>>,
     last: Option<(ThrustKinematics<f64>, Transient<f64>)>,
     scheme: TimeScheme,
     /// Per pad: the content three accepted steps back (the storage error's fourth point).
@@ -186,7 +190,7 @@ struct KernelThrust<C: Cavitation<f64>, const NX: usize, const NY: usize> {
     name: String,
 }
 
-impl<C: Cavitation<f64>, const NX: usize, const NY: usize> KernelThrust<C, NX, NY> {
+impl<C: Cavitation<f64> + Sync, const NX: usize, const NY: usize> KernelThrust<C, NX, NY> {
     fn kinematics(&self, m: &ThrustMotion) -> ThrustKinematics<f64> {
         ThrustKinematics {
             axial: m.axial,
@@ -205,24 +209,61 @@ impl<C: Cavitation<f64>, const NX: usize, const NY: usize> KernelThrust<C, NX, N
         }
     }
 
+    /// Every pad at `kin`, in parallel, each on its own workspace; the bearing's output
+    /// summed in pad order ([`Thrust::sum`]), or the first failing pad's error.
+    fn solve_pads(
+        &mut self,
+        kin: &ThrustKinematics<f64>,
+        opts: &SolveOptions<f64>,
+    ) -> Result<ThrustOutput<f64>, whirl_kernel::SolveError> {
+        use rayon::prelude::*;
+        let thrust = &self.thrust;
+        let pads = self
+            .states
+            .par_iter_mut()
+            .zip(self.ws.par_iter_mut())
+            .enumerate()
+            .with_max_len(1)
+            .map(|(k, (st, ws))| thrust.solve_pad(k, st, ws, kin, opts))
+            .collect::<Vec<_>>();
+        // Every pad is solved even when one fails, and the first failure in pad order is
+        // the one reported: the run stays reproducible to the bit.
+        let pads = pads.into_iter().collect::<Result<Vec<_>, _>>()?;
+        self.thrust.sum(&pads)
+    }
+
     fn linearise(
         &mut self,
         kin: &ThrustKinematics<f64>,
         opts: &SolveOptions<f64>,
         load: &mut ThrustLoad,
     ) -> Result<(), SimError> {
-        let c = self
-            .thrust
-            .coefficients(&self.states, &mut self.ws, kin, opts)
-            .map_err(|e| self.error("linearised coefficients", e))?;
+        use rayon::prelude::*;
+        let thrust = &self.thrust;
+        // Each pad on its own workspace, in parallel; summed in pad order (reproducible).
+        let pads: Vec<_> = self
+            .states
+            .par_iter()
+            .zip(self.ws.par_iter_mut())
+            .enumerate()
+            .with_max_len(1)
+            .map(|(k, (st, ws))| thrust.pad_coefficients(k, st, ws, kin, opts))
+            .collect();
+        let mut c = whirl_kernel::ThrustCoefficients {
+            stiffness: [[0.0; 3]; 3],
+            damping: [[0.0; 3]; 3],
+        };
+        for p in pads {
+            c = c.plus(&p.map_err(|e| self.error("linearised coefficients", e))?);
+        }
         load.stiffness = c.stiffness;
         load.damping = c.damping;
         Ok(())
     }
 }
 
-impl<C: Cavitation<f64> + Send + Copy + 'static, const NX: usize, const NY: usize> ThrustBearing
-    for KernelThrust<C, NX, NY>
+impl<C: Cavitation<f64> + Send + Sync + Copy + 'static, const NX: usize, const NY: usize>
+    ThrustBearing for KernelThrust<C, NX, NY>
 {
     fn evaluate(
         &mut self,
@@ -241,24 +282,19 @@ impl<C: Cavitation<f64> + Send + Copy + 'static, const NX: usize, const NY: usiz
             },
             ..SolveOptions::default()
         };
-        let out = match self
-            .thrust
-            .solve(&mut self.states, &mut self.ws, &kin, &opts)
-        {
+        let out = match self.solve_pads(&kin, &opts) {
             Ok(o) => o,
             Err(_) => {
                 // Retry once from cold starts (a large step can leave the warm starts poor).
                 for s in self.states.iter_mut() {
                     s.reset();
                 }
-                self.thrust
-                    .solve(&mut self.states, &mut self.ws, &kin, &opts)
-                    .map_err(|e| {
-                        self.error(
-                            &format!("solve at z = {:e} m, tilt {:?} rad", m.axial, m.tilt),
-                            e,
-                        )
-                    })?
+                self.solve_pads(&kin, &opts).map_err(|e| {
+                    self.error(
+                        &format!("solve at z = {:e} m, tilt {:?} rad", m.axial, m.tilt),
+                        e,
+                    )
+                })?
             }
         };
         self.last = Some((kin, opts.transient));
@@ -279,7 +315,7 @@ impl<C: Cavitation<f64> + Send + Copy + 'static, const NX: usize, const NY: usiz
         let start = self.kinematics(m);
         let (kin, out) = self
             .thrust
-            .equilibrium(&mut self.states, &mut self.ws, load, &start, &opts)
+            .equilibrium(&mut self.states, &mut self.ws[0], load, &start, &opts)
             .map_err(|e| self.error(&format!("axial equilibrium under {load} N"), e))?;
         self.last = Some((kin, opts.transient));
         let mut l = ThrustLoad::of(&out);
@@ -324,7 +360,7 @@ impl<C: Cavitation<f64> + Send + Copy + 'static, const NX: usize, const NY: usiz
             _ => None,
         };
         self.thrust
-            .accept_in(&mut self.states, &self.ws, &kin, &transient)
+            .accept_in(&mut self.states, &self.ws[0], &kin, &transient)
             .map_err(|e| self.error("accepting the time step", e))?;
         self.accepted.clone_from(&self.states);
         Ok(())
@@ -335,7 +371,7 @@ impl<C: Cavitation<f64> + Send + Copy + 'static, const NX: usize, const NY: usiz
             return Ok(());
         };
         self.thrust
-            .accept_in(&mut self.states, &self.ws, &kin, &transient)
+            .accept_in(&mut self.states, &self.ws[0], &kin, &transient)
             .map_err(|e| self.error("accepting a step's first stage", e))
     }
 
@@ -352,7 +388,7 @@ impl<C: Cavitation<f64> + Send + Copy + 'static, const NX: usize, const NY: usiz
         self.thrust
             .storage_error(
                 &self.states,
-                &self.ws,
+                &self.ws[0],
                 &kin,
                 &transient,
                 earlier,
@@ -375,7 +411,9 @@ impl<C: Cavitation<f64> + Send + Copy + 'static, const NX: usize, const NY: usiz
         for st in self.states.iter_mut().chain(self.accepted.iter_mut()) {
             st.persist(out);
         }
-        self.ws.persist(out);
+        for ws in &mut self.ws {
+            ws.persist(out);
+        }
         out.bool(self.last.is_some());
         let (k, transient) = self.last.unwrap_or((
             ThrustKinematics {
@@ -421,7 +459,9 @@ impl<C: Cavitation<f64> + Send + Copy + 'static, const NX: usize, const NY: usiz
         for st in self.states.iter_mut().chain(self.accepted.iter_mut()) {
             st.persist(inp);
         }
-        self.ws.persist(inp);
+        for ws in &mut self.ws {
+            ws.persist(inp);
+        }
         let some = inp.bool();
         let mut x = [0.0; 8];
         inp.reals(&mut x);
@@ -448,7 +488,7 @@ impl<C: Cavitation<f64> + Send + Copy + 'static, const NX: usize, const NY: usiz
             thrust: self.thrust,
             states: self.states.clone(),
             accepted: self.accepted.clone(),
-            ws: Box::new(Workspace::new()),
+            ws: self.ws.iter().map(|_| Box::new(Workspace::new())).collect(),
             last: self.last,
             scheme: self.scheme,
             earlier: self.earlier.clone(),
@@ -474,13 +514,21 @@ impl<C: Cavitation<f64> + Send + Copy + 'static, const NX: usize, const NY: usiz
             )));
         };
         let uniform = self.thrust.film().fluid.viscosity.at(self.temperature);
-        let eta: Option<Box<Field<f64, NX, NY>>> = self.ws.viscosity_field().map(|e| Box::new(*e));
+        let eta: Option<Box<Field<f64, NX, NY>>> =
+            self.ws[0].viscosity_field().map(|e| Box::new(*e));
         let mut f = Box::new(FilmFluxes::<f64, NX, NY>::new());
         let n = self.states.len();
         let mut mean: Option<crate::thermal::energy::FlowField> = None;
         for k in 0..n {
             self.thrust
-                .pad_fluxes_in(k, &self.states[k], &mut self.ws, &kin, &transient, &mut f)
+                .pad_fluxes_in(
+                    k,
+                    &self.states[k],
+                    &mut self.ws[k],
+                    &kin,
+                    &transient,
+                    &mut f,
+                )
                 .map_err(|e| self.error(&format!("flow field of pad {k}"), e))?;
             let pad = crate::thermal::energy::FlowField::of(&f, |i, j| {
                 eta.as_ref().map_or(uniform, |e| e[i][j])
@@ -493,13 +541,18 @@ impl<C: Cavitation<f64> + Send + Copy + 'static, const NX: usize, const NY: usiz
 
     fn set_viscosity_field(&mut self, field: Option<(&[f64], &[f64])>) -> Result<(), SimError> {
         let Some((eta, temp)) = field else {
-            self.ws.clear_temperature_field();
+            for ws in &mut self.ws {
+                ws.clear_temperature_field();
+            }
             return Ok(());
         };
         let (e, t) = super::node_grids::<NX, NY>(&format!("thrust film {}", self.name), eta, temp)?;
-        self.ws.set_viscosity_field(&e, &t).map_err(|err| {
-            SimError::Numerics(format!("thrust film {}: viscosity field: {err}", self.name))
-        })
+        for ws in &mut self.ws {
+            ws.set_viscosity_field(&e, &t).map_err(|err| {
+                SimError::Numerics(format!("thrust film {}: viscosity field: {err}", self.name))
+            })?;
+        }
+        Ok(())
     }
 }
 
@@ -511,7 +564,7 @@ pub fn build_thrust(
     name: &str,
     prefix: &str,
 ) -> Result<Box<dyn ThrustBearing>, SimError> {
-    fn make<C: Cavitation<f64> + Send + Copy + 'static, const NX: usize, const NY: usize>(
+    fn make<C: Cavitation<f64> + Send + Sync + Copy + 'static, const NX: usize, const NY: usize>(
         spec: &ThrustSpec<'_>,
         cav: C,
         name: &str,
@@ -555,7 +608,7 @@ pub fn build_thrust(
             thrust,
             accepted: states.clone(),
             states,
-            ws: Box::new(Workspace::new()),
+            ws: (0..n).map(|_| Box::new(Workspace::new())).collect(),
             last: None,
             scheme: TimeScheme::TrBdf2,
             earlier: vec![[[0.0; NY]; NX]; n],
@@ -571,7 +624,7 @@ pub fn build_thrust(
     }
     impl<const NX: usize, const NY: usize> WithCavitation for Make<'_, '_, NX, NY> {
         type Output = Box<dyn ThrustBearing>;
-        fn with<C: Cavitation<f64> + Send + Copy + 'static>(
+        fn with<C: Cavitation<f64> + Send + Sync + Copy + 'static>(
             self,
             model: C,
         ) -> Result<Self::Output, SimError> {
