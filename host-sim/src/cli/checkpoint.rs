@@ -15,7 +15,7 @@ use std::path::{Path, PathBuf};
 /// First bytes of a checkpoint file.
 const MAGIC: &[u8; 8] = b"WHIRLCKP";
 /// Version of the file format (and of the payload's order).
-const VERSION: u32 = 1;
+const VERSION: u32 = 2;
 /// The latest checkpoint.
 pub const LATEST: &str = "checkpoint.bin";
 /// The one before it.

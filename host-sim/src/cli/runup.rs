@@ -130,6 +130,112 @@ fn apply_preset(case: &mut RunUpCase, preset: Preset) {
     }
 }
 
+/// Wall time of a run's phases, s (run.json's `cost.wall_s`). Those of this process: a
+/// resumed run's phases before the checkpoint are in its total, not here.
+#[derive(Clone, Copy, Debug, Default, serde::Serialize)]
+struct Phases {
+    /// Building the model: rotor reduction, films, static equilibrium, consistent start.
+    setup_s: f64,
+    /// The integrator's steps, rejected attempts included (the films, the iteration
+    /// matrix and the thermal updates inside, itemised in [`RunCost`]).
+    stepping_s: f64,
+    /// Sampling the accepted steps into `timeseries.csv`.
+    recording_s: f64,
+    /// Writing checkpoints.
+    checkpoints_s: f64,
+    /// Spectrogram, figures, plots, summary and report page (`None` until they are done:
+    /// summary.json's copy has none).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    post_s: Option<f64>,
+}
+
+/// Where a run's time went: run.json's `cost` (docs/output.md).
+#[derive(Clone, Debug, serde::Serialize)]
+struct RunCost {
+    /// Total wall time of the run, s (a resumed run's earlier processes included).
+    total_s: f64,
+    /// Wall time by phase.
+    wall_s: Phases,
+    /// Of the stepping: time waiting for film solves, by kind, with their counts and kernel
+    /// Newton iterations (over the whole run, a resumed run's included).
+    film_solves: std::collections::BTreeMap<&'static str, crate::runup::SolveCounts>,
+    /// Each film's solves, kernel iterations and CPU time, s (the films of an evaluation
+    /// run in parallel: the spread shows the load balance over the cores).
+    films: std::collections::BTreeMap<String, crate::runup::SolveCounts>,
+    /// Of the stepping: LU factorisations of the step's iteration matrix and their time, s.
+    factorisations: u64,
+    factor_s: f64,
+    /// Of the stepping: the thermal state's updates, s.
+    thermal_s: f64,
+    /// Of the stepping: the rest (the step equations' residuals and solves, the error
+    /// control, the bookkeeping), s.
+    other_stepping_s: f64,
+    /// Accepted steps and rejected attempts.
+    steps: u64,
+    rejected_steps: u64,
+    /// Newton iterations of the step equations and film re-linearisations among them.
+    newton_iterations: u64,
+    jacobian_refreshes: u64,
+    /// Means per accepted step: film solves (all films), kernel iterations, step Newton
+    /// iterations.
+    per_step: PerStep,
+}
+
+/// Means per accepted step.
+#[derive(Clone, Copy, Debug, serde::Serialize)]
+struct PerStep {
+    film_solves: f64,
+    kernel_iterations: f64,
+    newton_iterations: f64,
+    /// Wall time of one accepted step (rejected attempts shared out), ms.
+    wall_ms: f64,
+}
+
+impl RunCost {
+    fn new(st: &crate::runup::RunStats, names: &[String], wall_s: Phases, total_s: f64) -> Self {
+        use crate::runup::SolveKind;
+        let film_solves = SolveKind::ALL
+            .iter()
+            .map(|&k| (k.key(), st.film_solves_by_kind[k as usize]))
+            .collect();
+        let stepping_films: f64 = st.film_solves_by_kind[1..].iter().map(|c| c.wall_s).sum();
+        let steps = st.steps.max(1) as f64;
+        let kernel: u64 = st
+            .film_solves_by_kind
+            .iter()
+            .map(|c| c.kernel_iterations)
+            .sum();
+        Self {
+            total_s,
+            wall_s,
+            film_solves,
+            films: names
+                .iter()
+                .cloned()
+                .zip(st.film_solves_by_film.iter().copied())
+                .collect(),
+            factorisations: st.factorisations,
+            factor_s: st.factor_seconds,
+            thermal_s: st.thermal_seconds,
+            other_stepping_s: (wall_s.stepping_s
+                - stepping_films
+                - st.factor_seconds
+                - st.thermal_seconds)
+                .max(0.0),
+            steps: st.steps,
+            rejected_steps: st.rejected_steps,
+            newton_iterations: st.newton_iterations,
+            jacobian_refreshes: st.jacobian_refreshes,
+            per_step: PerStep {
+                film_solves: st.film_solves as f64 / steps,
+                kernel_iterations: kernel as f64 / steps,
+                newton_iterations: st.newton_iterations as f64 / steps,
+                wall_ms: 1e3 * wall_s.stepping_s / steps,
+            },
+        }
+    }
+}
+
 /// Streams uniformly spaced samples to CSV, interpolating between accepted steps (cubic
 /// Hermite for the record node, linear for film values).
 struct Recorder {
@@ -452,7 +558,9 @@ fn run_loaded(
     std::fs::write(&resume_json, text).map_err(io(&resume_json))?;
     STOP.store(false, std::sync::atomic::Ordering::SeqCst);
     let start = std::time::Instant::now();
+    let mut phases = Phases::default();
     let mut run = RunUp::new(&case, rotor)?;
+    phases.setup_s = start.elapsed().as_secs_f64();
     let films = run.film_names();
     let max_hz = case.speed.max_rpm / 60.0;
     let dt_out = 1.0 / (max_hz * case.output.samples_per_revolution);
@@ -495,7 +603,10 @@ fn run_loaded(
     let mut checkpoints = true;
     let stopped = || STOP.load(std::sync::atomic::Ordering::SeqCst);
     while run.time() < end * (1.0 - 1e-12) {
-        if let Err(e) = run.step() {
+        let t_step = std::time::Instant::now();
+        let stepped = run.step();
+        phases.stepping_s += t_step.elapsed().as_secs_f64();
+        if let Err(e) = stepped {
             // The run stops: keep what was recorded and a checkpoint of the last accepted
             // step (its motion and the films' accepted histories).
             bar.finish_and_clear();
@@ -517,7 +628,9 @@ fn run_loaded(
                 }
             )));
         }
+        let t_rec = std::time::Instant::now();
         rec.observe(run.sample()).map_err(io(&csv))?;
+        phases.recording_s += t_rec.elapsed().as_secs_f64();
         let st = run.stats();
         let due = (args.checkpoint_every > 0.0
             && last_checkpoint.elapsed().as_secs_f64() >= args.checkpoint_every)
@@ -525,6 +638,7 @@ fn run_loaded(
                 .checkpoint_every_steps
                 .is_some_and(|k| k > 0 && st.steps.is_multiple_of(k));
         if stopped() || (due && checkpoints) {
+            let t_ckp = std::time::Instant::now();
             let wall = wall_before + start.elapsed().as_secs_f64();
             if let Err(e) = write_checkpoint(&mut run, &mut rec, &out_dir, case_hash, wall) {
                 if stopped() {
@@ -534,6 +648,7 @@ fn run_loaded(
                 checkpoints = false;
             }
             last_checkpoint = std::time::Instant::now();
+            phases.checkpoints_s += t_ckp.elapsed().as_secs_f64();
         }
         if stopped() {
             bar.finish_and_clear();
@@ -598,10 +713,22 @@ fn run_loaded(
         extra: Default::default(),
     };
     let run_json = out_dir.join("run.json");
-    let text =
-        serde_json::to_string_pretty(&info).map_err(|e| SimError::output(run_json.display(), e))?;
-    std::fs::write(&run_json, text).map_err(io(&run_json))?;
+    let write_info = |cost: &RunCost| -> Result<(), SimError> {
+        let mut info = info.clone();
+        let value =
+            serde_json::to_value(cost).map_err(|e| SimError::output(run_json.display(), e))?;
+        info.extra.insert("cost".into(), value);
+        let text = serde_json::to_string_pretty(&info)
+            .map_err(|e| SimError::output(run_json.display(), e))?;
+        std::fs::write(&run_json, text).map_err(io(&run_json))
+    };
+    let mut cost = RunCost::new(&st, &films, phases, wall);
+    write_info(&cost)?;
+    let t_post = std::time::Instant::now();
     let summary = crate::post::report(&out_dir, &crate::post::ReportOptions::default())?;
+    // The post-processing's own time, known only now: run.json again with it.
+    cost.wall_s.post_s = Some(t_post.elapsed().as_secs_f64());
+    write_info(&cost)?;
     if args.json {
         return serde_json::to_string_pretty(&summary)
             .map_err(|e| SimError::output("stdout (JSON)", e));

@@ -14,6 +14,7 @@ use super::{Integrator, RunStats, RunUp};
 use crate::SimError;
 use crate::film::FilmLoad;
 use crate::film::persist::{Decoder, Encoder};
+use crate::rotor::faer::Mat;
 use whirl_kernel::FilmFlows;
 
 fn put_flows(e: &mut Encoder, f: &FilmFlows<f64>) {
@@ -114,9 +115,11 @@ fn put_stats(e: &mut Encoder, s: &RunStats) {
         s.jacobian_refreshes,
         s.storage_limited,
         s.storage_over_tolerance,
+        s.factorisations,
     ] {
         e.u64(x);
     }
+    e.f64(s.factor_seconds);
 }
 
 fn get_stats(d: &mut Decoder<'_>) -> RunStats {
@@ -127,6 +130,8 @@ fn get_stats(d: &mut Decoder<'_>) -> RunStats {
         jacobian_refreshes: d.u64(),
         storage_limited: d.u64(),
         storage_over_tolerance: d.u64(),
+        factorisations: d.u64(),
+        factor_seconds: d.f64(),
         ..RunStats::default()
     }
 }
@@ -239,6 +244,11 @@ impl Films {
         }
         e.u64(self.solves);
         e.u64(self.unsettled);
+        for c in self.by_kind.iter().chain(&self.by_film) {
+            e.u64(c.solves);
+            e.u64(c.kernel_iterations);
+            e.f64(c.wall_s);
+        }
         e.bool(self.thermal.is_some());
         if let Some(t) = &self.thermal {
             t.save(e)?;
@@ -262,6 +272,11 @@ impl Films {
         }
         self.solves = d.u64();
         self.unsettled = d.u64();
+        for c in self.by_kind.iter_mut().chain(&mut self.by_film) {
+            c.solves = d.u64();
+            c.kernel_iterations = d.u64();
+            c.wall_s = d.f64();
+        }
         let thermal = d.bool();
         match (&mut self.thermal, thermal) {
             (Some(t), true) => t.restore(d),
@@ -294,12 +309,47 @@ impl Integrator {
         put_stats(e, &self.stats);
         e.bool(self.last_reject.is_some());
         e.str(self.last_reject.as_deref().unwrap_or(""));
+        // The kept linearisation: the next step iterates with it.
+        e.bool(self.jacobian.is_some());
+        if let Some(j) = &self.jacobian {
+            e.u64(j.kf.nrows() as u64);
+            for m in [&j.kf, &j.cf] {
+                let v: Vec<f64> = (0..m.ncols())
+                    .flat_map(|c| (0..m.nrows()).map(move |r| m[(r, c)]))
+                    .collect();
+                e.f64s(&v);
+            }
+            e.u64(u64::from(j.age));
+        }
     }
-    fn restore(&mut self, d: &mut Decoder<'_>) {
+    /// `n_dof`: the model's coordinates (the kept linearisation's size).
+    fn restore(&mut self, d: &mut Decoder<'_>, n_dof: usize) {
         self.stats = get_stats(d);
         let some = d.bool();
         let r = d.str();
         self.last_reject = some.then_some(r);
+        self.jacobian = None;
+        if d.bool() {
+            let n = d.u64() as usize;
+            if n != n_dof {
+                d.fail("film linearisation: another number of coordinates");
+                return;
+            }
+            let mut mats = [Mat::<f64>::zeros(n, n), Mat::<f64>::zeros(n, n)];
+            for m in &mut mats {
+                let v = d.f64s_of(n * n, "film linearisation");
+                if v.len() == n * n {
+                    for c in 0..n {
+                        for r in 0..n {
+                            m[(r, c)] = v[c * n + r];
+                        }
+                    }
+                }
+            }
+            let age = d.u64() as u32;
+            let [kf, cf] = mats;
+            self.jacobian = Some(super::integrator::FilmJacobian { kf, cf, age });
+        }
     }
 }
 
@@ -322,7 +372,7 @@ impl RunUp {
     pub fn restore(&mut self, payload: &[u8]) -> Result<(), SimError> {
         let mut d = Decoder::new(payload);
         self.state.restore(&mut d);
-        self.integrator.restore(&mut d);
+        self.integrator.restore(&mut d, self.state.z.len());
         self.films.restore(&mut d);
         d.finish()
     }
@@ -357,6 +407,10 @@ mod tests {
             t.seconds = 0.0;
             t.energy_seconds = 0.0;
         }
+        for c in run.films.by_kind.iter_mut().chain(&mut run.films.by_film) {
+            c.wall_s = 0.0;
+        }
+        run.integrator.stats.factor_seconds = 0.0;
         run.save().unwrap()
     }
 

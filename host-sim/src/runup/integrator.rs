@@ -2,7 +2,7 @@
 //! its [`Films`] on a [`Model`] (see the module doc of [`crate::runup`] for the method).
 
 use super::Model;
-use super::state::{Films, State};
+use super::state::{Films, SolveCounts, SolveKind, State};
 use super::statics::matvec;
 use crate::SimError;
 use crate::config::IntegrationMethod;
@@ -20,6 +20,15 @@ const NEWTON_ITERATIONS: usize = 8;
 /// A correction larger than this fraction of the previous one makes the next iteration
 /// re-linearise the films at the iterate (modified Newton → Newton).
 const NEWTON_SLOW_CONTRACTION: f64 = 0.2;
+/// The films' linearisation (`K_f`, `C_f`: their sensitivity solves, half the cost of a
+/// step at the seed preset) is kept for the next accepted step, and made afresh for the
+/// step after: a step iterates with a linearisation at most this many accepted steps old
+/// (and a correction that contracts slowly re-linearises at once, as always). Measured on
+/// the reference turbocharger (docs/performance.md): every second step saves 15 % of the
+/// seed preset's step cost and 7 % of the quick preset's; older linearisations (8 steps)
+/// cost more Newton iterations and re-linearisations than they save in the whip.
+const JACOBIAN_MAX_AGE: u32 = 2;
+
 /// Smallest step, s: below it the run stops with [`SimError::StepTooSmall`].
 const MIN_STEP: f64 = 1e-10;
 
@@ -63,14 +72,33 @@ struct Iteration {
     /// `∂ż/∂z̈` and `∂z/∂z̈` of the stage.
     cv: f64,
     cz: f64,
+    /// Accepted steps since the films were linearised for `kf`, `cf` (0: in this step).
+    age: u32,
 }
 
 impl Iteration {
-    fn new(model: &Model, lin: &LinearPart, kf: Mat<f64>, cf: Mat<f64>, cv: f64, cz: f64) -> Self {
-        let lu = Self::factor(model, lin, &kf, &cf, cv, cz);
-        Self { kf, cf, lu, cv, cz }
+    fn new(
+        stats: &mut RunStats,
+        model: &Model,
+        lin: &LinearPart,
+        kf: Mat<f64>,
+        cf: Mat<f64>,
+        cv: f64,
+        cz: f64,
+    ) -> Self {
+        let lu = Self::factor(stats, model, lin, &kf, &cf, cv, cz);
+        Self {
+            kf,
+            cf,
+            lu,
+            cv,
+            cz,
+            age: 0,
+        }
     }
+    /// The LU of the iteration matrix (counted and timed in `stats`).
     fn factor(
+        stats: &mut RunStats,
         model: &Model,
         lin: &LinearPart,
         kf: &Mat<f64>,
@@ -78,12 +106,17 @@ impl Iteration {
         cv: f64,
         cz: f64,
     ) -> crate::rotor::faer::linalg::solvers::PartialPivLu<f64> {
-        (&model.m_all + (&lin.damping + cf) * cv + (&lin.stiffness + kf) * cz).partial_piv_lu()
+        let start = std::time::Instant::now();
+        let lu =
+            (&model.m_all + (&lin.damping + cf) * cv + (&lin.stiffness + kf) * cz).partial_piv_lu();
+        stats.factorisations += 1;
+        stats.factor_seconds += start.elapsed().as_secs_f64();
+        lu
     }
 }
 
 /// Counters of a run.
-#[derive(Clone, Copy, Debug, Default, serde::Serialize)]
+#[derive(Clone, Debug, Default, serde::Serialize)]
 pub struct RunStats {
     /// Accepted steps.
     pub steps: u64,
@@ -91,6 +124,15 @@ pub struct RunStats {
     pub rejected_steps: u64,
     /// Film solves (each a kernel Newton solve).
     pub film_solves: u64,
+    /// The film solves by what they were for (index: [`SolveKind`]'s value): solves, kernel
+    /// iterations and wall time.
+    pub film_solves_by_kind: [SolveCounts; SolveKind::COUNT],
+    /// The film solves by film (site order), `wall_s` their CPU time.
+    pub film_solves_by_film: Vec<SolveCounts>,
+    /// LU factorisations of the step's iteration matrix (`M + c_v (…) + c_z (…)`).
+    pub factorisations: u64,
+    /// Wall time of those factorisations (the matrix's assembly included), s.
+    pub factor_seconds: f64,
     /// Film solves that converged with an edge node's free-draining condition unsettled
     /// (frozen against cycling while it disagreed with the field): a sign of a film whose
     /// edge sits on the switch.
@@ -125,6 +167,20 @@ pub struct RunStats {
 pub struct Integrator {
     pub(super) stats: RunStats,
     pub(super) last_reject: Option<String>,
+    /// The films' linearisation the last accepted step iterated with, kept for the next
+    /// steps' iteration matrices ([`FilmJacobian`]).
+    pub(super) jacobian: Option<FilmJacobian>,
+    /// The linearisation of the step attempt under way (kept if it is accepted).
+    pending: Option<FilmJacobian>,
+}
+
+/// The films' stiffness and damping `K_f`, `C_f` an accepted step iterated with, and how
+/// many accepted steps ago the films were linearised for it.
+#[derive(Clone, Debug)]
+pub(super) struct FilmJacobian {
+    pub(super) kf: Mat<f64>,
+    pub(super) cf: Mat<f64>,
+    pub(super) age: u32,
 }
 
 /// Why a step attempt ended without an accepted step.
@@ -142,6 +198,8 @@ impl Integrator {
     pub fn stats(&self, films: &Films) -> RunStats {
         RunStats {
             film_solves: films.solves,
+            film_solves_by_kind: films.by_kind,
+            film_solves_by_film: films.by_film.clone(),
             unsettled_edge_solves: films.unsettled,
             thermal_updates: films.thermal.as_ref().map_or(0, |t| t.updates),
             thermal_balance_error: films.thermal.as_ref().map_or(0.0, |t| t.worst_balance),
@@ -182,6 +240,10 @@ impl Integrator {
                         2.0
                     };
                     state.h = h * grow;
+                    self.jacobian = self.pending.take().map(|j| FilmJacobian {
+                        age: j.age + 1,
+                        ..j
+                    });
                     films.accept()?;
                     self.stats.steps += 1;
                     model.thermal_after_step(state, films, h)?;
@@ -201,6 +263,10 @@ impl Integrator {
                         }
                     };
                     self.stats.rejected_steps += 1;
+                    // The retry linearises afresh (the kept linearisation may be what
+                    // failed).
+                    self.jacobian = None;
+                    self.pending = None;
                     films.reject();
                     if state.h < MIN_STEP {
                         return Err(SimError::StepTooSmall {
@@ -263,6 +329,11 @@ impl Integrator {
         for k in 0..NEWTON_ITERATIONS {
             motion(a1, z1, v1);
             if k > 0 || !f_ready {
+                let kind = if refresh {
+                    SolveKind::Relinearise
+                } else {
+                    SolveKind::Iterate
+                };
                 let jac = if refresh {
                     it.kf.fill(0.0);
                     it.cf.fill(0.0);
@@ -270,12 +341,21 @@ impl Integrator {
                 } else {
                     None
                 };
-                if let Some(r) = Self::retry(model.forces(films, t1, z1, v1, dt, f, jac))? {
+                if let Some(r) = Self::retry(model.forces(kind, films, t1, z1, v1, dt, f, jac))? {
                     return Ok(Err(Rejected::Film(r)));
                 }
                 if refresh {
-                    it.lu = Iteration::factor(model, lin, &it.kf, &it.cf, it.cv, it.cz);
+                    it.lu = Iteration::factor(
+                        &mut self.stats,
+                        model,
+                        lin,
+                        &it.kf,
+                        &it.cf,
+                        it.cv,
+                        it.cz,
+                    );
                     self.stats.jacobian_refreshes += 1;
+                    it.age = 0;
                     refresh = false;
                 }
             }
@@ -370,18 +450,52 @@ impl Integrator {
             .map(|i| state.z[i] + d * state.v[i] + 0.5 * d * d * state.a[i])
             .collect();
         let vp: Vec<f64> = (0..n).map(|i| state.v[i] + d * state.a[i]).collect();
-        // Film linearisation at the predictor.
-        let mut kf = Mat::<f64>::zeros(n, n);
-        let mut cf = Mat::<f64>::zeros(n, n);
+        // The films' linearisation: the last step's while it is young enough, else at the
+        // predictor.
         let mut f = vec![0.0; n];
-        if let Some(r) =
-            Self::retry(model.forces(films, t_end, &zp, &vp, dt, &mut f, Some((&mut kf, &mut cf))))?
-        {
-            return Ok(Err(Rejected::Film(r)));
-        }
+        let reuse = self
+            .jacobian
+            .as_ref()
+            .filter(|j| j.age < JACOBIAN_MAX_AGE && j.kf.nrows() == n)
+            .map(|j| (j.kf.clone(), j.cf.clone(), j.age));
+        let (kf, cf, age) = match reuse {
+            Some(j) => {
+                if let Some(r) = Self::retry(model.forces(
+                    SolveKind::Predictor,
+                    films,
+                    t_end,
+                    &zp,
+                    &vp,
+                    dt,
+                    &mut f,
+                    None,
+                ))? {
+                    return Ok(Err(Rejected::Film(r)));
+                }
+                j
+            }
+            None => {
+                let mut kf = Mat::<f64>::zeros(n, n);
+                let mut cf = Mat::<f64>::zeros(n, n);
+                if let Some(r) = Self::retry(model.forces(
+                    SolveKind::Predictor,
+                    films,
+                    t_end,
+                    &zp,
+                    &vp,
+                    dt,
+                    &mut f,
+                    Some((&mut kf, &mut cf)),
+                ))? {
+                    return Ok(Err(Rejected::Film(r)));
+                }
+                (kf, cf, 0)
+            }
+        };
         let lin = LinearPart::at(model, model.speed.speed(t_end), alpha)?;
         let cv = 0.5 * d;
-        let mut it = Iteration::new(model, &lin, kf, cf, cv, cv * cv);
+        let mut it = Iteration::new(&mut self.stats, model, &lin, kf, cf, cv, cv * cv);
+        it.age = age;
         let (z0, v0, a0) = (&state.z, &state.v, &state.a);
         let motion = |a1: &[f64], z1: &mut [f64], v1: &mut [f64]| {
             for i in 0..a1.len() {
@@ -405,6 +519,11 @@ impl Integrator {
         )? {
             return Ok(Err(why));
         }
+        self.pending = Some(FilmJacobian {
+            kf: it.kf.clone(),
+            cf: it.cf.clone(),
+            age: it.age,
+        });
         Ok(Ok(StageEnd { z, v, a, zp, f, it }))
     }
 
@@ -460,7 +579,9 @@ impl Integrator {
         if err > 1.0 {
             return Ok(Err(Rejected::Error(err)));
         }
-        if let Some(r) = Self::retry(model.forces(films, t1, &z1, &v1, dt, f, None))? {
+        if let Some(r) =
+            Self::retry(model.forces(SolveKind::StageEnd, films, t1, &z1, &v1, dt, f, None))?
+        {
             return Ok(Err(Rejected::Film(r)));
         }
         // The lubricant history's own local error (the films' storage), in the same
@@ -517,7 +638,9 @@ impl Integrator {
         let (z0, v0, a0) = (&state.z, &state.v, &state.a);
         // The films' last solve at the stage's end, accepted as the stage (the caller's
         // rejection drops it).
-        if let Some(r) = Self::retry(model.forces(films, tg, &zg, &vg, dt1, &mut f, None))? {
+        if let Some(r) =
+            Self::retry(model.forces(SolveKind::StageEnd, films, tg, &zg, &vg, dt1, &mut f, None))?
+        {
             return Ok(Err(Rejected::Film(r)));
         }
         if history {
@@ -555,6 +678,11 @@ impl Integrator {
         )? {
             return Ok(Err(why));
         }
+        self.pending = Some(FilmJacobian {
+            kf: it.kf.clone(),
+            cf: it.cf.clone(),
+            age: it.age,
+        });
         let local: Vec<f64> = (0..n)
             .map(|i| TR_BDF2_ERROR_CONSTANT * h * h * (a1[i] - a0[i]).abs())
             .collect();

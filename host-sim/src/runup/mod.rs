@@ -88,7 +88,7 @@ pub use linear::{OperatingPoint, Stability, Threshold};
 pub use model::Model;
 pub use sample::{FilmSample, Sample};
 pub use speed::SpeedProfile;
-pub use state::{Films, State};
+pub use state::{Films, SolveCounts, SolveKind, State};
 
 use crate::SimError;
 use crate::config::RotorConfig;

@@ -33,6 +33,59 @@ impl State {
     }
 }
 
+/// What a film solve was for: the run's cost by kind ([`RunStats::film_solves_by_kind`]).
+///
+/// [`RunStats::film_solves_by_kind`]: super::RunStats::film_solves_by_kind
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum SolveKind {
+    /// The static equilibrium and the consistent start (linearised).
+    Statics = 0,
+    /// A stage's predictor, linearised: the film solve and its sensitivity solves.
+    Predictor = 1,
+    /// A corrector iterate: forces only.
+    Iterate = 2,
+    /// A corrector iterate re-linearised (the correction contracted slowly).
+    Relinearise = 3,
+    /// The converged end of a stage or step solved once more, so the accepted lubricant
+    /// history and the recorded film values belong to it.
+    StageEnd = 4,
+}
+
+impl SolveKind {
+    /// Number of kinds.
+    pub const COUNT: usize = 5;
+    /// Every kind, in index order.
+    pub const ALL: [SolveKind; Self::COUNT] = [
+        SolveKind::Statics,
+        SolveKind::Predictor,
+        SolveKind::Iterate,
+        SolveKind::Relinearise,
+        SolveKind::StageEnd,
+    ];
+    /// The key of the kind in `run.json`.
+    pub fn key(self) -> &'static str {
+        match self {
+            SolveKind::Statics => "statics",
+            SolveKind::Predictor => "predictor",
+            SolveKind::Iterate => "iterate",
+            SolveKind::Relinearise => "relinearise",
+            SolveKind::StageEnd => "stage_end",
+        }
+    }
+}
+
+/// The cost of one kind of film solve over a run.
+#[derive(Clone, Copy, Debug, Default, PartialEq, serde::Serialize)]
+pub struct SolveCounts {
+    /// Film solves (one per film per evaluation of the films).
+    pub solves: u64,
+    /// Kernel Newton iterations of those solves (their sensitivity solves not counted).
+    pub kernel_iterations: u64,
+    /// Wall time of the evaluations, s (the films are solved in parallel: this is the
+    /// time the run waited for them, not CPU time).
+    pub wall_s: f64,
+}
+
 /// The films of a model's sites (in site order) with the loads of their last evaluation.
 pub struct Films {
     pub(crate) films: Vec<Box<dyn FilmBearing>>,
@@ -44,6 +97,11 @@ pub struct Films {
     pub(crate) solves: u64,
     /// Film solves whose kernel left an edge node unsettled (`FilmLoad::unsettled_edges`).
     pub(crate) unsettled: u64,
+    /// The cost of the film solves by [`SolveKind`] (index: the kind's value).
+    pub(crate) by_kind: [SolveCounts; SolveKind::COUNT],
+    /// The cost of each film's solves (site order; `wall_s` is the time of the film's own
+    /// solves on whichever core ran them: their CPU time).
+    pub(crate) by_film: Vec<SolveCounts>,
     /// The thermal state's working data (a lumped thermal run-up, once started).
     pub(crate) thermal: Option<super::thermal::ThermalRun>,
 }
@@ -58,6 +116,8 @@ impl Films {
             last_contact: vec![[0.0; 2]; n],
             solves: 0,
             unsettled: 0,
+            by_kind: [SolveCounts::default(); SolveKind::COUNT],
+            by_film: vec![SolveCounts::default(); n],
             thermal: None,
         }
     }
@@ -71,6 +131,8 @@ impl Films {
             last_contact: self.last_contact.clone(),
             solves: self.solves,
             unsettled: self.unsettled,
+            by_kind: self.by_kind,
+            by_film: self.by_film.clone(),
             thermal: self.thermal.clone(),
         }
     }

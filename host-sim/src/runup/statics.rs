@@ -3,7 +3,7 @@
 //! balance, through [`crate::ring`]'s statics) and the consistent initial acceleration.
 
 use super::Model;
-use super::state::{Films, State};
+use super::state::{Films, SolveKind, State};
 use crate::SimError;
 use crate::film::cap_step;
 use crate::ring::{RingFilm, balance_speed, place_on_outer_film};
@@ -171,6 +171,7 @@ impl Model {
             let mut cf = Mat::<f64>::zeros(n, n);
             let z = state.z.clone();
             self.film_forces(
+                SolveKind::Statics,
                 films,
                 &z,
                 &v0,
@@ -235,7 +236,7 @@ impl Model {
         let (t, z, v) = (state.t, state.z.clone(), state.v.clone());
         let omega = self.speed.speed(t);
         let mut f = vec![0.0; n];
-        self.forces(films, t, &z, &v, None, &mut f, None)?;
+        self.forces(SolveKind::Statics, films, t, &z, &v, None, &mut f, None)?;
         films.reject();
         let (k_lin, c_lin) = self.linear_bearings(omega)?;
         let damping = &c_lin + &self.g_all * omega;

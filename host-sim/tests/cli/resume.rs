@@ -41,7 +41,19 @@ fn outputs(dir: &Path) -> (Vec<u8>, serde_json::Value) {
     ] {
         o.remove(k);
     }
+    // The cost's counts must agree too; its times cannot.
+    strip_times(&mut s);
     (csv, s)
+}
+
+/// Removes every key that holds a wall time (`…_s`, `wall_ms`) from `v`, recursively.
+fn strip_times(v: &mut serde_json::Value) {
+    if let Some(o) = v.as_object_mut() {
+        o.retain(|k, _| !(k.ends_with("_s") || k == "wall_ms"));
+        for x in o.values_mut() {
+            strip_times(x);
+        }
+    }
 }
 
 fn spawn(case: &Path, out: &Path, extra: &[&str]) -> Child {
@@ -272,13 +284,17 @@ fn runup_failure_keeps_the_recording_and_a_checkpoint() {
         "step size collapsed",
         " s (",
         "rpm",
-        "film left",
         "gap closed",
         "timeseries.csv",
         "checkpoint.bin",
     ] {
         assert!(err.contains(key), "{key:?} missing: {err}");
     }
+    // Either journal of the symmetric rotor may touch first.
+    assert!(
+        err.contains("film left") || err.contains("film right"),
+        "the film missing: {err}"
+    );
     assert!(!err.contains("panicked"), "{err}");
     let rows = std::fs::read_to_string(out.join("timeseries.csv"))
         .unwrap()
