@@ -94,13 +94,17 @@ def jeffcott(cli_json, tmp_path_factory):
     return expected, run, cli_dir
 
 
-def _without_wall_times(d):
+def _without_wall_times(d, in_cost=False):
+    # `*wall_time*` keys; in `cost`, every `*_s` key and `wall_ms` too (docs/output.md).
     if isinstance(d, dict):
         return {
-            k: _without_wall_times(v) for k, v in d.items() if "wall_time" not in k
+            k: _without_wall_times(v, in_cost or k == "cost")
+            for k, v in d.items()
+            if "wall_time" not in k
+            and not (in_cost and (k.endswith("_s") or k == "wall_ms"))
         }
     if isinstance(d, list):
-        return [_without_wall_times(v) for v in d]
+        return [_without_wall_times(v, in_cost) for v in d]
     return d
 
 
