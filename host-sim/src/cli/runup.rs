@@ -91,8 +91,8 @@ pub enum Preset {
     /// at most 2 s, tolerances 1e-3 (the built-in turbocharger: about a minute on 2 cores).
     Quick,
     /// The seed paper's discretisation and tolerances: 80 x 13 journal films, 30 x 12 thrust
-    /// pads, the 10 s ramp, rtol = atol = 1e-4 (the built-in turbocharger: about an hour on
-    /// 2 cores).
+    /// pads, the 10 s ramp, rtol = atol = 1e-4 (the built-in turbocharger: about half an hour
+    /// on 2 cores).
     Seed,
 }
 
