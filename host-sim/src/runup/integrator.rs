@@ -458,40 +458,22 @@ impl Integrator {
             .as_ref()
             .filter(|j| j.age < JACOBIAN_MAX_AGE && j.kf.nrows() == n)
             .map(|j| (j.kf.clone(), j.cf.clone(), j.age));
-        let (kf, cf, age) = match reuse {
-            Some(j) => {
-                if let Some(r) = Self::retry(model.forces(
-                    SolveKind::Predictor,
-                    films,
-                    t_end,
-                    &zp,
-                    &vp,
-                    dt,
-                    &mut f,
-                    None,
-                ))? {
-                    return Ok(Err(Rejected::Film(r)));
-                }
-                j
-            }
-            None => {
-                let mut kf = Mat::<f64>::zeros(n, n);
-                let mut cf = Mat::<f64>::zeros(n, n);
-                if let Some(r) = Self::retry(model.forces(
-                    SolveKind::Predictor,
-                    films,
-                    t_end,
-                    &zp,
-                    &vp,
-                    dt,
-                    &mut f,
-                    Some((&mut kf, &mut cf)),
-                ))? {
-                    return Ok(Err(Rejected::Film(r)));
-                }
-                (kf, cf, 0)
-            }
-        };
+        let fresh = reuse.is_none();
+        let (mut kf, mut cf, age) =
+            reuse.unwrap_or_else(|| (Mat::zeros(n, n), Mat::zeros(n, n), 0));
+        let jac = fresh.then_some((&mut kf, &mut cf));
+        if let Some(r) = Self::retry(model.forces(
+            SolveKind::Predictor,
+            films,
+            t_end,
+            &zp,
+            &vp,
+            dt,
+            &mut f,
+            jac,
+        ))? {
+            return Ok(Err(Rejected::Film(r)));
+        }
         let lin = LinearPart::at(model, model.speed.speed(t_end), alpha)?;
         let cv = 0.5 * d;
         let mut it = Iteration::new(&mut self.stats, model, &lin, kf, cf, cv, cv * cv);
