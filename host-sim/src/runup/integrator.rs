@@ -284,6 +284,16 @@ impl Integrator {
         }
     }
 
+    /// Keeps the linearisation `it` iterated with as the attempt's (the next steps' if the
+    /// attempt is accepted).
+    fn keep_linearisation(&mut self, it: &Iteration) {
+        self.pending = Some(FilmJacobian {
+            kf: it.kf.clone(),
+            cf: it.cf.clone(),
+            age: it.age,
+        });
+    }
+
     /// Film failures that a smaller step can cure (a predictor or iterate outside the
     /// clearance, a poor warm start) become `Ok(Some(reason))`: the step is rejected. Other
     /// errors pass through.
@@ -501,11 +511,7 @@ impl Integrator {
         )? {
             return Ok(Err(why));
         }
-        self.pending = Some(FilmJacobian {
-            kf: it.kf.clone(),
-            cf: it.cf.clone(),
-            age: it.age,
-        });
+        self.keep_linearisation(&it);
         Ok(Ok(StageEnd { z, v, a, zp, f, it }))
     }
 
@@ -660,11 +666,7 @@ impl Integrator {
         )? {
             return Ok(Err(why));
         }
-        self.pending = Some(FilmJacobian {
-            kf: it.kf.clone(),
-            cf: it.cf.clone(),
-            age: it.age,
-        });
+        self.keep_linearisation(&it);
         let local: Vec<f64> = (0..n)
             .map(|i| TR_BDF2_ERROR_CONSTANT * h * h * (a1[i] - a0[i]).abs())
             .collect();
